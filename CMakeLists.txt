@@ -1,0 +1,89 @@
+cmake_minimum_required(VERSION 3.12)
+project(vtkSSAO
+  VERSION 0.1.0
+  DESCRIPTION "Screen-space ambient occlusion render pass for VTK"
+  LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 14)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if (NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  # Release: VTK's debug-build test driver enables floating-point traps that Mesa trips.
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif ()
+
+option(BUILD_SHARED_LIBS "Build shared libraries" ON)
+option(BUILD_TESTING "Build the tests" ON)
+option(VTKSSAO_WRAP_PYTHON "Wrap the module for Python (package vtkssao)" ON)
+option(VTKSSAO_BUILD_EXAMPLES "Build the examples and the benchmark" ON)
+
+set(vtk_components
+  CommonCore
+  CommonDataModel
+  CommonMath
+  FiltersCore
+  FiltersSources
+  IOImage
+  ImagingCore
+  ImagingHybrid
+  InteractionStyle
+  RenderingCore
+  RenderingFreeType
+  RenderingOpenGL2
+  RenderingVolumeOpenGL2
+  TestingCore
+  TestingRendering)
+if (VTKSSAO_WRAP_PYTHON)
+  list(APPEND vtk_components Python WrappingPythonCore)
+endif ()
+find_package(VTK 9.1 REQUIRED COMPONENTS ${vtk_components})
+find_package(glm REQUIRED)
+
+include(GNUInstallDirs)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+
+if (BUILD_TESTING)
+  include(CTest)
+endif ()
+
+if (VTKSSAO_WRAP_PYTHON)
+  vtk_module_python_default_destination(VTKSSAO_PYTHON_DESTINATION)
+endif ()
+
+vtk_module_find_modules(vtkssao_module_files "${CMAKE_CURRENT_SOURCE_DIR}/vtkSSAO")
+vtk_module_scan(
+  MODULE_FILES      ${vtkssao_module_files}
+  REQUEST_MODULES   vtkSSAO::vtkSSAO
+  PROVIDES_MODULES  vtkssao_modules
+  ENABLE_TESTS      "${BUILD_TESTING}")
+
+# The tests live in the top-level Testing/ folder, baselines in Testing/Data/Baseline/.
+vtk_module_build(
+  MODULES                     ${vtkssao_modules}
+  INSTALL_EXPORT              vtkSSAO
+  ARCHIVE_DESTINATION         "${CMAKE_INSTALL_LIBDIR}"
+  HEADERS_DESTINATION         "${CMAKE_INSTALL_INCLUDEDIR}/vtkSSAO"
+  CMAKE_DESTINATION           "${CMAKE_INSTALL_LIBDIR}/cmake/vtkSSAO"
+  LIBRARY_NAME_SUFFIX         ""
+  VERSION                     "${PROJECT_VERSION}"
+  SOVERSION                   "${PROJECT_VERSION_MAJOR}"
+  TEST_DIRECTORY_NAME         "../Testing"
+  TEST_OUTPUT_DIRECTORY       "${CMAKE_BINARY_DIR}/Testing/Temporary"
+  TEST_OUTPUT_DATA_DIRECTORY  "${CMAKE_BINARY_DIR}/Testing/Data")
+
+if (VTKSSAO_WRAP_PYTHON)
+  vtk_module_wrap_python(
+    MODULES             ${vtkssao_modules}
+    TARGET              vtkSSAO::vtkssaopython
+    PYTHON_PACKAGE      "vtkssao"
+    MODULE_DESTINATION  "${VTKSSAO_PYTHON_DESTINATION}"
+    LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+    CMAKE_DESTINATION   "${CMAKE_INSTALL_LIBDIR}/cmake/vtkSSAO"
+    INSTALL_HEADERS     OFF
+    BUILD_STATIC        OFF)
+endif ()
+
+if (VTKSSAO_BUILD_EXAMPLES OR BUILD_TESTING)
+  add_subdirectory(examples)
+endif ()

@@ -1,0 +1,173 @@
+#include "SSAOScenes.h"
+
+#include "vtkActor.h"
+#include "vtkCamera.h"
+#include "vtkElevationFilter.h"
+#include "vtkFlyingEdges3D.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkLookupTable.h"
+#include "vtkNew.h"
+#include "vtkPlaneSource.h"
+#include "vtkPointData.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkProperty.h"
+#include "vtkRenderer.h"
+#include "vtkSphereSource.h"
+
+#include <cmath>
+
+namespace
+{
+vtkActor* AddQuad(vtkRenderer* ren, const double o[3], const double p1[3], const double p2[3],
+  const double color[3])
+{
+  vtkNew<vtkPlaneSource> plane;
+  plane->SetOrigin(o[0], o[1], o[2]);
+  plane->SetPoint1(p1[0], p1[1], p1[2]);
+  plane->SetPoint2(p2[0], p2[1], p2[2]);
+  plane->SetResolution(1, 1);
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputConnection(plane->GetOutputPort());
+  vtkNew<vtkActor> actor;
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetColor(color[0], color[1], color[2]);
+  ren->AddActor(actor);
+  return actor;
+}
+}
+
+namespace SSAOScenes
+{
+void AddGyroidScene(vtkRenderer* ren)
+{
+  // gyroid: sin x cos y + sin y cos z + sin z cos x = 0, two periods across the box
+  const int n = 64;
+  const double extent = 3.0;
+  const double spacing = 2.0 * extent / (n - 1);
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(n, n, n);
+  image->SetOrigin(-extent, -extent, 0.0);
+  image->SetSpacing(spacing, spacing, spacing);
+  vtkNew<vtkFloatArray> values;
+  values->SetName("gyroid");
+  values->SetNumberOfTuples(static_cast<vtkIdType>(n) * n * n);
+  const double k = 2.0 * M_PI / extent; // two periods over the 2*extent box
+  vtkIdType id = 0;
+  for (int kz = 0; kz < n; ++kz)
+  {
+    for (int ky = 0; ky < n; ++ky)
+    {
+      for (int kx = 0; kx < n; ++kx)
+      {
+        const double x = k * (-extent + kx * spacing);
+        const double y = k * (-extent + ky * spacing);
+        const double z = k * (kz * spacing);
+        values->SetValue(id++,
+          static_cast<float>(std::sin(x) * std::cos(y) + std::sin(y) * std::cos(z) +
+            std::sin(z) * std::cos(x)));
+      }
+    }
+  }
+  image->GetPointData()->SetScalars(values);
+
+  vtkNew<vtkFlyingEdges3D> contour;
+  contour->SetInputData(image);
+  contour->SetValue(0, 0.0);
+  contour->ComputeNormalsOn();
+  contour->ComputeScalarsOff();
+
+  vtkNew<vtkElevationFilter> elevation;
+  elevation->SetInputConnection(contour->GetOutputPort());
+  elevation->SetLowPoint(0, 0, 0);
+  elevation->SetHighPoint(0, 0, 2.0 * extent);
+
+  vtkNew<vtkLookupTable> lut;
+  lut->SetHueRange(0.6, 0.05);
+  lut->SetSaturationRange(0.55, 0.55);
+  lut->SetValueRange(0.95, 0.95);
+  lut->Build();
+
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputConnection(elevation->GetOutputPort());
+  mapper->SetLookupTable(lut);
+  mapper->SetScalarRange(0.0, 1.0);
+  vtkNew<vtkActor> actor;
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetSpecular(0.2);
+  actor->GetProperty()->SetSpecularPower(20);
+  ren->AddActor(actor);
+
+  const double floorColor[3] = { 0.85, 0.85, 0.82 };
+  const double o[3] = { -2.0 * extent, -2.0 * extent, -0.01 };
+  const double p1[3] = { 2.0 * extent, -2.0 * extent, -0.01 };
+  const double p2[3] = { -2.0 * extent, 2.0 * extent, -0.01 };
+  AddQuad(ren, o, p1, p2, floorColor);
+
+  SetThreeQuarterView(ren);
+}
+
+void AddSpheresOnPlane(vtkRenderer* ren)
+{
+  // a small "molecule": centres and radii, the lower ones resting on the plane z = 0
+  static const double spheres[][4] = { { 0.0, 0.0, 1.0, 1.0 }, { 1.7, 0.3, 0.8, 0.8 },
+    { -1.5, 0.9, 0.7, 0.7 }, { 0.4, -1.6, 0.75, 0.75 }, { 0.2, 0.4, 2.2, 0.6 },
+    { -0.9, -1.1, 0.5, 0.5 }, { 2.6, -1.4, 0.55, 0.55 }, { -2.8, -0.6, 0.9, 0.9 } };
+  static const double colors[][3] = { { 0.9, 0.3, 0.25 }, { 0.95, 0.95, 0.95 },
+    { 0.3, 0.45, 0.9 }, { 0.95, 0.95, 0.95 }, { 0.9, 0.75, 0.2 }, { 0.3, 0.8, 0.4 },
+    { 0.95, 0.95, 0.95 }, { 0.3, 0.45, 0.9 } };
+  int i = 0;
+  for (const auto& s : spheres)
+  {
+    vtkNew<vtkSphereSource> source;
+    source->SetCenter(s[0], s[1], s[2]);
+    source->SetRadius(s[3]);
+    source->SetThetaResolution(48);
+    source->SetPhiResolution(32);
+    vtkNew<vtkPolyDataMapper> mapper;
+    mapper->SetInputConnection(source->GetOutputPort());
+    vtkNew<vtkActor> actor;
+    actor->SetMapper(mapper);
+    actor->GetProperty()->SetColor(colors[i][0], colors[i][1], colors[i][2]);
+    actor->GetProperty()->SetSpecular(0.3);
+    actor->GetProperty()->SetSpecularPower(30);
+    ren->AddActor(actor);
+    ++i;
+  }
+  AddPlane(ren, 5.0);
+  SetThreeQuarterView(ren);
+}
+
+vtkActor* AddPlane(vtkRenderer* ren, double halfWidth)
+{
+  const double color[3] = { 0.85, 0.85, 0.82 };
+  const double o[3] = { -halfWidth, -halfWidth, 0.0 };
+  const double p1[3] = { halfWidth, -halfWidth, 0.0 };
+  const double p2[3] = { -halfWidth, halfWidth, 0.0 };
+  return AddQuad(ren, o, p1, p2, color);
+}
+
+void AddCorner(vtkRenderer* ren, double size)
+{
+  const double color[3] = { 0.85, 0.85, 0.82 };
+  const double fo[3] = { 0.0, -0.5 * size, 0.0 };
+  const double f1[3] = { size, -0.5 * size, 0.0 };
+  const double f2[3] = { 0.0, 0.5 * size, 0.0 };
+  AddQuad(ren, fo, f1, f2, color);
+  const double wo[3] = { 0.0, -0.5 * size, 0.0 };
+  const double w1[3] = { 0.0, 0.5 * size, 0.0 };
+  const double w2[3] = { 0.0, -0.5 * size, size };
+  AddQuad(ren, wo, w1, w2, color);
+}
+
+void SetThreeQuarterView(vtkRenderer* ren)
+{
+  vtkCamera* camera = ren->GetActiveCamera();
+  camera->SetFocalPoint(0, 0, 0);
+  camera->SetPosition(1, -1.6, 1.1);
+  camera->SetViewUp(0, 0, 1);
+  ren->ResetCamera();
+  camera->Zoom(1.3);
+  ren->ResetCameraClippingRange();
+}
+}

@@ -1,0 +1,45 @@
+//=========================================================================
+// vtkSSAO: functions shared by the G-buffer writer and the AO shaders.
+//=========================================================================
+
+// Octahedral unit-vector encoding: Cigolle, Donow, Evangelakos, Mara, McGuire, Meyer,
+// "A Survey of Efficient Representations for Independent Unit Vectors", JCGT 3(2), 2014,
+// section 3.6 (oct). The sphere is projected onto the octahedron |x|+|y|+|z| = 1, whose lower
+// half is folded over the upper one, giving a point of the square [-1,1]^2 that two 16-bit
+// floats store with a maximal angular error far below one degree.
+
+// Marker written where a mapper provides no normal: the AO shader then derives the normal
+// from the depth buffer. Outside [-1,1]^2, so no unit vector encodes to it.
+const vec2 ssaoNoNormal = vec2(4.0, 4.0);
+
+vec2 ssaoSignNotZero(vec2 v)
+{
+  return vec2(v.x >= 0.0 ? 1.0 : -1.0, v.y >= 0.0 ? 1.0 : -1.0);
+}
+
+vec2 ssaoEncodeNormal(vec3 n)
+{
+  float l1 = abs(n.x) + abs(n.y) + abs(n.z);
+  // a zero or non-finite normal carries no direction: let the AO shader rebuild it
+  if (!(l1 > 1e-30) || l1 > 1e30)
+  {
+    return ssaoNoNormal;
+  }
+  n /= l1;
+  return n.z >= 0.0 ? n.xy : (1.0 - abs(n.yx)) * ssaoSignNotZero(n.xy);
+}
+
+bool ssaoHasNormal(vec2 e)
+{
+  return abs(e.x) <= 1.5 && abs(e.y) <= 1.5;
+}
+
+vec3 ssaoDecodeNormal(vec2 e)
+{
+  vec3 n = vec3(e, 1.0 - abs(e.x) - abs(e.y));
+  if (n.z < 0.0)
+  {
+    n.xy = (1.0 - abs(n.yx)) * ssaoSignNotZero(n.xy);
+  }
+  return normalize(n);
+}

@@ -1,0 +1,135 @@
+//VTK::System::Dec
+//=========================================================================
+// vtkSSAO: occlusion pass, normal-oriented hemisphere kernel.
+// J. Chapman, "SSAO Tutorial" (2011), after M. Mittring, "Finding next gen: CryEngine 2",
+// SIGGRAPH 2007. For a shaded point P with normal n and radius R, the occlusion is
+//   O(P) = 1/N * sum_i  [z_scene(s_i) >= z(s_i) + bias] * range(P, s_i),
+//   s_i  = P + R * TBN * k_i,                          (kernel sample in tangent space)
+//   range = smoothstep(0, 1, R / |z(P) - z_scene(s_i)|) (no occlusion from far behind),
+// and the output factor is AO = (1 - O)^intensity. View space is VTK's: camera at the
+// origin (perspective) looking down -z, so a larger z is closer to the camera.
+//=========================================================================
+
+// Compile-time switches (sample count), substituted by vtkSSAORenderPass.
+//VTK::SSAO::Settings
+
+//VTK::Output::Dec
+
+in vec2 texCoord;
+
+//VTK::SSAO::Common
+
+uniform sampler2D depthTex;
+uniform sampler2D normalTex;
+uniform sampler2D noiseTex;
+
+// Kernel offsets k_i in tangent space, |k_i| <= 1, generated on the CPU.
+uniform vec3 kernel[SSAO_KERNEL_SIZE];
+
+uniform mat4 projMatrix;    // view -> clip, OpenGL convention (column-major)
+uniform mat4 invProjMatrix; // clip -> view
+uniform ivec2 size;         // G-buffer size in pixels
+uniform float radius;       // R, view (= world) units
+uniform float bias;         // view units
+uniform float intensity;    // exponent of the factor
+
+// View-space position of the texel centre at integer pixel p with depth-buffer value d,
+// inverting the projection: works for perspective and parallel projections alike.
+vec3 ssaoViewPosition(vec2 pixel, float d)
+{
+  vec4 ndc = vec4(2.0 * pixel / vec2(size) - 1.0, 2.0 * d - 1.0, 1.0);
+  vec4 p = invProjMatrix * ndc;
+  return p.xyz / p.w;
+}
+
+// Direction from P towards the eye.
+vec3 ssaoViewDirection(vec3 p)
+{
+  // projMatrix[3][3] is 1 for a parallel projection and 0 for a perspective one
+  return projMatrix[3][3] > 0.5 ? vec3(0.0, 0.0, 1.0) : normalize(-p);
+}
+
+// Normal from the depth buffer, for pixels whose mapper did not provide one: the cross
+// product of the smaller of the forward/backward position differences on each axis, which
+// avoids differencing across a depth discontinuity.
+vec3 ssaoNormalFromDepth(ivec2 pix, vec3 p)
+{
+  ivec2 maxPix = size - ivec2(1);
+  vec3 px = ssaoViewPosition(vec2(min(pix + ivec2(1, 0), maxPix)) + 0.5,
+    texelFetch(depthTex, min(pix + ivec2(1, 0), maxPix), 0).r);
+  vec3 mx = ssaoViewPosition(vec2(max(pix - ivec2(1, 0), ivec2(0))) + 0.5,
+    texelFetch(depthTex, max(pix - ivec2(1, 0), ivec2(0)), 0).r);
+  vec3 py = ssaoViewPosition(vec2(min(pix + ivec2(0, 1), maxPix)) + 0.5,
+    texelFetch(depthTex, min(pix + ivec2(0, 1), maxPix), 0).r);
+  vec3 my = ssaoViewPosition(vec2(max(pix - ivec2(0, 1), ivec2(0))) + 0.5,
+    texelFetch(depthTex, max(pix - ivec2(0, 1), ivec2(0)), 0).r);
+  vec3 dx = abs(px.z - p.z) < abs(p.z - mx.z) ? px - p : p - mx;
+  vec3 dy = abs(py.z - p.z) < abs(p.z - my.z) ? py - p : p - my;
+  vec3 n = cross(dx, dy);
+  float len = length(n);
+  if (!(len > 0.0))
+  {
+    return ssaoViewDirection(p);
+  }
+  n /= len;
+  return dot(n, ssaoViewDirection(p)) < 0.0 ? -n : n;
+}
+
+void main()
+{
+  // pixel of the G-buffer under this fragment (texCoord is at the pixel centre)
+  ivec2 pix = ivec2(texCoord * vec2(size));
+  float d = texelFetch(depthTex, pix, 0).r;
+  // background: nothing to occlude, no sample taken
+  if (d >= 1.0)
+  {
+    gl_FragData[0] = vec4(1.0);
+    return;
+  }
+
+  vec3 p = ssaoViewPosition(vec2(pix) + 0.5, d);
+  vec2 enc = texelFetch(normalTex, pix, 0).rg;
+  vec3 n = ssaoHasNormal(enc) ? ssaoDecodeNormal(enc) : ssaoNormalFromDepth(pix, p);
+
+  // Per-pixel rotation about the normal from the 4x4 tiled noise texture, and the
+  // Gram-Schmidt tangent frame (T, B, n). The rotation vector lies in the view xy plane; when
+  // the normal is (nearly) parallel to it, the perpendicular in-plane vector is used instead.
+  vec3 rvec = vec3(texelFetch(noiseTex, pix % textureSize(noiseTex, 0), 0).rg, 0.0);
+  vec3 t = rvec - n * dot(rvec, n);
+  if (dot(t, t) < 1e-6)
+  {
+    rvec = vec3(-rvec.y, rvec.x, 0.0);
+    t = rvec - n * dot(rvec, n);
+  }
+  t = normalize(t);
+  vec3 b = cross(n, t);
+  mat3 tbn = mat3(t, b, n);
+
+  float occlusion = 0.0;
+  for (int i = 0; i < SSAO_KERNEL_SIZE; ++i)
+  {
+    vec3 s = p + radius * (tbn * kernel[i]);
+    vec4 clip = projMatrix * vec4(s, 1.0);
+    if (!(clip.w > 0.0))
+    {
+      continue; // behind the eye: cannot be looked up
+    }
+    vec2 spix = (clip.xy / clip.w * 0.5 + 0.5) * vec2(size);
+    if (any(lessThan(spix, vec2(0.0))) || any(greaterThanEqual(spix, vec2(size))))
+    {
+      continue; // outside the G-buffer: no information, counted as open
+    }
+    ivec2 sp = ivec2(spix);
+    float sd = texelFetch(depthTex, sp, 0).r;
+    if (sd >= 1.0)
+    {
+      continue; // background never occludes
+    }
+    float sceneZ = ssaoViewPosition(vec2(sp) + 0.5, sd).z;
+    float range = smoothstep(0.0, 1.0, radius / abs(p.z - sceneZ));
+    occlusion += (sceneZ >= s.z + bias ? 1.0 : 0.0) * range;
+  }
+
+  float ao = clamp(1.0 - occlusion / float(SSAO_KERNEL_SIZE), 0.0, 1.0);
+  gl_FragData[0] = vec4(pow(ao, intensity), 0.0, 0.0, 1.0);
+}

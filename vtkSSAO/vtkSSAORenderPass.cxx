@@ -1,0 +1,820 @@
+#include "vtkSSAORenderPass.h"
+
+#include "vtkCamera.h"
+#include "vtkCameraPass.h"
+#include "vtkMath.h"
+#include "vtkMatrix4x4.h"
+#include "vtkObjectFactory.h"
+#include "vtkOpenGLError.h"
+#include "vtkOpenGLFramebufferObject.h"
+#include "vtkOpenGLPolyDataMapper.h"
+#include "vtkOpenGLQuadHelper.h"
+#include "vtkOpenGLRenderUtilities.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLShaderCache.h"
+#include "vtkOpenGLState.h"
+#include "vtkRenderPassCollection.h"
+#include "vtkRenderState.h"
+#include "vtkRenderStepsPass.h"
+#include "vtkRenderer.h"
+#include "vtkSequencePass.h"
+#include "vtkShaderProgram.h"
+#include "vtkSmartPointer.h"
+#include "vtkTextureObject.h"
+#include "vtkWeakPointer.h"
+#include "vtk_glew.h"
+
+#include "vtkSSAOBlurFS.h"
+#include "vtkSSAOCommon.h"
+#include "vtkSSAOCompositeFS.h"
+#include "vtkSSAOGBufferFS.h"
+#include "vtkSSAOOcclusionFS.h"
+
+#include <glm/glm.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+#include <array>
+#include <cmath>
+#include <sstream>
+#include <vector>
+
+vtkStandardNewMacro(vtkSSAORenderPass);
+
+namespace
+{
+// Side of the square rotation-noise tile; the blur covers exactly one tile.
+constexpr int NoiseSize = 4;
+
+// Ranges of the parameters, stated in the header.
+constexpr double MinRadiusFraction = 1e-4;
+constexpr double MaxRadiusFraction = 1.0;
+constexpr double MinRadius = 1e-30;
+constexpr double MaxRadius = 1e30;
+constexpr double MaxBias = 0.5;
+constexpr int MaxKernelSize = 256;
+constexpr double MaxIntensity = 10.0;
+
+// Radical inverse of i in the given base: the i-th point of a van der Corput sequence.
+double RadicalInverse(unsigned int i, unsigned int base)
+{
+  double inv = 1.0 / base;
+  double f = inv;
+  double r = 0.0;
+  while (i > 0)
+  {
+    r += f * (i % base);
+    i /= base;
+    f *= inv;
+  }
+  return r;
+}
+
+// Hemisphere kernel in tangent space (+z along the normal). Directions are cosine-distributed
+// (Malley's method on the Halton (2,3) points); lengths follow the accelerating interpolation
+// 0.1 + 0.9 s^2 of the reference design, so that more samples lie close to the shaded point.
+std::vector<float> MakeKernel(int n)
+{
+  std::vector<float> kernel(3 * static_cast<size_t>(n));
+  for (int i = 0; i < n; ++i)
+  {
+    const double u = RadicalInverse(static_cast<unsigned int>(i + 1), 2);
+    const double v = RadicalInverse(static_cast<unsigned int>(i + 1), 3);
+    const double r = std::sqrt(u);
+    const double phi = 2.0 * vtkMath::Pi() * v;
+    const double s = (i + 0.5) / n;
+    const double scale = 0.1 + 0.9 * s * s;
+    kernel[3 * i + 0] = static_cast<float>(scale * r * std::cos(phi));
+    kernel[3 * i + 1] = static_cast<float>(scale * r * std::sin(phi));
+    kernel[3 * i + 2] = static_cast<float>(scale * std::sqrt(1.0 - u));
+  }
+  return kernel;
+}
+
+// Rotation vectors of the 4x4 noise tile: 16 angles evenly spread over the circle, laid out
+// in the order of the 4x4 Bayer matrix so that neighbouring pixels get distant angles.
+std::vector<float> MakeNoise()
+{
+  static const int bayer[NoiseSize * NoiseSize] = { 0, 8, 2, 10, 12, 4, 14, 6, 3, 11, 1, 9, 15, 7,
+    13, 5 };
+  std::vector<float> noise(2 * NoiseSize * NoiseSize);
+  for (int i = 0; i < NoiseSize * NoiseSize; ++i)
+  {
+    const double angle = 2.0 * vtkMath::Pi() * (bayer[i] + 0.5) / (NoiseSize * NoiseSize);
+    noise[2 * i + 0] = static_cast<float>(std::cos(angle));
+    noise[2 * i + 1] = static_cast<float>(std::sin(angle));
+  }
+  return noise;
+}
+
+std::string Define(const char* name, int value)
+{
+  std::ostringstream os;
+  os << "#define " << name << " " << value << "\n";
+  return os.str();
+}
+
+// Fill the //VTK::SSAO:: tags of one of the pass's own shaders.
+std::string PrepareShader(const char* source, const std::string& settings)
+{
+  std::string fs = source;
+  vtkShaderProgram::Substitute(fs, "//VTK::SSAO::Settings", settings);
+  vtkShaderProgram::Substitute(fs, "//VTK::SSAO::Common", vtkSSAOCommon);
+  return fs;
+}
+
+vtkSmartPointer<vtkTextureObject> NewTexture(vtkOpenGLRenderWindow* renWin)
+{
+  auto tex = vtkSmartPointer<vtkTextureObject>::New();
+  tex->SetContext(renWin);
+  tex->SetMinificationFilter(vtkTextureObject::Nearest);
+  tex->SetMagnificationFilter(vtkTextureObject::Nearest);
+  tex->SetWrapS(vtkTextureObject::ClampToEdge);
+  tex->SetWrapT(vtkTextureObject::ClampToEdge);
+  return tex;
+}
+
+vtkSmartPointer<vtkTextureObject> NewColorTexture(vtkOpenGLRenderWindow* renWin,
+  unsigned int internalFormat, unsigned int format, int components, int vtkType, int w, int h)
+{
+  auto tex = NewTexture(renWin);
+  tex->SetInternalFormat(internalFormat);
+  tex->SetFormat(format);
+  tex->SetDataType(vtkType == VTK_FLOAT ? GL_FLOAT : GL_UNSIGNED_BYTE);
+  if (!tex->Allocate2D(w, h, components, vtkType))
+  {
+    return nullptr;
+  }
+  return tex;
+}
+}
+
+//------------------------------------------------------------------------------
+class vtkSSAORenderPass::vtkInternals
+{
+public:
+  vtkWeakPointer<vtkOpenGLRenderWindow> Context;
+  int Width = 0;
+  int Height = 0;
+
+  vtkSmartPointer<vtkTextureObject> Color;
+  vtkSmartPointer<vtkTextureObject> Normal;
+  vtkSmartPointer<vtkTextureObject> Depth;
+  vtkSmartPointer<vtkTextureObject> AO;
+  vtkSmartPointer<vtkTextureObject> AOBlurred;
+  vtkSmartPointer<vtkTextureObject> Noise;
+  vtkSmartPointer<vtkOpenGLFramebufferObject> GBufferFBO;
+  vtkSmartPointer<vtkOpenGLFramebufferObject> AOFBO;
+  vtkSmartPointer<vtkOpenGLFramebufferObject> BlurFBO;
+
+  std::unique_ptr<vtkOpenGLQuadHelper> OcclusionQuad;
+  std::unique_ptr<vtkOpenGLQuadHelper> BlurQuad;
+  std::unique_ptr<vtkOpenGLQuadHelper> CompositeQuad;
+  // compile-time settings the current programs were built with
+  int OcclusionKernelSize = 0;
+  int CompositeOutputMode = -1;
+
+  std::vector<float> Kernel;
+
+  // true while the delegate fills the G-buffer
+  bool RenderingGBuffer = false;
+
+  // stages of a vtkRenderStepsPass delegate: before and after the composite
+  vtkNew<vtkSequencePass> OpaqueSequence;
+  vtkNew<vtkSequencePass> AfterSequence;
+
+  vtkInternals()
+  {
+    vtkNew<vtkRenderPassCollection> opaque;
+    this->OpaqueSequence->SetPasses(opaque);
+    vtkNew<vtkRenderPassCollection> after;
+    this->AfterSequence->SetPasses(after);
+  }
+
+  void Release(vtkWindow* w)
+  {
+    this->OcclusionQuad.reset();
+    this->BlurQuad.reset();
+    this->CompositeQuad.reset();
+    this->OcclusionKernelSize = 0;
+    this->CompositeOutputMode = -1;
+    for (auto* fbo : { &this->GBufferFBO, &this->AOFBO, &this->BlurFBO })
+    {
+      if (*fbo)
+      {
+        (*fbo)->ReleaseGraphicsResources(w);
+        *fbo = nullptr;
+      }
+    }
+    for (auto* tex :
+      { &this->Color, &this->Normal, &this->Depth, &this->AO, &this->AOBlurred, &this->Noise })
+    {
+      if (*tex)
+      {
+        (*tex)->ReleaseGraphicsResources(w);
+        *tex = nullptr;
+      }
+    }
+    this->Width = 0;
+    this->Height = 0;
+    this->Context = nullptr;
+  }
+
+  // Build (when its settings changed) or bind a full-screen program; false when unusable.
+  bool ReadyQuad(vtkOpenGLRenderWindow* renWin, std::unique_ptr<vtkOpenGLQuadHelper>& quad,
+    bool rebuild, const char* source, const std::string& settings, int& buildCount)
+  {
+    if (quad && rebuild)
+    {
+      quad.reset();
+    }
+    if (!quad)
+    {
+      const std::string fs = PrepareShader(source, settings);
+      quad.reset(new vtkOpenGLQuadHelper(renWin,
+        vtkOpenGLRenderUtilities::GetFullScreenQuadVertexShader().c_str(), fs.c_str(), ""));
+      ++buildCount;
+    }
+    else
+    {
+      renWin->GetShaderCache()->ReadyShaderProgram(quad->Program);
+    }
+    return quad->Program && quad->Program->GetCompiled();
+  }
+};
+
+//------------------------------------------------------------------------------
+vtkSSAORenderPass::vtkSSAORenderPass()
+  : Internals(new vtkInternals)
+{
+  vtkNew<vtkRenderStepsPass> steps;
+  this->SetDelegatePass(steps);
+}
+
+//------------------------------------------------------------------------------
+vtkSSAORenderPass::~vtkSSAORenderPass() = default;
+
+//------------------------------------------------------------------------------
+void vtkSSAORenderPass::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "AutomaticRadius: " << (this->AutomaticRadius ? "On" : "Off") << "\n";
+  os << indent << "RadiusFraction: " << this->RadiusFraction << "\n";
+  os << indent << "Radius: " << this->Radius << "\n";
+  os << indent << "EffectiveRadius: " << this->EffectiveRadius << "\n";
+  os << indent << "Bias: " << this->Bias << "\n";
+  os << indent << "KernelSize: " << this->KernelSize << "\n";
+  os << indent << "Intensity: " << this->Intensity << "\n";
+  os << indent << "Blur: " << (this->Blur ? "On" : "Off") << "\n";
+  os << indent << "OutputMode: "
+     << (this->OutputMode == AmbientOcclusion ? "AmbientOcclusion" : "Composite") << "\n";
+  os << indent << "ShaderBuildCount: " << this->ShaderBuildCount << "\n";
+}
+
+//------------------------------------------------------------------------------
+// Parameter setters: NaN is rejected and out-of-range values are clamped, each with a warning.
+namespace
+{
+template <typename T>
+bool CheckedValue(vtkObject* self, const char* name, T value, T lo, T hi, T& result)
+{
+  if (std::isnan(static_cast<double>(value)))
+  {
+    vtkWarningWithObjectMacro(self, << name << " cannot be NaN; the value is left unchanged.");
+    return false;
+  }
+  result = value < lo ? lo : (value > hi ? hi : value);
+  if (result != value)
+  {
+    vtkWarningWithObjectMacro(self, << name << " " << value << " is outside [" << lo << ", " << hi
+                                    << "]; clamped to " << result << ".");
+  }
+  return true;
+}
+}
+
+#define vtkSSAOCheckedSetMacro(name, type, lo, hi)                                                 \
+  void vtkSSAORenderPass::Set##name(type value)                                                    \
+  {                                                                                                \
+    type checked;                                                                                  \
+    if (CheckedValue<type>(this, #name, value, lo, hi, checked) && checked != this->name)          \
+    {                                                                                              \
+      this->name = checked;                                                                        \
+      this->Modified();                                                                            \
+    }                                                                                              \
+  }
+
+vtkSSAOCheckedSetMacro(RadiusFraction, double, MinRadiusFraction, MaxRadiusFraction);
+vtkSSAOCheckedSetMacro(Bias, double, 0.0, MaxBias);
+vtkSSAOCheckedSetMacro(KernelSize, int, 1, MaxKernelSize);
+vtkSSAOCheckedSetMacro(Intensity, double, 0.0, MaxIntensity);
+vtkSSAOCheckedSetMacro(OutputMode, int, static_cast<int>(Composite),
+  static_cast<int>(AmbientOcclusion));
+
+void vtkSSAORenderPass::SetRadius(double value)
+{
+  double checked;
+  if (CheckedValue<double>(this, "Radius", value, MinRadius, MaxRadius, checked) &&
+    (checked != this->Radius || this->AutomaticRadius))
+  {
+    this->Radius = checked;
+    this->AutomaticRadius = false;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+double vtkSSAORenderPass::ComputeRadius(vtkRenderer* ren)
+{
+  if (!this->AutomaticRadius)
+  {
+    return this->Radius;
+  }
+  double bounds[6];
+  ren->ComputeVisiblePropBounds(bounds);
+  if (!vtkMath::AreBoundsInitialized(bounds))
+  {
+    return this->Radius; // nothing visible: the value does not matter
+  }
+  const double dx = bounds[1] - bounds[0];
+  const double dy = bounds[3] - bounds[2];
+  const double dz = bounds[5] - bounds[4];
+  const double diagonal = std::sqrt(dx * dx + dy * dy + dz * dz);
+  const double radius = this->RadiusFraction * diagonal;
+  if (!(radius >= MinRadius) || !(radius <= MaxRadius))
+  {
+    vtkWarningMacro(<< "Automatic radius " << radius << " from bounds diagonal " << diagonal
+                    << " is unusable; using Radius " << this->Radius << " instead.");
+    return this->Radius;
+  }
+  return radius;
+}
+
+//------------------------------------------------------------------------------
+bool vtkSSAORenderPass::UpdateGraphicsResources(vtkOpenGLRenderWindow* renWin, int w, int h)
+{
+  vtkInternals& in = *this->Internals;
+  if (in.Context && in.Context != renWin)
+  {
+    // the pass moved to another window: the old context's objects are of no use here
+    in.Release(in.Context);
+  }
+  in.Context = renWin;
+
+  const int maxSize = vtkTextureObject::GetMaximumTextureSize(renWin);
+  if (maxSize > 0 && (w > maxSize || h > maxSize))
+  {
+    vtkErrorMacro(<< "Viewport " << w << "x" << h << " exceeds the maximum texture size "
+                  << maxSize << "; rendering without ambient occlusion.");
+    return false;
+  }
+
+  if (!in.Color)
+  {
+    in.Color = NewColorTexture(renWin, GL_RGBA8, GL_RGBA, 4, VTK_UNSIGNED_CHAR, w, h);
+    in.Normal = NewColorTexture(renWin, GL_RG16F, GL_RG, 2, VTK_FLOAT, w, h);
+    in.AO = NewColorTexture(renWin, GL_R16F, GL_RED, 1, VTK_FLOAT, w, h);
+    in.AOBlurred = NewColorTexture(renWin, GL_R16F, GL_RED, 1, VTK_FLOAT, w, h);
+    in.Depth = NewTexture(renWin);
+    const bool depthOk = in.Depth->AllocateDepth(w, h, vtkTextureObject::Float32);
+    const std::vector<float> noise = MakeNoise();
+    in.Noise = NewTexture(renWin);
+    const bool noiseOk = in.Noise->Create2DFromRaw(
+      NoiseSize, NoiseSize, 2, VTK_FLOAT, const_cast<float*>(noise.data()));
+    if (!in.Color || !in.Normal || !in.AO || !in.AOBlurred || !depthOk || !noiseOk)
+    {
+      vtkErrorMacro(<< "Could not allocate the G-buffer textures (" << w << "x" << h
+                    << "); rendering without ambient occlusion.");
+      in.Release(renWin);
+      return false;
+    }
+    in.GBufferFBO = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
+    in.GBufferFBO->SetContext(renWin);
+    in.AOFBO = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
+    in.AOFBO->SetContext(renWin);
+    in.BlurFBO = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
+    in.BlurFBO->SetContext(renWin);
+    in.Width = 0;
+  }
+
+  if (in.Width != w || in.Height != h)
+  {
+    for (vtkTextureObject* tex : { in.Color.Get(), in.Normal.Get(), in.Depth.Get(), in.AO.Get(),
+           in.AOBlurred.Get() })
+    {
+      tex->Resize(w, h);
+    }
+    // (re)attach and check completeness once per size, not every frame
+    vtkOpenGLState* ostate = renWin->GetState();
+    ostate->PushFramebufferBindings();
+    in.GBufferFBO->Bind();
+    in.GBufferFBO->AddColorAttachment(0, in.Color);
+    in.GBufferFBO->AddColorAttachment(1, in.Normal);
+    in.GBufferFBO->AddDepthAttachment(in.Depth);
+    in.GBufferFBO->ActivateDrawBuffers(2);
+    const char* desc = nullptr;
+    bool complete = vtkOpenGLFramebufferObject::GetFrameBufferStatus(GL_FRAMEBUFFER, desc);
+    in.AOFBO->Bind();
+    in.AOFBO->AddColorAttachment(0, in.AO);
+    in.AOFBO->ActivateDrawBuffers(1);
+    complete = complete && vtkOpenGLFramebufferObject::GetFrameBufferStatus(GL_FRAMEBUFFER, desc);
+    in.BlurFBO->Bind();
+    in.BlurFBO->AddColorAttachment(0, in.AOBlurred);
+    in.BlurFBO->ActivateDrawBuffers(1);
+    complete = complete && vtkOpenGLFramebufferObject::GetFrameBufferStatus(GL_FRAMEBUFFER, desc);
+    ostate->PopFramebufferBindings();
+    if (!complete)
+    {
+      vtkErrorMacro(<< "Incomplete G-buffer framebuffer (" << (desc ? desc : "unknown")
+                    << "); rendering without ambient occlusion.");
+      in.Release(renWin);
+      return false;
+    }
+    in.Width = w;
+    in.Height = h;
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkSSAORenderPass::Render(const vtkRenderState* s)
+{
+  vtkOpenGLClearErrorMacro();
+  this->NumberOfRenderedProps = 0;
+
+  vtkRenderer* ren = s->GetRenderer();
+  vtkOpenGLRenderWindow* renWin = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
+  if (!renWin)
+  {
+    vtkErrorMacro(<< "vtkSSAORenderPass needs a vtkOpenGLRenderWindow.");
+    return;
+  }
+  if (!this->DelegatePass)
+  {
+    vtkWarningMacro(<< "No delegate pass: nothing is rendered.");
+    return;
+  }
+
+  // Hardware selection renders ids, not colours: no occlusion then.
+  if (ren->GetSelector())
+  {
+    this->DelegatePass->Render(s);
+    this->NumberOfRenderedProps = this->DelegatePass->GetNumberOfRenderedProps();
+    return;
+  }
+
+  // The target: this renderer's tile of the window, or the framebuffer of an enclosing pass.
+  int x = 0;
+  int y = 0;
+  int w = 0;
+  int h = 0;
+  if (auto* target = vtkOpenGLFramebufferObject::SafeDownCast(s->GetFrameBuffer()))
+  {
+    target->GetLastSize(w, h);
+  }
+  else
+  {
+    ren->GetTiledSizeAndOrigin(&w, &h, &x, &y);
+  }
+  if (w < 1 || h < 1)
+  {
+    return; // an empty viewport shows nothing
+  }
+
+  if (!this->UpdateGraphicsResources(renWin, w, h))
+  {
+    this->DelegatePass->Render(s);
+    this->NumberOfRenderedProps = this->DelegatePass->GetNumberOfRenderedProps();
+    return;
+  }
+  this->EffectiveRadius = this->ComputeRadius(ren);
+
+  vtkOpenGLState* ostate = renWin->GetState();
+  {
+    vtkOpenGLState::ScopedglEnableDisable blendSaver(ostate, GL_BLEND);
+    vtkOpenGLState::ScopedglEnableDisable depthTestSaver(ostate, GL_DEPTH_TEST);
+    vtkOpenGLState::ScopedglEnableDisable scissorTestSaver(ostate, GL_SCISSOR_TEST);
+    vtkOpenGLState::ScopedglViewport viewportSaver(ostate);
+    vtkOpenGLState::ScopedglScissor scissorSaver(ostate);
+    vtkOpenGLState::ScopedglDepthFunc depthFuncSaver(ostate);
+    vtkOpenGLState::ScopedglDepthMask depthMaskSaver(ostate);
+
+    this->RenderGBuffer(s, w, h);
+
+    ostate->vtkglDisable(GL_BLEND);
+    ostate->vtkglDisable(GL_DEPTH_TEST);
+    this->RenderOcclusion(renWin, ren, w, h);
+    if (this->Blur)
+    {
+      this->RenderBlur(renWin, w, h);
+    }
+
+    ostate->vtkglViewport(x, y, w, h);
+    ostate->vtkglScissor(x, y, w, h);
+    ostate->vtkglEnable(GL_SCISSOR_TEST);
+    this->RenderComposite(renWin, ren);
+  }
+  {
+    vtkOpenGLState::ScopedglViewport viewportSaver(ostate);
+    vtkOpenGLState::ScopedglScissor scissorSaver(ostate);
+    vtkOpenGLState::ScopedglEnableDisable scissorTestSaver(ostate, GL_SCISSOR_TEST);
+    ostate->vtkglViewport(x, y, w, h);
+    ostate->vtkglScissor(x, y, w, h);
+    ostate->vtkglEnable(GL_SCISSOR_TEST);
+    this->RenderAfterComposite(s);
+  }
+
+  vtkOpenGLCheckErrorMacro("failed after Render");
+}
+
+//------------------------------------------------------------------------------
+void vtkSSAORenderPass::RenderGBuffer(const vtkRenderState* s, int w, int h)
+{
+  vtkInternals& in = *this->Internals;
+  vtkRenderer* ren = s->GetRenderer();
+  vtkOpenGLState* ostate = in.Context->GetState();
+
+  ostate->PushFramebufferBindings();
+  in.GBufferFBO->Bind();
+  in.GBufferFBO->ActivateDrawBuffers(2);
+  ostate->vtkglViewport(0, 0, w, h);
+  ostate->vtkglScissor(0, 0, w, h);
+  ostate->vtkglEnable(GL_SCISSOR_TEST);
+
+  // Start from a defined G-buffer even when the delegate does not clear (a renderer that does
+  // not erase, a delegate without camera pass): background colour, far depth.
+  const double* bg = ren->GetBackground();
+  ostate->vtkglClearColor(static_cast<float>(bg[0]), static_cast<float>(bg[1]),
+    static_cast<float>(bg[2]), static_cast<float>(ren->GetBackgroundAlpha()));
+  ostate->vtkglClearDepth(1.0);
+  ostate->vtkglDepthMask(GL_TRUE);
+  ostate->vtkglClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+
+  vtkRenderState gbufferState(ren);
+  gbufferState.SetPropArrayAndCount(s->GetPropArray(), s->GetPropArrayCount());
+  gbufferState.SetFrameBuffer(in.GBufferFBO);
+
+  this->PreRender(&gbufferState);
+  in.RenderingGBuffer = true;
+  vtkRenderStepsPass* steps = vtkRenderStepsPass::SafeDownCast(this->DelegatePass);
+  vtkCameraPass* cameraPass = steps ? steps->GetCameraPass() : nullptr;
+  if (cameraPass)
+  {
+    // Only the lights and the opaque geometry go into the G-buffer.
+    vtkRenderPassCollection* passes = in.OpaqueSequence->GetPasses();
+    passes->RemoveAllItems();
+    if (steps->GetLightsPass())
+    {
+      passes->AddItem(steps->GetLightsPass());
+    }
+    if (steps->GetOpaquePass())
+    {
+      passes->AddItem(steps->GetOpaquePass());
+    }
+    vtkSmartPointer<vtkRenderPass> savedDelegate = cameraPass->GetDelegatePass();
+    cameraPass->SetDelegatePass(in.OpaqueSequence);
+    cameraPass->Render(&gbufferState);
+    cameraPass->SetDelegatePass(savedDelegate);
+    this->NumberOfRenderedProps += cameraPass->GetNumberOfRenderedProps();
+  }
+  else
+  {
+    this->DelegatePass->Render(&gbufferState);
+    this->NumberOfRenderedProps += this->DelegatePass->GetNumberOfRenderedProps();
+  }
+  in.RenderingGBuffer = false;
+  this->PostRender(&gbufferState);
+
+  ostate->PopFramebufferBindings();
+}
+
+//------------------------------------------------------------------------------
+void vtkSSAORenderPass::RenderOcclusion(
+  vtkOpenGLRenderWindow* renWin, vtkRenderer* ren, int w, int h)
+{
+  vtkInternals& in = *this->Internals;
+  vtkOpenGLState* ostate = renWin->GetState();
+
+  const bool rebuild = in.OcclusionKernelSize != this->KernelSize;
+  const bool ready = in.ReadyQuad(renWin, in.OcclusionQuad, rebuild, vtkSSAOOcclusionFS,
+    Define("SSAO_KERNEL_SIZE", this->KernelSize), this->ShaderBuildCount);
+  in.OcclusionKernelSize = this->KernelSize;
+  if (rebuild || in.Kernel.empty())
+  {
+    in.Kernel = MakeKernel(this->KernelSize);
+  }
+
+  ostate->PushFramebufferBindings();
+  in.AOFBO->Bind();
+  in.AOFBO->ActivateDrawBuffers(1);
+  ostate->vtkglViewport(0, 0, w, h);
+  ostate->vtkglScissor(0, 0, w, h);
+
+  if (!ready)
+  {
+    vtkErrorMacro(<< "Could not build the occlusion shader; rendering without occlusion.");
+    ostate->vtkglClearColor(1.f, 1.f, 1.f, 1.f);
+    ostate->vtkglClear(GL_COLOR_BUFFER_BIT);
+    ostate->PopFramebufferBindings();
+    return;
+  }
+
+  // Projection of the renderer's camera for this tile, inverted in double precision.
+  vtkMatrix4x4* proj =
+    ren->GetActiveCamera()->GetProjectionTransformMatrix(ren->GetTiledAspectRatio(), -1, 1);
+  glm::dmat4 projD;
+  for (int i = 0; i < 4; ++i)
+  {
+    for (int j = 0; j < 4; ++j)
+    {
+      projD[j][i] = proj->GetElement(i, j); // VTK is row-major, GLM column-major
+    }
+  }
+  glm::mat4 projF(projD);
+  glm::mat4 invProjF(glm::inverse(projD));
+
+  vtkShaderProgram* program = in.OcclusionQuad->Program;
+  in.Depth->Activate();
+  in.Normal->Activate();
+  in.Noise->Activate();
+  program->SetUniformi("depthTex", in.Depth->GetTextureUnit());
+  program->SetUniformi("normalTex", in.Normal->GetTextureUnit());
+  program->SetUniformi("noiseTex", in.Noise->GetTextureUnit());
+  program->SetUniform3fv("kernel", this->KernelSize, in.Kernel.data());
+  program->SetUniformMatrix4x4("projMatrix", glm::value_ptr(projF));
+  program->SetUniformMatrix4x4("invProjMatrix", glm::value_ptr(invProjF));
+  const int size[2] = { w, h };
+  program->SetUniform2i("size", size);
+  program->SetUniformf("radius", static_cast<float>(this->EffectiveRadius));
+  program->SetUniformf("bias", static_cast<float>(this->Bias * this->EffectiveRadius));
+  program->SetUniformf("intensity", static_cast<float>(this->Intensity));
+
+  in.OcclusionQuad->Render();
+
+  in.Noise->Deactivate();
+  in.Normal->Deactivate();
+  in.Depth->Deactivate();
+  ostate->PopFramebufferBindings();
+}
+
+//------------------------------------------------------------------------------
+void vtkSSAORenderPass::RenderBlur(vtkOpenGLRenderWindow* renWin, int w, int h)
+{
+  vtkInternals& in = *this->Internals;
+  vtkOpenGLState* ostate = renWin->GetState();
+
+  const bool ready = in.ReadyQuad(renWin, in.BlurQuad, false, vtkSSAOBlurFS,
+    Define("SSAO_NOISE_SIZE", NoiseSize), this->ShaderBuildCount);
+  if (!ready)
+  {
+    vtkErrorMacro(<< "Could not build the blur shader; the occlusion is not blurred.");
+    return;
+  }
+
+  ostate->PushFramebufferBindings();
+  in.BlurFBO->Bind();
+  in.BlurFBO->ActivateDrawBuffers(1);
+  ostate->vtkglViewport(0, 0, w, h);
+  ostate->vtkglScissor(0, 0, w, h);
+
+  vtkShaderProgram* program = in.BlurQuad->Program;
+  in.AO->Activate();
+  in.Depth->Activate();
+  program->SetUniformi("aoTex", in.AO->GetTextureUnit());
+  program->SetUniformi("depthTex", in.Depth->GetTextureUnit());
+  in.BlurQuad->Render();
+  in.Depth->Deactivate();
+  in.AO->Deactivate();
+
+  ostate->PopFramebufferBindings();
+}
+
+//------------------------------------------------------------------------------
+void vtkSSAORenderPass::RenderComposite(vtkOpenGLRenderWindow* renWin, vtkRenderer* ren)
+{
+  vtkInternals& in = *this->Internals;
+  vtkOpenGLState* ostate = renWin->GetState();
+
+  const bool rebuild = in.CompositeOutputMode != this->OutputMode;
+  const bool ready = in.ReadyQuad(renWin, in.CompositeQuad, rebuild, vtkSSAOCompositeFS,
+    Define("SSAO_OUTPUT_MODE", this->OutputMode), this->ShaderBuildCount);
+  in.CompositeOutputMode = this->OutputMode;
+
+  // a renderer that does not erase, or a transparent layer, keeps what lies under its
+  // background pixels
+  const bool keepBackground =
+    !(renWin->GetErase() && ren->GetErase()) || ren->Transparent() != 0;
+
+  if (!ready)
+  {
+    vtkErrorMacro(<< "Could not build the composite shader; showing the scene without "
+                     "ambient occlusion.");
+    // copy colour and depth of the G-buffer as they are
+    ostate->PushReadFramebufferBinding();
+    in.GBufferFBO->Bind(GL_READ_FRAMEBUFFER);
+    std::array<int, 4> vp;
+    ostate->vtkglGetIntegerv(GL_VIEWPORT, vp.data());
+    glBlitFramebuffer(0, 0, in.Width, in.Height, vp[0], vp[1], vp[0] + vp[2], vp[1] + vp[3],
+      GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+    ostate->PopReadFramebufferBinding();
+    return;
+  }
+
+  ostate->vtkglEnable(GL_DEPTH_TEST);
+  ostate->vtkglDepthFunc(GL_ALWAYS);
+  ostate->vtkglDepthMask(GL_TRUE);
+
+  vtkShaderProgram* program = in.CompositeQuad->Program;
+  vtkTextureObject* ao = this->Blur && in.BlurQuad ? in.AOBlurred.Get() : in.AO.Get();
+  in.Color->Activate();
+  ao->Activate();
+  in.Depth->Activate();
+  program->SetUniformi("colorTex", in.Color->GetTextureUnit());
+  program->SetUniformi("aoTex", ao->GetTextureUnit());
+  program->SetUniformi("depthTex", in.Depth->GetTextureUnit());
+  program->SetUniformi("keepBackground", keepBackground ? 1 : 0);
+  in.CompositeQuad->Render();
+  in.Depth->Deactivate();
+  ao->Deactivate();
+  in.Color->Deactivate();
+}
+
+//------------------------------------------------------------------------------
+void vtkSSAORenderPass::RenderAfterComposite(const vtkRenderState* s)
+{
+  vtkRenderStepsPass* steps = vtkRenderStepsPass::SafeDownCast(this->DelegatePass);
+  if (!steps || !steps->GetCameraPass())
+  {
+    return; // the whole delegate went into the G-buffer
+  }
+  vtkInternals& in = *this->Internals;
+  vtkRenderPassCollection* passes = in.AfterSequence->GetPasses();
+  passes->RemoveAllItems();
+  for (vtkRenderPass* pass :
+    { steps->GetTranslucentPass(), steps->GetVolumetricPass(), steps->GetOverlayPass() })
+  {
+    if (pass)
+    {
+      passes->AddItem(pass);
+    }
+  }
+  in.AfterSequence->Render(s);
+  this->NumberOfRenderedProps += in.AfterSequence->GetNumberOfRenderedProps();
+  if (steps->GetPostProcessPass())
+  {
+    steps->GetPostProcessPass()->Render(s);
+    this->NumberOfRenderedProps += steps->GetPostProcessPass()->GetNumberOfRenderedProps();
+  }
+}
+
+//------------------------------------------------------------------------------
+bool vtkSSAORenderPass::PreReplaceShaderValues(std::string&, std::string&,
+  std::string& fragmentShader, vtkAbstractMapper* mapper, vtkProp*)
+{
+  if (vtkOpenGLPolyDataMapper::SafeDownCast(mapper))
+  {
+    // mark the place after lighting, where the normal is final; filled in Post
+    vtkShaderProgram::Substitute(fragmentShader, "//VTK::Light::Impl",
+      "//VTK::Light::Impl\n  //VTK::SSAO::GBuffer::Impl\n", false);
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkSSAORenderPass::PostReplaceShaderValues(std::string&, std::string&,
+  std::string& fragmentShader, vtkAbstractMapper* mapper, vtkProp*)
+{
+  if (!vtkOpenGLPolyDataMapper::SafeDownCast(mapper) ||
+    fragmentShader.find("//VTK::SSAO::GBuffer::Impl") == std::string::npos)
+  {
+    return true;
+  }
+  std::string gbuffer = vtkSSAOGBufferFS;
+  vtkShaderProgram::Substitute(gbuffer, "//VTK::SSAO::Common", vtkSSAOCommon);
+  vtkShaderProgram::Substitute(
+    fragmentShader, "//VTK::Output::Dec", "//VTK::Output::Dec\n" + gbuffer, false);
+  // mappers without normals (e.g. unlit lines and points) get theirs from depth
+  const bool hasNormal = fragmentShader.find("normalVCVSOutput") != std::string::npos;
+  vtkShaderProgram::Substitute(fragmentShader, "//VTK::SSAO::GBuffer::Impl",
+    hasNormal ? "ssaoWriteGBuffer(normalVCVSOutput);" : "ssaoWriteGBuffer(vec3(0.0));", false);
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkSSAORenderPass::SetShaderParameters(
+  vtkShaderProgram*, vtkAbstractMapper* mapper, vtkProp*, vtkOpenGLVertexArrayObject*)
+{
+  if (this->Internals->RenderingGBuffer && this->Internals->GBufferFBO)
+  {
+    // polydata mappers write the normal target; other mappers only colour
+    this->Internals->GBufferFBO->ActivateDrawBuffers(
+      vtkOpenGLPolyDataMapper::SafeDownCast(mapper) ? 2 : 1);
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkSSAORenderPass::ReleaseGraphicsResources(vtkWindow* w)
+{
+  this->Superclass::ReleaseGraphicsResources(w);
+  this->Internals->Release(w);
+}

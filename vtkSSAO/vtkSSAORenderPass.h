@@ -1,0 +1,233 @@
+/**
+ * @class   vtkSSAORenderPass
+ * @brief   Screen-space ambient occlusion as a VTK render pass, with a compact G-buffer.
+ *
+ * vtkSSAORenderPass renders its delegate (by default a vtkRenderStepsPass) into a G-buffer
+ * of its own, computes an ambient-occlusion factor per pixel from that G-buffer, removes the
+ * per-pixel rotation noise with a blur sized to the noise tile, and multiplies the lit colour
+ * by the result. Attach it with `renderer->SetPass(pass)`.
+ *
+ * The occlusion estimator is the normal-oriented hemisphere kernel of
+ * J. Chapman, "SSAO Tutorial" (2011), itself derived from M. Mittring, "Finding next gen:
+ * CryEngine 2", SIGGRAPH 2007 course notes: N sample offsets in tangent space (+z along the
+ * surface normal), their lengths scaled with an accelerating (quadratic) interpolation so that
+ * more samples lie close to the shaded point, rotated per pixel about the normal by a 4x4 tiled
+ * rotation texture through a Gram-Schmidt tangent frame, compared against the depth buffer with a
+ * depth bias and a range check. The sample directions are cosine-distributed and come from a
+ * Halton (2,3) sequence, so the kernel is the same on every platform and baselines do not drift.
+ *
+ * G-buffer (what AO needs, nothing more). View-space position is not stored: it is reconstructed
+ * from the depth buffer and the inverse projection, for perspective and parallel cameras alike.
+ *
+ * | buffer        | format                         | bytes/pixel |
+ * |---------------|--------------------------------|-------------|
+ * | lit colour    | RGBA8                          | 4           |
+ * | depth         | DEPTH_COMPONENT32F             | 4           |
+ * | normal        | RG16F, octahedral encoding     | 4           |
+ * | AO (raw)      | R16F                           | 2           |
+ * | AO (blurred)  | R16F                           | 2           |
+ * | **total**     |                                | **16**      |
+ *
+ * VTK's vtkSSAOPass holds colour RGBA32F (16) + position RGBA16F (8) + normal RGBA16F (8) +
+ * AO R8 (1) + depth 32F (4) = 37 bytes per pixel, so this pass needs 43 % of its memory and
+ * bandwidth.
+ *
+ * Render sequence: clear GL errors; create or resize textures lazily; render the opaque part
+ * of the delegate into the G-buffer (colour, normal and depth through the shader-replacement
+ * hooks PreReplaceShaderValues / PostReplaceShaderValues / SetShaderParameters); run the AO,
+ * blur and composite full-screen passes; check GL errors. Background pixels are detected from
+ * the depth buffer and take no AO samples; they keep the background colour.
+ *
+ * Translucent geometry, volumes and 2D overlays neither cast nor receive AO. When the delegate
+ * is a vtkRenderStepsPass (the default), its lights and opaque passes fill the G-buffer and its
+ * translucent, volumetric and overlay passes are rendered after the composite, into the
+ * renderer's framebuffer, where the composite has restored the opaque scene's depth: they
+ * depth-test correctly against the AO-shaded opaque surfaces. Any other delegate is rendered
+ * entirely into the G-buffer.
+ *
+ * Settings and per-frame constants are split: the sample count and the output mode are
+ * compile-time switches of the shaders, which are rebuilt only when they change; the radius,
+ * bias and intensity are uniforms, so changing them never recompiles anything.
+ *
+ * The pass uses only the OpenGL context of the render window it renders into; it works the same
+ * with X/GLX, OSMesa or EGL windows.
+ *
+ * @sa vtkSSAOPass vtkImageProcessingPass vtkRenderStepsPass
+ */
+
+#ifndef vtkSSAORenderPass_h
+#define vtkSSAORenderPass_h
+
+#include "vtkImageProcessingPass.h"
+#include "vtkSSAOModule.h" // for export macro
+
+#include <memory> // for std::unique_ptr
+
+class vtkAbstractMapper;
+class vtkOpenGLRenderWindow;
+class vtkOpenGLVertexArrayObject;
+class vtkProp;
+class vtkRenderer;
+class vtkShaderProgram;
+
+class VTKSSAO_EXPORT vtkSSAORenderPass : public vtkImageProcessingPass
+{
+public:
+  static vtkSSAORenderPass* New();
+  vtkTypeMacro(vtkSSAORenderPass, vtkImageProcessingPass);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /**
+   * What the pass writes into the renderer's framebuffer.
+   */
+  enum OutputModes
+  {
+    /** Lit colour multiplied by the (blurred) occlusion factor. */
+    Composite = 0,
+    /** The (blurred) occlusion factor in gray; background pixels keep the background colour. */
+    AmbientOcclusion = 1
+  };
+
+  /**
+   * Render the delegate with ambient occlusion according to render state `s`.
+   */
+  void Render(const vtkRenderState* s) override;
+
+  /**
+   * Release the textures, framebuffers and shaders of this pass and of its delegate.
+   */
+  void ReleaseGraphicsResources(vtkWindow* w) override;
+
+  ///@{
+  /**
+   * When on (default), the radius is RadiusFraction times the diagonal of the bounds of the
+   * renderer's visible props, recomputed every frame. Calling SetRadius() turns it off.
+   */
+  vtkSetMacro(AutomaticRadius, bool);
+  vtkGetMacro(AutomaticRadius, bool);
+  vtkBooleanMacro(AutomaticRadius, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Fraction of the visible props' bounding-box diagonal used as radius when AutomaticRadius is
+   * on. Default 0.1, range [1e-4, 1]; values outside are clamped with a warning.
+   */
+  virtual void SetRadiusFraction(double fraction);
+  vtkGetMacro(RadiusFraction, double);
+  ///@}
+
+  ///@{
+  /**
+   * Sampling radius in world units, used when AutomaticRadius is off. Setting it turns
+   * AutomaticRadius off. Default 1, range [1e-30, 1e30]; values outside are clamped with a
+   * warning, NaN is rejected with a warning.
+   */
+  virtual void SetRadius(double radius);
+  vtkGetMacro(Radius, double);
+  ///@}
+
+  /**
+   * The radius, in world units, used by the last rendered frame (automatic or explicit).
+   */
+  vtkGetMacro(EffectiveRadius, double);
+
+  ///@{
+  /**
+   * Depth bias, as a fraction of the radius, that keeps a surface from occluding itself.
+   * Being relative, it holds at any scene scale. Default 0.025, range [0, 0.5].
+   */
+  virtual void SetBias(double bias);
+  vtkGetMacro(Bias, double);
+  ///@}
+
+  ///@{
+  /**
+   * Number of kernel samples per pixel. A compile-time switch of the AO shader: changing it
+   * rebuilds that shader once. Default 16, range [1, 256].
+   */
+  virtual void SetKernelSize(int size);
+  vtkGetMacro(KernelSize, int);
+  ///@}
+
+  ///@{
+  /**
+   * Exponent applied to the occlusion factor (AO^Intensity): 0 disables the effect, values
+   * above 1 darken occluded areas more. Default 1, range [0, 10].
+   */
+  virtual void SetIntensity(double intensity);
+  vtkGetMacro(Intensity, double);
+  ///@}
+
+  ///@{
+  /**
+   * Blur the occlusion factor over the 4x4 noise tile to remove the rotation noise.
+   * Background pixels do not contribute to the blur. Default on.
+   */
+  vtkSetMacro(Blur, bool);
+  vtkGetMacro(Blur, bool);
+  vtkBooleanMacro(Blur, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Output mode, see OutputModes. A compile-time switch of the composite shader.
+   * Default Composite.
+   */
+  virtual void SetOutputMode(int mode);
+  vtkGetMacro(OutputMode, int);
+  void SetOutputModeToComposite() { this->SetOutputMode(Composite); }
+  void SetOutputModeToAmbientOcclusion() { this->SetOutputMode(AmbientOcclusion); }
+  ///@}
+
+  /**
+   * Diagnostic: how many times this pass has built one of its own shader programs since it was
+   * created. Changing radius, bias or intensity does not change it.
+   */
+  vtkGetMacro(ShaderBuildCount, int);
+
+  ///@{
+  /**
+   * Shader-replacement hooks through which the delegate's mappers fill the G-buffer.
+   * Public because the mappers call them; not meant for applications.
+   */
+  bool PreReplaceShaderValues(std::string& vertexShader, std::string& geometryShader,
+    std::string& fragmentShader, vtkAbstractMapper* mapper, vtkProp* prop) override;
+  bool PostReplaceShaderValues(std::string& vertexShader, std::string& geometryShader,
+    std::string& fragmentShader, vtkAbstractMapper* mapper, vtkProp* prop) override;
+  bool SetShaderParameters(vtkShaderProgram* program, vtkAbstractMapper* mapper, vtkProp* prop,
+    vtkOpenGLVertexArrayObject* VAO = nullptr) override;
+  ///@}
+
+protected:
+  vtkSSAORenderPass();
+  ~vtkSSAORenderPass() override;
+
+  bool AutomaticRadius = true;
+  double RadiusFraction = 0.1;
+  double Radius = 1.0;
+  double EffectiveRadius = 1.0;
+  double Bias = 0.025;
+  int KernelSize = 16;
+  double Intensity = 1.0;
+  bool Blur = true;
+  int OutputMode = Composite;
+  int ShaderBuildCount = 0;
+
+private:
+  vtkSSAORenderPass(const vtkSSAORenderPass&) = delete;
+  void operator=(const vtkSSAORenderPass&) = delete;
+
+  class vtkInternals;
+  std::unique_ptr<vtkInternals> Internals;
+
+  double ComputeRadius(vtkRenderer* ren);
+  bool UpdateGraphicsResources(vtkOpenGLRenderWindow* renWin, int width, int height);
+  void RenderGBuffer(const vtkRenderState* s, int width, int height);
+  void RenderOcclusion(vtkOpenGLRenderWindow* renWin, vtkRenderer* ren, int width, int height);
+  void RenderBlur(vtkOpenGLRenderWindow* renWin, int width, int height);
+  void RenderComposite(vtkOpenGLRenderWindow* renWin, vtkRenderer* ren);
+  void RenderAfterComposite(const vtkRenderState* s);
+};
+
+#endif

@@ -1,0 +1,11 @@
+"""vtkssao: screen-space ambient occlusion for VTK.
+
+    import vtkssao
+    renderer.SetPass(vtkssao.vtkSSAORenderPass())
+"""
+# the wrapped module depends on VTK's OpenGL2 rendering module; import it first
+import vtkmodules.vtkRenderingOpenGL2  # noqa: F401
+
+from .vtkSSAO import vtkSSAORenderPass  # noqa: F401
+
+__all__ = ["vtkSSAORenderPass"]
