@@ -12,7 +12,9 @@
 in vec2 texCoord;
 
 uniform sampler2D colorTex;
-uniform sampler2D aoTex;
+uniform sampler2D aoTex;   // raw factor (R), -1 on background
+uniform sampler2D blurTex; // (sum, count) of the horizontal blur segments
+uniform int blur;          // 1: finish the tile blur (vertical half), 0: raw factor
 uniform sampler2D depthTex;
 // 1 when the renderer does not erase: its background pixels are left as they are
 uniform int keepBackground;
@@ -32,7 +34,19 @@ void main()
     gl_FragDepth = d;
     return;
   }
-  float ao = texture(aoTex, texCoord).r;
+  ivec2 size = textureSize(aoTex, 0);
+  ivec2 pix = ivec2(texCoord * vec2(size));
+  float ao = texelFetch(aoTex, pix, 0).r;
+  if (blur != 0)
+  {
+    // vertical half of the separable tile blur: sums and counts of the row segments
+    vec2 acc = vec2(0.0);
+    for (int y = -SSAO_NOISE_SIZE / 2; y < SSAO_NOISE_SIZE / 2; ++y)
+    {
+      acc += texelFetch(blurTex, ivec2(pix.x, clamp(pix.y + y, 0, size.y - 1)), 0).rg;
+    }
+    ao = acc.y > 0.0 ? acc.x / acc.y : ao;
+  }
 #if SSAO_OUTPUT_MODE == 1
   gl_FragData[0] = vec4(vec3(ao), 1.0);
 #else

@@ -42,6 +42,15 @@ vec3 ssaoViewPosition(vec2 pixel, float d)
   return p.xyz / p.w;
 }
 
+// View-space z alone of the same point: the z and w rows of the inverse projection.
+float ssaoViewZ(vec2 pixel, float d)
+{
+  vec4 ndc = vec4(2.0 * pixel / vec2(size) - 1.0, 2.0 * d - 1.0, 1.0);
+  vec4 zRow = vec4(invProjMatrix[0][2], invProjMatrix[1][2], invProjMatrix[2][2], invProjMatrix[3][2]);
+  vec4 wRow = vec4(invProjMatrix[0][3], invProjMatrix[1][3], invProjMatrix[2][3], invProjMatrix[3][3]);
+  return dot(zRow, ndc) / dot(wRow, ndc);
+}
+
 // Direction from P towards the eye.
 vec3 ssaoViewDirection(vec3 p)
 {
@@ -80,10 +89,10 @@ void main()
   // pixel of the G-buffer under this fragment (texCoord is at the pixel centre)
   ivec2 pix = ivec2(texCoord * vec2(size));
   float d = texelFetch(depthTex, pix, 0).r;
-  // background: nothing to occlude, no sample taken
+  // background: nothing to occlude, no sample taken; -1 keeps it out of the blur
   if (d >= 1.0)
   {
-    gl_FragData[0] = vec4(1.0);
+    gl_FragData[0] = vec4(-1.0);
     return;
   }
 
@@ -125,7 +134,7 @@ void main()
     {
       continue; // background never occludes
     }
-    float sceneZ = ssaoViewPosition(vec2(sp) + 0.5, sd).z;
+    float sceneZ = ssaoViewZ(vec2(sp) + 0.5, sd);
     float range = smoothstep(0.0, 1.0, radius / abs(p.z - sceneZ));
     occlusion += (sceneZ >= s.z + bias ? 1.0 : 0.0) * range;
   }

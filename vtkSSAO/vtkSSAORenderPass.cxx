@@ -160,7 +160,7 @@ public:
   vtkSmartPointer<vtkTextureObject> Normal;
   vtkSmartPointer<vtkTextureObject> Depth;
   vtkSmartPointer<vtkTextureObject> AO;
-  vtkSmartPointer<vtkTextureObject> AOBlurred;
+  vtkSmartPointer<vtkTextureObject> BlurSums; // (sum, count) of the horizontal blur
   vtkSmartPointer<vtkTextureObject> Noise;
   vtkSmartPointer<vtkOpenGLFramebufferObject> GBufferFBO;
   vtkSmartPointer<vtkOpenGLFramebufferObject> AOFBO;
@@ -206,7 +206,7 @@ public:
       }
     }
     for (auto* tex :
-      { &this->Color, &this->Normal, &this->Depth, &this->AO, &this->AOBlurred, &this->Noise })
+      { &this->Color, &this->Normal, &this->Depth, &this->AO, &this->BlurSums, &this->Noise })
     {
       if (*tex)
       {
@@ -373,14 +373,14 @@ bool vtkSSAORenderPass::UpdateGraphicsResources(vtkOpenGLRenderWindow* renWin, i
     in.Color = NewColorTexture(renWin, GL_RGBA8, GL_RGBA, 4, VTK_UNSIGNED_CHAR, w, h);
     in.Normal = NewColorTexture(renWin, GL_RG16F, GL_RG, 2, VTK_FLOAT, w, h);
     in.AO = NewColorTexture(renWin, GL_R16F, GL_RED, 1, VTK_FLOAT, w, h);
-    in.AOBlurred = NewColorTexture(renWin, GL_R16F, GL_RED, 1, VTK_FLOAT, w, h);
+    in.BlurSums = NewColorTexture(renWin, GL_RG16F, GL_RG, 2, VTK_FLOAT, w, h);
     in.Depth = NewTexture(renWin);
     const bool depthOk = in.Depth->AllocateDepth(w, h, vtkTextureObject::Float32);
     const std::vector<float> noise = MakeNoise();
     in.Noise = NewTexture(renWin);
     const bool noiseOk = in.Noise->Create2DFromRaw(
       NoiseSize, NoiseSize, 2, VTK_FLOAT, const_cast<float*>(noise.data()));
-    if (!in.Color || !in.Normal || !in.AO || !in.AOBlurred || !depthOk || !noiseOk)
+    if (!in.Color || !in.Normal || !in.AO || !in.BlurSums || !depthOk || !noiseOk)
     {
       vtkErrorMacro(<< "Could not allocate the G-buffer textures (" << w << "x" << h
                     << "); rendering without ambient occlusion.");
@@ -399,7 +399,7 @@ bool vtkSSAORenderPass::UpdateGraphicsResources(vtkOpenGLRenderWindow* renWin, i
   if (in.Width != w || in.Height != h)
   {
     for (vtkTextureObject* tex : { in.Color.Get(), in.Normal.Get(), in.Depth.Get(), in.AO.Get(),
-           in.AOBlurred.Get() })
+           in.BlurSums.Get() })
     {
       tex->Resize(w, h);
     }
@@ -418,7 +418,7 @@ bool vtkSSAORenderPass::UpdateGraphicsResources(vtkOpenGLRenderWindow* renWin, i
     in.AOFBO->ActivateDrawBuffers(1);
     complete = complete && vtkOpenGLFramebufferObject::GetFrameBufferStatus(GL_FRAMEBUFFER, desc);
     in.BlurFBO->Bind();
-    in.BlurFBO->AddColorAttachment(0, in.AOBlurred);
+    in.BlurFBO->AddColorAttachment(0, in.BlurSums);
     in.BlurFBO->ActivateDrawBuffers(1);
     complete = complete && vtkOpenGLFramebufferObject::GetFrameBufferStatus(GL_FRAMEBUFFER, desc);
     ostate->PopFramebufferBindings();
@@ -678,11 +678,8 @@ void vtkSSAORenderPass::RenderBlur(vtkOpenGLRenderWindow* renWin, int w, int h)
 
   vtkShaderProgram* program = in.BlurQuad->Program;
   in.AO->Activate();
-  in.Depth->Activate();
   program->SetUniformi("aoTex", in.AO->GetTextureUnit());
-  program->SetUniformi("depthTex", in.Depth->GetTextureUnit());
   in.BlurQuad->Render();
-  in.Depth->Deactivate();
   in.AO->Deactivate();
 
   ostate->PopFramebufferBindings();
@@ -696,7 +693,8 @@ void vtkSSAORenderPass::RenderComposite(vtkOpenGLRenderWindow* renWin, vtkRender
 
   const bool rebuild = in.CompositeOutputMode != this->OutputMode;
   const bool ready = in.ReadyQuad(renWin, in.CompositeQuad, rebuild, vtkSSAOCompositeFS,
-    Define("SSAO_OUTPUT_MODE", this->OutputMode), this->ShaderBuildCount);
+    Define("SSAO_OUTPUT_MODE", this->OutputMode) + Define("SSAO_NOISE_SIZE", NoiseSize),
+    this->ShaderBuildCount);
   in.CompositeOutputMode = this->OutputMode;
 
   // a renderer that does not erase, or a transparent layer, keeps what lies under its
@@ -724,17 +722,22 @@ void vtkSSAORenderPass::RenderComposite(vtkOpenGLRenderWindow* renWin, vtkRender
   ostate->vtkglDepthMask(GL_TRUE);
 
   vtkShaderProgram* program = in.CompositeQuad->Program;
-  vtkTextureObject* ao = this->Blur && in.BlurQuad ? in.AOBlurred.Get() : in.AO.Get();
+  // the blur's second half runs here, unless the first half could not run
+  const bool blur = this->Blur && in.BlurQuad && in.BlurQuad->Program->GetCompiled();
   in.Color->Activate();
-  ao->Activate();
+  in.AO->Activate();
+  in.BlurSums->Activate();
   in.Depth->Activate();
   program->SetUniformi("colorTex", in.Color->GetTextureUnit());
-  program->SetUniformi("aoTex", ao->GetTextureUnit());
+  program->SetUniformi("aoTex", in.AO->GetTextureUnit());
+  program->SetUniformi("blurTex", in.BlurSums->GetTextureUnit());
   program->SetUniformi("depthTex", in.Depth->GetTextureUnit());
+  program->SetUniformi("blur", blur ? 1 : 0);
   program->SetUniformi("keepBackground", keepBackground ? 1 : 0);
   in.CompositeQuad->Render();
   in.Depth->Deactivate();
-  ao->Deactivate();
+  in.BlurSums->Deactivate();
+  in.AO->Deactivate();
   in.Color->Deactivate();
 }
 

@@ -25,12 +25,13 @@
  * | depth         | DEPTH_COMPONENT32F             | 4           |
  * | normal        | RG16F, octahedral encoding     | 4           |
  * | AO (raw)      | R16F                           | 2           |
- * | AO (blurred)  | R16F                           | 2           |
- * | **total**     |                                | **16**      |
+ * | blur sums     | RG16F (sum, count of a row)    | 4           |
+ * | **total**     |                                | **18**      |
  *
  * VTK's vtkSSAOPass holds colour RGBA32F (16) + position RGBA16F (8) + normal RGBA16F (8) +
- * AO R8 (1) + depth 32F (4) = 37 bytes per pixel, so this pass needs 43 % of its memory and
- * bandwidth.
+ * AO R8 (1) + depth 32F (4) = 37 bytes per pixel, so this pass needs 49 % of its memory.
+ * The blur is separable: a horizontal pass writes the sums and counts of 4-pixel row
+ * segments, the composite adds 4 of them vertically (8 taps instead of 16).
  *
  * Render sequence: clear GL errors; create or resize textures lazily; render the opaque part
  * of the delegate into the G-buffer (colour, normal and depth through the shader-replacement
@@ -162,7 +163,8 @@ public:
   ///@{
   /**
    * Blur the occlusion factor over the 4x4 noise tile to remove the rotation noise.
-   * Background pixels do not contribute to the blur. Default on.
+   * Background pixels do not contribute to the blur. A uniform: toggling it never
+   * recompiles. Default on.
    */
   vtkSetMacro(Blur, bool);
   vtkGetMacro(Blur, bool);
