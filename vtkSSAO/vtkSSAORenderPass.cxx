@@ -398,27 +398,37 @@ bool vtkSSAORenderPass::UpdateGraphicsResources(vtkOpenGLRenderWindow* renWin, i
 
   if (in.Width != w || in.Height != h)
   {
-    for (vtkTextureObject* tex : { in.Color.Get(), in.Normal.Get(), in.Depth.Get(), in.AO.Get(),
-           in.BlurSums.Get() })
-    {
-      tex->Resize(w, h);
-    }
-    // (re)attach and check completeness once per size, not every frame
     vtkOpenGLState* ostate = renWin->GetState();
     ostate->PushFramebufferBindings();
-    in.GBufferFBO->Bind();
-    in.GBufferFBO->AddColorAttachment(0, in.Color);
-    in.GBufferFBO->AddColorAttachment(1, in.Normal);
-    in.GBufferFBO->AddDepthAttachment(in.Depth);
-    in.GBufferFBO->ActivateDrawBuffers(2);
+    const bool attach = in.Width == 0; // just created
+    // Resize through the framebuffers: they resize their attachments and keep their own
+    // size (read by the delegate's camera pass) in step.
+    bool complete = true;
     const char* desc = nullptr;
-    bool complete = vtkOpenGLFramebufferObject::GetFrameBufferStatus(GL_FRAMEBUFFER, desc);
+    in.GBufferFBO->Bind();
+    if (attach)
+    {
+      in.GBufferFBO->AddColorAttachment(0, in.Color);
+      in.GBufferFBO->AddColorAttachment(1, in.Normal);
+      in.GBufferFBO->AddDepthAttachment(in.Depth);
+    }
+    in.GBufferFBO->Resize(w, h);
+    in.GBufferFBO->ActivateDrawBuffers(2);
+    complete = complete && vtkOpenGLFramebufferObject::GetFrameBufferStatus(GL_FRAMEBUFFER, desc);
     in.AOFBO->Bind();
-    in.AOFBO->AddColorAttachment(0, in.AO);
+    if (attach)
+    {
+      in.AOFBO->AddColorAttachment(0, in.AO);
+    }
+    in.AOFBO->Resize(w, h);
     in.AOFBO->ActivateDrawBuffers(1);
     complete = complete && vtkOpenGLFramebufferObject::GetFrameBufferStatus(GL_FRAMEBUFFER, desc);
     in.BlurFBO->Bind();
-    in.BlurFBO->AddColorAttachment(0, in.BlurSums);
+    if (attach)
+    {
+      in.BlurFBO->AddColorAttachment(0, in.BlurSums);
+    }
+    in.BlurFBO->Resize(w, h);
     in.BlurFBO->ActivateDrawBuffers(1);
     complete = complete && vtkOpenGLFramebufferObject::GetFrameBufferStatus(GL_FRAMEBUFFER, desc);
     ostate->PopFramebufferBindings();

@@ -1,0 +1,111 @@
+// Numeric test: the floor of a 90 degree concave corner. Read back exactly in AO-only mode
+// along the floor line perpendicular to the wall, at distances d from the wall, radius R = 1:
+//  - near the wall the floor is darker than open floor: AO(0.1 R) < AO(2 R) - 0.15;
+//  - AO is monotonically non-decreasing with d, up to 0.02 of residual rotation noise
+//    left by the 4x4 blur (one grey level is 0.004; the raw 16-sample estimate moves in
+//    steps of 1/16 before the blur averages 16 rotations);
+//  - beyond the radius (d >= 1.25 R) no sample can reach the wall: AO >= 0.98.
+// Both for a perspective and a parallel camera; all pixels finite and within [0, 1].
+#include "SSAOScenes.h"
+#include "vtkSSAORenderPass.h"
+#include "vtkSSAOTestUtilities.h"
+
+#include "vtkCamera.h"
+#include "vtkNew.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <vector>
+
+namespace
+{
+bool CheckCorner(vtkRenderWindow* window, vtkRenderer* renderer, vtkSSAORenderPass* ssao,
+  bool parallel)
+{
+  vtkCamera* camera = renderer->GetActiveCamera();
+  camera->SetFocalPoint(1.0, 0.0, 0.4);
+  camera->SetPosition(6.0, -0.8, 3.5);
+  camera->SetViewUp(0, 0, 1);
+  camera->SetParallelProjection(parallel);
+  camera->SetParallelScale(1.8);
+  camera->SetViewAngle(40);
+  renderer->ResetCameraClippingRange();
+
+  const SSAOTest::FloatImage image = SSAOTest::RenderFloat(window, renderer, ssao);
+  if (!SSAOTest::AllFiniteInUnitRange(image))
+  {
+    return false;
+  }
+  std::vector<double> distances;
+  std::vector<double> values;
+  for (double d = 0.05; d <= 2.5; d += 0.05)
+  {
+    const double world[3] = { d, 0.0, 0.0 };
+    double pixel[2];
+    SSAOTest::WorldToPixel(renderer, world, pixel);
+    const int px = static_cast<int>(pixel[0]);
+    const int py = static_cast<int>(pixel[1]);
+    if (px < 1 || py < 1 || px >= image.Width - 1 || py >= image.Height - 1)
+    {
+      std::printf("floor point at d = %g is outside the image\n", d);
+      return false;
+    }
+    double sum = 0.0;
+    for (int j = -1; j <= 1; ++j)
+    {
+      for (int i = -1; i <= 1; ++i)
+      {
+        sum += image.At(px + i, py + j)[0];
+      }
+    }
+    distances.push_back(d);
+    values.push_back(sum / 9.0);
+  }
+  bool ok = true;
+  std::printf("%s camera, AO along the floor (d: AO):", parallel ? "parallel" : "perspective");
+  for (size_t k = 0; k < values.size(); ++k)
+  {
+    std::printf("%s%.2f: %.3f", k % 8 ? "  " : "\n  ", distances[k], values[k]);
+    if (k > 0 && values[k] < values[k - 1] - 0.02)
+    {
+      ok = false;
+    }
+    if (distances[k] >= 1.25 && values[k] < 0.98)
+    {
+      ok = false;
+    }
+  }
+  std::printf("\n");
+  const double nearWall = values[1];                 // d = 0.1
+  const double open = values[values.size() * 4 / 5]; // d = 2.0
+  std::printf("near the wall %.3f, open floor %.3f\n", nearWall, open);
+  if (!(nearWall < open - 0.15))
+  {
+    ok = false;
+  }
+  if (!ok)
+  {
+    std::printf("the corner's AO profile is wrong\n");
+  }
+  return ok;
+}
+}
+
+int TestSSAORenderPassCorner(int, char*[])
+{
+  vtkNew<vtkRenderer> renderer;
+  renderer->SetBackground(1.0, 0.0, 1.0);
+  SSAOScenes::AddCorner(renderer, 4.0);
+  vtkNew<vtkSSAORenderPass> ssao;
+  ssao->SetOutputModeToAmbientOcclusion();
+  ssao->SetRadius(1.0);
+  vtkNew<vtkRenderWindow> window;
+  window->SetSize(400, 300);
+  window->AddRenderer(renderer);
+  const bool perspective = CheckCorner(window, renderer, ssao, false);
+  const bool parallel = CheckCorner(window, renderer, ssao, true);
+  return perspective && parallel ? EXIT_SUCCESS : EXIT_FAILURE;
+}

@@ -1,0 +1,89 @@
+// Numeric test: the AO factor of an unoccluded flat plane is 1. Read back exactly in AO-only
+// mode, for a plane seen 60 and 75 degrees away from its normal, with perspective and parallel
+// projection. Tolerance: every plane pixel >= 0.99 (the hemisphere above a plane is empty, so
+// the only admissible deviation is depth-reconstruction noise, which the relative bias of
+// 2.5 % of the radius absorbs); parallel and perspective means agree within 0.005.
+#include "SSAOScenes.h"
+#include "vtkSSAORenderPass.h"
+#include "vtkSSAOTestUtilities.h"
+
+#include "vtkCamera.h"
+#include "vtkMath.h"
+#include "vtkNew.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+namespace
+{
+bool MeasurePlane(vtkRenderWindow* window, vtkRenderer* renderer, vtkSSAORenderPass* ssao,
+  double angleFromNormal, bool parallel, double& mean)
+{
+  vtkCamera* camera = renderer->GetActiveCamera();
+  const double a = vtkMath::RadiansFromDegrees(angleFromNormal);
+  camera->SetFocalPoint(0, 0, 0);
+  camera->SetPosition(0, -8.0 * std::sin(a), 8.0 * std::cos(a));
+  camera->SetViewUp(0, 0, 1);
+  camera->SetParallelProjection(parallel);
+  camera->SetParallelScale(3.0);
+  renderer->ResetCameraClippingRange();
+
+  const SSAOTest::FloatImage image = SSAOTest::RenderFloat(window, renderer, ssao);
+  if (!SSAOTest::AllFiniteInUnitRange(image))
+  {
+    return false;
+  }
+  long count = 0;
+  double sum = 0.0;
+  double minimum = 1.0;
+  for (int y = 0; y < image.Height; ++y)
+  {
+    for (int x = 0; x < image.Width; ++x)
+    {
+      const float* p = image.At(x, y);
+      if (p[0] == 1.f && p[1] == 0.f && p[2] == 1.f)
+      {
+        continue; // background
+      }
+      ++count;
+      sum += p[0];
+      minimum = p[0] < minimum ? p[0] : minimum;
+    }
+  }
+  mean = count ? sum / count : 0.0;
+  std::printf("%s, %g degrees from the normal: %ld plane pixels, mean AO %.5f, min %.5f\n",
+    parallel ? "parallel" : "perspective", angleFromNormal, count, mean, minimum);
+  return count > 20000 && minimum >= 0.99;
+}
+}
+
+int TestSSAORenderPassFlatPlane(int, char*[])
+{
+  vtkNew<vtkRenderer> renderer;
+  renderer->SetBackground(1.0, 0.0, 1.0);
+  SSAOScenes::AddPlane(renderer, 20.0);
+  vtkNew<vtkSSAORenderPass> ssao;
+  ssao->SetOutputModeToAmbientOcclusion();
+  ssao->SetRadius(0.5);
+  vtkNew<vtkRenderWindow> window;
+  window->SetSize(400, 300);
+  window->AddRenderer(renderer);
+
+  bool ok = true;
+  for (double angle : { 60.0, 75.0 })
+  {
+    double perspectiveMean = 0.0;
+    double parallelMean = 0.0;
+    ok = MeasurePlane(window, renderer, ssao, angle, false, perspectiveMean) && ok;
+    ok = MeasurePlane(window, renderer, ssao, angle, true, parallelMean) && ok;
+    if (std::fabs(perspectiveMean - parallelMean) > 0.005)
+    {
+      std::printf("parallel and perspective AO of the plane differ\n");
+      ok = false;
+    }
+  }
+  return ok ? EXIT_SUCCESS : EXIT_FAILURE;
+}

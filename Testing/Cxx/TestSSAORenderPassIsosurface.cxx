@@ -1,0 +1,26 @@
+// Image test: a mesh with concavities (gyroid isosurface over a ground plane, the default
+// scene), composite output with a gradient background.
+#include "SSAOScenes.h"
+#include "vtkSSAORenderPass.h"
+#include "vtkSSAOTestUtilities.h"
+
+#include "vtkNew.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+
+int TestSSAORenderPassIsosurface(int argc, char* argv[])
+{
+  vtkNew<vtkRenderer> renderer;
+  renderer->SetBackground(0.32, 0.34, 0.43);
+  renderer->SetBackground2(0.08, 0.08, 0.12);
+  renderer->GradientBackgroundOn();
+  SSAOScenes::AddGyroidScene(renderer);
+  vtkNew<vtkSSAORenderPass> ssao;
+  renderer->SetPass(ssao);
+
+  vtkNew<vtkRenderWindow> window;
+  window->SetSize(400, 300);
+  window->AddRenderer(renderer);
+  window->Render();
+  return SSAOTest::CompareWithBaseline(argc, argv, window);
+}

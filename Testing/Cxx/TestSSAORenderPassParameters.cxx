@@ -1,0 +1,197 @@
+// Parameters: documented defaults; NaN rejected and out-of-range values clamped, each with a
+// warning; the automatic radius is 10 % of the visible bounds' diagonal; changing radius, bias,
+// intensity or blur never rebuilds a shader (and does change the image), changing the kernel
+// size or the output mode rebuilds exactly one; no delegate gives a warning, not a crash;
+// rendering again after ReleaseGraphicsResources works.
+#include "SSAOScenes.h"
+#include "vtkSSAORenderPass.h"
+
+#include "vtkCommand.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkRenderStepsPass.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkTestErrorObserver.h"
+#include "vtkWindowToImageFilter.h"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <functional>
+#include <limits>
+
+namespace
+{
+int failures = 0;
+
+void Check(bool condition, const char* what)
+{
+  if (!condition)
+  {
+    std::printf("FAILED: %s\n", what);
+    ++failures;
+  }
+}
+
+// Sum of the red channel of the window: a cheap fingerprint of the frame.
+double Fingerprint(vtkRenderWindow* window)
+{
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(window);
+  grab->SetInputBufferTypeToRGB();
+  grab->ReadFrontBufferOff();
+  grab->Update();
+  vtkImageData* image = grab->GetOutput();
+  int dims[3];
+  image->GetDimensions(dims);
+  auto* p = static_cast<unsigned char*>(image->GetScalarPointer());
+  double sum = 0.0;
+  for (long i = 0; i < static_cast<long>(dims[0]) * dims[1]; ++i)
+  {
+    sum += p[3 * i];
+  }
+  return sum;
+}
+}
+
+int TestSSAORenderPassParameters(int, char*[])
+{
+  vtkNew<vtkSSAORenderPass> ssao;
+  vtkNew<vtkTest::ErrorObserver> observer;
+  ssao->AddObserver(vtkCommand::WarningEvent, observer);
+  ssao->AddObserver(vtkCommand::ErrorEvent, observer);
+
+  // documented defaults
+  Check(ssao->GetAutomaticRadius(), "AutomaticRadius defaults to on");
+  Check(ssao->GetRadiusFraction() == 0.1, "RadiusFraction defaults to 0.1");
+  Check(ssao->GetBias() == 0.025, "Bias defaults to 0.025");
+  Check(ssao->GetKernelSize() == 16, "KernelSize defaults to 16");
+  Check(ssao->GetIntensity() == 1.0, "Intensity defaults to 1");
+  Check(ssao->GetBlur(), "Blur defaults to on");
+  Check(ssao->GetOutputMode() == vtkSSAORenderPass::Composite, "OutputMode defaults to Composite");
+  Check(vtkRenderStepsPass::SafeDownCast(ssao->GetDelegatePass()) != nullptr,
+    "the default delegate is a vtkRenderStepsPass");
+
+  // clamping and rejection, each with a warning
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  struct Case
+  {
+    const char* Name;
+    std::function<void()> Set;
+    std::function<bool()> Expect;
+  };
+  const Case cases[] = {
+    { "Bias -1 -> 0", [&] { ssao->SetBias(-1); }, [&] { return ssao->GetBias() == 0.0; } },
+    { "Bias NaN unchanged", [&] { ssao->SetBias(nan); }, [&] { return ssao->GetBias() == 0.0; } },
+    { "Bias 2 -> 0.5", [&] { ssao->SetBias(2); }, [&] { return ssao->GetBias() == 0.5; } },
+    { "KernelSize 0 -> 1", [&] { ssao->SetKernelSize(0); },
+      [&] { return ssao->GetKernelSize() == 1; } },
+    { "KernelSize 100000 -> 256", [&] { ssao->SetKernelSize(100000); },
+      [&] { return ssao->GetKernelSize() == 256; } },
+    { "Intensity inf -> 10", [&] { ssao->SetIntensity(inf); },
+      [&] { return ssao->GetIntensity() == 10.0; } },
+    { "Intensity -3 -> 0", [&] { ssao->SetIntensity(-3); },
+      [&] { return ssao->GetIntensity() == 0.0; } },
+    { "RadiusFraction 5 -> 1", [&] { ssao->SetRadiusFraction(5); },
+      [&] { return ssao->GetRadiusFraction() == 1.0; } },
+    { "RadiusFraction NaN unchanged", [&] { ssao->SetRadiusFraction(nan); },
+      [&] { return ssao->GetRadiusFraction() == 1.0; } },
+    { "OutputMode 7 -> AmbientOcclusion", [&] { ssao->SetOutputMode(7); },
+      [&] { return ssao->GetOutputMode() == vtkSSAORenderPass::AmbientOcclusion; } },
+    { "Radius NaN unchanged, stays automatic", [&] { ssao->SetRadius(nan); },
+      [&] { return ssao->GetRadius() == 1.0 && ssao->GetAutomaticRadius(); } },
+    { "Radius -2 -> 1e-30", [&] { ssao->SetRadius(-2); },
+      [&] { return ssao->GetRadius() == 1e-30 && !ssao->GetAutomaticRadius(); } },
+  };
+  for (const Case& c : cases)
+  {
+    observer->Clear();
+    c.Set();
+    Check(observer->GetWarning() && c.Expect(), c.Name);
+    if (observer->GetWarning())
+    {
+      std::printf("%s: warned \"%s\"\n", c.Name, observer->GetWarningMessage().c_str());
+    }
+  }
+  // valid values are taken silently
+  observer->Clear();
+  ssao->SetBias(0.025);
+  ssao->SetKernelSize(16);
+  ssao->SetIntensity(1.0);
+  ssao->SetRadiusFraction(0.1);
+  ssao->SetOutputModeToComposite();
+  ssao->SetRadius(0.7);
+  Check(!observer->GetWarning() && ssao->GetRadius() == 0.7 && !ssao->GetAutomaticRadius(),
+    "valid values without warning; SetRadius turns AutomaticRadius off");
+  ssao->AutomaticRadiusOn();
+
+  // rendering: automatic radius and shader builds
+  vtkNew<vtkRenderer> renderer;
+  renderer->SetBackground(0.3, 0.35, 0.45);
+  SSAOScenes::AddCorner(renderer, 4.0); // bounds [0,4] x [-2,2] x [0,4]
+  SSAOScenes::SetThreeQuarterView(renderer);
+  renderer->SetPass(ssao);
+  vtkNew<vtkRenderWindow> window;
+  window->SetSize(200, 150);
+  window->AddRenderer(renderer);
+  window->Render();
+  const double expectedRadius = 0.1 * std::sqrt(48.0);
+  std::printf("effective radius %.9f, expected %.9f\n", ssao->GetEffectiveRadius(), expectedRadius);
+  Check(std::fabs(ssao->GetEffectiveRadius() - expectedRadius) < 1e-9 * expectedRadius,
+    "automatic radius is 10 % of the bounds diagonal");
+  Check(ssao->GetShaderBuildCount() == 3, "one build each of occlusion, blur and composite");
+  double previous = Fingerprint(window);
+
+  struct Change
+  {
+    const char* Name;
+    std::function<void()> Apply;
+    int ExpectedBuilds;
+  };
+  const Change changes[] = {
+    { "radius", [&] { ssao->SetRadius(1.5); }, 0 },
+    { "bias", [&] { ssao->SetBias(0.2); }, 0 },
+    { "intensity", [&] { ssao->SetIntensity(3.0); }, 0 },
+    { "blur off", [&] { ssao->BlurOff(); }, 0 },
+    { "kernel size", [&] { ssao->SetKernelSize(32); }, 1 },
+    { "output mode", [&] { ssao->SetOutputModeToAmbientOcclusion(); }, 1 },
+  };
+  for (const Change& change : changes)
+  {
+    const int before = ssao->GetShaderBuildCount();
+    change.Apply();
+    window->Render();
+    const double now = Fingerprint(window);
+    const int builds = ssao->GetShaderBuildCount() - before;
+    std::printf("%s: %d shader build(s), image fingerprint %.0f -> %.0f\n", change.Name, builds,
+      previous, now);
+    Check(builds == change.ExpectedBuilds, change.Name);
+    Check(now != previous, "the change shows in the image");
+    previous = now;
+  }
+  // the same frame rendered twice is identical, and builds nothing
+  const int before = ssao->GetShaderBuildCount();
+  window->Render();
+  Check(Fingerprint(window) == previous && ssao->GetShaderBuildCount() == before,
+    "an unchanged frame renders identically without builds");
+
+  // release and render again
+  ssao->ReleaseGraphicsResources(window);
+  window->Render();
+  Check(Fingerprint(window) == previous, "rendering after ReleaseGraphicsResources");
+
+  // no delegate: a warning, no crash
+  observer->Clear();
+  vtkSmartPointer<vtkRenderPass> delegate = ssao->GetDelegatePass();
+  ssao->SetDelegatePass(nullptr);
+  window->Render();
+  Check(observer->GetWarning(), "a render without delegate warns");
+  ssao->SetDelegatePass(delegate);
+  window->Render();
+  Check(Fingerprint(window) == previous, "rendering again once the delegate is back");
+
+  std::printf("%d failure(s)\n", failures);
+  return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+}

@@ -1,0 +1,148 @@
+#include "vtkSSAOTestUtilities.h"
+
+#include "vtkSSAOFloatCapturePass.h"
+
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPNGReader.h"
+#include "vtkRegressionTestImage.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkSmartPointer.h"
+#include "vtkTesting.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkPointData.h"
+#include "vtkWindowToImageFilter.h"
+#include "vtksys/SystemTools.hxx"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+namespace SSAOTest
+{
+int CompareWithBaseline(int argc, char* argv[], vtkRenderWindow* window, const StrictLimits& limits)
+{
+  const int vtkResult = vtkRegressionTester::Test(argc, argv, window, 0.15);
+  if (vtkResult == vtkTesting::DO_INTERACTOR)
+  {
+    return EXIT_SUCCESS;
+  }
+  if (vtkResult != vtkTesting::PASSED)
+  {
+    std::printf("VTK's regression image comparison failed.\n");
+    return EXIT_FAILURE;
+  }
+
+  vtkNew<vtkTesting> testing;
+  testing->AddArguments(argc, argv);
+  const char* baseline = testing->GetValidImageFileName();
+  if (!baseline || !vtksys::SystemTools::FileExists(baseline))
+  {
+    std::printf("Strict comparison: no baseline image.\n");
+    return EXIT_FAILURE;
+  }
+  vtkNew<vtkPNGReader> reader;
+  reader->SetFileName(baseline);
+  reader->Update();
+  vtkImageData* expected = reader->GetOutput();
+
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(window);
+  grab->SetInputBufferTypeToRGB();
+  grab->ReadFrontBufferOff();
+  grab->Update();
+  vtkImageData* actual = grab->GetOutput();
+
+  int de[3];
+  int da[3];
+  expected->GetDimensions(de);
+  actual->GetDimensions(da);
+  if (de[0] != da[0] || de[1] != da[1])
+  {
+    std::printf("Strict comparison: size %dx%d differs from baseline %dx%d.\n", da[0], da[1],
+      de[0], de[1]);
+    return EXIT_FAILURE;
+  }
+  const int ce = expected->GetNumberOfScalarComponents();
+  const int ca = actual->GetNumberOfScalarComponents();
+  auto* pe = static_cast<unsigned char*>(expected->GetScalarPointer());
+  auto* pa = static_cast<unsigned char*>(actual->GetScalarPointer());
+  const long n = static_cast<long>(de[0]) * de[1];
+  long differing = 0;
+  int maxDiff = 0;
+  double sumDiff = 0.0;
+  for (long i = 0; i < n; ++i)
+  {
+    int pixelMax = 0;
+    for (int c = 0; c < 3; ++c)
+    {
+      const int d = std::abs(static_cast<int>(pe[i * ce + c]) - static_cast<int>(pa[i * ca + c]));
+      pixelMax = d > pixelMax ? d : pixelMax;
+      sumDiff += d;
+    }
+    maxDiff = pixelMax > maxDiff ? pixelMax : maxDiff;
+    if (pixelMax > limits.LevelTolerance)
+    {
+      ++differing;
+    }
+  }
+  const double fraction = static_cast<double>(differing) / n;
+  std::printf("Strict comparison with %s: %ld of %ld pixels (%.4f %%) differ by more than %d "
+              "levels (allowed %.4f %%); largest difference %d, mean %.4f levels.\n",
+    baseline, differing, n, 100.0 * fraction, limits.LevelTolerance,
+    100.0 * limits.MaxDifferingFraction, maxDiff, sumDiff / (3.0 * n));
+  if (fraction > limits.MaxDifferingFraction)
+  {
+    std::printf("Strict comparison FAILED.\n");
+    return EXIT_FAILURE;
+  }
+  return EXIT_SUCCESS;
+}
+
+FloatImage RenderFloat(vtkRenderWindow* window, vtkRenderer* renderer, vtkRenderPass* pass)
+{
+  vtkSmartPointer<vtkRenderPass> previous = renderer->GetPass();
+  vtkNew<vtkSSAOFloatCapturePass> capture;
+  capture->SetDelegatePass(pass);
+  renderer->SetPass(capture);
+  window->Render();
+  FloatImage image;
+  image.Width = capture->GetWidth();
+  image.Height = capture->GetHeight();
+  image.RGBA = capture->GetPixels();
+  renderer->SetPass(previous);
+  capture->ReleaseGraphicsResources(window);
+  return image;
+}
+
+bool AllFiniteInUnitRange(const FloatImage& image)
+{
+  for (int y = 0; y < image.Height; ++y)
+  {
+    for (int x = 0; x < image.Width; ++x)
+    {
+      const float* p = image.At(x, y);
+      for (int c = 0; c < 4; ++c)
+      {
+        if (!std::isfinite(p[c]) || p[c] < 0.f || p[c] > 1.f)
+        {
+          std::printf("pixel (%d, %d) channel %d is %g: not a finite value in [0, 1]\n", x, y,
+            c, static_cast<double>(p[c]));
+          return false;
+        }
+      }
+    }
+  }
+  return true;
+}
+
+void WorldToPixel(vtkRenderer* renderer, const double world[3], double pixel[2])
+{
+  renderer->SetWorldPoint(world[0], world[1], world[2], 1.0);
+  renderer->WorldToDisplay();
+  const double* d = renderer->GetDisplayPoint();
+  pixel[0] = d[0];
+  pixel[1] = d[1];
+}
+}

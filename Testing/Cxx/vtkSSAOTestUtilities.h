@@ -1,0 +1,53 @@
+// Helpers shared by the vtkSSAO tests: image comparison against baselines (VTK's and a strict
+// one) and read-back of the exact floating-point output of a render pass.
+#ifndef vtkSSAOTestUtilities_h
+#define vtkSSAOTestUtilities_h
+
+#include <cstddef>
+#include <vector>
+
+class vtkRenderWindow;
+class vtkRenderer;
+class vtkRenderPass;
+
+namespace SSAOTest
+{
+/// Strict comparison limits: a pixel "differs" when any channel is off by more than
+/// LevelTolerance (of 255); the test fails when more than MaxDifferingFraction of the pixels
+/// differ. llvmpipe is bit-for-bit deterministic, so the default allows for nothing but the
+/// last-bit rounding of a different CPU's LLVM code generation: 2 levels on 0.1 % of pixels.
+struct StrictLimits
+{
+  int LevelTolerance = 2;
+  double MaxDifferingFraction = 0.001;
+};
+
+/// Compares the window with the test's baseline (-V argument): first with VTK's
+/// vtkRegressionTestImage comparison, then strictly (see StrictLimits), since VTK 9.1's
+/// comparison forgives a uniform 50 % darkening. Returns EXIT_SUCCESS or EXIT_FAILURE.
+int CompareWithBaseline(
+  int argc, char* argv[], vtkRenderWindow* window, const StrictLimits& limits = StrictLimits());
+
+/// Output of one frame read back as floats (RGBA, rows bottom to top).
+struct FloatImage
+{
+  int Width = 0;
+  int Height = 0;
+  std::vector<float> RGBA;
+  const float* At(int x, int y) const { return &this->RGBA[4 * (static_cast<size_t>(y) * this->Width + x)]; }
+};
+
+/// Renders `window` once with `pass` on `renderer`, the pass's output going into an RGBA32F
+/// framebuffer that is read back exactly (no 8-bit quantisation, NaN and Inf preserved).
+/// Restores the renderer's previous pass.
+FloatImage RenderFloat(vtkRenderWindow* window, vtkRenderer* renderer, vtkRenderPass* pass);
+
+/// Checks that every pixel of `image` is finite and each channel within [0, 1]; prints the
+/// first offender. Returns true when all are.
+bool AllFiniteInUnitRange(const FloatImage& image);
+
+/// Display (pixel) coordinates of a world point for `renderer`'s current camera.
+void WorldToPixel(vtkRenderer* renderer, const double world[3], double pixel[2]);
+}
+
+#endif

@@ -1,0 +1,124 @@
+"""Python test: import vtkssao, attach vtkSSAORenderPass to a plain vtk renderer, render the
+spheres-on-a-plane scene built with vtk's Python API and compare with the baseline strictly
+(at most 0.1 % of pixels may differ by more than 2 of 255 levels in any channel, as in the C++
+tests), then check numbers read back: the pass darkens the contact region under a sphere and
+leaves the background colour untouched.
+
+usage: TestSSAOPython.py BASELINE.png OUTPUT_DIR
+"""
+import os
+import sys
+
+import numpy as np
+import vtk
+from vtk.util.numpy_support import vtk_to_numpy
+
+import vtkssao
+
+
+def build_scene(renderer):
+    for center, radius, color in (((0.0, 0.0, 1.0), 1.0, (0.9, 0.3, 0.25)),
+                                  ((1.8, 0.4, 0.7), 0.7, (0.95, 0.95, 0.95)),
+                                  ((-1.5, 1.0, 0.6), 0.6, (0.3, 0.45, 0.9))):
+        source = vtk.vtkSphereSource()
+        source.SetCenter(*center)
+        source.SetRadius(radius)
+        source.SetThetaResolution(48)
+        source.SetPhiResolution(32)
+        mapper = vtk.vtkPolyDataMapper()
+        mapper.SetInputConnection(source.GetOutputPort())
+        actor = vtk.vtkActor()
+        actor.SetMapper(mapper)
+        actor.GetProperty().SetColor(*color)
+        renderer.AddActor(actor)
+    plane = vtk.vtkPlaneSource()
+    plane.SetOrigin(-4, -4, 0)
+    plane.SetPoint1(4, -4, 0)
+    plane.SetPoint2(-4, 4, 0)
+    mapper = vtk.vtkPolyDataMapper()
+    mapper.SetInputConnection(plane.GetOutputPort())
+    actor = vtk.vtkActor()
+    actor.SetMapper(mapper)
+    actor.GetProperty().SetColor(0.85, 0.85, 0.82)
+    renderer.AddActor(actor)
+    camera = renderer.GetActiveCamera()
+    camera.SetPosition(1, -1.6, 1.1)
+    camera.SetFocalPoint(0, 0, 0)
+    camera.SetViewUp(0, 0, 1)
+    renderer.ResetCamera()
+    camera.Zoom(1.3)
+
+
+def grab(window):
+    grabber = vtk.vtkWindowToImageFilter()
+    grabber.SetInput(window)
+    grabber.SetInputBufferTypeToRGB()
+    grabber.ReadFrontBufferOff()
+    grabber.Update()
+    image = grabber.GetOutput()
+    w, h, _ = image.GetDimensions()
+    return vtk_to_numpy(image.GetPointData().GetScalars()).reshape(h, w, 3).astype(int), image
+
+
+def main(baseline, output_dir):
+    renderer = vtk.vtkRenderer()
+    renderer.SetBackground(0.3, 0.35, 0.45)
+    build_scene(renderer)
+    window = vtk.vtkRenderWindow()
+    window.SetSize(300, 300)
+    window.AddRenderer(renderer)
+    window.Render()
+    plain, _ = grab(window)
+
+    ssao = vtkssao.vtkSSAORenderPass()
+    renderer.SetPass(ssao)
+    window.Render()
+    shaded, image = grab(window)
+
+    failures = []
+    # contact region under the big sphere: its floor point (0, 0, 0) shifted outwards
+    renderer.SetWorldPoint(0.0, -1.05, 0.0, 1.0)
+    renderer.WorldToDisplay()
+    x, y, _ = (int(v) for v in renderer.GetDisplayPoint())
+    darkening = plain[y, x].mean() - shaded[y, x].mean()
+    print(f"contact pixel ({x}, {y}): plain {plain[y, x]}, with AO {shaded[y, x]}")
+    if darkening < 10:
+        failures.append("the contact region is not darkened")
+    background = np.round(np.array(renderer.GetBackground()) * 255)
+    if np.abs(shaded[-2, 2] - background).max() > 1:
+        failures.append(f"background pixel {shaded[-2, 2]} is not the background {background}")
+    if ssao.GetEffectiveRadius() <= 0:
+        failures.append("no effective radius")
+
+    os.makedirs(output_dir, exist_ok=True)
+    out = os.path.join(output_dir, "TestSSAOPython.png")
+    writer = vtk.vtkPNGWriter()
+    writer.SetFileName(out)
+    writer.SetInputData(image)
+    writer.Write()
+    if not os.path.exists(baseline):
+        failures.append(f"no baseline {baseline}; this run's image is {out}")
+    else:
+        reader = vtk.vtkPNGReader()
+        reader.SetFileName(baseline)
+        reader.Update()
+        ref = reader.GetOutput()
+        w, h, _ = ref.GetDimensions()
+        ncomp = ref.GetNumberOfScalarComponents()
+        expected = vtk_to_numpy(ref.GetPointData().GetScalars()).reshape(h, w, ncomp)[..., :3]
+        if expected.shape != shaded.shape:
+            failures.append(f"size {shaded.shape} differs from the baseline's {expected.shape}")
+        else:
+            diff = np.abs(expected.astype(int) - shaded).max(axis=2)
+            fraction = float((diff > 2).mean())
+            print(f"strict comparison: {100 * fraction:.4f} % of pixels differ by more than 2 "
+                  f"levels (allowed 0.1 %), largest difference {diff.max()}; image {out}")
+            if fraction > 0.001:
+                failures.append("strict comparison with the baseline failed")
+    for failure in failures:
+        print("FAILED:", failure)
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1], sys.argv[2]))
