@@ -1,0 +1,53 @@
+# Shared by run-default-scene.sh and run-tests.sh: install what the project needs on a fresh
+# Debian 12 machine (as root), then configure and build into ./build.
+set -euo pipefail
+
+VTKSSAO_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+VTKSSAO_BUILD="${VTKSSAO_BUILD:-${VTKSSAO_ROOT}/build}"
+
+# Debian 12 packages: compiler and build tools, VTK 9.1 (C++, Python), GLM, headless X with
+# Mesa's llvmpipe, numpy for the Python test.
+VTKSSAO_PACKAGES=(
+  cmake g++ ninja-build
+  libvtk9-dev vtk9 python3-vtk9 libpython3-dev python3-numpy
+  libglm-dev
+  xvfb xauth libgl1-mesa-dri
+)
+
+vtkssao_install() {
+  local missing=()
+  for p in "${VTKSSAO_PACKAGES[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  if [ "${#missing[@]}" -eq 0 ]; then
+    echo "== all packages present"
+    return
+  fi
+  if [ "$(id -u)" -ne 0 ]; then
+    echo "error: missing Debian packages (${missing[*]}); run this script as root to install them" >&2
+    exit 1
+  fi
+  echo "== installing: ${missing[*]}"
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq
+  apt-get install -y -qq --no-install-recommends "${missing[@]}" > /dev/null
+}
+
+vtkssao_build() {
+  echo "== configuring and building in ${VTKSSAO_BUILD}"
+  mkdir -p "${VTKSSAO_BUILD}"
+  local log="${VTKSSAO_BUILD}/configure.log"
+  cmake -S "${VTKSSAO_ROOT}" -B "${VTKSSAO_BUILD}" -G Ninja -DCMAKE_BUILD_TYPE=Release \
+    -Wno-dev > "${log}" 2>&1 || { cat "${log}"; exit 1; }
+  cmake --build "${VTKSSAO_BUILD}" -- -j2
+}
+
+# Debian's VTK is an X11 build: render headless under Xvfb with Mesa's llvmpipe. With a VTK
+# built for OSMesa or EGL, set VTKSSAO_NO_XVFB=1 and nothing needs an X server.
+vtkssao_headless() {
+  if [ -n "${VTKSSAO_NO_XVFB:-}" ]; then
+    "$@"
+  else
+    xvfb-run -a -s "-screen 0 1280x1024x24" "$@"
+  fi
+}
