@@ -16,7 +16,7 @@ MUTATIONS=(
   "range check removed|$S/vtkSSAOOcclusionFS.glsl|s/\* range;/;/"
   "intensity doubled|$S/vtkSSAOOcclusionFS.glsl|s/pow(ao, intensity)/pow(ao, 2.0 * intensity)/"
   "composite does not multiply|$S/vtkSSAOCompositeFS.glsl|s/vec4(color.rgb \* ao, color.a)/vec4(color.rgb, color.a)/"
-  "normals always from depth|$S/vtkSSAOOcclusionFS.glsl|s/vec3 n = ssaoHasNormal(enc)/vec3 n = false/"
+  "normals always from depth|$S/vtkSSAOOcclusionFS.glsl|s/if (ssaoHasNormal(enc))/if (false)/"
   "no per-pixel rotation|$S/vtkSSAOOcclusionFS.glsl|s/pix % textureSize(noiseTex, 0)/ivec2(0)/"
   "background occludes|$S/vtkSSAOOcclusionFS.glsl|s/continue; \/\/ background never occludes/sd = 0.0;/"
   "half the samples|$S/vtkSSAOOcclusionFS.glsl|s/for (int i = 0; i < SSAO_KERNEL_SIZE; ++i)/for (int i = 0; i < SSAO_KERNEL_SIZE; i += 2)/"

@@ -28,6 +28,8 @@ uniform vec3 kernel[SSAO_KERNEL_SIZE];
 
 uniform mat4 projMatrix;    // view -> clip, OpenGL convention (column-major)
 uniform mat4 invProjMatrix; // clip -> view
+uniform vec4 viewZNumerator;   // view z = dot(N, q) / dot(D, q), q = (x, y, depth, 1)
+uniform vec4 viewZDenominator;
 uniform ivec2 size;         // G-buffer size in pixels
 uniform float radius;       // R, view (= world) units
 uniform float bias;         // view units
@@ -42,13 +44,12 @@ vec3 ssaoViewPosition(vec2 pixel, float d)
   return p.xyz / p.w;
 }
 
-// View-space z alone of the same point: the z and w rows of the inverse projection.
+// View-space z of the point at pixel coordinates (x, y) with depth-buffer value d:
+// the z and w rows of the inverse projection, rewritten on the CPU in terms of (x, y, d, 1).
 float ssaoViewZ(vec2 pixel, float d)
 {
-  vec4 ndc = vec4(2.0 * pixel / vec2(size) - 1.0, 2.0 * d - 1.0, 1.0);
-  vec4 zRow = vec4(invProjMatrix[0][2], invProjMatrix[1][2], invProjMatrix[2][2], invProjMatrix[3][2]);
-  vec4 wRow = vec4(invProjMatrix[0][3], invProjMatrix[1][3], invProjMatrix[2][3], invProjMatrix[3][3]);
-  return dot(zRow, ndc) / dot(wRow, ndc);
+  vec4 q = vec4(pixel, d, 1.0);
+  return dot(viewZNumerator, q) / dot(viewZDenominator, q);
 }
 
 // Direction from P towards the eye.
@@ -98,12 +99,21 @@ void main()
 
   vec3 p = ssaoViewPosition(vec2(pix) + 0.5, d);
   vec2 enc = texelFetch(normalTex, pix, 0).rg;
-  vec3 n = ssaoHasNormal(enc) ? ssaoDecodeNormal(enc) : ssaoNormalFromDepth(pix, p);
+  // (an if, not a ?: select, so that the depth-derived normal costs only where it is used)
+  vec3 n;
+  if (ssaoHasNormal(enc))
+  {
+    n = ssaoDecodeNormal(enc);
+  }
+  else
+  {
+    n = ssaoNormalFromDepth(pix, p);
+  }
 
   // Per-pixel rotation about the normal from the 4x4 tiled noise texture, and the
   // Gram-Schmidt tangent frame (T, B, n). The rotation vector lies in the view xy plane; when
   // the normal is (nearly) parallel to it, the perpendicular in-plane vector is used instead.
-  vec3 rvec = vec3(texelFetch(noiseTex, pix % textureSize(noiseTex, 0), 0).rg, 0.0);
+  vec3 rvec = vec3(texelFetch(noiseTex, pix & (SSAO_NOISE_SIZE - 1), 0).rg, 0.0);
   vec3 t = rvec - n * dot(rvec, n);
   if (dot(t, t) < 1e-6)
   {
@@ -114,29 +124,32 @@ void main()
   vec3 b = cross(n, t);
   mat3 tbn = mat3(t, b, n);
 
+  // The kernel enters linearly: with K = R * TBN the sample is s = p + K k, and its clip
+  // coordinates are P (p, 1) + P3 K k, P3 being the first three columns of P. Both 3x3
+  // products are formed once per pixel, leaving four dot products per sample.
+  mat3 tangentToView = radius * tbn;
+  mat3x4 tangentToClip = mat3x4(projMatrix[0], projMatrix[1], projMatrix[2]) * tangentToView;
+  vec4 clipP = projMatrix * vec4(p, 1.0);
+  vec3 tangentToViewZ = vec3(tangentToView[0].z, tangentToView[1].z, tangentToView[2].z);
+  vec2 halfSize = 0.5 * vec2(size);
+
+  // Branch-free loop body (SIMD-friendly): a sample counts only when it projects in front of
+  // the eye, inside the G-buffer, onto a non-background pixel.
+  ivec2 maxPix = size - ivec2(1);
   float occlusion = 0.0;
   for (int i = 0; i < SSAO_KERNEL_SIZE; ++i)
   {
-    vec3 s = p + radius * (tbn * kernel[i]);
-    vec4 clip = projMatrix * vec4(s, 1.0);
-    if (!(clip.w > 0.0))
-    {
-      continue; // behind the eye: cannot be looked up
-    }
-    vec2 spix = (clip.xy / clip.w * 0.5 + 0.5) * vec2(size);
-    if (any(lessThan(spix, vec2(0.0))) || any(greaterThanEqual(spix, vec2(size))))
-    {
-      continue; // outside the G-buffer: no information, counted as open
-    }
-    ivec2 sp = ivec2(spix);
+    vec4 clip = clipP + tangentToClip * kernel[i];
+    float sampleZ = p.z + dot(tangentToViewZ, kernel[i]);
+    vec2 spix = clip.xy / clip.w * halfSize + halfSize;
+    bool valid = clip.w > 0.0 && all(greaterThanEqual(spix, vec2(0.0))) &&
+      all(lessThan(spix, vec2(size)));
+    ivec2 sp = clamp(ivec2(spix), ivec2(0), maxPix);
     float sd = texelFetch(depthTex, sp, 0).r;
-    if (sd >= 1.0)
-    {
-      continue; // background never occludes
-    }
     float sceneZ = ssaoViewZ(vec2(sp) + 0.5, sd);
     float range = smoothstep(0.0, 1.0, radius / abs(p.z - sceneZ));
-    occlusion += (sceneZ >= s.z + bias ? 1.0 : 0.0) * range;
+    // background (depth 1) never occludes
+    occlusion += valid && sd < 1.0 && sceneZ >= sampleZ + bias ? range : 0.0;
   }
 
   float ao = clamp(1.0 - occlusion / float(SSAO_KERNEL_SIZE), 0.0, 1.0);

@@ -42,7 +42,8 @@ vtkStandardNewMacro(vtkSSAORenderPass);
 
 namespace
 {
-// Side of the square rotation-noise tile; the blur covers exactly one tile.
+// Side of the square rotation-noise tile; the blur covers exactly one tile. A power of two:
+// the shaders wrap pixel coordinates into the tile with a bit mask.
 constexpr int NoiseSize = 4;
 
 // Ranges of the parameters, stated in the header.
@@ -550,14 +551,20 @@ void vtkSSAORenderPass::RenderGBuffer(const vtkRenderState* s, int w, int h)
   ostate->vtkglScissor(0, 0, w, h);
   ostate->vtkglEnable(GL_SCISSOR_TEST);
 
-  // Start from a defined G-buffer even when the delegate does not clear (a renderer that does
-  // not erase, a delegate without camera pass): background colour, far depth.
-  const double* bg = ren->GetBackground();
-  ostate->vtkglClearColor(static_cast<float>(bg[0]), static_cast<float>(bg[1]),
-    static_cast<float>(bg[2]), static_cast<float>(ren->GetBackgroundAlpha()));
-  ostate->vtkglClearDepth(1.0);
-  ostate->vtkglDepthMask(GL_TRUE);
-  ostate->vtkglClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  vtkRenderStepsPass* steps = vtkRenderStepsPass::SafeDownCast(this->DelegatePass);
+  vtkCameraPass* cameraPass = steps ? steps->GetCameraPass() : nullptr;
+  vtkRenderWindow* window = ren->GetRenderWindow();
+  if (!cameraPass || !window->GetErase() || !ren->GetErase())
+  {
+    // The delegate will not clear (a renderer that does not erase, a delegate without a
+    // camera pass): start from a defined G-buffer, background colour and far depth.
+    const double* bg = ren->GetBackground();
+    ostate->vtkglClearColor(static_cast<float>(bg[0]), static_cast<float>(bg[1]),
+      static_cast<float>(bg[2]), static_cast<float>(ren->GetBackgroundAlpha()));
+    ostate->vtkglClearDepth(1.0);
+    ostate->vtkglDepthMask(GL_TRUE);
+    ostate->vtkglClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  }
 
   vtkRenderState gbufferState(ren);
   gbufferState.SetPropArrayAndCount(s->GetPropArray(), s->GetPropArrayCount());
@@ -565,8 +572,6 @@ void vtkSSAORenderPass::RenderGBuffer(const vtkRenderState* s, int w, int h)
 
   this->PreRender(&gbufferState);
   in.RenderingGBuffer = true;
-  vtkRenderStepsPass* steps = vtkRenderStepsPass::SafeDownCast(this->DelegatePass);
-  vtkCameraPass* cameraPass = steps ? steps->GetCameraPass() : nullptr;
   if (cameraPass)
   {
     // Only the lights and the opaque geometry go into the G-buffer.
@@ -606,7 +611,8 @@ void vtkSSAORenderPass::RenderOcclusion(
 
   const bool rebuild = in.OcclusionKernelSize != this->KernelSize;
   const bool ready = in.ReadyQuad(renWin, in.OcclusionQuad, rebuild, vtkSSAOOcclusionFS,
-    Define("SSAO_KERNEL_SIZE", this->KernelSize), this->ShaderBuildCount);
+    Define("SSAO_KERNEL_SIZE", this->KernelSize) + Define("SSAO_NOISE_SIZE", NoiseSize),
+    this->ShaderBuildCount);
   in.OcclusionKernelSize = this->KernelSize;
   if (rebuild || in.Kernel.empty())
   {
@@ -639,8 +645,22 @@ void vtkSSAORenderPass::RenderOcclusion(
       projD[j][i] = proj->GetElement(i, j); // VTK is row-major, GLM column-major
     }
   }
+  const glm::dmat4 invProjD = glm::inverse(projD);
   glm::mat4 projF(projD);
-  glm::mat4 invProjF(glm::inverse(projD));
+  glm::mat4 invProjF(invProjD);
+  // View z as a ratio of two affine functions of pixel coordinates (x, y) and depth d:
+  // ndc = (2x/w - 1, 2y/h - 1, 2d - 1, 1), so row . ndc = (2 r0/w) x + (2 r1/h) y + 2 r2 d +
+  // (r3 - r0 - r1 - r2), for the z and w rows r of the inverse projection (double precision).
+  auto depthCoefficients = [&](int row) {
+    const double r0 = invProjD[0][row];
+    const double r1 = invProjD[1][row];
+    const double r2 = invProjD[2][row];
+    const double r3 = invProjD[3][row];
+    return glm::vec4(static_cast<float>(2.0 * r0 / w), static_cast<float>(2.0 * r1 / h),
+      static_cast<float>(2.0 * r2), static_cast<float>(r3 - r0 - r1 - r2));
+  };
+  const glm::vec4 viewZNumerator = depthCoefficients(2);
+  const glm::vec4 viewZDenominator = depthCoefficients(3);
 
   vtkShaderProgram* program = in.OcclusionQuad->Program;
   in.Depth->Activate();
@@ -652,6 +672,8 @@ void vtkSSAORenderPass::RenderOcclusion(
   program->SetUniform3fv("kernel", this->KernelSize, in.Kernel.data());
   program->SetUniformMatrix4x4("projMatrix", glm::value_ptr(projF));
   program->SetUniformMatrix4x4("invProjMatrix", glm::value_ptr(invProjF));
+  program->SetUniform4f("viewZNumerator", glm::value_ptr(viewZNumerator));
+  program->SetUniform4f("viewZDenominator", glm::value_ptr(viewZDenominator));
   const int size[2] = { w, h };
   program->SetUniform2i("size", size);
   program->SetUniformf("radius", static_cast<float>(this->EffectiveRadius));

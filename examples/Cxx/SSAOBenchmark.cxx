@@ -3,12 +3,13 @@
 //
 //   SSAOBenchmark [--size WIDTHxHEIGHT] [--frames N] [--warmup N] [--report FILE.md]
 //
-// Each configuration renders `warmup` frames (shader compilation, texture allocation),
-// then `frames` timed frames, each ended with glFinish (WaitForCompletion). The cycle over
-// all configurations runs twice, the second time in reverse order, so that a slow drift of
-// the machine does not favour one configuration; the table shows the median over both
-// cycles and the ratio to vtkSSAOPass with its defaults. Prints a table and writes it as
-// Markdown.
+// Every configuration has its own window, renderer, copy of the scene and pass, created once,
+// so that no shader is rebuilt while timing. After `warmup` frames each (shader compilation,
+// texture allocation), the configurations are timed round-robin, one frame each in turn, for
+// `frames` rounds: a slow drift or a burst of load on this shared machine then hits all of
+// them alike. Each frame ends with glFinish (WaitForCompletion). The table shows the median
+// per configuration and its ratio to vtkSSAOPass with its defaults. Prints a table and writes
+// it as Markdown.
 #include "SSAOScenes.h"
 #include "vtkSSAORenderPass.h"
 
@@ -25,7 +26,6 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
-#include <functional>
 #include <string>
 #include <vector>
 
@@ -34,7 +34,8 @@ namespace
 struct Config
 {
   std::string Name;
-  std::function<vtkSmartPointer<vtkRenderPass>(double radius)> MakePass; // null: plain VTK
+  vtkSmartPointer<vtkRenderPass> Pass; // null: plain VTK
+  vtkSmartPointer<vtkRenderWindow> Window;
   std::vector<double> Times;
 };
 
@@ -50,7 +51,7 @@ int main(int argc, char* argv[])
 {
   int width = 1280;
   int height = 720;
-  int frames = 25;
+  int frames = 30;
   int warmup = 5;
   std::string report = "ssao-benchmark.md";
   for (int i = 1; i < argc; ++i)
@@ -84,84 +85,76 @@ int main(int argc, char* argv[])
     }
   }
 
-  vtkNew<vtkRenderer> renderer;
-  renderer->SetBackground(0.32, 0.34, 0.43);
-  SSAOScenes::AddGyroidScene(renderer);
-  vtkNew<vtkRenderWindow> window;
-  window->SetOffScreenRendering(1);
-  window->SetSize(width, height);
-  window->AddRenderer(renderer);
-  window->Render();
-
-  // The same world-space radius for both passes: ours derives it from the scene bounds,
-  // VTK's is given the same value (its default of 0.5 is arbitrary for this scene).
-  vtkNew<vtkSSAORenderPass> probe;
-  renderer->SetPass(probe);
-  window->Render();
-  const double radius = probe->GetEffectiveRadius();
-  renderer->SetPass(nullptr);
-  probe->ReleaseGraphicsResources(window);
-
-  auto vtkPass = [](bool blur) {
-    return [blur](double r) -> vtkSmartPointer<vtkRenderPass> {
-      auto pass = vtkSmartPointer<vtkSSAOPass>::New();
-      vtkNew<vtkRenderStepsPass> steps;
-      pass->SetDelegatePass(steps);
-      pass->SetRadius(r);
-      pass->SetBias(0.01 * r / 0.5); // VTK's default bias relative to its default radius
-      pass->SetBlur(blur);
-      return pass;
-    };
+  // The same world-space radius for both passes: ours derives it from the scene bounds
+  // (10 % of the diagonal), VTK's is given that value (its default 0.5 is arbitrary here).
+  auto makeWindow = [&](vtkRenderPass* pass) {
+    vtkNew<vtkRenderer> renderer;
+    renderer->SetBackground(0.32, 0.34, 0.43);
+    SSAOScenes::AddGyroidScene(renderer);
+    renderer->SetPass(pass);
+    auto window = vtkSmartPointer<vtkRenderWindow>::New();
+    window->SetOffScreenRendering(1);
+    window->SetSize(width, height);
+    window->AddRenderer(renderer);
+    return window;
   };
-  auto ourPass = [](bool blur) {
-    return [blur](double) -> vtkSmartPointer<vtkRenderPass> {
-      auto pass = vtkSmartPointer<vtkSSAORenderPass>::New();
-      pass->SetBlur(blur);
-      return pass;
-    };
+  vtkNew<vtkSSAORenderPass> probe;
+  makeWindow(probe)->Render();
+  const double radius = probe->GetEffectiveRadius();
+
+  auto vtkPass = [radius](int kernel, bool blur) {
+    auto pass = vtkSmartPointer<vtkSSAOPass>::New();
+    vtkNew<vtkRenderStepsPass> steps;
+    pass->SetDelegatePass(steps);
+    pass->SetRadius(radius);
+    pass->SetBias(0.01 * radius / 0.5); // VTK's default bias relative to its default radius
+    pass->SetKernelSize(kernel);
+    pass->SetBlur(blur);
+    return vtkSmartPointer<vtkRenderPass>(pass);
+  };
+  auto ourPass = [](int kernel, bool blur) {
+    auto pass = vtkSmartPointer<vtkSSAORenderPass>::New();
+    pass->SetKernelSize(kernel);
+    pass->SetBlur(blur);
+    return vtkSmartPointer<vtkRenderPass>(pass);
   };
   std::vector<Config> configs = {
-    { "plain VTK (no AO)", nullptr, {} },
-    { "vtkSSAOPass (defaults: kernel 32, blur off)", vtkPass(false), {} },
-    { "vtkSSAOPass (kernel 32, blur on)", vtkPass(true), {} },
-    { "vtkSSAORenderPass (defaults: kernel 16, blur on)", ourPass(true), {} },
-    { "vtkSSAORenderPass (kernel 16, blur off)", ourPass(false), {} },
+    { "plain VTK (no AO)", nullptr, nullptr, {} },
+    { "vtkSSAOPass defaults (kernel 32, blur off)", vtkPass(32, false), nullptr, {} },
+    { "vtkSSAOPass kernel 32, blur on", vtkPass(32, true), nullptr, {} },
+    { "vtkSSAORenderPass defaults (kernel 16, blur on)", ourPass(16, true), nullptr, {} },
+    { "vtkSSAORenderPass kernel 16, blur off", ourPass(16, false), nullptr, {} },
+    { "vtkSSAORenderPass kernel 8, blur on", ourPass(8, true), nullptr, {} },
+    { "vtkSSAORenderPass kernel 32, blur on", ourPass(32, true), nullptr, {} },
   };
 
-  std::printf("vtkSSAO benchmark: default scene, %dx%d, %d warm-up + %d timed frames per "
-              "configuration, two cycles\n",
-    width, height, warmup, frames);
-  for (int cycle = 0; cycle < 2; ++cycle)
+  std::printf("vtkSSAO benchmark: default scene, %dx%d, radius %g, %d warm-up frames, then %d "
+              "round-robin rounds\n",
+    width, height, radius, warmup, frames);
+  for (Config& config : configs)
   {
-    for (size_t k = 0; k < configs.size(); ++k)
+    config.Window = makeWindow(config.Pass);
+    for (int f = 0; f < warmup; ++f)
     {
-      Config& config = configs[cycle == 0 ? k : configs.size() - 1 - k];
-      vtkSmartPointer<vtkRenderPass> pass;
-      if (config.MakePass)
-      {
-        pass = config.MakePass(radius);
-      }
-      renderer->SetPass(pass);
-      for (int f = 0; f < warmup; ++f)
-      {
-        window->Render();
-        window->WaitForCompletion();
-      }
-      for (int f = 0; f < frames; ++f)
-      {
-        const auto t0 = std::chrono::steady_clock::now();
-        window->Render();
-        window->WaitForCompletion();
-        const auto t1 = std::chrono::steady_clock::now();
-        config.Times.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
-      }
-      renderer->SetPass(nullptr);
-      if (pass)
-      {
-        pass->ReleaseGraphicsResources(window);
-      }
-      std::printf("  cycle %d: %-50s median %8.2f ms\n", cycle + 1, config.Name.c_str(),
-        Median(config.Times));
+      config.Window->Render();
+      config.Window->WaitForCompletion();
+    }
+    std::printf("  warmed up: %s\n", config.Name.c_str());
+    std::fflush(stdout);
+  }
+  for (int f = 0; f < frames; ++f)
+  {
+    for (Config& config : configs)
+    {
+      const auto t0 = std::chrono::steady_clock::now();
+      config.Window->Render();
+      config.Window->WaitForCompletion();
+      const auto t1 = std::chrono::steady_clock::now();
+      config.Times.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+    }
+    if ((f + 1) % 5 == 0)
+    {
+      std::printf("  round %d of %d\n", f + 1, frames);
       std::fflush(stdout);
     }
   }
@@ -182,9 +175,9 @@ int main(int argc, char* argv[])
   std::ofstream out(report);
   out << "# vtkSSAO speed benchmark\n\n"
       << "Default scene (gyroid isosurface on a ground plane), " << width << "x" << height
-      << ", radius " << radius << " (world units) for both passes. Median over " << 2 * frames
-      << " frames (two cycles of " << frames << " after " << warmup
-      << " warm-up frames), each frame ended with glFinish.\n\n"
+      << ", radius " << radius << " (world units) for both passes. Median over " << frames
+      << " frames per configuration, timed round-robin after " << warmup
+      << " warm-up frames, each frame ended with glFinish; Mesa llvmpipe on 2 cores.\n\n"
       << table;
   if (!out)
   {
