@@ -10,6 +10,7 @@ vtk_add_test_cxx(vtkSSAOCxxTests tests
   TestSSAORenderPassSpheres.cxx
   TestSSAORenderPassTranslucent.cxx
   TestSSAORenderPassViewports.cxx
+  TestSSAORenderPassVolumeOverlay.cxx
   TestSSAORenderPassCorner.cxx,NO_VALID
   TestSSAORenderPassFlatPlane.cxx,NO_VALID
   TestSSAORenderPassParameters.cxx,NO_VALID)

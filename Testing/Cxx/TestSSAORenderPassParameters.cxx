@@ -2,7 +2,7 @@
 // warning; the automatic radius is 10 % of the visible bounds' diagonal; changing radius, bias,
 // intensity or blur never rebuilds a shader (and does change the image), changing the kernel
 // size or the output mode rebuilds exactly one; no delegate gives a warning, not a crash;
-// rendering again after ReleaseGraphicsResources works.
+// rendering again after ReleaseGraphicsResources works; no OpenGL error is left behind.
 #include "SSAOScenes.h"
 #include "vtkSSAORenderPass.h"
 
@@ -14,6 +14,7 @@
 #include "vtkRenderer.h"
 #include "vtkTestErrorObserver.h"
 #include "vtkWindowToImageFilter.h"
+#include "vtk_glew.h"
 
 #include <cmath>
 #include <cstdio>
@@ -191,6 +192,11 @@ int TestSSAORenderPassParameters(int, char*[])
   ssao->SetDelegatePass(delegate);
   window->Render();
   Check(Fingerprint(window) == previous, "rendering again once the delegate is back");
+
+  window->MakeCurrent();
+  const GLenum error = glGetError();
+  std::printf("glGetError after all renders: 0x%x\n", error);
+  Check(error == GL_NO_ERROR, "no OpenGL error left behind");
 
   std::printf("%d failure(s)\n", failures);
   return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;

@@ -116,6 +116,32 @@ FloatImage RenderFloat(vtkRenderWindow* window, vtkRenderer* renderer, vtkRender
   return image;
 }
 
+FloatImage GrabWindow(vtkRenderWindow* window)
+{
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(window);
+  grab->SetInputBufferTypeToRGB();
+  grab->ReadFrontBufferOff();
+  grab->Update();
+  vtkImageData* image = grab->GetOutput();
+  int dims[3];
+  image->GetDimensions(dims);
+  FloatImage result;
+  result.Width = dims[0];
+  result.Height = dims[1];
+  result.RGBA.resize(4 * static_cast<size_t>(dims[0]) * dims[1]);
+  auto* p = static_cast<unsigned char*>(image->GetScalarPointer());
+  for (size_t i = 0; i < static_cast<size_t>(dims[0]) * dims[1]; ++i)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      result.RGBA[4 * i + c] = p[3 * i + c] / 255.f;
+    }
+    result.RGBA[4 * i + 3] = 1.f;
+  }
+  return result;
+}
+
 bool AllFiniteInUnitRange(const FloatImage& image)
 {
   for (int y = 0; y < image.Height; ++y)

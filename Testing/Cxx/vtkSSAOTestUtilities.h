@@ -42,6 +42,9 @@ struct FloatImage
 /// Restores the renderer's previous pass.
 FloatImage RenderFloat(vtkRenderWindow* window, vtkRenderer* renderer, vtkRenderPass* pass);
 
+/// The window's current colour buffer as a FloatImage (8-bit values / 255, alpha 1).
+FloatImage GrabWindow(vtkRenderWindow* window);
+
 /// Checks that every pixel of `image` is finite and each channel within [0, 1]; prints the
 /// first offender. Returns true when all are.
 bool AllFiniteInUnitRange(const FloatImage& image);
