@@ -5,15 +5,14 @@
 // rendering again after ReleaseGraphicsResources works; no OpenGL error is left behind.
 #include "SSAOScenes.h"
 #include "vtkSSAORenderPass.h"
+#include "vtkSSAOTestUtilities.h"
 
 #include "vtkCommand.h"
-#include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkRenderStepsPass.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkTestErrorObserver.h"
-#include "vtkWindowToImageFilter.h"
 #include "vtk_glew.h"
 
 #include <cmath>
@@ -38,19 +37,11 @@ void Check(bool condition, const char* what)
 // Sum of the red channel of the window: a cheap fingerprint of the frame.
 double Fingerprint(vtkRenderWindow* window)
 {
-  vtkNew<vtkWindowToImageFilter> grab;
-  grab->SetInput(window);
-  grab->SetInputBufferTypeToRGB();
-  grab->ReadFrontBufferOff();
-  grab->Update();
-  vtkImageData* image = grab->GetOutput();
-  int dims[3];
-  image->GetDimensions(dims);
-  auto* p = static_cast<unsigned char*>(image->GetScalarPointer());
+  const SSAOTest::FloatImage image = SSAOTest::GrabWindow(window);
   double sum = 0.0;
-  for (long i = 0; i < static_cast<long>(dims[0]) * dims[1]; ++i)
+  for (size_t i = 0; i < image.RGBA.size(); i += 4)
   {
-    sum += p[3 * i];
+    sum += image.RGBA[i];
   }
   return sum;
 }
@@ -166,7 +157,7 @@ int TestSSAORenderPassParameters(int, char*[])
     window->Render();
     const double now = Fingerprint(window);
     const int builds = ssao->GetShaderBuildCount() - before;
-    std::printf("%s: %d shader build(s), image fingerprint %.0f -> %.0f\n", change.Name, builds,
+    std::printf("%s: %d shader build(s), image fingerprint %.3f -> %.3f\n", change.Name, builds,
       previous, now);
     Check(builds == change.ExpectedBuilds, change.Name);
     Check(now != previous, "the change shows in the image");

@@ -5,29 +5,12 @@
 #include "vtkSSAORenderPass.h"
 #include "vtkSSAOTestUtilities.h"
 
-#include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
-#include "vtkWindowToImageFilter.h"
 
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
-
-namespace
-{
-vtkSmartPointer<vtkImageData> Grab(vtkRenderWindow* window)
-{
-  vtkNew<vtkWindowToImageFilter> grab;
-  grab->SetInput(window);
-  grab->SetInputBufferTypeToRGB();
-  grab->ReadFrontBufferOff();
-  grab->Update();
-  vtkSmartPointer<vtkImageData> image = grab->GetOutput();
-  return image;
-}
-}
 
 int TestSSAORenderPassResize(int argc, char* argv[])
 {
@@ -44,7 +27,7 @@ int TestSSAORenderPassResize(int argc, char* argv[])
     window->SetSize(size[0], size[1]);
     window->Render();
   }
-  vtkSmartPointer<vtkImageData> resized = Grab(window);
+  const SSAOTest::FloatImage resized = SSAOTest::GrabWindow(window);
 
   vtkNew<vtkRenderer> freshRenderer;
   freshRenderer->SetBackground(0.3, 0.35, 0.45);
@@ -55,22 +38,14 @@ int TestSSAORenderPassResize(int argc, char* argv[])
   freshWindow->SetSize(400, 300);
   freshWindow->AddRenderer(freshRenderer);
   freshWindow->Render();
-  vtkSmartPointer<vtkImageData> fresh = Grab(freshWindow);
+  const SSAOTest::FloatImage fresh = SSAOTest::GrabWindow(freshWindow);
 
-  int dims[3];
-  resized->GetDimensions(dims);
   long differing = 0;
-  for (int y = 0; y < dims[1]; ++y)
+  for (size_t i = 0; i < resized.RGBA.size(); ++i)
   {
-    for (int x = 0; x < dims[0]; ++x)
-    {
-      differing += std::memcmp(resized->GetScalarPointer(x, y, 0),
-                     fresh->GetScalarPointer(x, y, 0), 3) != 0
-        ? 1
-        : 0;
-    }
+    differing += resized.RGBA[i] != fresh.RGBA[i] ? 1 : 0;
   }
-  std::printf("resized window vs fresh window: %ld differing pixels\n", differing);
+  std::printf("resized window vs fresh window: %ld differing channel values\n", differing);
   if (differing != 0)
   {
     return EXIT_FAILURE;

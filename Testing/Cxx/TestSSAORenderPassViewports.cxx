@@ -7,30 +7,12 @@
 #include "vtkSSAOTestUtilities.h"
 
 #include "vtkCamera.h"
-#include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
-#include "vtkUnsignedCharArray.h"
-#include "vtkWindowToImageFilter.h"
 
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
-
-namespace
-{
-vtkSmartPointer<vtkImageData> Grab(vtkRenderWindow* window)
-{
-  vtkNew<vtkWindowToImageFilter> grab;
-  grab->SetInput(window);
-  grab->SetInputBufferTypeToRGB();
-  grab->ReadFrontBufferOff();
-  grab->Update();
-  vtkSmartPointer<vtkImageData> image = grab->GetOutput();
-  return image;
-}
-}
 
 int TestSSAORenderPassViewports(int argc, char* argv[])
 {
@@ -63,7 +45,7 @@ int TestSSAORenderPassViewports(int argc, char* argv[])
   renderers[2]->ResetCamera();
   passes[3]->BlurOff();
   window->Render();
-  vtkSmartPointer<vtkImageData> all = Grab(window);
+  const SSAOTest::FloatImage all = SSAOTest::GrabWindow(window);
 
   // the lower-left renderer alone, in a window of its tile's size
   vtkNew<vtkRenderWindow> single;
@@ -75,19 +57,20 @@ int TestSSAORenderPassViewports(int argc, char* argv[])
   alone->SetPass(pass);
   single->AddRenderer(alone);
   single->Render();
-  vtkSmartPointer<vtkImageData> tile = Grab(single);
+  const SSAOTest::FloatImage tile = SSAOTest::GrabWindow(single);
 
   long differing = 0;
-  for (int y = 0; y < height / 2; ++y)
+  for (int y = 0; y < tile.Height; ++y)
   {
-    for (int x = 0; x < width / 2; ++x)
+    for (int x = 0; x < tile.Width; ++x)
     {
-      auto* a = static_cast<unsigned char*>(all->GetScalarPointer(x, y, 0));
-      auto* b = static_cast<unsigned char*>(tile->GetScalarPointer(x, y, 0));
-      differing += std::memcmp(a, b, 3) != 0 ? 1 : 0;
+      for (int c = 0; c < 3; ++c)
+      {
+        differing += all.At(x, y)[c] != tile.At(x, y)[c] ? 1 : 0;
+      }
     }
   }
-  std::printf("lower-left tile vs the same renderer alone: %ld differing pixels\n", differing);
+  std::printf("lower-left tile vs the same renderer alone: %ld differing channel values\n", differing);
   if (differing != 0)
   {
     return EXIT_FAILURE;
