@@ -9,17 +9,18 @@ S=vtkSSAO
 
 # label | file | sed expression (must change the file)
 MUTATIONS=(
-  "radius doubled|$S/vtkSSAOOcclusionFS.glsl|s/vec3 s = p + radius \*/vec3 s = p + 2.0 * radius */"
-  "radius halved|$S/vtkSSAOOcclusionFS.glsl|s/vec3 s = p + radius \*/vec3 s = p + 0.5 * radius */"
+  "radius doubled|$S/vtkSSAOOcclusionFS.glsl|s/mat3 tangentToView = radius \* tbn;/mat3 tangentToView = 2.0 * radius * tbn;/"
+  "radius halved|$S/vtkSSAOOcclusionFS.glsl|s/mat3 tangentToView = radius \* tbn;/mat3 tangentToView = 0.5 * radius * tbn;/"
   "blur removed|$S/vtkSSAOCompositeFS.glsl|s/if (blur != 0)/if (false)/"
-  "bias removed|$S/vtkSSAOOcclusionFS.glsl|s/sceneZ >= s.z + bias/sceneZ >= s.z/"
-  "range check removed|$S/vtkSSAOOcclusionFS.glsl|s/\* range;/;/"
+  "bias removed|$S/vtkSSAOOcclusionFS.glsl|s/sceneZ >= sampleZ + bias/sceneZ >= sampleZ/"
+  "range check removed|$S/vtkSSAOOcclusionFS.glsl|s/? range : 0.0;/? 1.0 : 0.0;/"
   "intensity doubled|$S/vtkSSAOOcclusionFS.glsl|s/pow(ao, intensity)/pow(ao, 2.0 * intensity)/"
   "composite does not multiply|$S/vtkSSAOCompositeFS.glsl|s/vec4(color.rgb \* ao, color.a)/vec4(color.rgb, color.a)/"
   "normals always from depth|$S/vtkSSAOOcclusionFS.glsl|s/if (ssaoHasNormal(enc))/if (false)/"
-  "no per-pixel rotation|$S/vtkSSAOOcclusionFS.glsl|s/pix % textureSize(noiseTex, 0)/ivec2(0)/"
-  "background occludes|$S/vtkSSAOOcclusionFS.glsl|s/continue; \/\/ background never occludes/sd = 0.0;/"
+  "no per-pixel rotation|$S/vtkSSAOOcclusionFS.glsl|s/pix \& (SSAO_NOISE_SIZE - 1)/ivec2(0)/"
   "half the samples|$S/vtkSSAOOcclusionFS.glsl|s/for (int i = 0; i < SSAO_KERNEL_SIZE; ++i)/for (int i = 0; i < SSAO_KERNEL_SIZE; i += 2)/"
+  "samples off screen count|$S/vtkSSAOOcclusionFS.glsl|s/bool valid = clip.w > 0.0 \&\& all/bool valid = clip.w > 0.0 || all/"
+  "blur leaves background in|$S/vtkSSAOBlurFS.glsl|s/if (ao >= 0.0)/if (true)/"
 )
 
 restore() { git checkout -- "$S"/*.glsl; }

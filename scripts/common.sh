@@ -30,7 +30,7 @@ vtkssao_install() {
   echo "== installing: ${missing[*]}"
   export DEBIAN_FRONTEND=noninteractive
   apt-get update -qq
-  apt-get install -y -qq --no-install-recommends "${missing[@]}" > /dev/null
+  apt-get install -y -qq "${missing[@]}" > /dev/null
 }
 
 vtkssao_build() {

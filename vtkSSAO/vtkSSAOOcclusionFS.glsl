@@ -134,7 +134,7 @@ void main()
   vec2 halfSize = 0.5 * vec2(size);
 
   // Branch-free loop body (SIMD-friendly): a sample counts only when it projects in front of
-  // the eye, inside the G-buffer, onto a non-background pixel.
+  // the eye and inside the G-buffer.
   ivec2 maxPix = size - ivec2(1);
   float occlusion = 0.0;
   for (int i = 0; i < SSAO_KERNEL_SIZE; ++i)
@@ -148,8 +148,8 @@ void main()
     float sd = texelFetch(depthTex, sp, 0).r;
     float sceneZ = ssaoViewZ(vec2(sp) + 0.5, sd);
     float range = smoothstep(0.0, 1.0, radius / abs(p.z - sceneZ));
-    // background (depth 1) never occludes
-    occlusion += valid && sd < 1.0 && sceneZ >= sampleZ + bias ? range : 0.0;
+    // background pixels (depth 1) lie on the far plane, behind every sample: never occluding
+    occlusion += valid && sceneZ >= sampleZ + bias ? range : 0.0;
   }
 
   float ao = clamp(1.0 - occlusion / float(SSAO_KERNEL_SIZE), 0.0, 1.0);

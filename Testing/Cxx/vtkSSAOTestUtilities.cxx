@@ -18,51 +18,28 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <string>
+#include <vector>
 
-namespace SSAOTest
+namespace
 {
-int CompareWithBaseline(int argc, char* argv[], vtkRenderWindow* window, const StrictLimits& limits)
+// Strict comparison of `actual` with one baseline PNG; prints the statistics.
+bool StrictlyEqual(
+  const std::string& baseline, vtkImageData* actual, const SSAOTest::StrictLimits& limits)
 {
-  const int vtkResult = vtkRegressionTester::Test(argc, argv, window, 0.15);
-  if (vtkResult == vtkTesting::DO_INTERACTOR)
-  {
-    return EXIT_SUCCESS;
-  }
-  if (vtkResult != vtkTesting::PASSED)
-  {
-    std::printf("VTK's regression image comparison failed.\n");
-    return EXIT_FAILURE;
-  }
-
-  vtkNew<vtkTesting> testing;
-  testing->AddArguments(argc, argv);
-  const char* baseline = testing->GetValidImageFileName();
-  if (!baseline || !vtksys::SystemTools::FileExists(baseline))
-  {
-    std::printf("Strict comparison: no baseline image.\n");
-    return EXIT_FAILURE;
-  }
   vtkNew<vtkPNGReader> reader;
-  reader->SetFileName(baseline);
+  reader->SetFileName(baseline.c_str());
   reader->Update();
   vtkImageData* expected = reader->GetOutput();
-
-  vtkNew<vtkWindowToImageFilter> grab;
-  grab->SetInput(window);
-  grab->SetInputBufferTypeToRGB();
-  grab->ReadFrontBufferOff();
-  grab->Update();
-  vtkImageData* actual = grab->GetOutput();
-
   int de[3];
   int da[3];
   expected->GetDimensions(de);
   actual->GetDimensions(da);
   if (de[0] != da[0] || de[1] != da[1])
   {
-    std::printf("Strict comparison: size %dx%d differs from baseline %dx%d.\n", da[0], da[1],
-      de[0], de[1]);
-    return EXIT_FAILURE;
+    std::printf("Strict comparison with %s: size %dx%d differs from the baseline's %dx%d.\n",
+      baseline.c_str(), da[0], da[1], de[0], de[1]);
+    return false;
   }
   const int ce = expected->GetNumberOfScalarComponents();
   const int ca = actual->GetNumberOfScalarComponents();
@@ -90,14 +67,63 @@ int CompareWithBaseline(int argc, char* argv[], vtkRenderWindow* window, const S
   const double fraction = static_cast<double>(differing) / n;
   std::printf("Strict comparison with %s: %ld of %ld pixels (%.4f %%) differ by more than %d "
               "levels (allowed %.4f %%); largest difference %d, mean %.4f levels.\n",
-    baseline, differing, n, 100.0 * fraction, limits.LevelTolerance,
+    baseline.c_str(), differing, n, 100.0 * fraction, limits.LevelTolerance,
     100.0 * limits.MaxDifferingFraction, maxDiff, sumDiff / (3.0 * n));
-  if (fraction > limits.MaxDifferingFraction)
+  return fraction <= limits.MaxDifferingFraction;
+}
+}
+
+namespace SSAOTest
+{
+int CompareWithBaseline(int argc, char* argv[], vtkRenderWindow* window, const StrictLimits& limits)
+{
+  const int vtkResult = vtkRegressionTester::Test(argc, argv, window, 0.15);
+  if (vtkResult == vtkTesting::DO_INTERACTOR)
   {
-    std::printf("Strict comparison FAILED.\n");
+    return EXIT_SUCCESS;
+  }
+  if (vtkResult != vtkTesting::PASSED)
+  {
+    std::printf("VTK's regression image comparison failed.\n");
     return EXIT_FAILURE;
   }
-  return EXIT_SUCCESS;
+
+  vtkNew<vtkTesting> testing;
+  testing->AddArguments(argc, argv);
+  const char* valid = testing->GetValidImageFileName();
+  if (!valid || !vtksys::SystemTools::FileExists(valid))
+  {
+    std::printf("Strict comparison: no baseline image.\n");
+    return EXIT_FAILURE;
+  }
+  // Alternate baselines Name_1.png, Name_2.png, ... as VTK keeps them (e.g. for another Mesa
+  // version): the test passes when one of them matches strictly.
+  std::vector<std::string> baselines = { valid };
+  const std::string stem = std::string(valid).substr(0, std::string(valid).size() - 4);
+  for (int i = 1; i < 10; ++i)
+  {
+    const std::string alternate = stem + "_" + std::to_string(i) + ".png";
+    if (vtksys::SystemTools::FileExists(alternate))
+    {
+      baselines.push_back(alternate);
+    }
+  }
+
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(window);
+  grab->SetInputBufferTypeToRGB();
+  grab->ReadFrontBufferOff();
+  grab->Update();
+  vtkImageData* actual = grab->GetOutput();
+  for (const std::string& baseline : baselines)
+  {
+    if (StrictlyEqual(baseline, actual, limits))
+    {
+      return EXIT_SUCCESS;
+    }
+  }
+  std::printf("Strict comparison FAILED against all %zu baseline(s).\n", baselines.size());
+  return EXIT_FAILURE;
 }
 
 FloatImage RenderFloat(vtkRenderWindow* window, vtkRenderer* renderer, vtkRenderPass* pass)
