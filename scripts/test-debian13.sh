@@ -3,6 +3,7 @@
 # headless, in a Debian 13 root made with debootstrap. Run as root on a Debian machine:
 #
 #   bash scripts/test-debian13.sh            # make (or reuse) the root, build, test
+#   bash scripts/test-debian13.sh -R Corner  # the same, arguments go to ctest
 #   bash scripts/test-debian13.sh prepare    # only make the root and install its packages
 #
 # The root lives in ${VTKSSAO_DEBIAN13_ROOT:-/var/tmp/vtkssao-debian13}, a folder this script
@@ -14,7 +15,11 @@ set -euo pipefail
 
 ROOT="${VTKSSAO_DEBIAN13_ROOT:-/var/tmp/vtkssao-debian13}"
 SRC="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-STAGE="${1:-all}"
+STAGE="all"
+if [ "${1:-}" = "prepare" ]; then
+  STAGE="prepare"
+  shift
+fi
 
 if [ "$(id -u)" -ne 0 ]; then
   echo "error: run as root (debootstrap, mount and chroot need it)" >&2
@@ -91,6 +96,6 @@ fi
 
 echo "== build and test against VTK 9.3"
 status=0
-in_root bash /vtkssao/scripts/run-tests.sh || status=$?
+in_root bash /vtkssao/scripts/run-tests.sh "$@" || status=$?
 echo "== Debian 13 run finished after $(( $(date +%s) - start )) s with status $status"
 exit $status
