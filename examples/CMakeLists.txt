@@ -32,3 +32,17 @@ if (VTKSSAO_BUILD_EXAMPLES)
       VTK::InteractionStyle)
   vtk_module_autoinit(TARGETS SSAOBenchmark MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
 endif ()
+
+if (VTKSSAO_BUILD_EXAMPLES AND BUILD_TESTING)
+  # Smoke runs: the main job and the benchmark must keep working (no timing is asserted).
+  # Each must exit 0 and write its output.
+  set(out "${CMAKE_BINARY_DIR}/Testing/Temporary")
+  add_test(NAME vtkSSAOExample-SSAODefaultScene
+    COMMAND sh -c "rm -f \"$1\" && \"$0\" --size 320x180 --output \"$1\" && test -s \"$1\""
+            "$<TARGET_FILE:SSAODefaultScene>" "${out}/SSAODefaultScene.png")
+  add_test(NAME vtkSSAOExample-SSAOBenchmark
+    COMMAND sh -c "rm -f \"$1\" && \"$0\" --size 160x90 --frames 2 --warmup 1 --report \"$1\" && grep -q 'vtkSSAORenderPass defaults' \"$1\""
+            "$<TARGET_FILE:SSAOBenchmark>" "${out}/SSAOBenchmark.md")
+  set_tests_properties(vtkSSAOExample-SSAODefaultScene vtkSSAOExample-SSAOBenchmark
+    PROPERTIES FAIL_REGULAR_EXPRESSION "ERR\\|;(\n|^)ERROR: ")
+endif ()
