@@ -39,6 +39,8 @@ find_package(VTK 9.1 REQUIRED COMPONENTS ${vtk_components})
 find_package(glm REQUIRED)
 
 include(GNUInstallDirs)
+# Installed binaries and the Python module find libvtkSSAO relative to themselves.
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
@@ -82,6 +84,38 @@ if (VTKSSAO_WRAP_PYTHON)
     CMAKE_DESTINATION   "${CMAKE_INSTALL_LIBDIR}/cmake/vtkSSAO"
     INSTALL_HEADERS     OFF
     BUILD_STATIC        OFF)
+endif ()
+
+# CMake package: find_package(vtkSSAO) -> vtkSSAO::vtkSSAO
+include(CMakePackageConfigHelpers)
+set(VTKSSAO_CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/vtkSSAO")
+file(RELATIVE_PATH VTKSSAO_CONFIG_TO_PREFIX
+  "${CMAKE_INSTALL_PREFIX}/${VTKSSAO_CMAKE_DESTINATION}" "${CMAKE_INSTALL_PREFIX}")
+configure_file(cmake/vtkSSAOConfig.cmake.in
+  "${CMAKE_BINARY_DIR}/${VTKSSAO_CMAKE_DESTINATION}/vtkSSAOConfig.cmake" @ONLY)
+write_basic_package_version_file(
+  "${CMAKE_BINARY_DIR}/${VTKSSAO_CMAKE_DESTINATION}/vtkSSAOConfigVersion.cmake"
+  VERSION "${PROJECT_VERSION}" COMPATIBILITY SameMajorVersion)
+install(
+  FILES "${CMAKE_BINARY_DIR}/${VTKSSAO_CMAKE_DESTINATION}/vtkSSAOConfig.cmake"
+        "${CMAKE_BINARY_DIR}/${VTKSSAO_CMAKE_DESTINATION}/vtkSSAOConfigVersion.cmake"
+  DESTINATION "${VTKSSAO_CMAKE_DESTINATION}")
+
+if (VTKSSAO_WRAP_PYTHON)
+  # Command-line tools: the Python package's renderer and viewer, with its PYTHONPATH set.
+  file(RELATIVE_PATH VTKSSAO_BIN_TO_PYTHON
+    "${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_BINDIR}"
+    "${CMAKE_INSTALL_PREFIX}/${VTKSSAO_PYTHON_DESTINATION}")
+  foreach (tool IN ITEMS render view)
+    if (tool STREQUAL "render")
+      set(VTKSSAO_TOOL_MODULE "vtkssao.render")
+    else ()
+      set(VTKSSAO_TOOL_MODULE "vtkssao.viewer")
+    endif ()
+    configure_file(cmake/vtkssao-tool.in "${CMAKE_BINARY_DIR}/tools/vtkssao-${tool}" @ONLY)
+    install(PROGRAMS "${CMAKE_BINARY_DIR}/tools/vtkssao-${tool}"
+      DESTINATION "${CMAKE_INSTALL_BINDIR}")
+  endforeach ()
 endif ()
 
 if (VTKSSAO_BUILD_EXAMPLES OR BUILD_TESTING)

@@ -32,5 +32,9 @@ vtk_module_link(vtkSSAO::vtkSSAO
 if (VTKSSAO_WRAP_PYTHON)
   vtk_module_add_python_package(vtkSSAO::vtkSSAO
     PACKAGE "vtkssao"
-    FILES   "vtkssao/__init__.py")
+    FILES   "vtkssao/__init__.py"
+            "vtkssao/render.py"
+            "vtkssao/scenes.py"
+            "vtkssao/simple.py"
+            "vtkssao/viewer.py")
 endif ()

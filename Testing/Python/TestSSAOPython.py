@@ -15,6 +15,8 @@ from vtk.util.numpy_support import vtk_to_numpy
 
 import vtkssao
 
+import ssao_testing
+
 
 def build_scene(renderer):
     for center, radius, color in (((0.0, 0.0, 1.0), 1.0, (0.9, 0.3, 0.25)),
@@ -60,25 +62,6 @@ def grab(window):
     return vtk_to_numpy(image.GetPointData().GetScalars()).reshape(h, w, 3).astype(int), image
 
 
-def strictly_equal(baseline, shaded):
-    """At most 0.1 % of pixels may differ by more than 2 levels in a channel."""
-    reader = vtk.vtkPNGReader()
-    reader.SetFileName(baseline)
-    reader.Update()
-    ref = reader.GetOutput()
-    w, h, _ = ref.GetDimensions()
-    ncomp = ref.GetNumberOfScalarComponents()
-    expected = vtk_to_numpy(ref.GetPointData().GetScalars()).reshape(h, w, ncomp)[..., :3]
-    if expected.shape != shaded.shape:
-        print(f"{baseline}: size {shaded.shape} differs from the baseline's {expected.shape}")
-        return False
-    diff = np.abs(expected.astype(int) - shaded).max(axis=2)
-    fraction = float((diff > 2).mean())
-    print(f"strict comparison with {baseline}: {100 * fraction:.4f} % of pixels differ by more "
-          f"than 2 levels (allowed 0.1 %), largest difference {diff.max()}")
-    return fraction <= 0.001
-
-
 def main(baseline, output_dir):
     renderer = vtk.vtkRenderer()
     renderer.SetBackground(0.3, 0.35, 0.45)
@@ -115,14 +98,8 @@ def main(baseline, output_dir):
     writer.SetFileName(out)
     writer.SetInputData(image)
     writer.Write()
-    # alternate baselines Name_1.png, Name_2.png, ... (e.g. another Mesa version), as in VTK
-    stem = baseline[:-len(".png")]
-    candidates = [baseline] + [f"{stem}_{i}.png" for i in range(1, 10)
-                               if os.path.exists(f"{stem}_{i}.png")]
-    if not os.path.exists(baseline):
-        failures.append(f"no baseline {baseline}; this run's image is {out}")
-    elif not any(strictly_equal(candidate, shaded) for candidate in candidates):
-        failures.append("strict comparison with the baseline(s) failed; image " + out)
+    if not ssao_testing.matches_baseline(baseline, shaded):
+        failures.append(f"strict comparison with the baseline failed; this run's image is {out}")
     for failure in failures:
         print("FAILED:", failure)
     return 1 if failures else 0

@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# Installs the build tree into a fresh prefix and uses it as a user would: a separate CMake
+# project (examples/consumer) finds it with find_package(vtkSSAO), links vtkSSAO::vtkSSAO and
+# renders; VTK's Python imports vtkssao from the prefix with the documented PYTHONPATH; the
+# installed vtkssao-render tool renders the default scene.
+# usage: TestInstall.sh BUILD_DIR SOURCE_DIR WORK_DIR PYTHON_DESTINATION
+set -euo pipefail
+build="$1" src="$2" work="$3" pydest="$4"
+rm -rf "$work"
+mkdir -p "$work"
+prefix="$work/prefix"
+
+cmake --install "$build" --prefix "$prefix" > "$work/install.log"
+test -f "$prefix/include/vtkSSAO/vtkSSAORenderPass.h"
+test -f "$prefix/lib/cmake/vtkSSAO/vtkSSAOConfig.cmake" || \
+  test -n "$(find "$prefix" -name vtkSSAOConfig.cmake)"
+
+cmake -S "$src/examples/consumer" -B "$work/consumer" -G Ninja -DCMAKE_BUILD_TYPE=Release \
+  -DCMAKE_PREFIX_PATH="$prefix" > "$work/consumer-configure.log"
+cmake --build "$work/consumer" > "$work/consumer-build.log"
+"$work/consumer/ssao_consumer" "$work/consumer.png"
+test -s "$work/consumer.png"
+
+PYTHONPATH="$prefix/$pydest" /usr/bin/python3 -c \
+  "import vtkssao, vtkssao.simple; p = vtkssao.vtkSSAORenderPass(); print('import vtkssao from', vtkssao.__file__, 'kernel', p.GetKernelSize())" \
+  | tee "$work/python.log"
+grep -q "$prefix" "$work/python.log"
+
+"$prefix/bin/vtkssao-render" -o "$work/cli.png" --size 160x120
+test -s "$work/cli.png"
+echo "install test passed"

@@ -1,0 +1,58 @@
+"""Error cases of the command-line renderer: each must exit with status 2, say what is wrong
+on stderr and leave no output file behind.
+
+usage: TestSSAORenderErrors.py SAMPLES_DIR OUTPUT_DIR
+"""
+import os
+import sys
+
+import ssao_testing
+
+
+def main(samples, out_dir):
+    out = os.path.join(out_dir, "TestSSAORenderErrors.png")
+    s = lambda name: os.path.join(samples, name)  # noqa: E731
+    cases = [
+        ("missing file", [s("nope.stl")], "no such file"),
+        ("unknown format", [s("mesh.xyz")], "unknown file format '.xyz'"),
+        ("unreadable file", [s("garbage.vtp")], "cannot read"),
+        ("a folder", [samples], "not a readable file"),
+        ("empty mesh", [s("empty.vtk")], "empty mesh"),
+        ("size 0x0", ["--size", "0x0"], "outside"),
+        ("size not WxH", ["--size", "big"], "not WIDTHxHEIGHT"),
+        ("negative radius", ["--radius", "-1"], "positive"),
+        ("NaN radius", ["--radius", "nan"], "positive"),
+        ("kernel size 1000", ["--kernel-size", "1000"], "outside [1, 256]"),
+        ("intensity 11", ["--intensity", "11"], "outside [0.0, 10.0]"),
+        ("unknown colormap", ["--colormap", "nope"], "invalid choice"),
+        ("unknown method", ["--method", "nope"], "invalid choice"),
+        ("unknown array", [s("torus.vtp"), "--color-by", "nope"], "no point array 'nope'"),
+        ("bad background", ["--background", "2,0,0"], "R,G,B"),
+        ("radius and fraction", ["--radius", "1", "--radius-fraction", "0.1"], "not allowed"),
+        ("output folder missing", ["-o", os.path.join(out_dir, "no", "such", "x.png")],
+         "does not exist"),
+        ("output not PNG", ["-o", os.path.join(out_dir, "image.jpg")], "must end in .png"),
+    ]
+    failures = []
+    for name, args, message in cases:
+        if os.path.exists(out):
+            os.remove(out)
+        full = args if "-o" in args else [*args, "-o", out]
+        status, stdout, stderr = ssao_testing.run_tool("vtkssao.render", *full)
+        last = stderr.strip().splitlines()[-1] if stderr.strip() else ""
+        ok = status == 2 and message in stderr and not os.path.exists(out)
+        print(f"{'ok' if ok else 'FAILED'}: {name}: exit {status}, stderr: {last}")
+        if not ok:
+            failures.append(name)
+    # without a file, the default scene is used, and said so
+    status, stdout, stderr = ssao_testing.run_tool("vtkssao.render", "-o", out, "--size", "64x48")
+    if status != 0 or "no input file given" not in stdout or not os.path.exists(out):
+        failures.append("default scene is not announced")
+    print(f"default scene: exit {status}: {stdout.strip()}")
+    for failure in failures:
+        print("FAILED:", failure)
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(*sys.argv[1:3]))

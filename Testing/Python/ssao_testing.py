@@ -1,0 +1,56 @@
+"""Helpers shared by the Python tests: strict image comparison against baselines (with VTK-style
+alternates Name_1.png, ...), PNG reading, and running the package's command-line tools."""
+import os
+import subprocess
+import sys
+
+import numpy as np
+from vtkmodules.util.numpy_support import vtk_to_numpy
+from vtkmodules.vtkIOImage import vtkPNGReader
+
+# Strict limits, as in the C++ tests (Testing/Cxx/vtkSSAOTestUtilities.h): a pixel differs
+# when a channel is off by more than 2 of 255 levels; at most 0.1 % of pixels may differ.
+LEVEL_TOLERANCE = 2
+MAX_DIFFERING_FRACTION = 0.001
+
+
+def read_png(path):
+    """A PNG as an (height, width, 3) int array, rows top to bottom as VTK stores them."""
+    reader = vtkPNGReader()
+    reader.SetFileName(path)
+    reader.Update()
+    image = reader.GetOutput()
+    w, h, _ = image.GetDimensions()
+    n = image.GetNumberOfScalarComponents()
+    return vtk_to_numpy(image.GetPointData().GetScalars()).reshape(h, w, n)[..., :3].astype(int)
+
+
+def strictly_equal(baseline, rgb):
+    expected = read_png(baseline)
+    if expected.shape != rgb.shape:
+        print(f"{baseline}: size {rgb.shape} differs from the baseline's {expected.shape}")
+        return False
+    diff = np.abs(expected - rgb).max(axis=2)
+    fraction = float((diff > LEVEL_TOLERANCE).mean())
+    print(f"strict comparison with {baseline}: {100 * fraction:.4f} % of pixels differ by more "
+          f"than {LEVEL_TOLERANCE} levels (allowed {100 * MAX_DIFFERING_FRACTION} %), largest "
+          f"difference {diff.max()}")
+    return fraction <= MAX_DIFFERING_FRACTION
+
+
+def matches_baseline(baseline, rgb):
+    """True when `rgb` matches `baseline` or one of its alternates strictly."""
+    if not os.path.exists(baseline):
+        print(f"no baseline {baseline}")
+        return False
+    stem = baseline[:-len(".png")]
+    candidates = [baseline] + [f"{stem}_{i}.png" for i in range(1, 10)
+                               if os.path.exists(f"{stem}_{i}.png")]
+    return any(strictly_equal(candidate, rgb) for candidate in candidates)
+
+
+def run_tool(module, *args):
+    """Runs `python3 -m module args` with this interpreter; returns (status, stdout, stderr)."""
+    done = subprocess.run([sys.executable, "-m", module, *args], capture_output=True, text=True,
+                          stdin=subprocess.DEVNULL, timeout=300)
+    return done.returncode, done.stdout, done.stderr

@@ -1,0 +1,338 @@
+"""A few functions for the common case, in the style of ParaView's ``simple`` module.
+
+    from vtkssao import simple
+    simple.load("part.stl")
+    simple.show(color=(0.8, 0.8, 0.9))
+    simple.ambient_occlusion(intensity=1.5)
+    simple.camera(azimuth=30, elevation=20)
+    simple.screenshot("part.png", size=(1280, 720))
+
+There is one active view (renderer, render window, vtkSSAORenderPass), made on first use;
+``get_view()`` returns it for everything the functions do not cover, e.g.
+``get_view().ssao.SetKernelSize(32)``. ``reset_session()`` starts over.
+"""
+import os
+import tempfile
+
+import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  (OpenGL factory overrides)
+import vtkmodules.vtkInteractionStyle  # noqa: F401
+import vtkmodules.vtkRenderingFreeType  # noqa: F401
+from vtkmodules.vtkCommonCore import vtkLookupTable
+from vtkmodules.vtkCommonDataModel import vtkDataSet, vtkMolecule, vtkPolyData
+from vtkmodules.vtkFiltersCore import vtkPolyDataNormals
+from vtkmodules.vtkFiltersGeometry import vtkDataSetSurfaceFilter
+from vtkmodules.vtkIOImage import vtkPNGWriter
+from vtkmodules.vtkRenderingCore import (vtkActor, vtkColorTransferFunction, vtkPolyDataMapper,
+                                         vtkRenderWindow, vtkRenderer, vtkWindowToImageFilter)
+
+from .vtkSSAO import vtkSSAORenderPass
+
+# Ambient-occlusion estimators the pass offers (SetOutputMode aside).
+METHODS = ("hemisphere",)
+
+# Control points (position in [0, 1], r, g, b) of the colour maps offered by name.
+COLORMAPS = {
+    "viridis": ((0.0, 0.267, 0.005, 0.329), (0.25, 0.229, 0.322, 0.546),
+                (0.5, 0.128, 0.567, 0.551), (0.75, 0.369, 0.789, 0.383),
+                (1.0, 0.993, 0.906, 0.144)),
+    "coolwarm": ((0.0, 0.230, 0.299, 0.754), (0.5, 0.865, 0.865, 0.865),
+                 (1.0, 0.706, 0.016, 0.150)),
+    "gray": ((0.0, 0.0, 0.0, 0.0), (1.0, 1.0, 1.0, 1.0)),
+    "rainbow": ((0.0, 0.0, 0.0, 1.0), (0.25, 0.0, 1.0, 1.0), (0.5, 0.0, 1.0, 0.0),
+                (0.75, 1.0, 1.0, 0.0), (1.0, 1.0, 0.0, 0.0)),
+}
+
+# File endings read by load(), with the VTK reader used for each.
+FORMATS = {
+    ".ply": "vtkPLYReader (vtkmodules.vtkIOPLY)",
+    ".stl": "vtkSTLReader (vtkmodules.vtkIOGeometry)",
+    ".obj": "vtkOBJReader (vtkmodules.vtkIOGeometry)",
+    ".vtp": "vtkXMLPolyDataReader (vtkmodules.vtkIOXML)",
+    ".vtu": "vtkXMLUnstructuredGridReader (vtkmodules.vtkIOXML)",
+    ".vtk": "vtkGenericDataObjectReader (vtkmodules.vtkIOLegacy)",
+    ".pdb": "vtkPDBReader (vtkmodules.vtkIOChemistry), shown with vtkMoleculeMapper",
+}
+
+
+class View:
+    """The active view: renderer, offscreen-capable window and the AO pass."""
+
+    def __init__(self):
+        self.renderer = vtkRenderer()
+        self.renderer.SetBackground(0.32, 0.34, 0.43)
+        self.window = vtkRenderWindow()
+        self.window.AddRenderer(self.renderer)
+        self.window.SetSize(800, 600)
+        # The AO pass renders into its own single-sample G-buffer: without multisampling the
+        # images with and without AO differ only by the AO.
+        self.window.SetMultiSamples(0)
+        self.ssao = vtkSSAORenderPass()
+        self.renderer.SetPass(self.ssao)
+        self.data = None
+        self.actors = []
+
+
+_view = None
+
+
+def get_view():
+    """The active View, made on first use."""
+    global _view
+    if _view is None:
+        _view = View()
+    return _view
+
+
+def reset_session():
+    """Forget the active view; the next call makes a new one."""
+    global _view
+    if _view is not None:
+        _view.window.Finalize()
+    _view = None
+
+
+def _reader_for(path):
+    ext = os.path.splitext(path)[1].lower()
+    if ext == ".ply":
+        from vtkmodules.vtkIOPLY import vtkPLYReader
+        return vtkPLYReader(), 0
+    if ext == ".stl":
+        from vtkmodules.vtkIOGeometry import vtkSTLReader
+        return vtkSTLReader(), 0
+    if ext == ".obj":
+        from vtkmodules.vtkIOGeometry import vtkOBJReader
+        return vtkOBJReader(), 0
+    if ext == ".vtp":
+        from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
+        return vtkXMLPolyDataReader(), 0
+    if ext == ".vtu":
+        from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader
+        return vtkXMLUnstructuredGridReader(), 0
+    if ext == ".vtk":
+        from vtkmodules.vtkIOLegacy import vtkGenericDataObjectReader
+        return vtkGenericDataObjectReader(), 0
+    if ext == ".pdb":
+        import vtkmodules.vtkDomainsChemistryOpenGL2  # noqa: F401
+        from vtkmodules.vtkIOChemistry import vtkPDBReader
+        return vtkPDBReader(), 1  # output 1 is the vtkMolecule
+    raise ValueError(f"unknown file format '{ext or path}': supported are "
+                     + ", ".join(sorted(FORMATS)))
+
+
+class _ErrorCatcher:
+    """Collects the error messages a VTK reader reports instead of printing them."""
+
+    def __init__(self, obj):
+        self.messages = []
+        self._obj = obj
+        self._tag = obj.AddObserver("ErrorEvent", self)
+
+    CallDataType = "string0"  # VTK passes the error message as a string
+
+    def __call__(self, caller, event, data=None):
+        self.messages.append(str(data) if data else "unknown error")
+
+    def remove(self):
+        self._obj.RemoveObserver(self._tag)
+
+
+def load(path):
+    """Reads a mesh (PLY, STL, OBJ, VTP, VTU, legacy VTK) or a PDB molecule and makes it the
+    active data. Raises FileNotFoundError, ValueError (unknown format, unreadable or empty)."""
+    if not os.path.exists(path):
+        raise FileNotFoundError(f"cannot read '{path}': no such file")
+    if not os.path.isfile(path) or not os.access(path, os.R_OK):
+        raise ValueError(f"cannot read '{path}': not a readable file")
+    reader, port = _reader_for(path)
+    reader.SetFileName(path)
+    catcher = _ErrorCatcher(reader)
+    executive = reader.GetExecutive()
+    catcher_exec = _ErrorCatcher(executive)
+    reader.Update()
+    catcher.remove()
+    catcher_exec.remove()
+    data = reader.GetOutputDataObject(port)
+    if catcher.messages or catcher_exec.messages:
+        raise ValueError(f"cannot read '{path}': " + (catcher.messages + catcher_exec.messages)[0]
+                         .strip().splitlines()[-1])
+    if isinstance(data, vtkMolecule):
+        if data.GetNumberOfAtoms() == 0:
+            raise ValueError(f"'{path}' contains no atoms")
+    elif not isinstance(data, vtkDataSet) or data.GetNumberOfPoints() == 0 \
+            or data.GetNumberOfCells() == 0:
+        raise ValueError(f"'{path}' contains an empty mesh (no points or no cells)")
+    view = get_view()
+    view.data = data
+    return data
+
+
+def set_active(data):
+    """Makes an in-memory vtkPolyData, vtkDataSet or vtkMolecule the active data."""
+    get_view().data = data
+    return data
+
+
+def make_lookup_table(name, scalar_range):
+    """A 256-entry vtkLookupTable for one of COLORMAPS."""
+    if name not in COLORMAPS:
+        raise ValueError(f"unknown colormap '{name}': choose from " + ", ".join(sorted(COLORMAPS)))
+    ctf = vtkColorTransferFunction()
+    for x, r, g, b in COLORMAPS[name]:
+        ctf.AddRGBPoint(x, r, g, b)
+    lut = vtkLookupTable()
+    lut.SetNumberOfTableValues(256)
+    for i in range(256):
+        r, g, b = ctf.GetColor(i / 255.0)
+        lut.SetTableValue(i, r, g, b, 1.0)
+    lut.SetTableRange(*scalar_range)
+    lut.Build()
+    return lut
+
+
+def show(data=None, color=(0.85, 0.85, 0.85), color_by=None, colormap="viridis", opacity=1.0):
+    """Shows `data` (default: the active data) and returns its actor. `color_by` names a point
+    array to colour by through `colormap`."""
+    view = get_view()
+    data = view.data if data is None else data
+    if data is None:
+        raise ValueError("nothing to show: load() a file or pass data")
+    if isinstance(data, vtkMolecule):
+        import vtkmodules.vtkDomainsChemistryOpenGL2  # noqa: F401
+        from vtkmodules.vtkDomainsChemistry import vtkMoleculeMapper
+        mapper = vtkMoleculeMapper()
+        mapper.SetInputData(data)
+        mapper.UseBallAndStickSettings()
+    else:
+        if not isinstance(data, vtkPolyData):
+            surface = vtkDataSetSurfaceFilter()
+            surface.SetInputData(data)
+            surface.Update()
+            data = surface.GetOutput()
+        if data.GetPointData().GetNormals() is None and data.GetNumberOfPolys() > 0:
+            normals = vtkPolyDataNormals()
+            normals.SetInputData(data)
+            normals.SplittingOff()
+            normals.Update()
+            data = normals.GetOutput()
+        mapper = vtkPolyDataMapper()
+        mapper.SetInputData(data)
+        if color_by is not None:
+            array = data.GetPointData().GetArray(color_by)
+            if array is None:
+                names = [data.GetPointData().GetArrayName(i)
+                         for i in range(data.GetPointData().GetNumberOfArrays())]
+                raise ValueError(f"no point array '{color_by}': the mesh has "
+                                 + (", ".join(n for n in names if n) or "none"))
+            mapper.SetScalarModeToUsePointFieldData()
+            mapper.SelectColorArray(color_by)
+            mapper.SetLookupTable(make_lookup_table(colormap, array.GetRange(-1)))
+            mapper.SetScalarRange(array.GetRange(-1))
+            mapper.SetColorModeToMapScalars()
+            mapper.ScalarVisibilityOn()
+        else:
+            mapper.ScalarVisibilityOff()
+    actor = vtkActor()
+    actor.SetMapper(mapper)
+    actor.GetProperty().SetColor(*color)
+    actor.GetProperty().SetOpacity(opacity)
+    view.renderer.AddActor(actor)
+    view.actors.append(actor)
+    view.renderer.ResetCamera()
+    return actor
+
+
+def ambient_occlusion(enabled=True, radius=None, radius_fraction=None, kernel_size=None,
+                      bias=None, intensity=None, blur=None, ao_only=None, method="hemisphere"):
+    """Turns ambient occlusion on or off and sets its parameters (None: leave as is). `radius`
+    in world units turns the automatic radius off; `radius_fraction` (of the scene's bounding
+    diagonal) turns it on. Returns the vtkSSAORenderPass."""
+    if method not in METHODS:
+        raise ValueError(f"unknown AO method '{method}': choose from " + ", ".join(METHODS))
+    view = get_view()
+    ssao = view.ssao
+    view.renderer.SetPass(ssao if enabled else None)
+    if radius is not None:
+        ssao.SetRadius(radius)
+    if radius_fraction is not None:
+        ssao.SetRadiusFraction(radius_fraction)
+        ssao.AutomaticRadiusOn()
+    if kernel_size is not None:
+        ssao.SetKernelSize(kernel_size)
+    if bias is not None:
+        ssao.SetBias(bias)
+    if intensity is not None:
+        ssao.SetIntensity(intensity)
+    if blur is not None:
+        ssao.SetBlur(bool(blur))
+    if ao_only is not None:
+        ssao.SetOutputMode(vtkSSAORenderPass.AmbientOcclusion if ao_only
+                           else vtkSSAORenderPass.Composite)
+    return ssao
+
+
+def camera(azimuth=0.0, elevation=0.0, zoom=1.0, parallel=False, reset=True):
+    """Resets the camera to the data (unless reset=False), then turns it by azimuth and
+    elevation (degrees) and zooms. Returns the vtkCamera."""
+    view = get_view()
+    cam = view.renderer.GetActiveCamera()
+    cam.SetParallelProjection(bool(parallel))
+    if reset:
+        view.renderer.ResetCamera()
+    cam.Azimuth(azimuth)
+    cam.Elevation(elevation)
+    cam.OrthogonalizeViewUp()
+    cam.Zoom(zoom)
+    view.renderer.ResetCameraClippingRange()
+    return cam
+
+
+def background(color):
+    """Sets the background colour (r, g, b in [0, 1])."""
+    get_view().renderer.SetBackground(*color)
+
+
+def render(size=None):
+    """Renders the active view (offscreen) at `size` = (width, height)."""
+    view = get_view()
+    if size is not None:
+        view.window.SetSize(int(size[0]), int(size[1]))
+    view.window.SetOffScreenRendering(1)
+    view.window.Render()
+    return view.window
+
+
+def capture(size=None):
+    """Renders and returns the image as a vtkImageData."""
+    window = render(size)
+    grab = vtkWindowToImageFilter()
+    grab.SetInput(window)
+    grab.SetInputBufferTypeToRGB()
+    grab.ReadFrontBufferOff()
+    grab.Update()
+    image = grab.GetOutput()
+    return image
+
+
+def write_png(image, path):
+    """Writes a vtkImageData to PNG atomically: a temporary file in the same folder, renamed
+    once complete, so a failure never leaves a half-written image."""
+    folder = os.path.dirname(os.path.abspath(path))
+    fd, tmp = tempfile.mkstemp(suffix=".png", dir=folder)
+    os.close(fd)
+    try:
+        writer = vtkPNGWriter()
+        writer.SetFileName(tmp)
+        writer.SetInputData(image)
+        writer.Write()
+        if writer.GetErrorCode() != 0 or os.path.getsize(tmp) == 0:
+            raise OSError(f"cannot write '{path}'")
+        os.replace(tmp, path)
+    finally:
+        if os.path.exists(tmp):
+            os.remove(tmp)
+    return path
+
+
+def screenshot(path, size=None):
+    """Renders the active view and writes it to a PNG file."""
+    return write_png(capture(size), path)
