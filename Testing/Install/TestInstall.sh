@@ -3,9 +3,10 @@
 # project (examples/consumer) finds it with find_package(vtkSSAO), links vtkSSAO::vtkSSAO and
 # renders; VTK's Python imports vtkssao from the prefix with the documented PYTHONPATH; the
 # installed vtkssao-render tool renders the default scene.
-# usage: TestInstall.sh BUILD_DIR SOURCE_DIR WORK_DIR PYTHON_DESTINATION
+# The consumer's image is compared strictly with its baseline.
+# usage: TestInstall.sh BUILD_DIR SOURCE_DIR WORK_DIR PYTHON_DESTINATION CONSUMER_BASELINE
 set -euo pipefail
-build="$1" src="$2" work="$3" pydest="$4"
+build="$1" src="$2" work="$3" pydest="$4" baseline="$5"
 rm -rf "$work"
 mkdir -p "$work"
 prefix="$work/prefix"
@@ -20,6 +21,12 @@ cmake -S "$src/examples/consumer" -B "$work/consumer" -G Ninja -DCMAKE_BUILD_TYP
 cmake --build "$work/consumer" > "$work/consumer-build.log"
 "$work/consumer/ssao_consumer" "$work/consumer.png"
 test -s "$work/consumer.png"
+cp "$work/consumer.png" "$build/Testing/Temporary/TestSSAOInstall-consumer.png"
+/usr/bin/python3 -c "
+import sys
+sys.path.insert(0, '$src/Testing/Python')
+import ssao_testing
+sys.exit(0 if ssao_testing.matches_baseline('$baseline', ssao_testing.read_png('$work/consumer.png')) else 1)"
 
 PYTHONPATH="$prefix/$pydest" /usr/bin/python3 -c \
   "import vtkssao, vtkssao.simple; p = vtkssao.vtkSSAORenderPass(); print('import vtkssao from', vtkssao.__file__, 'kernel', p.GetKernelSize())" \

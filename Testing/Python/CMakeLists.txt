@@ -27,7 +27,7 @@ vtkssao_python_test(TestSSAOPython "${baselines}/TestSSAOPython.png" "${out}")
 vtkssao_python_test(TestSSAORender "${samples}" "${baselines}" "${out}")
 vtkssao_python_test(TestSSAORenderErrors "${samples}" "${out}")
 vtkssao_python_test(TestSSAOExamples "${CMAKE_SOURCE_DIR}/examples/Python" "${samples}"
-  "${baselines}" "${out}")
+  "${baselines}" "${out}" "$<TARGET_FILE:SSAODefaultScene>")
 set_tests_properties(vtkSSAOPython-TestSSAORender vtkSSAOPython-TestSSAORenderErrors
   vtkSSAOPython-TestSSAOExamples PROPERTIES FIXTURES_REQUIRED samples)
 # the error test expects VTK's reader errors for the broken files: do not fail on them
@@ -37,6 +37,6 @@ set_property(TEST vtkSSAOPython-TestSSAORenderErrors PROPERTY FAIL_REGULAR_EXPRE
 add_test(NAME vtkSSAOInstall-FindPackageConsumer
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/../Install/TestInstall.sh" "${CMAKE_BINARY_DIR}"
           "${CMAKE_SOURCE_DIR}" "${CMAKE_BINARY_DIR}/Testing/Install"
-          "${VTKSSAO_PYTHON_DESTINATION}")
+          "${VTKSSAO_PYTHON_DESTINATION}" "${baselines}/TestSSAOInstall-consumer.png")
 set_tests_properties(vtkSSAOInstall-FindPackageConsumer PROPERTIES
   FAIL_REGULAR_EXPRESSION "${vtk_fail_regex}")

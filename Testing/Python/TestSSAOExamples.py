@@ -1,7 +1,7 @@
-"""Runs the Python examples (examples/Python) and the interactive viewer in scripted mode, and
-compares what they write with baselines strictly.
+"""Runs the Python examples (examples/Python), the interactive viewer in scripted mode and the
+C++ default-scene example, and compares what they write with baselines strictly.
 
-usage: TestSSAOExamples.py EXAMPLES_DIR SAMPLES_DIR BASELINE_DIR OUTPUT_DIR
+usage: TestSSAOExamples.py EXAMPLES_DIR SAMPLES_DIR BASELINE_DIR OUTPUT_DIR SSAODefaultScene
 """
 import os
 import subprocess
@@ -10,7 +10,7 @@ import sys
 import ssao_testing
 
 
-def main(examples, samples, baselines, out_dir):
+def main(examples, samples, baselines, out_dir, default_scene_exe):
     failures = []
     runs = {
         "simple_render": [sys.executable, os.path.join(examples, "simple_render.py"),
@@ -19,6 +19,7 @@ def main(examples, samples, baselines, out_dir):
         # the viewer with keys pressed: AO only, radius x 1.25 twice, blur off, intensity +0.25
         "viewer": [sys.executable, "-m", "vtkssao.viewer", "--keys", "o + + b i",
                    "--screenshot"],
+        "SSAODefaultScene": [default_scene_exe, "--size", "480x270", "--output"],
     }
     for name, command in runs.items():
         out = os.path.join(out_dir, f"TestSSAOExamples-{name}.png")
@@ -43,4 +44,4 @@ def main(examples, samples, baselines, out_dir):
 
 
 if __name__ == "__main__":
-    sys.exit(main(*sys.argv[1:5]))
+    sys.exit(main(*sys.argv[1:6]))
