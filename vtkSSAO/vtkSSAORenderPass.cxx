@@ -546,10 +546,17 @@ void vtkSSAORenderPass::RenderGBuffer(const vtkRenderState* s, int w, int h)
 
   ostate->PushFramebufferBindings();
   in.GBufferFBO->Bind();
-  in.GBufferFBO->ActivateDrawBuffers(2);
   ostate->vtkglViewport(0, 0, w, h);
   ostate->vtkglScissor(0, 0, w, h);
   ostate->vtkglEnable(GL_SCISSOR_TEST);
+  // The normal target starts as "no normal". Then only colour (and depth) stay active for
+  // the delegate: its clear and its background quads (gradient, texture) do not write a
+  // normal, and a shader that does not write an active target leaves it undefined. The
+  // polydata mappers turn the normal target on for their own draws (SetShaderParameters).
+  in.GBufferFBO->ActivateDrawBuffers(2);
+  const float noNormal[4] = { 4.f, 4.f, 0.f, 0.f }; // ssaoNoNormal in vtkSSAOCommon.glsl
+  glClearBufferfv(GL_COLOR, 1, noNormal);
+  in.GBufferFBO->ActivateDrawBuffers(1);
 
   vtkRenderStepsPass* steps = vtkRenderStepsPass::SafeDownCast(this->DelegatePass);
   vtkCameraPass* cameraPass = steps ? steps->GetCameraPass() : nullptr;
@@ -598,6 +605,11 @@ void vtkSSAORenderPass::RenderGBuffer(const vtkRenderState* s, int w, int h)
   }
   in.RenderingGBuffer = false;
   this->PostRender(&gbufferState);
+  // blending of draw buffer 1 back in line with the state VTK tracks for GL_BLEND
+  if (ostate->GetEnumState(GL_BLEND))
+  {
+    glEnablei(GL_BLEND, 1);
+  }
 
   ostate->PopFramebufferBindings();
 }
@@ -841,8 +853,15 @@ bool vtkSSAORenderPass::SetShaderParameters(
   if (this->Internals->RenderingGBuffer && this->Internals->GBufferFBO)
   {
     // polydata mappers write the normal target; other mappers only colour
-    this->Internals->GBufferFBO->ActivateDrawBuffers(
-      vtkOpenGLPolyDataMapper::SafeDownCast(mapper) ? 2 : 1);
+    const bool normals = vtkOpenGLPolyDataMapper::SafeDownCast(mapper) != nullptr;
+    this->Internals->GBufferFBO->ActivateDrawBuffers(normals ? 2 : 1);
+    if (normals)
+    {
+      // Normals are written, never blended: with VTK's usual blending on, the normal target
+      // would be mixed with what lies under it (dst * (1 - alpha) is NaN when that is not a
+      // number, e.g. where a background quad left the target undefined).
+      glDisablei(GL_BLEND, 1);
+    }
   }
   return true;
 }
