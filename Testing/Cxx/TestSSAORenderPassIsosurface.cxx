@@ -5,7 +5,6 @@
 #include "vtkSSAOTestUtilities.h"
 
 #include "vtkNew.h"
-#include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 
 int TestSSAORenderPassIsosurface(int argc, char* argv[])
@@ -16,11 +15,5 @@ int TestSSAORenderPassIsosurface(int argc, char* argv[])
   renderer->GradientBackgroundOn();
   SSAOScenes::AddGyroidScene(renderer);
   vtkNew<vtkSSAORenderPass> ssao;
-  renderer->SetPass(ssao);
-
-  vtkNew<vtkRenderWindow> window;
-  window->SetSize(400, 300);
-  window->AddRenderer(renderer);
-  window->Render();
-  return SSAOTest::CompareWithBaseline(argc, argv, window);
+  return SSAOTest::RenderAndCompare(argc, argv, renderer, ssao);
 }

@@ -5,7 +5,6 @@
 
 #include "vtkCamera.h"
 #include "vtkNew.h"
-#include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 
 int TestSSAORenderPassParallel(int argc, char* argv[])
@@ -17,11 +16,5 @@ int TestSSAORenderPassParallel(int argc, char* argv[])
   renderer->ResetCamera();
   renderer->GetActiveCamera()->Zoom(1.3);
   vtkNew<vtkSSAORenderPass> ssao;
-  renderer->SetPass(ssao);
-
-  vtkNew<vtkRenderWindow> window;
-  window->SetSize(400, 300);
-  window->AddRenderer(renderer);
-  window->Render();
-  return SSAOTest::CompareWithBaseline(argc, argv, window);
+  return SSAOTest::RenderAndCompare(argc, argv, renderer, ssao);
 }

@@ -5,7 +5,6 @@
 #include "vtkSSAOTestUtilities.h"
 
 #include "vtkNew.h"
-#include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 
 int TestSSAORenderPassSpheres(int argc, char* argv[])
@@ -14,11 +13,5 @@ int TestSSAORenderPassSpheres(int argc, char* argv[])
   renderer->SetBackground(0.3, 0.35, 0.45);
   SSAOScenes::AddSpheresOnPlane(renderer);
   vtkNew<vtkSSAORenderPass> ssao;
-  renderer->SetPass(ssao);
-
-  vtkNew<vtkRenderWindow> window;
-  window->SetSize(400, 300);
-  window->AddRenderer(renderer);
-  window->Render();
-  return SSAOTest::CompareWithBaseline(argc, argv, window);
+  return SSAOTest::RenderAndCompare(argc, argv, renderer, ssao);
 }

@@ -126,6 +126,17 @@ int CompareWithBaseline(int argc, char* argv[], vtkRenderWindow* window, const S
   return EXIT_FAILURE;
 }
 
+int RenderAndCompare(
+  int argc, char* argv[], vtkRenderer* renderer, vtkRenderPass* pass, int width, int height)
+{
+  renderer->SetPass(pass);
+  vtkNew<vtkRenderWindow> window;
+  window->SetSize(width, height);
+  window->AddRenderer(renderer);
+  window->Render();
+  return CompareWithBaseline(argc, argv, window);
+}
+
 FloatImage RenderFloat(vtkRenderWindow* window, vtkRenderer* renderer, vtkRenderPass* pass)
 {
   vtkSmartPointer<vtkRenderPass> previous = renderer->GetPass();

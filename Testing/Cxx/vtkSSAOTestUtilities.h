@@ -28,6 +28,11 @@ struct StrictLimits
 int CompareWithBaseline(
   int argc, char* argv[], vtkRenderWindow* window, const StrictLimits& limits = StrictLimits());
 
+/// Renders `renderer` with `pass` in a new window of the given size and compares it with the
+/// test's baseline (CompareWithBaseline). Returns EXIT_SUCCESS or EXIT_FAILURE.
+int RenderAndCompare(int argc, char* argv[], vtkRenderer* renderer, vtkRenderPass* pass,
+  int width = 400, int height = 300);
+
 /// Output of one frame read back as floats (RGBA, rows bottom to top).
 struct FloatImage
 {
