@@ -120,4 +120,5 @@ endif ()
 
 if (VTKSSAO_BUILD_EXAMPLES OR BUILD_TESTING)
   add_subdirectory(examples)
+  add_subdirectory(reference)
 endif ()

@@ -5,12 +5,12 @@ set -euo pipefail
 VTKSSAO_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 VTKSSAO_BUILD="${VTKSSAO_BUILD:-${VTKSSAO_ROOT}/build}"
 
-# Debian 12 packages: compiler and build tools, VTK 9.1 (C++, Python), GLM, headless X with
-# Mesa's llvmpipe, numpy for the Python test.
+# Debian 12 packages: compiler and build tools, VTK 9.1 (C++, Python), GLM, Embree (the
+# ray-traced AO reference), headless X with Mesa's llvmpipe, numpy for the Python tests.
 VTKSSAO_PACKAGES=(
   cmake g++ ninja-build
   libvtk9-dev vtk9 python3-vtk9 libpython3-dev python3-numpy
-  libglm-dev
+  libglm-dev libembree-dev
   xvfb xauth libgl1-mesa-dri
 )
 

@@ -1,0 +1,71 @@
+// Ray-traced ambient-occlusion reference for the vtkSSAO benchmarks and accuracy tests.
+//
+// Definition (the quantity screen-space AO estimates):
+//   AO(p) = 1/pi * integral over the hemisphere around the normal n of V_R(p, w) cos(theta) dw,
+// where V_R(p, w) = 1 when no surface lies within distance R of p along w (binary, no falloff),
+// and every triangle occludes, front or back face. Estimated with cosine-weighted rays
+// (probability density cos(theta)/pi, so AO is the fraction of unoccluded rays) from a
+// progressive low-discrepancy sequence (Roberts' R2) with a per-pixel Cranley-Patterson
+// rotation, until the standard error of the estimate (the standard deviation of its Beta
+// posterior) is below a target. Ray casting with
+// Embree 3. Built outside the vtkSSAO module: the pass does not depend on it.
+#ifndef SSAOReference_h
+#define SSAOReference_h
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+class vtkRenderer;
+
+namespace SSAOReference
+{
+struct Options
+{
+  double Radius = 1.0;             ///< R, world units (use the pass's effective radius)
+  double TargetStdError = 0.005;   ///< stop sampling a pixel below this standard error
+  int MinSamples = 64;             ///< at least this many rays per pixel
+  int MaxSamples = 1 << 16;        ///< at most this many rays per pixel
+  int Threads = 0;                 ///< 0: one per hardware thread
+};
+
+/// AO image, rows bottom to top like VTK images.
+struct Image
+{
+  int Width = 0;
+  int Height = 0;
+  std::vector<float> AO;             ///< AO where Covered, 1 elsewhere
+  std::vector<float> StdError;       ///< standard error of each covered pixel's estimate
+  std::vector<std::uint8_t> Covered; ///< 1 where the primary ray hits a surface
+  std::int64_t Rays = 0;             ///< AO rays cast in all
+};
+
+/// The renderer's visible opaque actors (vtkPolyData inputs, with their transforms), traced
+/// with the renderer's active camera (perspective or parallel).
+class Tracer
+{
+public:
+  explicit Tracer(vtkRenderer* renderer);
+  ~Tracer();
+  Tracer(const Tracer&) = delete;
+  Tracer& operator=(const Tracer&) = delete;
+
+  /// Number of triangles taken from the scene.
+  std::size_t GetNumberOfTriangles() const;
+
+  /// AO at every pixel centre of a width x height view through the renderer's camera.
+  Image Render(int width, int height, const Options& options) const;
+
+  /// AO at world point p with unit normal n; `stdError` receives the estimate's standard
+  /// error, `samples` the number of rays cast. `seed` picks the sequence's rotation.
+  double AmbientOcclusion(const double p[3], const double n[3], const Options& options,
+    double* stdError = nullptr, int* samples = nullptr, std::uint32_t seed = 0) const;
+
+private:
+  struct Internals;
+  std::unique_ptr<Internals> Impl;
+  vtkRenderer* Renderer;
+};
+}
+
+#endif
