@@ -12,7 +12,7 @@
 #include "vtkRenderer.h"
 #include "vtkTriangleFilter.h"
 
-#include <embree3/rtcore.h>
+#include "SSAOEmbree.h"
 #include <glm/glm.hpp>
 
 #include <algorithm>
@@ -190,8 +190,7 @@ double Tracer::AmbientOcclusion(const double pw[3], const double nw[3], const Op
   const std::uint32_t h = Hash(seed);
   const double s1 = (h & 0xffff) / 65536.0;
   const double s2 = (h >> 16) / 65536.0;
-  RTCIntersectContext context;
-  rtcInitIntersectContext(&context);
+  EmbreeQuery query;
   int open = 0;
   int count = 0;
   double se = 0.0;
@@ -222,7 +221,7 @@ double Tracer::AmbientOcclusion(const double pw[3], const double nw[3], const Op
       ray.id = 0;
       ray.flags = 0;
       ray.time = 0.0f;
-      rtcOccluded1(this->Impl->Scene, &context, &ray);
+      query.Occluded(this->Impl->Scene, &ray);
       open += ray.tfar >= 0.0f ? 1 : 0; // rtcOccluded1 sets tfar to -inf on a hit
     }
     // Standard deviation of the Beta(open + 1, closed + 1) posterior: unlike the plain
@@ -277,8 +276,7 @@ Image Tracer::Render(int width, int height, const Options& options) const
   std::atomic<int> nextRow(0);
   std::atomic<std::int64_t> rays(0);
   auto work = [&]() {
-    RTCIntersectContext context;
-    rtcInitIntersectContext(&context);
+    EmbreeQuery query;
     for (int y = nextRow++; y < height; y = nextRow++)
     {
       std::int64_t rowRays = 0;
@@ -306,7 +304,7 @@ Image Tracer::Render(int width, int height, const Options& options) const
         rh.ray.time = 0.0f;
         rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
         rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-        rtcIntersect1(this->Impl->Scene, &context, &rh);
+        query.Intersect(this->Impl->Scene, &rh);
         if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID)
         {
           continue;

@@ -8,7 +8,7 @@
 // progressive low-discrepancy sequence (Roberts' R2) with a per-pixel Cranley-Patterson
 // rotation, until the standard error of the estimate (the standard deviation of its Beta
 // posterior) is below a target. Ray casting with
-// Embree 3. Built outside the vtkSSAO module: the pass does not depend on it.
+// Embree (3 or 4, see SSAOEmbree.h). Built outside the vtkSSAO module: the pass does not depend on it.
 #ifndef SSAOReference_h
 #define SSAOReference_h
 
