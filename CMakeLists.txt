@@ -21,6 +21,7 @@ set(vtk_components
   CommonDataModel
   CommonMath
   FiltersCore
+  FiltersGeneral
   FiltersSources
   IOImage
   ImagingCore

@@ -7,7 +7,9 @@ target_link_libraries(vtkSSAOScenes
     VTK::CommonCore
     VTK::CommonDataModel
     VTK::FiltersCore
+    VTK::FiltersGeneral
     VTK::FiltersSources
+    VTK::ImagingHybrid
     VTK::RenderingCore)
 
 if (VTKSSAO_BUILD_EXAMPLES)

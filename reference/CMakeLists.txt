@@ -31,3 +31,27 @@ if (BUILD_TESTING)
   target_link_libraries(TestSSAOReference PRIVATE vtkSSAOReference vtkSSAOScenes)
   add_test(NAME vtkSSAOReference-TestSSAOReference COMMAND TestSSAOReference)
 endif ()
+
+if (VTKSSAO_BUILD_EXAMPLES)
+  # Speed against error, against this reference (examples/Cxx/SSAOAccuracyBenchmark.cxx).
+  add_executable(SSAOAccuracyBenchmark "${CMAKE_SOURCE_DIR}/examples/Cxx/SSAOAccuracyBenchmark.cxx")
+  target_link_libraries(SSAOAccuracyBenchmark
+    PRIVATE
+      vtkSSAO::vtkSSAO
+      vtkSSAOReference
+      vtkSSAOScenes
+      VTK::FiltersCore
+      VTK::IOImage
+      VTK::InteractionStyle
+      VTK::RenderingOpenGL2)
+  vtk_module_autoinit(TARGETS SSAOAccuracyBenchmark
+    MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
+  if (BUILD_TESTING)
+    # smoke run on one small scene (no timing or accuracy is asserted here)
+    add_test(NAME vtkSSAOExample-SSAOAccuracyBenchmark
+      COMMAND sh -c "rm -rf \"$1\" && \"$0\" --size 96x64 --frames 2 --warmup 1 --scenes thin-walled --out \"$1\" && grep -q 'vtkSSAORenderPass kernel 16, blur' \"$1/accuracy.csv\""
+              "$<TARGET_FILE:SSAOAccuracyBenchmark>" "${CMAKE_BINARY_DIR}/Testing/Temporary/accuracy")
+    set_tests_properties(vtkSSAOExample-SSAOAccuracyBenchmark PROPERTIES
+      FAIL_REGULAR_EXPRESSION "ERR\\|;(\n|^)ERROR: ")
+  endif ()
+endif ()

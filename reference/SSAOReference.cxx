@@ -255,6 +255,7 @@ Image Tracer::Render(int width, int height, const Options& options) const
   image.AO.assign(n, 1.0f);
   image.StdError.assign(n, 0.0f);
   image.Covered.assign(n, 0);
+  image.Depth.assign(n, 0.0f);
 
   // world -> normalised device coordinates for this aspect, inverted in double precision
   vtkMatrix4x4* composite = this->Renderer->GetActiveCamera()->GetCompositeProjectionTransformMatrix(
@@ -324,6 +325,7 @@ Image Tracer::Render(int width, int height, const Options& options) const
           pw, nw, options, &se, &samples, static_cast<std::uint32_t>(i)));
         image.StdError[i] = static_cast<float>(se);
         image.Covered[i] = 1;
+        image.Depth[i] = rh.ray.tfar;
         rowRays += samples;
       }
       rays += rowRays;

@@ -37,6 +37,7 @@ struct Image
   std::vector<float> AO;             ///< AO where Covered, 1 elsewhere
   std::vector<float> StdError;       ///< standard error of each covered pixel's estimate
   std::vector<std::uint8_t> Covered; ///< 1 where the primary ray hits a surface
+  std::vector<float> Depth;          ///< distance along the primary ray where Covered
   std::int64_t Rays = 0;             ///< AO rays cast in all
 };
 

@@ -9,7 +9,7 @@ VTKSSAO_BUILD="${VTKSSAO_BUILD:-${VTKSSAO_ROOT}/build}"
 # ray-traced AO reference), headless X with Mesa's llvmpipe, numpy for the Python tests.
 VTKSSAO_PACKAGES=(
   cmake g++ ninja-build
-  libvtk9-dev vtk9 python3-vtk9 libpython3-dev python3-numpy
+  libvtk9-dev vtk9 python3-vtk9 libpython3-dev python3-numpy python3-matplotlib
   libglm-dev libembree-dev
   xvfb xauth libgl1-mesa-dri
 )

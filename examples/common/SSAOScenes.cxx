@@ -14,6 +14,15 @@
 #include "vtkProperty.h"
 #include "vtkRenderer.h"
 #include "vtkSphereSource.h"
+#include "vtkActorCollection.h"
+#include "vtkAppendPolyData.h"
+#include "vtkCubeSource.h"
+#include "vtkImplicitBoolean.h"
+#include "vtkBox.h"
+#include "vtkSphere.h"
+#include "vtkSampleFunction.h"
+#include "vtkPolyDataNormals.h"
+#include "vtkWarpScalar.h"
 
 #include <cmath>
 
@@ -158,6 +167,155 @@ void AddCorner(vtkRenderer* ren, double size)
   const double w1[3] = { 0.0, 0.5 * size, 0.0 };
   const double w2[3] = { 0.0, -0.5 * size, size };
   AddQuad(ren, wo, w1, w2, color);
+}
+
+namespace
+{
+vtkActor* AddPolyData(vtkRenderer* ren, vtkAlgorithmOutput* port, const double color[3])
+{
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputConnection(port);
+  mapper->ScalarVisibilityOff();
+  vtkNew<vtkActor> actor;
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetColor(color[0], color[1], color[2]);
+  ren->AddActor(actor);
+  return actor;
+}
+
+// Radical inverse in base b: a van der Corput sequence, for deterministic placements.
+double Halton(unsigned int i, unsigned int b)
+{
+  double f = 1.0 / b;
+  double r = 0.0;
+  for (double g = f; i > 0; i /= b, g *= f)
+  {
+    r += g * (i % b);
+  }
+  return r;
+}
+}
+
+void AddMolecule(vtkRenderer* ren)
+{
+  const double golden = M_PI * (3.0 - std::sqrt(5.0));
+  const double radii[3] = { 0.55, 0.75, 1.0 };
+  const double colors[3][3] = { { 0.95, 0.95, 0.95 }, { 0.3, 0.45, 0.9 }, { 0.9, 0.3, 0.25 } };
+  vtkNew<vtkAppendPolyData> append[3];
+  for (int i = 0; i < 60; ++i)
+  {
+    // points of a golden-angle spiral on spheres of growing radius: a compact cluster
+    const double z = 1.0 - 2.0 * (i + 0.5) / 60.0;
+    const double r = std::sqrt(1.0 - z * z);
+    const double shell = 1.2 + 2.4 * Halton(i + 1, 2);
+    vtkNew<vtkSphereSource> sphere;
+    sphere->SetCenter(shell * r * std::cos(golden * i), shell * r * std::sin(golden * i), shell * z);
+    sphere->SetRadius(radii[i % 3]);
+    sphere->SetThetaResolution(24);
+    sphere->SetPhiResolution(16);
+    append[i % 3]->AddInputConnection(sphere->GetOutputPort());
+  }
+  for (int k = 0; k < 3; ++k)
+  {
+    AddPolyData(ren, append[k]->GetOutputPort(), colors[k]);
+  }
+  SetThreeQuarterView(ren);
+}
+
+void AddTerrain(vtkRenderer* ren)
+{
+  vtkNew<vtkPlaneSource> plane;
+  plane->SetOrigin(-5, -5, 0);
+  plane->SetPoint1(5, -5, 0);
+  plane->SetPoint2(-5, 5, 0);
+  plane->SetResolution(160, 160);
+  plane->Update();
+  vtkPolyData* grid = plane->GetOutput();
+  vtkNew<vtkFloatArray> height;
+  height->SetNumberOfTuples(grid->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < grid->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    grid->GetPoint(i, p);
+    height->SetValue(i,
+      static_cast<float>(0.8 * std::sin(0.9 * p[0]) * std::cos(0.7 * p[1]) +
+        0.35 * std::sin(2.3 * p[0] + 1.1 * p[1]) + 0.15 * std::cos(4.1 * p[1] - 2.0 * p[0])));
+  }
+  vtkNew<vtkPolyData> terrain;
+  terrain->ShallowCopy(grid);
+  terrain->GetPointData()->SetScalars(height);
+  vtkNew<vtkWarpScalar> warp;
+  warp->SetInputData(terrain);
+  warp->SetNormal(0, 0, 1);
+  warp->UseNormalOn();
+  warp->SetScaleFactor(1.0);
+  vtkNew<vtkPolyDataNormals> normals;
+  normals->SetInputConnection(warp->GetOutputPort());
+  const double color[3] = { 0.55, 0.7, 0.45 };
+  AddPolyData(ren, normals->GetOutputPort(), color);
+  SetThreeQuarterView(ren);
+}
+
+void AddPorousSolid(vtkRenderer* ren)
+{
+  vtkNew<vtkBox> box;
+  box->SetBounds(-3, 3, -3, 3, -3, 3);
+  vtkNew<vtkImplicitBoolean> solid;
+  solid->SetOperationTypeToDifference();
+  solid->AddFunction(box);
+  for (int i = 0; i < 40; ++i)
+  {
+    vtkNew<vtkSphere> hole;
+    hole->SetCenter(-3.2 + 6.4 * Halton(i + 1, 2), -3.2 + 6.4 * Halton(i + 1, 3),
+      -3.2 + 6.4 * Halton(i + 1, 5));
+    hole->SetRadius(0.5 + 0.6 * Halton(i + 1, 7));
+    solid->AddFunction(hole);
+  }
+  vtkNew<vtkSampleFunction> sample;
+  sample->SetImplicitFunction(solid);
+  sample->SetModelBounds(-3.5, 3.5, -3.5, 3.5, -3.5, 3.5);
+  sample->SetSampleDimensions(96, 96, 96);
+  sample->ComputeNormalsOff();
+  vtkNew<vtkFlyingEdges3D> contour;
+  contour->SetInputConnection(sample->GetOutputPort());
+  contour->SetValue(0, 0.0);
+  contour->ComputeNormalsOn();
+  const double color[3] = { 0.8, 0.72, 0.6 };
+  AddPolyData(ren, contour->GetOutputPort(), color);
+  SetThreeQuarterView(ren);
+}
+
+void AddThinWalled(vtkRenderer* ren)
+{
+  vtkNew<vtkAppendPolyData> append;
+  vtkNew<vtkCubeSource> base;
+  base->SetBounds(-2, 2, -2, 2, 0, 0.2);
+  append->AddInputConnection(base->GetOutputPort());
+  for (int i = 0; i < 7; ++i)
+  {
+    vtkNew<vtkCubeSource> fin;
+    const double x = -1.5 + 0.5 * i;
+    fin->SetBounds(x - 0.025, x + 0.025, -1.8, 1.8, 0.2, 1.6);
+    append->AddInputConnection(fin->GetOutputPort());
+  }
+  const double color[3] = { 0.75, 0.75, 0.8 };
+  AddPolyData(ren, append->GetOutputPort(), color);
+  SetThreeQuarterView(ren);
+}
+
+void MakeAmbientWhite(vtkRenderer* ren)
+{
+  vtkActorCollection* actors = ren->GetActors();
+  vtkCollectionSimpleIterator it;
+  actors->InitTraversal(it);
+  while (vtkActor* actor = actors->GetNextActor(it))
+  {
+    actor->GetMapper()->ScalarVisibilityOff();
+    actor->GetProperty()->SetColor(1, 1, 1);
+    actor->GetProperty()->SetAmbient(1.0);
+    actor->GetProperty()->SetDiffuse(0.0);
+    actor->GetProperty()->SetSpecular(0.0);
+  }
 }
 
 void SetThreeQuarterView(vtkRenderer* ren)

@@ -23,6 +23,25 @@ vtkActor* AddPlane(vtkRenderer* ren, double halfWidth);
 /// both for y in [-size/2, size/2].
 void AddCorner(vtkRenderer* ren, double size);
 
+/// A molecule-like cluster of 60 spheres of three sizes, packed around the origin
+/// (deterministic positions from a golden-angle spiral). Spans about [-4, 4]^3.
+void AddMolecule(vtkRenderer* ren);
+
+/// A terrain: the height field z = sum of sines over a 160 x 160 grid on [-5, 5]^2.
+void AddTerrain(vtkRenderer* ren);
+
+/// A porous solid: a cube with 40 spherical cavities cut out (some open to the outside),
+/// sampled implicitly and contoured. Spans [-3, 3]^3.
+void AddPorousSolid(vtkRenderer* ren);
+
+/// A thin-walled part: a base plate with 7 parallel fins 0.05 thick, 0.5 apart (a heat sink).
+/// Spans [-2, 2] x [-2, 2] x [0, 1.6].
+void AddThinWalled(vtkRenderer* ren);
+
+/// Every actor of the renderer white with ambient 1, diffuse 0, specular 0: the composited
+/// colour of an AO pass then equals its AO factor (used to read VTK's vtkSSAOPass).
+void MakeAmbientWhite(vtkRenderer* ren);
+
 /// A three-quarter view of whatever the renderer holds.
 void SetThreeQuarterView(vtkRenderer* ren);
 }

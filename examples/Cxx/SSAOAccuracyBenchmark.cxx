@@ -1,0 +1,372 @@
+// Speed against error: plain VTK, VTK's vtkSSAOPass (kernel 16/32/64/128, blur off/on) and
+// vtkSSAORenderPass quality settings, on procedural scenes, against the ray-traced reference
+// (reference/SSAOReference.h) with the same radius.
+//
+//   SSAOAccuracyBenchmark [--size WxH] [--frames N] [--warmup N] [--out DIR] [--scenes a,b]
+//
+// For each scene and configuration: median ms/frame over N frames after the warm-up (all
+// configurations of a scene in one window-per-configuration run, timed round-robin), and the
+// AO-only error against the reference over pixels covered in both and not on a silhouette
+// (RMSE, mean signed bias, 95th percentile of the absolute error). VTK's pass is read through
+// its composite with every actor white, ambient 1, diffuse 0, specular 0, where the colour
+// equals its AO factor. Writes DIR/accuracy.csv, DIR/accuracy.md and, per scene,
+// DIR/<scene>.png: vtkSSAORenderPass | vtkSSAOPass | reference | |error| of ours (black 0,
+// white >= 0.5). scripts/plot-accuracy.py draws the error-against-time plots from the CSV.
+#include "SSAOReference.h"
+#include "SSAOScenes.h"
+#include "vtkSSAORenderPass.h"
+
+#include "vtkCamera.h"
+#include "vtkImageAppend.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPNGWriter.h"
+#include "vtkRenderStepsPass.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkSSAOPass.h"
+#include "vtkSmartPointer.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkPointData.h"
+#include "vtkWindowToImageFilter.h"
+#include "vtksys/SystemTools.hxx"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <functional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace
+{
+struct Scene
+{
+  std::string Name;
+  std::function<void(vtkRenderer*)> Build;
+  bool Parallel;
+};
+
+struct Config
+{
+  std::string Name;
+  std::string Family; // plain, vtkSSAOPass, vtkSSAORenderPass
+  int Kernel;
+  bool Blur;
+};
+
+struct Run
+{
+  vtkSmartPointer<vtkRenderer> Renderer;
+  vtkSmartPointer<vtkRenderWindow> Window;
+  vtkSmartPointer<vtkRenderPass> Pass;
+  std::vector<double> Times;
+  std::vector<float> AO;      // gray level / 255 per pixel
+  std::vector<bool> Covered;  // not the magenta background
+};
+
+double Median(std::vector<double> v)
+{
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return n == 0 ? 0.0 : (n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]));
+}
+
+void Grab(Run& run)
+{
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(run.Window);
+  grab->SetInputBufferTypeToRGB();
+  grab->ReadFrontBufferOff();
+  grab->Update();
+  vtkImageData* image = grab->GetOutput();
+  auto* p = static_cast<unsigned char*>(image->GetScalarPointer());
+  const size_t n = static_cast<size_t>(image->GetNumberOfPoints());
+  run.AO.resize(n);
+  run.Covered.resize(n);
+  for (size_t i = 0; i < n; ++i)
+  {
+    const unsigned char* c = p + 3 * i;
+    run.Covered[i] = !(c[0] == 255 && c[1] == 0 && c[2] == 255);
+    run.AO[i] = c[1] / 255.f; // gray: R = G = B
+  }
+}
+
+vtkSmartPointer<vtkImageData> GrayImage(const std::vector<float>& values,
+  const std::vector<bool>& covered, int w, int h, bool errorMap)
+{
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(w, h, 1);
+  image->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
+  auto* p = static_cast<unsigned char*>(image->GetScalarPointer());
+  for (size_t i = 0; i < values.size(); ++i)
+  {
+    if (!covered[i])
+    {
+      p[3 * i] = 255;
+      p[3 * i + 1] = 0;
+      p[3 * i + 2] = 255;
+      continue;
+    }
+    const float v = errorMap ? std::min(1.f, 2.f * values[i]) : values[i];
+    const auto g = static_cast<unsigned char>(std::lround(255.f * std::max(0.f, std::min(1.f, v))));
+    p[3 * i] = p[3 * i + 1] = p[3 * i + 2] = g;
+  }
+  return image;
+}
+}
+
+int main(int argc, char* argv[])
+{
+  int width = 640;
+  int height = 360;
+  int frames = 20;
+  int warmup = 3;
+  std::string out = "accuracy";
+  std::string only;
+  for (int i = 1; i < argc; ++i)
+  {
+    if (!std::strcmp(argv[i], "--size") && i + 1 < argc &&
+      std::sscanf(argv[i + 1], "%dx%d", &width, &height) == 2 && width > 0 && height > 0)
+    {
+      ++i;
+    }
+    else if (!std::strcmp(argv[i], "--frames") && i + 1 < argc)
+    {
+      frames = std::max(1, std::atoi(argv[++i]));
+    }
+    else if (!std::strcmp(argv[i], "--warmup") && i + 1 < argc)
+    {
+      warmup = std::max(0, std::atoi(argv[++i]));
+    }
+    else if (!std::strcmp(argv[i], "--out") && i + 1 < argc)
+    {
+      out = argv[++i];
+    }
+    else if (!std::strcmp(argv[i], "--scenes") && i + 1 < argc)
+    {
+      only = std::string(",") + argv[++i] + ",";
+    }
+    else
+    {
+      std::fprintf(stderr,
+        "usage: %s [--size WxH] [--frames N] [--warmup N] [--out DIR] [--scenes a,b,...]\n",
+        argv[0]);
+      return EXIT_FAILURE;
+    }
+  }
+  vtksys::SystemTools::MakeDirectory(out);
+
+  const std::vector<Scene> scenes = {
+    { "molecule", SSAOScenes::AddMolecule, false },
+    { "isosurface", SSAOScenes::AddGyroidScene, false },
+    { "terrain", SSAOScenes::AddTerrain, false },
+    { "porous", SSAOScenes::AddPorousSolid, false },
+    { "thin-walled", SSAOScenes::AddThinWalled, false },
+    { "isosurface-parallel", SSAOScenes::AddGyroidScene, true },
+  };
+  std::vector<Config> configs = { { "plain VTK (no AO)", "plain", 0, false } };
+  for (int k : { 16, 32, 64, 128 })
+  {
+    for (bool blur : { false, true })
+    {
+      configs.push_back({ "vtkSSAOPass kernel " + std::to_string(k) + (blur ? ", blur" : ""),
+        "vtkSSAOPass", k, blur });
+    }
+  }
+  for (int k : { 8, 16, 32, 64 })
+  {
+    configs.push_back({ "vtkSSAORenderPass kernel " + std::to_string(k) + ", blur",
+      "vtkSSAORenderPass", k, true });
+  }
+  configs.push_back({ "vtkSSAORenderPass kernel 16, no blur", "vtkSSAORenderPass", 16, false });
+
+  std::ofstream csv(out + "/accuracy.csv");
+  csv << "scene,configuration,family,kernel,blur,median_ms,rmse,bias,p95,pixels\n";
+  std::ostringstream md;
+  md << "# Speed against error: vtkSSAORenderPass and VTK's vtkSSAOPass\n\n"
+     << width << "x" << height << ", median of " << frames << " frames after " << warmup
+     << " warm-up frames (round-robin, one window per configuration), Mesa llvmpipe. Error of "
+        "the AO factor against the ray-traced reference (binary visibility within R, cosine-"
+        "weighted, standard error < 0.005 per pixel) with the same radius R = 10 % of the "
+        "scene's bounding diagonal, over pixels covered in both and not on a silhouette.\n";
+
+  for (const Scene& scene : scenes)
+  {
+    if (!only.empty() && only.find("," + scene.Name + ",") == std::string::npos)
+    {
+      continue;
+    }
+    std::printf("== scene %s\n", scene.Name.c_str());
+    std::fflush(stdout);
+    std::vector<Run> runs(configs.size());
+    double radius = 1.0;
+    for (size_t c = 0; c < configs.size(); ++c)
+    {
+      Run& run = runs[c];
+      run.Renderer = vtkSmartPointer<vtkRenderer>::New();
+      run.Renderer->SetBackground(1.0, 0.0, 1.0);
+      scene.Build(run.Renderer);
+      SSAOScenes::MakeAmbientWhite(run.Renderer);
+      run.Renderer->GetActiveCamera()->SetParallelProjection(scene.Parallel);
+      run.Renderer->ResetCameraClippingRange();
+      double b[6];
+      run.Renderer->ComputeVisiblePropBounds(b);
+      radius = 0.1 * std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
+                       (b[5] - b[4]) * (b[5] - b[4]));
+      const Config& config = configs[c];
+      if (config.Family == "vtkSSAOPass")
+      {
+        vtkNew<vtkSSAOPass> pass;
+        vtkNew<vtkRenderStepsPass> steps;
+        pass->SetDelegatePass(steps);
+        pass->SetRadius(radius);
+        pass->SetBias(0.01 * radius / 0.5); // its default bias relative to its default radius
+        pass->SetKernelSize(config.Kernel);
+        pass->SetBlur(config.Blur);
+        run.Pass = pass;
+      }
+      else if (config.Family == "vtkSSAORenderPass")
+      {
+        vtkNew<vtkSSAORenderPass> pass;
+        pass->SetRadius(radius);
+        pass->SetKernelSize(config.Kernel);
+        pass->SetBlur(config.Blur);
+        pass->SetOutputModeToAmbientOcclusion();
+        run.Pass = pass;
+      }
+      run.Renderer->SetPass(run.Pass);
+      run.Window = vtkSmartPointer<vtkRenderWindow>::New();
+      run.Window->SetOffScreenRendering(1);
+      run.Window->SetMultiSamples(0);
+      run.Window->SetSize(width, height);
+      run.Window->AddRenderer(run.Renderer);
+      for (int f = 0; f < warmup + 1; ++f)
+      {
+        run.Window->Render();
+        run.Window->WaitForCompletion();
+      }
+      Grab(run);
+    }
+    for (int f = 0; f < frames; ++f)
+    {
+      for (Run& run : runs)
+      {
+        const auto t0 = std::chrono::steady_clock::now();
+        run.Window->Render();
+        run.Window->WaitForCompletion();
+        const auto t1 = std::chrono::steady_clock::now();
+        run.Times.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+      }
+    }
+    std::printf("  timed %d rounds of %zu configurations; tracing the reference\n", frames,
+      configs.size());
+    std::fflush(stdout);
+
+    SSAOReference::Tracer tracer(runs[0].Renderer);
+    SSAOReference::Options options;
+    options.Radius = radius;
+    const auto t0 = std::chrono::steady_clock::now();
+    const SSAOReference::Image ref = tracer.Render(width, height, options);
+    const double traceSeconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::printf("  reference: %zu triangles, %lld rays, %.1f s\n", tracer.GetNumberOfTriangles(),
+      static_cast<long long>(ref.Rays), traceSeconds);
+
+    // pixels to compare: covered in the reference, not within one pixel of a silhouette
+    const size_t n = ref.AO.size();
+    std::vector<bool> interior(n, false);
+    for (int y = 1; y < height - 1; ++y)
+    {
+      for (int x = 1; x < width - 1; ++x)
+      {
+        const size_t i = static_cast<size_t>(y) * width + x;
+        bool ok = ref.Covered[i] != 0;
+        for (int dy = -1; dy <= 1 && ok; ++dy)
+        {
+          for (int dx = -1; dx <= 1 && ok; ++dx)
+          {
+            const size_t j = i + dy * width + dx;
+            ok = ref.Covered[j] && std::fabs(ref.Depth[j] - ref.Depth[i]) < 0.05 * ref.Depth[i];
+          }
+        }
+        interior[i] = ok;
+      }
+    }
+
+    md << "\n## " << scene.Name << (scene.Parallel ? " (parallel projection)" : "")
+       << "\n\nRadius " << radius << "; reference " << tracer.GetNumberOfTriangles()
+       << " triangles, " << ref.Rays << " rays.\n\n"
+       << "| configuration | median ms/frame | RMSE | mean signed bias | P95 abs error |\n"
+       << "|---|---:|---:|---:|---:|\n";
+    for (size_t c = 0; c < configs.size(); ++c)
+    {
+      const Run& run = runs[c];
+      const bool plain = configs[c].Family == "plain";
+      std::vector<double> errors;
+      double sum2 = 0.0;
+      double sum = 0.0;
+      for (size_t i = 0; i < n; ++i)
+      {
+        if (!interior[i] || !run.Covered[i])
+        {
+          continue;
+        }
+        const double e = (plain ? 1.0 : run.AO[i]) - ref.AO[i];
+        errors.push_back(std::fabs(e));
+        sum += e;
+        sum2 += e * e;
+      }
+      const double count = std::max<size_t>(1, errors.size());
+      std::sort(errors.begin(), errors.end());
+      const double p95 = errors.empty() ? 0.0 : errors[static_cast<size_t>(0.95 * (errors.size() - 1))];
+      const double rmse = std::sqrt(sum2 / count);
+      const double bias = sum / count;
+      const double ms = Median(run.Times);
+      char row[512];
+      std::snprintf(row, sizeof(row), "| %s | %.2f | %.4f | %+.4f | %.4f |\n",
+        configs[c].Name.c_str(), ms, rmse, bias, p95);
+      md << row;
+      csv << scene.Name << ",\"" << configs[c].Name << "\"," << configs[c].Family << ","
+          << configs[c].Kernel << "," << (configs[c].Blur ? 1 : 0) << "," << ms << "," << rmse
+          << "," << bias << "," << p95 << "," << errors.size() << "\n";
+      std::printf("  %-40s %8.2f ms  RMSE %.4f  bias %+.4f  P95 %.4f\n", configs[c].Name.c_str(),
+        ms, rmse, bias, p95);
+    }
+    std::fflush(stdout);
+
+    // side by side: ours (kernel 16, blur) | VTK's (kernel 32, its default) | reference |
+    // |ours - reference|
+    const Run& ours = runs[configs.size() - 4];
+    const Run& vtk = runs[3];
+    std::vector<bool> refCovered(n);
+    std::vector<float> error(n);
+    for (size_t i = 0; i < n; ++i)
+    {
+      refCovered[i] = ref.Covered[i] != 0;
+      error[i] = std::fabs(ours.AO[i] - ref.AO[i]);
+    }
+    vtkNew<vtkImageAppend> append;
+    append->SetAppendAxis(0);
+    append->AddInputData(GrayImage(ours.AO, ours.Covered, width, height, false));
+    append->AddInputData(GrayImage(vtk.AO, vtk.Covered, width, height, false));
+    append->AddInputData(GrayImage(ref.AO, refCovered, width, height, false));
+    append->AddInputData(GrayImage(error, refCovered, width, height, true));
+    vtkNew<vtkPNGWriter> writer;
+    writer->SetFileName((out + "/" + scene.Name + ".png").c_str());
+    writer->SetInputConnection(append->GetOutputPort());
+    writer->Write();
+    md << "\n![" << scene.Name << "](" << scene.Name
+       << ".png)\n\nvtkSSAORenderPass kernel 16 | vtkSSAOPass kernel 32 | reference | "
+          "|ours - reference| (white >= 0.5)\n";
+  }
+  std::ofstream(out + "/accuracy.md") << md.str();
+  std::printf("wrote %s/accuracy.csv, %s/accuracy.md and the side-by-side images\n", out.c_str(),
+    out.c_str());
+  return EXIT_SUCCESS;
+}

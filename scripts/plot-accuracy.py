@@ -1,0 +1,67 @@
+"""Plots the speed-against-error results of SSAOAccuracyBenchmark: one PNG per scene (RMSE
+against median ms/frame, one line per family, kernel sizes labelled) and accuracy-all.png with
+every scene.
+
+usage: /usr/bin/python3 scripts/plot-accuracy.py DIR   (reads DIR/accuracy.csv)
+"""
+import csv
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+STYLE = {"vtkSSAOPass": ("tab:red", "s"), "vtkSSAORenderPass": ("tab:blue", "o"),
+         "plain": ("gray", "x")}
+
+
+def draw(ax, rows, title):
+    for family in ("vtkSSAOPass", "vtkSSAORenderPass", "plain"):
+        color, marker = STYLE[family]
+        for blur in (0, 1):
+            pts = sorted((float(r["median_ms"]), float(r["rmse"]), r["kernel"])
+                         for r in rows if r["family"] == family and int(r["blur"]) == blur)
+            if not pts:
+                continue
+            label = family if family == "plain" else f"{family}{' + blur' if blur else ''}"
+            ax.plot([p[0] for p in pts], [p[1] for p in pts], marker=marker, color=color,
+                    linestyle="-" if blur else "--", label=label)
+            if family != "plain":
+                for ms, rmse, k in pts:
+                    ax.annotate(k, (ms, rmse), textcoords="offset points", xytext=(3, 3),
+                                fontsize=7, color=color)
+    ax.set_title(title)
+    ax.set_xlabel("median ms/frame")
+    ax.set_ylabel("RMSE against ray-traced AO")
+    ax.grid(True, alpha=0.3)
+
+
+def main(folder):
+    with open(os.path.join(folder, "accuracy.csv")) as f:
+        rows = list(csv.DictReader(f))
+    scenes = list(dict.fromkeys(r["scene"] for r in rows))
+    for scene in scenes:
+        fig, ax = plt.subplots(figsize=(6, 4))
+        draw(ax, [r for r in rows if r["scene"] == scene], scene)
+        ax.legend(fontsize=7)
+        fig.tight_layout()
+        fig.savefig(os.path.join(folder, f"{scene}-plot.png"), dpi=100)
+        plt.close(fig)
+    cols = 3
+    fig, axes = plt.subplots((len(scenes) + cols - 1) // cols, cols,
+                             figsize=(5 * cols, 3.6 * ((len(scenes) + cols - 1) // cols)),
+                             squeeze=False)
+    for ax, scene in zip(axes.flat, scenes):
+        draw(ax, [r for r in rows if r["scene"] == scene], scene)
+    for ax in list(axes.flat)[len(scenes):]:
+        ax.axis("off")
+    axes.flat[0].legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(os.path.join(folder, "accuracy-all.png"), dpi=90)
+    print(f"wrote {len(scenes)} scene plots and accuracy-all.png to {folder}")
+
+
+if __name__ == "__main__":
+    main(sys.argv[1])
