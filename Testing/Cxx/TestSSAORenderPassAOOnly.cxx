@@ -39,8 +39,7 @@ int TestSSAORenderPassAOOnly(int argc, char* argv[])
     for (int x = 0; x < image.Width; ++x)
     {
       const float* p = image.At(x, y);
-      const bool isBackground = p[0] == 1.f && p[1] == 0.f && p[2] == 1.f;
-      if (isBackground)
+      if (SSAOTest::IsMagentaBackground(p))
       {
         ++background;
         continue;

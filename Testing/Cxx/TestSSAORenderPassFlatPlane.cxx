@@ -44,7 +44,7 @@ bool MeasurePlane(vtkRenderWindow* window, vtkRenderer* renderer, vtkSSAORenderP
     for (int x = 0; x < image.Width; ++x)
     {
       const float* p = image.At(x, y);
-      if (p[0] == 1.f && p[1] == 0.f && p[2] == 1.f)
+      if (SSAOTest::IsMagentaBackground(p))
       {
         continue; // background
       }

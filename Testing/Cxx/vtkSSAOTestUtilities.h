@@ -47,6 +47,13 @@ struct FloatImage
 /// Restores the renderer's previous pass.
 FloatImage RenderFloat(vtkRenderWindow* window, vtkRenderer* renderer, vtkRenderPass* pass);
 
+/// True for the magenta background (1, 0, 1) the AO-only tests use: never a gray level, so
+/// it tells background from AO pixels exactly.
+inline bool IsMagentaBackground(const float* rgba)
+{
+  return rgba[0] == 1.f && rgba[1] == 0.f && rgba[2] == 1.f;
+}
+
 /// The window's current colour buffer as a FloatImage (8-bit values / 255, alpha 1).
 FloatImage GrabWindow(vtkRenderWindow* window);
 
