@@ -21,6 +21,8 @@ MUTATIONS=(
   "half the samples|$S/vtkSSAOOcclusionFS.glsl|s/for (int i = 0; i < SSAO_KERNEL_SIZE; ++i)/for (int i = 0; i < SSAO_KERNEL_SIZE; i += 2)/"
   "samples off screen count|$S/vtkSSAOOcclusionFS.glsl|s/bool valid = clip.w > 0.0 \&\& all/bool valid = clip.w > 0.0 || all/"
   "blur leaves background in|$S/vtkSSAOBlurFS.glsl|s/if (ao >= 0.0)/if (true)/"
+  "z from depth, not the linear z|$S/vtkSSAOOcclusionFS.glsl|s/if (!ssaoHasViewZ(z))/if (true)/"
+  "no slope-scaled push-back|$S/vtkSSAOOcclusionFS.glsl|s/float sceneZ = ssaoPushBack(\\(.*\\), slope);/float sceneZ = \\1;/"
 )
 
 restore() { git checkout -- "$S"/*.glsl; }

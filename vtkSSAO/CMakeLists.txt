@@ -7,7 +7,9 @@ set(shaders
   vtkSSAOCommon
   vtkSSAOCompositeFS
   vtkSSAOGBufferFS
-  vtkSSAOOcclusionFS)
+  vtkSSAOGBufferViewZFS
+  vtkSSAOOcclusionFS
+  vtkSSAOResolveFS)
 
 set(shader_sources)
 set(shader_headers)

@@ -9,8 +9,26 @@
 // floats store with a maximal angular error far below one degree.
 
 // Marker written where a mapper provides no normal: the AO shader then derives the normal
-// from the depth buffer. Outside [-1,1]^2, so no unit vector encodes to it.
+// from the G-buffer's positions. Outside [-1,1]^2, so no unit vector encodes to it.
 const vec2 ssaoNoNormal = vec2(4.0, 4.0);
+
+// Marker the normal target is cleared to: no polydata mapper wrote this pixel (background,
+// or a prop drawn by another kind of mapper, whose view z the resolve pass takes from the
+// depth buffer). Also "no normal" for the AO shader.
+const vec2 ssaoNoGBuffer = vec2(8.0, 8.0);
+
+bool ssaoWrittenByPolyData(vec2 e)
+{
+  return e.x < 6.0;
+}
+
+// View z the view-z target is cleared to: infinitely far, so background never occludes.
+const float ssaoFarViewZ = -3.0e38;
+
+bool ssaoIsFar(float z)
+{
+  return z < -1.0e38;
+}
 
 vec2 ssaoSignNotZero(vec2 v)
 {

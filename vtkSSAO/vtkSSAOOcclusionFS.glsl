@@ -8,6 +8,12 @@
 //   range = smoothstep(0, 1, R / |z(P) - z_scene(s_i)|) (no occlusion from far behind),
 // and the output factor is AO = (1 - O)^intensity. View space is VTK's: camera at the
 // origin (perspective) looking down -z, so a larger z is closer to the camera.
+//
+// z_scene(s) is the z stored at the centre of the texel s falls in, up to half a texel away
+// from s's own position. At grazing angles the surface's z changes a lot within a texel, and
+// the difference would make a plane occlude itself. So z_scene is pushed back by the change
+// of P's tangent plane over half a texel (a slope-scaled bias, exact for planes): in 1/z,
+// which is affine in screen space for a perspective projection, and in z for a parallel one.
 //=========================================================================
 
 // Compile-time switches (sample count), substituted by vtkSSAORenderPass.
@@ -20,6 +26,7 @@ in vec2 texCoord;
 //VTK::SSAO::Common
 
 uniform sampler2D depthTex;
+uniform sampler2D viewZTex;  // linear view z of the G-buffer, ssaoFarViewZ on background
 uniform sampler2D normalTex;
 uniform sampler2D noiseTex;
 
@@ -27,29 +34,54 @@ uniform sampler2D noiseTex;
 uniform vec3 kernel[SSAO_KERNEL_SIZE];
 
 uniform mat4 projMatrix;    // view -> clip, OpenGL convention (column-major)
-uniform mat4 invProjMatrix; // clip -> view
-uniform vec4 viewZNumerator;   // view z = dot(N, q) / dot(D, q), q = (x, y, depth, 1)
-uniform vec4 viewZDenominator;
 uniform ivec2 size;         // G-buffer size in pixels
 uniform float radius;       // R, view (= world) units
 uniform float bias;         // view units
 uniform float intensity;    // exponent of the factor
 
-// View-space position of the texel centre at integer pixel p with depth-buffer value d,
-// inverting the projection: works for perspective and parallel projections alike.
-vec3 ssaoViewPosition(vec2 pixel, float d)
+// Scene view z at integer pixel p.
+float ssaoSceneZ(ivec2 p)
 {
-  vec4 ndc = vec4(2.0 * pixel / vec2(size) - 1.0, 2.0 * d - 1.0, 1.0);
-  vec4 p = invProjMatrix * ndc;
-  return p.xyz / p.w;
+  return texelFetch(viewZTex, p, 0).r;
 }
 
-// View-space z of the point at pixel coordinates (x, y) with depth-buffer value d:
-// the z and w rows of the inverse projection, rewritten on the CPU in terms of (x, y, d, 1).
-float ssaoViewZ(vec2 pixel, float d)
+// View-space position of the point with view z at pixel coordinates `pixel`, inverting the
+// projection's x and y rows for the known z: clip.x = P00 x + P02 z + P03 and
+// clip.w = P32 z + P33, so x = (ndc.x clip.w - P02 z - P03) / P00 (y alike). Perspective and
+// parallel projections alike (P32 = -1, P33 = 0, or P32 = 0, P33 = 1), off-axis too.
+vec3 ssaoViewPosition(vec2 pixel, float z)
 {
-  vec4 q = vec4(pixel, d, 1.0);
-  return dot(viewZNumerator, q) / dot(viewZDenominator, q);
+  vec2 ndc = 2.0 * pixel / vec2(size) - 1.0;
+  float w = projMatrix[2][3] * z + projMatrix[3][3];
+  vec2 xy = (ndc * w - vec2(projMatrix[2][0], projMatrix[2][1]) * z -
+              vec2(projMatrix[3][0], projMatrix[3][1])) / vec2(projMatrix[0][0], projMatrix[1][1]);
+  return vec3(xy, z);
+}
+
+// Half-texel change of P's tangent plane (normal n) in screen space (the slope-scaled bias
+// described at the top). With K = |n.x| / (W P00) + |n.y| / (H P11): K / |n . p| in -1/z for
+// a perspective projection (there z = n.p / (n.x a + n.y b + n.z), a and b affine in the
+// pixel), and K / |D| in z for a parallel one, D = n.z - n.x P02 / P00 - n.y P12 / P11.
+// Infinite when the plane is seen edge-on: nothing behind its pixels is then known.
+float ssaoHalfTexelSlope(vec3 n, vec3 p)
+{
+  float k = abs(n.x) / (float(size.x) * projMatrix[0][0]) +
+    abs(n.y) / (float(size.y) * projMatrix[1][1]);
+  float d = projMatrix[3][3] > 0.5
+    ? n.z - n.x * projMatrix[2][0] / projMatrix[0][0] - n.y * projMatrix[2][1] / projMatrix[1][1]
+    : dot(n, p);
+  return k / max(abs(d), 1e-30);
+}
+
+// Scene z pushed back (away from the eye) by the half-texel slope; in 1/z for perspective.
+float ssaoPushBack(float z, float slope)
+{
+  if (projMatrix[3][3] > 0.5)
+  {
+    return z - slope;
+  }
+  // u = -1/z > 0 grows towards the eye; u <= 0 after the push means "infinitely far"
+  return -1.0 / max(-1.0 / z - slope, 1e-30);
 }
 
 // Direction from P towards the eye.
@@ -59,25 +91,32 @@ vec3 ssaoViewDirection(vec3 p)
   return projMatrix[3][3] > 0.5 ? vec3(0.0, 0.0, 1.0) : normalize(-p);
 }
 
-// Normal from the depth buffer, for pixels whose mapper did not provide one: the cross
-// product of the smaller of the forward/backward position differences on each axis, which
-// avoids differencing across a depth discontinuity.
+// Position difference along one axis at P (pixel pix): towards the forward or the backward
+// neighbour, whichever is closer in depth (not across a depth discontinuity); a background
+// neighbour is never used, and with both background the difference is zero.
+vec3 ssaoDifference(ivec2 forward, ivec2 backward, vec3 p)
+{
+  float zf = ssaoSceneZ(forward);
+  float zb = ssaoSceneZ(backward);
+  vec3 df = ssaoViewPosition(vec2(forward) + 0.5, zf) - p;
+  vec3 db = p - ssaoViewPosition(vec2(backward) + 0.5, zb);
+  if (ssaoIsFar(zf))
+  {
+    return ssaoIsFar(zb) ? vec3(0.0) : db;
+  }
+  return ssaoIsFar(zb) || abs(df.z) < abs(db.z) ? df : db;
+}
+
+// Normal from the G-buffer's positions, for pixels whose mapper did not provide one: the
+// cross product of the position differences along x and y.
 vec3 ssaoNormalFromDepth(ivec2 pix, vec3 p)
 {
   ivec2 maxPix = size - ivec2(1);
-  vec3 px = ssaoViewPosition(vec2(min(pix + ivec2(1, 0), maxPix)) + 0.5,
-    texelFetch(depthTex, min(pix + ivec2(1, 0), maxPix), 0).r);
-  vec3 mx = ssaoViewPosition(vec2(max(pix - ivec2(1, 0), ivec2(0))) + 0.5,
-    texelFetch(depthTex, max(pix - ivec2(1, 0), ivec2(0)), 0).r);
-  vec3 py = ssaoViewPosition(vec2(min(pix + ivec2(0, 1), maxPix)) + 0.5,
-    texelFetch(depthTex, min(pix + ivec2(0, 1), maxPix), 0).r);
-  vec3 my = ssaoViewPosition(vec2(max(pix - ivec2(0, 1), ivec2(0))) + 0.5,
-    texelFetch(depthTex, max(pix - ivec2(0, 1), ivec2(0)), 0).r);
-  vec3 dx = abs(px.z - p.z) < abs(p.z - mx.z) ? px - p : p - mx;
-  vec3 dy = abs(py.z - p.z) < abs(p.z - my.z) ? py - p : p - my;
+  vec3 dx = ssaoDifference(min(pix + ivec2(1, 0), maxPix), max(pix - ivec2(1, 0), ivec2(0)), p);
+  vec3 dy = ssaoDifference(min(pix + ivec2(0, 1), maxPix), max(pix - ivec2(0, 1), ivec2(0)), p);
   vec3 n = cross(dx, dy);
   float len = length(n);
-  if (!(len > 0.0))
+  if (!(len > 0.0) || len > 1e30)
   {
     return ssaoViewDirection(p);
   }
@@ -90,14 +129,16 @@ void main()
   // pixel of the G-buffer under this fragment (texCoord is at the pixel centre)
   ivec2 pix = ivec2(texCoord * vec2(size));
   float d = texelFetch(depthTex, pix, 0).r;
-  // background: nothing to occlude, no sample taken; -1 keeps it out of the blur
-  if (d >= 1.0)
+  float z = ssaoSceneZ(pix);
+  // background: nothing to occlude, no sample taken; -1 keeps it out of the blur (so are
+  // pixels without a view z, which the resolve pass did not get to)
+  if (d >= 1.0 || ssaoIsFar(z))
   {
     gl_FragData[0] = vec4(-1.0);
     return;
   }
 
-  vec3 p = ssaoViewPosition(vec2(pix) + 0.5, d);
+  vec3 p = ssaoViewPosition(vec2(pix) + 0.5, z);
   vec2 enc = texelFetch(normalTex, pix, 0).rg;
   // (an if, not a ?: select, so that the depth-derived normal costs only where it is used)
   vec3 n;
@@ -132,6 +173,7 @@ void main()
   vec4 clipP = projMatrix * vec4(p, 1.0);
   vec3 tangentToViewZ = vec3(tangentToView[0].z, tangentToView[1].z, tangentToView[2].z);
   vec2 halfSize = 0.5 * vec2(size);
+  float slope = ssaoHalfTexelSlope(n, p);
 
   // Branch-free loop body (SIMD-friendly): a sample counts only when it projects in front of
   // the eye and inside the G-buffer.
@@ -144,9 +186,7 @@ void main()
     vec2 spix = clip.xy / clip.w * halfSize + halfSize;
     bool valid = clip.w > 0.0 && all(greaterThanEqual(spix, vec2(0.0))) &&
       all(lessThan(spix, vec2(size)));
-    ivec2 sp = clamp(ivec2(spix), ivec2(0), maxPix);
-    float sd = texelFetch(depthTex, sp, 0).r;
-    float sceneZ = ssaoViewZ(vec2(sp) + 0.5, sd);
+    float sceneZ = ssaoPushBack(ssaoSceneZ(clamp(ivec2(spix), ivec2(0), maxPix)), slope);
     float range = smoothstep(0.0, 1.0, radius / abs(p.z - sceneZ));
     // background pixels (depth 1) lie on the far plane, behind every sample: never occluding
     occlusion += valid && sceneZ >= sampleZ + bias ? range : 0.0;

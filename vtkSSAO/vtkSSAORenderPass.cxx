@@ -8,6 +8,9 @@
 #include "vtkOpenGLError.h"
 #include "vtkOpenGLFramebufferObject.h"
 #include "vtkOpenGLPolyDataMapper.h"
+#include "vtkActor.h"
+#include "vtkActor2D.h"
+#include "vtkVolume.h"
 #include "vtkOpenGLQuadHelper.h"
 #include "vtkOpenGLRenderUtilities.h"
 #include "vtkOpenGLRenderWindow.h"
@@ -28,12 +31,15 @@
 #include "vtkSSAOCommon.h"
 #include "vtkSSAOCompositeFS.h"
 #include "vtkSSAOGBufferFS.h"
+#include "vtkSSAOGBufferViewZFS.h"
 #include "vtkSSAOOcclusionFS.h"
+#include "vtkSSAOResolveFS.h"
 
 #include <glm/glm.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
 #include <array>
+#include <cctype>
 #include <cmath>
 #include <sstream>
 #include <vector>
@@ -123,6 +129,40 @@ std::string PrepareShader(const char* source, const std::string& settings)
   return fs;
 }
 
+// True when `source` declares the identifier `name` as a vec4 (not merely a longer identifier
+// that starts with it).
+bool DeclaresVec4(const std::string& source, const std::string& name)
+{
+  const std::string decl = "vec4 " + name;
+  for (size_t pos = source.find(decl); pos != std::string::npos;
+       pos = source.find(decl, pos + 1))
+  {
+    const size_t end = pos + decl.size();
+    if (end >= source.size() ||
+      !(std::isalnum(static_cast<unsigned char>(source[end])) || source[end] == '_'))
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+// Projection matrix (view to clip) of the renderer's camera for its tile, in GLM's layout.
+glm::dmat4 ProjectionMatrix(vtkRenderer* ren)
+{
+  vtkMatrix4x4* proj =
+    ren->GetActiveCamera()->GetProjectionTransformMatrix(ren->GetTiledAspectRatio(), -1, 1);
+  glm::dmat4 m;
+  for (int i = 0; i < 4; ++i)
+  {
+    for (int j = 0; j < 4; ++j)
+    {
+      m[j][i] = proj->GetElement(i, j); // VTK is row-major, GLM column-major
+    }
+  }
+  return m;
+}
+
 vtkSmartPointer<vtkTextureObject> NewTexture(vtkOpenGLRenderWindow* renWin)
 {
   auto tex = vtkSmartPointer<vtkTextureObject>::New();
@@ -159,14 +199,17 @@ public:
 
   vtkSmartPointer<vtkTextureObject> Color;
   vtkSmartPointer<vtkTextureObject> Normal;
+  vtkSmartPointer<vtkTextureObject> ViewZ; // linear view-space z, R32F
   vtkSmartPointer<vtkTextureObject> Depth;
   vtkSmartPointer<vtkTextureObject> AO;
   vtkSmartPointer<vtkTextureObject> BlurSums; // (sum, count) of the horizontal blur
   vtkSmartPointer<vtkTextureObject> Noise;
   vtkSmartPointer<vtkOpenGLFramebufferObject> GBufferFBO;
+  vtkSmartPointer<vtkOpenGLFramebufferObject> ResolveFBO; // view z only
   vtkSmartPointer<vtkOpenGLFramebufferObject> AOFBO;
   vtkSmartPointer<vtkOpenGLFramebufferObject> BlurFBO;
 
+  std::unique_ptr<vtkOpenGLQuadHelper> ResolveQuad;
   std::unique_ptr<vtkOpenGLQuadHelper> OcclusionQuad;
   std::unique_ptr<vtkOpenGLQuadHelper> BlurQuad;
   std::unique_ptr<vtkOpenGLQuadHelper> CompositeQuad;
@@ -178,6 +221,8 @@ public:
 
   // true while the delegate fills the G-buffer
   bool RenderingGBuffer = false;
+  // this frame's coefficients of ssaoFragCoordToViewZ (vtkSSAOGBufferViewZFS.glsl)
+  glm::vec4 FragCoordToViewZ = glm::vec4(0.f);
 
   // stages of a vtkRenderStepsPass delegate: before and after the composite
   vtkNew<vtkSequencePass> OpaqueSequence;
@@ -193,12 +238,13 @@ public:
 
   void Release(vtkWindow* w)
   {
+    this->ResolveQuad.reset();
     this->OcclusionQuad.reset();
     this->BlurQuad.reset();
     this->CompositeQuad.reset();
     this->OcclusionKernelSize = 0;
     this->CompositeOutputMode = -1;
-    for (auto* fbo : { &this->GBufferFBO, &this->AOFBO, &this->BlurFBO })
+    for (auto* fbo : { &this->GBufferFBO, &this->ResolveFBO, &this->AOFBO, &this->BlurFBO })
     {
       if (*fbo)
       {
@@ -207,7 +253,8 @@ public:
       }
     }
     for (auto* tex :
-      { &this->Color, &this->Normal, &this->Depth, &this->AO, &this->BlurSums, &this->Noise })
+      { &this->Color, &this->Normal, &this->ViewZ, &this->Depth, &this->AO, &this->BlurSums,
+        &this->Noise })
     {
       if (*tex)
       {
@@ -326,10 +373,6 @@ void vtkSSAORenderPass::SetRadius(double value)
 //------------------------------------------------------------------------------
 double vtkSSAORenderPass::ComputeRadius(vtkRenderer* ren)
 {
-  if (!this->AutomaticRadius)
-  {
-    return this->Radius;
-  }
   double bounds[6];
   ren->ComputeVisiblePropBounds(bounds);
   if (!vtkMath::AreBoundsInitialized(bounds))
@@ -340,12 +383,23 @@ double vtkSSAORenderPass::ComputeRadius(vtkRenderer* ren)
   const double dy = bounds[3] - bounds[2];
   const double dz = bounds[5] - bounds[4];
   const double diagonal = std::sqrt(dx * dx + dy * dy + dz * dz);
-  const double radius = this->RadiusFraction * diagonal;
-  if (!(radius >= MinRadius) || !(radius <= MaxRadius))
+  double radius = this->Radius;
+  if (this->AutomaticRadius)
   {
-    vtkWarningMacro(<< "Automatic radius " << radius << " from bounds diagonal " << diagonal
-                    << " is unusable; using Radius " << this->Radius << " instead.");
-    return this->Radius;
+    radius = this->RadiusFraction * diagonal;
+    if (!(radius >= MinRadius) || !(radius <= MaxRadius))
+    {
+      vtkWarningMacro(<< "Automatic radius " << radius << " from bounds diagonal " << diagonal
+                      << " is unusable; using Radius " << this->Radius << " instead.");
+      radius = this->Radius;
+    }
+  }
+  // No two points of the scene are farther apart than the diagonal of its bounds, so a
+  // radius beyond it sees exactly the same occluders (binary visibility within R): the
+  // larger value would only spread the samples outside the scene.
+  if (radius > diagonal && diagonal >= MinRadius)
+  {
+    radius = diagonal;
   }
   return radius;
 }
@@ -373,6 +427,7 @@ bool vtkSSAORenderPass::UpdateGraphicsResources(vtkOpenGLRenderWindow* renWin, i
   {
     in.Color = NewColorTexture(renWin, GL_RGBA8, GL_RGBA, 4, VTK_UNSIGNED_CHAR, w, h);
     in.Normal = NewColorTexture(renWin, GL_RG16F, GL_RG, 2, VTK_FLOAT, w, h);
+    in.ViewZ = NewColorTexture(renWin, GL_R32F, GL_RED, 1, VTK_FLOAT, w, h);
     in.AO = NewColorTexture(renWin, GL_R16F, GL_RED, 1, VTK_FLOAT, w, h);
     in.BlurSums = NewColorTexture(renWin, GL_RG16F, GL_RG, 2, VTK_FLOAT, w, h);
     in.Depth = NewTexture(renWin);
@@ -381,7 +436,7 @@ bool vtkSSAORenderPass::UpdateGraphicsResources(vtkOpenGLRenderWindow* renWin, i
     in.Noise = NewTexture(renWin);
     const bool noiseOk = in.Noise->Create2DFromRaw(
       NoiseSize, NoiseSize, 2, VTK_FLOAT, const_cast<float*>(noise.data()));
-    if (!in.Color || !in.Normal || !in.AO || !in.BlurSums || !depthOk || !noiseOk)
+    if (!in.Color || !in.Normal || !in.ViewZ || !in.AO || !in.BlurSums || !depthOk || !noiseOk)
     {
       vtkErrorMacro(<< "Could not allocate the G-buffer textures (" << w << "x" << h
                     << "); rendering without ambient occlusion.");
@@ -390,6 +445,8 @@ bool vtkSSAORenderPass::UpdateGraphicsResources(vtkOpenGLRenderWindow* renWin, i
     }
     in.GBufferFBO = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
     in.GBufferFBO->SetContext(renWin);
+    in.ResolveFBO = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
+    in.ResolveFBO->SetContext(renWin);
     in.AOFBO = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
     in.AOFBO->SetContext(renWin);
     in.BlurFBO = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
@@ -411,10 +468,19 @@ bool vtkSSAORenderPass::UpdateGraphicsResources(vtkOpenGLRenderWindow* renWin, i
     {
       in.GBufferFBO->AddColorAttachment(0, in.Color);
       in.GBufferFBO->AddColorAttachment(1, in.Normal);
+      in.GBufferFBO->AddColorAttachment(2, in.ViewZ);
       in.GBufferFBO->AddDepthAttachment(in.Depth);
     }
     in.GBufferFBO->Resize(w, h);
-    in.GBufferFBO->ActivateDrawBuffers(2);
+    in.GBufferFBO->ActivateDrawBuffers(3);
+    complete = complete && vtkOpenGLFramebufferObject::GetFrameBufferStatus(GL_FRAMEBUFFER, desc);
+    in.ResolveFBO->Bind();
+    if (attach)
+    {
+      in.ResolveFBO->AddColorAttachment(0, in.ViewZ);
+    }
+    in.ResolveFBO->Resize(w, h);
+    in.ResolveFBO->ActivateDrawBuffers(1);
     complete = complete && vtkOpenGLFramebufferObject::GetFrameBufferStatus(GL_FRAMEBUFFER, desc);
     in.AOFBO->Bind();
     if (attach)
@@ -513,6 +579,10 @@ void vtkSSAORenderPass::Render(const vtkRenderState* s)
 
     ostate->vtkglDisable(GL_BLEND);
     ostate->vtkglDisable(GL_DEPTH_TEST);
+    if (this->NeedsViewZResolve(s))
+    {
+      this->RenderViewZResolve(renWin, ren, w, h);
+    }
     this->RenderOcclusion(renWin, ren, w, h);
     if (this->Blur)
     {
@@ -549,14 +619,36 @@ void vtkSSAORenderPass::RenderGBuffer(const vtkRenderState* s, int w, int h)
   ostate->vtkglViewport(0, 0, w, h);
   ostate->vtkglScissor(0, 0, w, h);
   ostate->vtkglEnable(GL_SCISSOR_TEST);
-  // The normal target starts as "no normal". Then only colour (and depth) stay active for
-  // the delegate: its clear and its background quads (gradient, texture) do not write a
-  // normal, and a shader that does not write an active target leaves it undefined. The
-  // polydata mappers turn the normal target on for their own draws (SetShaderParameters).
-  in.GBufferFBO->ActivateDrawBuffers(2);
-  const float noNormal[4] = { 4.f, 4.f, 0.f, 0.f }; // ssaoNoNormal in vtkSSAOCommon.glsl
-  glClearBufferfv(GL_COLOR, 1, noNormal);
+  // The normal and view-z targets start as "no G-buffer data" and "infinitely far". Then only colour (and
+  // depth) stay active for the delegate: its clear and its background quads (gradient,
+  // texture) do not write them, and a shader that does not write an active target leaves it
+  // undefined. The polydata mappers turn both targets on for their own draws
+  // (SetShaderParameters).
+  in.GBufferFBO->ActivateDrawBuffers(3);
+  const float noGBuffer[4] = { 8.f, 8.f, 0.f, 0.f }; // ssaoNoGBuffer in vtkSSAOCommon.glsl
+  glClearBufferfv(GL_COLOR, 1, noGBuffer);
+  const float farViewZ[4] = { -3.0e38f, 0.f, 0.f, 0.f }; // ssaoFarViewZ in vtkSSAOCommon.glsl
+  glClearBufferfv(GL_COLOR, 2, farViewZ);
   in.GBufferFBO->ActivateDrawBuffers(1);
+
+  // view z from window coordinates for unlit mappers (vtkSSAOGBufferViewZFS.glsl)
+  {
+    const glm::dmat4 proj = ProjectionMatrix(ren); // proj[column][row]
+    const double p22 = proj[2][2];
+    const double p23 = proj[3][2];
+    const double p32 = proj[2][3];
+    const double p33 = proj[3][3];
+    if (p32 != 0.0)
+    {
+      in.FragCoordToViewZ =
+        glm::vec4(0.f, 0.f, static_cast<float>(1.0 / p32), static_cast<float>(-p33 / p32));
+    }
+    else
+    {
+      in.FragCoordToViewZ =
+        glm::vec4(static_cast<float>(2.0 / p22), static_cast<float>(-(1.0 + p23) / p22), 0.f, 0.f);
+    }
+  }
 
   vtkRenderStepsPass* steps = vtkRenderStepsPass::SafeDownCast(this->DelegatePass);
   vtkCameraPass* cameraPass = steps ? steps->GetCameraPass() : nullptr;
@@ -605,12 +697,88 @@ void vtkSSAORenderPass::RenderGBuffer(const vtkRenderState* s, int w, int h)
   }
   in.RenderingGBuffer = false;
   this->PostRender(&gbufferState);
-  // blending of draw buffer 1 back in line with the state VTK tracks for GL_BLEND
+  // blending of draw buffers 1 and 2 back in line with the state VTK tracks for GL_BLEND
   if (ostate->GetEnumState(GL_BLEND))
   {
     glEnablei(GL_BLEND, 1);
+    glEnablei(GL_BLEND, 2);
   }
 
+  ostate->PopFramebufferBindings();
+}
+
+//------------------------------------------------------------------------------
+bool vtkSSAORenderPass::NeedsViewZResolve(const vtkRenderState* s)
+{
+  vtkRenderStepsPass* steps = vtkRenderStepsPass::SafeDownCast(this->DelegatePass);
+  if (!steps || !steps->GetCameraPass())
+  {
+    return true; // the whole delegate went into the G-buffer: anything may have
+  }
+  // Opaque props the G-buffer pass drew whose mapper is no polydata mapper wrote depth but
+  // no view z. Volumes and 2D props are drawn after the composite.
+  for (int i = 0; i < s->GetPropArrayCount(); ++i)
+  {
+    vtkProp* prop = s->GetPropArray()[i];
+    if (!prop->GetVisibility() || vtkVolume::SafeDownCast(prop) ||
+      vtkActor2D::SafeDownCast(prop))
+    {
+      continue;
+    }
+    vtkActor* actor = vtkActor::SafeDownCast(prop);
+    if ((!actor || !vtkOpenGLPolyDataMapper::SafeDownCast(actor->GetMapper())) &&
+      prop->HasOpaqueGeometry())
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+//------------------------------------------------------------------------------
+void vtkSSAORenderPass::RenderViewZResolve(
+  vtkOpenGLRenderWindow* renWin, vtkRenderer* ren, int w, int h)
+{
+  vtkInternals& in = *this->Internals;
+  vtkOpenGLState* ostate = renWin->GetState();
+  if (!in.ReadyQuad(renWin, in.ResolveQuad, false, vtkSSAOResolveFS, "", this->ShaderBuildCount))
+  {
+    vtkErrorMacro(<< "Could not build the view-z resolve shader; props not drawn by polydata "
+                     "mappers neither cast nor receive occlusion.");
+    return;
+  }
+  const glm::dmat4 invProjD = glm::inverse(ProjectionMatrix(ren));
+  // View z as a ratio of two affine functions of pixel coordinates (x, y) and depth d:
+  // ndc = (2x/w - 1, 2y/h - 1, 2d - 1, 1), so row . ndc = (2 r0/w) x + (2 r1/h) y + 2 r2 d +
+  // (r3 - r0 - r1 - r2), for the z and w rows r of the inverse projection (double precision).
+  auto depthCoefficients = [&](int row) {
+    const double r0 = invProjD[0][row];
+    const double r1 = invProjD[1][row];
+    const double r2 = invProjD[2][row];
+    const double r3 = invProjD[3][row];
+    return glm::vec4(static_cast<float>(2.0 * r0 / w), static_cast<float>(2.0 * r1 / h),
+      static_cast<float>(2.0 * r2), static_cast<float>(r3 - r0 - r1 - r2));
+  };
+  const glm::vec4 viewZNumerator = depthCoefficients(2);
+  const glm::vec4 viewZDenominator = depthCoefficients(3);
+
+  ostate->PushFramebufferBindings();
+  in.ResolveFBO->Bind();
+  in.ResolveFBO->ActivateDrawBuffers(1);
+  ostate->vtkglViewport(0, 0, w, h);
+  ostate->vtkglScissor(0, 0, w, h);
+  vtkShaderProgram* program = in.ResolveQuad->Program;
+  in.Depth->Activate();
+  in.Normal->Activate();
+  program->SetUniformi("depthTex", in.Depth->GetTextureUnit());
+  program->SetUniformi("normalTex", in.Normal->GetTextureUnit());
+  const int size[2] = { w, h };
+  program->SetUniform2i("size", size);
+  program->SetUniform4f("viewZNumerator", glm::value_ptr(viewZNumerator));
+  program->SetUniform4f("viewZDenominator", glm::value_ptr(viewZDenominator));
+  in.ResolveQuad->Render();
+  in.Normal->Deactivate();
+  in.Depth->Deactivate();
   ostate->PopFramebufferBindings();
 }
 
@@ -646,46 +814,21 @@ void vtkSSAORenderPass::RenderOcclusion(
     return;
   }
 
-  // Projection of the renderer's camera for this tile, inverted in double precision.
-  vtkMatrix4x4* proj =
-    ren->GetActiveCamera()->GetProjectionTransformMatrix(ren->GetTiledAspectRatio(), -1, 1);
-  glm::dmat4 projD;
-  for (int i = 0; i < 4; ++i)
-  {
-    for (int j = 0; j < 4; ++j)
-    {
-      projD[j][i] = proj->GetElement(i, j); // VTK is row-major, GLM column-major
-    }
-  }
-  const glm::dmat4 invProjD = glm::inverse(projD);
+  // Projection of the renderer's camera for this tile.
+  const glm::dmat4 projD = ProjectionMatrix(ren);
   glm::mat4 projF(projD);
-  glm::mat4 invProjF(invProjD);
-  // View z as a ratio of two affine functions of pixel coordinates (x, y) and depth d:
-  // ndc = (2x/w - 1, 2y/h - 1, 2d - 1, 1), so row . ndc = (2 r0/w) x + (2 r1/h) y + 2 r2 d +
-  // (r3 - r0 - r1 - r2), for the z and w rows r of the inverse projection (double precision).
-  auto depthCoefficients = [&](int row) {
-    const double r0 = invProjD[0][row];
-    const double r1 = invProjD[1][row];
-    const double r2 = invProjD[2][row];
-    const double r3 = invProjD[3][row];
-    return glm::vec4(static_cast<float>(2.0 * r0 / w), static_cast<float>(2.0 * r1 / h),
-      static_cast<float>(2.0 * r2), static_cast<float>(r3 - r0 - r1 - r2));
-  };
-  const glm::vec4 viewZNumerator = depthCoefficients(2);
-  const glm::vec4 viewZDenominator = depthCoefficients(3);
 
   vtkShaderProgram* program = in.OcclusionQuad->Program;
   in.Depth->Activate();
+  in.ViewZ->Activate();
   in.Normal->Activate();
   in.Noise->Activate();
   program->SetUniformi("depthTex", in.Depth->GetTextureUnit());
+  program->SetUniformi("viewZTex", in.ViewZ->GetTextureUnit());
   program->SetUniformi("normalTex", in.Normal->GetTextureUnit());
   program->SetUniformi("noiseTex", in.Noise->GetTextureUnit());
   program->SetUniform3fv("kernel", this->KernelSize, in.Kernel.data());
   program->SetUniformMatrix4x4("projMatrix", glm::value_ptr(projF));
-  program->SetUniformMatrix4x4("invProjMatrix", glm::value_ptr(invProjF));
-  program->SetUniform4f("viewZNumerator", glm::value_ptr(viewZNumerator));
-  program->SetUniform4f("viewZDenominator", glm::value_ptr(viewZDenominator));
   const int size[2] = { w, h };
   program->SetUniform2i("size", size);
   program->SetUniformf("radius", static_cast<float>(this->EffectiveRadius));
@@ -696,6 +839,7 @@ void vtkSSAORenderPass::RenderOcclusion(
 
   in.Noise->Deactivate();
   in.Normal->Deactivate();
+  in.ViewZ->Deactivate();
   in.Depth->Deactivate();
   ostate->PopFramebufferBindings();
 }
@@ -837,30 +981,45 @@ bool vtkSSAORenderPass::PostReplaceShaderValues(std::string&, std::string&,
   }
   std::string gbuffer = vtkSSAOGBufferFS;
   vtkShaderProgram::Substitute(gbuffer, "//VTK::SSAO::Common", vtkSSAOCommon);
+  // View z: the view-space position where the shader has one (impostors update it to the
+  // true surface point before lighting), else from the window coordinates.
+  const bool hasPosition = DeclaresVec4(fragmentShader, "vertexVC");
+  if (!hasPosition)
+  {
+    gbuffer += vtkSSAOGBufferViewZFS;
+  }
   vtkShaderProgram::Substitute(
     fragmentShader, "//VTK::Output::Dec", "//VTK::Output::Dec\n" + gbuffer, false);
   // mappers without normals (e.g. unlit lines and points) get theirs from depth
   const bool hasNormal = fragmentShader.find("normalVCVSOutput") != std::string::npos;
-  vtkShaderProgram::Substitute(fragmentShader, "//VTK::SSAO::GBuffer::Impl",
-    hasNormal ? "ssaoWriteGBuffer(normalVCVSOutput);" : "ssaoWriteGBuffer(vec3(0.0));", false);
+  std::string write = "ssaoWriteGBuffer(";
+  write += hasNormal ? "normalVCVSOutput, " : "vec3(0.0), ";
+  write += hasPosition ? "vertexVC.z);" : "ssaoFragmentViewZ());";
+  vtkShaderProgram::Substitute(fragmentShader, "//VTK::SSAO::GBuffer::Impl", write, false);
   return true;
 }
 
 //------------------------------------------------------------------------------
 bool vtkSSAORenderPass::SetShaderParameters(
-  vtkShaderProgram*, vtkAbstractMapper* mapper, vtkProp*, vtkOpenGLVertexArrayObject*)
+  vtkShaderProgram* program, vtkAbstractMapper* mapper, vtkProp*, vtkOpenGLVertexArrayObject*)
 {
-  if (this->Internals->RenderingGBuffer && this->Internals->GBufferFBO)
+  vtkInternals& in = *this->Internals;
+  if (in.RenderingGBuffer && in.GBufferFBO)
   {
-    // polydata mappers write the normal target; other mappers only colour
-    const bool normals = vtkOpenGLPolyDataMapper::SafeDownCast(mapper) != nullptr;
-    this->Internals->GBufferFBO->ActivateDrawBuffers(normals ? 2 : 1);
-    if (normals)
+    // polydata mappers write the normal and view-z targets; other mappers only colour
+    const bool gbuffer = vtkOpenGLPolyDataMapper::SafeDownCast(mapper) != nullptr;
+    in.GBufferFBO->ActivateDrawBuffers(gbuffer ? 3 : 1);
+    if (gbuffer)
     {
-      // Normals are written, never blended: with VTK's usual blending on, the normal target
-      // would be mixed with what lies under it (dst * (1 - alpha) is NaN when that is not a
-      // number, e.g. where a background quad left the target undefined).
+      // Normals and z are written, never blended: with VTK's usual blending on, the targets
+      // would be mixed with what lies under them (dst * (1 - alpha) is NaN when that is not a
+      // number, e.g. where a background quad left a target undefined).
       glDisablei(GL_BLEND, 1);
+      glDisablei(GL_BLEND, 2);
+      if (program && program->IsUniformUsed("ssaoFragCoordToViewZ"))
+      {
+        program->SetUniform4f("ssaoFragCoordToViewZ", glm::value_ptr(in.FragCoordToViewZ));
+      }
     }
   }
   return true;

@@ -16,22 +16,35 @@
  * depth bias and a range check. The sample directions are cosine-distributed and come from a
  * Halton (2,3) sequence, so the kernel is the same on every platform and baselines do not drift.
  *
- * G-buffer (what AO needs, nothing more). View-space position is not stored: it is reconstructed
- * from the depth buffer and the inverse projection, for perspective and parallel cameras alike.
+ * G-buffer (what AO needs, nothing more). View-space position is not stored: only its z, linear
+ * and in float, from which x and y follow with the projection, for perspective and parallel
+ * cameras alike. The depth buffer alone would not do: near 1 it resolves z only to
+ * 2^-24 |z| / near, a few per cent of z for a near/far ratio of 1e-6. Props drawn by other
+ * mappers than polydata mappers write no z; there it is taken from the depth buffer.
  *
  * | buffer        | format                         | bytes/pixel |
  * |---------------|--------------------------------|-------------|
  * | lit colour    | RGBA8                          | 4           |
  * | depth         | DEPTH_COMPONENT32F             | 4           |
  * | normal        | RG16F, octahedral encoding     | 4           |
+ * | view z        | R32F                           | 4           |
  * | AO (raw)      | R16F                           | 2           |
  * | blur sums     | RG16F (sum, count of a row)    | 4           |
- * | **total**     |                                | **18**      |
+ * | **total**     |                                | **22**      |
  *
  * VTK's vtkSSAOPass holds colour RGBA32F (16) + position RGBA16F (8) + normal RGBA16F (8) +
- * AO R8 (1) + depth 32F (4) = 37 bytes per pixel, so this pass needs 49 % of its memory.
+ * AO R8 (1) + depth 32F (4) = 37 bytes per pixel, so this pass needs 59 % of its memory.
  * The blur is separable: a horizontal pass writes the sums and counts of 4-pixel row
  * segments, the composite adds 4 of them vertically (8 taps instead of 16).
+ *
+ * Numerical robustness: the bias is a fraction of the radius, and the radius a fraction of the
+ * scene's size, so the result does not change when the scene is scaled (tested from 1e-6 to
+ * 1e6) or moved far from the origin (1e7). The scene depth a sample is compared with is that
+ * of the centre of the texel it falls in; at grazing angles it differs from the depth at the
+ * sample by up to half a texel of the surface's slope, so it is pushed back by that amount
+ * (a slope-scaled bias, exact for planes, computed in 1/z for perspective projections). A
+ * radius larger than the diagonal of the visible props' bounds is reduced to it, which does
+ * not change the AO (no occluder is farther away) but keeps the samples inside the scene.
  *
  * Render sequence: clear GL errors; create or resize textures lazily; render the opaque part
  * of the delegate into the G-buffer (colour, normal and depth through the shader-replacement
@@ -129,7 +142,10 @@ public:
   ///@}
 
   /**
-   * The radius, in world units, used by the last rendered frame (automatic or explicit).
+   * The radius, in world units, used by the last rendered frame: the automatic or explicit
+   * radius, but never more than the diagonal of the visible props' bounds. No occluder lies
+   * farther than that, so with binary visibility within R a larger radius would give the same
+   * AO while spreading the samples outside the scene.
    */
   vtkGetMacro(EffectiveRadius, double);
 
@@ -226,6 +242,8 @@ private:
   double ComputeRadius(vtkRenderer* ren);
   bool UpdateGraphicsResources(vtkOpenGLRenderWindow* renWin, int width, int height);
   void RenderGBuffer(const vtkRenderState* s, int width, int height);
+  bool NeedsViewZResolve(const vtkRenderState* s);
+  void RenderViewZResolve(vtkOpenGLRenderWindow* renWin, vtkRenderer* ren, int width, int height);
   void RenderOcclusion(vtkOpenGLRenderWindow* renWin, vtkRenderer* ren, int width, int height);
   void RenderBlur(vtkOpenGLRenderWindow* renWin, int width, int height);
   void RenderComposite(vtkOpenGLRenderWindow* renWin, vtkRenderer* ren);

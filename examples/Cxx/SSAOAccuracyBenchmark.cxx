@@ -299,6 +299,7 @@ int main(int argc, char* argv[])
       }
     }
 
+    const Run& vtk32 = runs[3]; // vtkSSAOPass kernel 32, blur off (its default)
     md << "\n## " << scene.Name << (scene.Parallel ? " (parallel projection)" : "")
        << "\n\nRadius " << radius << "; reference " << tracer.GetNumberOfTriangles()
        << " triangles, " << ref.Rays << " rays.\n\n"
@@ -340,10 +341,48 @@ int main(int argc, char* argv[])
     }
     std::fflush(stdout);
 
+    // Read-out check. The AO factor of a pass is read as the colour of white actors with
+    // ambient 1, diffuse 0, specular 0: plain VTK must then read exactly 1 on every covered
+    // pixel, and VTK's pass 1 where the reference finds nothing within the radius.
+    {
+      long plainCovered = 0;
+      long plainNotOne = 0;
+      for (size_t i = 0; i < n; ++i)
+      {
+        if (runs[0].Covered[i])
+        {
+          ++plainCovered;
+          plainNotOne += runs[0].AO[i] != 1.f ? 1 : 0;
+        }
+      }
+      long unoccluded = 0;
+      long readsOne = 0;
+      for (size_t i = 0; i < n; ++i)
+      {
+        if (interior[i] && ref.AO[i] == 1.f && vtk32.Covered[i])
+        {
+          ++unoccluded;
+          readsOne += vtk32.AO[i] >= 254.f / 255.f ? 1 : 0;
+        }
+      }
+      char line[512];
+      std::snprintf(line, sizeof(line),
+        "Read-out check: plain VTK reads 1 on %ld of %ld covered pixels; where the reference "
+        "is unoccluded (%ld pixels), vtkSSAOPass kernel 32 reads >= 254/255 on %.1f %%.\n",
+        plainCovered - plainNotOne, plainCovered, unoccluded,
+        unoccluded ? 100.0 * readsOne / unoccluded : 0.0);
+      md << "\n" << line;
+      std::printf("  %s", line);
+      if (plainNotOne != 0 || plainCovered == 0)
+      {
+        std::fprintf(stderr, "ERROR: the AO read-out is broken: plain VTK does not read 1\n");
+        return EXIT_FAILURE;
+      }
+    }
+
     // side by side: ours (kernel 16, blur) | VTK's (kernel 32, its default) | reference |
     // |ours - reference|
     const Run& ours = runs[configs.size() - 4];
-    const Run& vtk = runs[3];
     std::vector<bool> refCovered(n);
     std::vector<float> error(n);
     for (size_t i = 0; i < n; ++i)
@@ -354,7 +393,7 @@ int main(int argc, char* argv[])
     vtkNew<vtkImageAppend> append;
     append->SetAppendAxis(0);
     append->AddInputData(GrayImage(ours.AO, ours.Covered, width, height, false));
-    append->AddInputData(GrayImage(vtk.AO, vtk.Covered, width, height, false));
+    append->AddInputData(GrayImage(vtk32.AO, vtk32.Covered, width, height, false));
     append->AddInputData(GrayImage(ref.AO, refCovered, width, height, false));
     append->AddInputData(GrayImage(error, refCovered, width, height, true));
     vtkNew<vtkPNGWriter> writer;

@@ -179,8 +179,8 @@ int main(int argc, char* argv[])
       << " frames per configuration, timed round-robin after " << warmup
       << " warm-up frames, each frame ended with glFinish; Mesa llvmpipe on 2 cores.\n\n"
       << table
-      << "\nG-buffer memory at this size: vtkSSAORenderPass 18 bytes/pixel ("
-      << 18.0 * width * height / 1048576.0 << " MiB), vtkSSAOPass 37 bytes/pixel ("
+      << "\nG-buffer memory at this size: vtkSSAORenderPass 22 bytes/pixel ("
+      << 22.0 * width * height / 1048576.0 << " MiB), vtkSSAOPass 37 bytes/pixel ("
       << 37.0 * width * height / 1048576.0 << " MiB).\n\n"
       << "Regenerate: `cd build && xvfb-run -a -s \"-screen 0 1280x1024x24\" "
          "bin/SSAOBenchmark --report ../docs/benchmark.md` (after `bash scripts/run-tests.sh`).\n";
