@@ -22,7 +22,7 @@ MUTATIONS=(
   "samples off screen count|$S/vtkSSAOOcclusionFS.glsl|s/bool valid = clip.w > 0.0 \&\& all/bool valid = clip.w > 0.0 || all/"
   "blur leaves background in|$S/vtkSSAOBlurFS.glsl|s/if (ao >= 0.0)/if (true)/"
   "z from depth, not the linear z|$S/vtkSSAOOcclusionFS.glsl|s/if (!ssaoHasViewZ(z))/if (true)/"
-  "no slope-scaled push-back|$S/vtkSSAOOcclusionFS.glsl|s/float sceneZ = ssaoPushBack(\\(.*\\), slope);/float sceneZ = \\1;/"
+  "no slope-scaled push-back|$S/vtkSSAOOcclusionFS.glsl|s/vec2 push = ssaoPushBack(ssaoHalfTexelSlope(n, p));/vec2 push = vec2(0.0);/"
 )
 
 restore() { git checkout -- "$S"/*.glsl; }

@@ -73,15 +73,13 @@ float ssaoHalfTexelSlope(vec3 n, vec3 p)
   return k / max(abs(d), 1e-30);
 }
 
-// Scene z pushed back (away from the eye) by the half-texel slope; in 1/z for perspective.
-float ssaoPushBack(float z, float slope)
+// The push-back of a scene z by the half-texel slope s, as the linear-fractional map
+// z' = (z - push.y) / (1 + push.x z): perspective, -1/z' = -1/z - s gives push = (s, 0), and
+// 1 + s z <= 0 means "pushed beyond infinity"; parallel, z' = z - s gives push = (0, s).
+// Kept as a fraction so that the loop compares without dividing.
+vec2 ssaoPushBack(float slope)
 {
-  if (projMatrix[3][3] > 0.5)
-  {
-    return z - slope;
-  }
-  // u = -1/z > 0 grows towards the eye; u <= 0 after the push means "infinitely far"
-  return -1.0 / max(-1.0 / z - slope, 1e-30);
+  return projMatrix[3][3] > 0.5 ? vec2(0.0, slope) : vec2(slope, 0.0);
 }
 
 // Direction from P towards the eye.
@@ -173,7 +171,7 @@ void main()
   vec4 clipP = projMatrix * vec4(p, 1.0);
   vec3 tangentToViewZ = vec3(tangentToView[0].z, tangentToView[1].z, tangentToView[2].z);
   vec2 halfSize = 0.5 * vec2(size);
-  float slope = ssaoHalfTexelSlope(n, p);
+  vec2 push = ssaoPushBack(ssaoHalfTexelSlope(n, p));
 
   // Branch-free loop body (SIMD-friendly): a sample counts only when it projects in front of
   // the eye and inside the G-buffer.
@@ -186,10 +184,13 @@ void main()
     vec2 spix = clip.xy / clip.w * halfSize + halfSize;
     bool valid = clip.w > 0.0 && all(greaterThanEqual(spix, vec2(0.0))) &&
       all(lessThan(spix, vec2(size)));
-    float sceneZ = ssaoPushBack(ssaoSceneZ(clamp(ivec2(spix), ivec2(0), maxPix)), slope);
-    float range = smoothstep(0.0, 1.0, radius / abs(p.z - sceneZ));
-    // background pixels (depth 1) lie on the far plane, behind every sample: never occluding
-    occlusion += valid && sceneZ >= sampleZ + bias ? range : 0.0;
+    float sceneZ = ssaoSceneZ(clamp(ivec2(spix), ivec2(0), maxPix));
+    // pushed-back scene z z' = num / den (den > 0); occluding when z' >= sampleZ + bias, with
+    // range R / |z(P) - z'| (background: z = ssaoFarViewZ, never occluding)
+    float den = 1.0 + push.x * sceneZ;
+    float num = sceneZ - push.y;
+    float range = smoothstep(0.0, 1.0, radius * den / abs(p.z * den - num));
+    occlusion += valid && den > 0.0 && num >= (sampleZ + bias) * den ? range : 0.0;
   }
 
   float ao = clamp(1.0 - occlusion / float(SSAO_KERNEL_SIZE), 0.0, 1.0);

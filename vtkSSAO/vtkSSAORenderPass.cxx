@@ -190,6 +190,54 @@ vtkSmartPointer<vtkTextureObject> NewColorTexture(vtkOpenGLRenderWindow* renWin,
 }
 
 //------------------------------------------------------------------------------
+namespace
+{
+// Clears the G-buffer's normal and view-z targets to "no G-buffer data" and "infinitely far"
+// (ssaoNoGBuffer, ssaoFarViewZ in vtkSSAOCommon.glsl), then leaves only the colour target
+// active: clears and background quads of the delegate do not write the other two, and a
+// shader that does not write an active target leaves it undefined. The polydata mappers turn
+// both targets on for their own draws (SetShaderParameters).
+void ClearGBufferTargets(vtkOpenGLFramebufferObject* fbo, vtkOpenGLState* ostate)
+{
+  int size[2];
+  fbo->GetLastSize(size);
+  vtkOpenGLState::ScopedglScissor scissorSaver(ostate);
+  vtkOpenGLState::ScopedglEnableDisable scissorTestSaver(ostate, GL_SCISSOR_TEST);
+  ostate->vtkglScissor(0, 0, size[0], size[1]);
+  ostate->vtkglEnable(GL_SCISSOR_TEST);
+  fbo->ActivateDrawBuffers(3);
+  const float noGBuffer[4] = { 8.f, 8.f, 0.f, 0.f };
+  glClearBufferfv(GL_COLOR, 1, noGBuffer);
+  const float farViewZ[4] = { -3.0e38f, 0.f, 0.f, 0.f };
+  glClearBufferfv(GL_COLOR, 2, farViewZ);
+  fbo->ActivateDrawBuffers(1);
+}
+
+// ClearGBufferTargets as the first step of the delegate's camera pass: after the renderer's
+// own clear, which reaches every active draw buffer of the framebuffer.
+class vtkSSAOGBufferClearPass : public vtkRenderPass
+{
+public:
+  static vtkSSAOGBufferClearPass* New();
+  vtkTypeMacro(vtkSSAOGBufferClearPass, vtkRenderPass);
+  void Render(const vtkRenderState* s) override
+  {
+    auto* fbo = vtkOpenGLFramebufferObject::SafeDownCast(s->GetFrameBuffer());
+    auto* renWin = vtkOpenGLRenderWindow::SafeDownCast(s->GetRenderer()->GetRenderWindow());
+    if (fbo && renWin)
+    {
+      ClearGBufferTargets(fbo, renWin->GetState());
+    }
+  }
+
+protected:
+  vtkSSAOGBufferClearPass() = default;
+  ~vtkSSAOGBufferClearPass() override = default;
+};
+vtkStandardNewMacro(vtkSSAOGBufferClearPass);
+}
+
+//------------------------------------------------------------------------------
 class vtkSSAORenderPass::vtkInternals
 {
 public:
@@ -225,6 +273,7 @@ public:
   glm::vec4 FragCoordToViewZ = glm::vec4(0.f);
 
   // stages of a vtkRenderStepsPass delegate: before and after the composite
+  vtkNew<vtkSSAOGBufferClearPass> ClearTargets;
   vtkNew<vtkSequencePass> OpaqueSequence;
   vtkNew<vtkSequencePass> AfterSequence;
 
@@ -619,17 +668,8 @@ void vtkSSAORenderPass::RenderGBuffer(const vtkRenderState* s, int w, int h)
   ostate->vtkglViewport(0, 0, w, h);
   ostate->vtkglScissor(0, 0, w, h);
   ostate->vtkglEnable(GL_SCISSOR_TEST);
-  // The normal and view-z targets start as "no G-buffer data" and "infinitely far". Then only colour (and
-  // depth) stay active for the delegate: its clear and its background quads (gradient,
-  // texture) do not write them, and a shader that does not write an active target leaves it
-  // undefined. The polydata mappers turn both targets on for their own draws
-  // (SetShaderParameters).
-  in.GBufferFBO->ActivateDrawBuffers(3);
-  const float noGBuffer[4] = { 8.f, 8.f, 0.f, 0.f }; // ssaoNoGBuffer in vtkSSAOCommon.glsl
-  glClearBufferfv(GL_COLOR, 1, noGBuffer);
-  const float farViewZ[4] = { -3.0e38f, 0.f, 0.f, 0.f }; // ssaoFarViewZ in vtkSSAOCommon.glsl
-  glClearBufferfv(GL_COLOR, 2, farViewZ);
-  in.GBufferFBO->ActivateDrawBuffers(1);
+  // normal and view-z targets to their markers (again inside a camera pass, after its clear)
+  ClearGBufferTargets(in.GBufferFBO, ostate);
 
   // view z from window coordinates for unlit mappers (vtkSSAOGBufferViewZFS.glsl)
   {
@@ -676,6 +716,7 @@ void vtkSSAORenderPass::RenderGBuffer(const vtkRenderState* s, int w, int h)
     // Only the lights and the opaque geometry go into the G-buffer.
     vtkRenderPassCollection* passes = in.OpaqueSequence->GetPasses();
     passes->RemoveAllItems();
+    passes->AddItem(in.ClearTargets);
     if (steps->GetLightsPass())
     {
       passes->AddItem(steps->GetLightsPass());

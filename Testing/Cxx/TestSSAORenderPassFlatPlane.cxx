@@ -1,6 +1,6 @@
 // Numeric test: the AO factor of an unoccluded flat plane is 1. Read back exactly in AO-only
 // mode, for a plane seen 60 and 75 degrees away from its normal, with perspective and parallel
-// projection. Tolerance: every plane pixel >= 0.99 (the hemisphere above a plane is empty, so
+// projection, and for a smaller plane seen head-on with its edges against the background. Tolerance: every plane pixel >= 0.99 (the hemisphere above a plane is empty, so
 // the only admissible deviation is depth-reconstruction noise, which the relative bias of
 // 2.5 % of the radius absorbs); parallel and perspective means agree within 0.005.
 #include "SSAOScenes.h"
@@ -26,7 +26,7 @@ bool MeasurePlane(vtkRenderWindow* window, vtkRenderer* renderer, vtkSSAORenderP
   const double a = vtkMath::RadiansFromDegrees(angleFromNormal);
   camera->SetFocalPoint(0, 0, 0);
   camera->SetPosition(0, -8.0 * std::sin(a), 8.0 * std::cos(a));
-  camera->SetViewUp(0, 0, 1);
+  camera->SetViewUp(0, angleFromNormal > 1.0 ? 0 : 1, angleFromNormal > 1.0 ? 1 : 0);
   camera->SetParallelProjection(parallel);
   camera->SetParallelScale(3.0);
   renderer->ResetCameraClippingRange();
@@ -84,6 +84,20 @@ int TestSSAORenderPassFlatPlane(int, char*[])
       std::printf("parallel and perspective AO of the plane differ\n");
       ok = false;
     }
+  }
+
+  // A smaller plane seen head-on, its edges against the background: there the plane's slope
+  // is zero, so samples that fall on background pixels are compared with the background's
+  // view z as it is (it must be "infinitely far", never occluding).
+  vtkNew<vtkRenderer> small;
+  small->SetBackground(1.0, 0.0, 1.0);
+  SSAOScenes::AddPlane(small, 2.0);
+  window->RemoveRenderer(renderer);
+  window->AddRenderer(small);
+  for (bool parallel : { false, true })
+  {
+    double mean = 0.0;
+    ok = MeasurePlane(window, small, ssao, 0.0, parallel, mean) && ok;
   }
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }
