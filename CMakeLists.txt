@@ -20,12 +20,15 @@ set(vtk_components
   CommonCore
   CommonDataModel
   CommonMath
+  DomainsChemistry
+  DomainsChemistryOpenGL2
   FiltersCore
   FiltersGeneral
   FiltersSources
   IOImage
   ImagingCore
   ImagingHybrid
+  ImagingSources
   InteractionStyle
   RenderingCore
   RenderingFreeType

@@ -365,6 +365,8 @@ void vtkSSAORenderPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "OutputMode: "
      << (this->OutputMode == AmbientOcclusion ? "AmbientOcclusion" : "Composite") << "\n";
   os << indent << "ShaderBuildCount: " << this->ShaderBuildCount << "\n";
+  os << indent << "GraphicsResourceCreationCount: " << this->GraphicsResourceCreationCount
+     << "\n";
 }
 
 //------------------------------------------------------------------------------
@@ -501,6 +503,8 @@ bool vtkSSAORenderPass::UpdateGraphicsResources(vtkOpenGLRenderWindow* renWin, i
     in.BlurFBO = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
     in.BlurFBO->SetContext(renWin);
     in.Width = 0;
+    // 7 textures (colour, normal, view z, depth, AO, blur sums, noise), 4 framebuffers
+    this->GraphicsResourceCreationCount += 7 + 4;
   }
 
   if (in.Width != w || in.Height != h)
@@ -576,7 +580,22 @@ void vtkSSAORenderPass::Render(const vtkRenderState* s)
   }
   if (!this->DelegatePass)
   {
-    vtkWarningMacro(<< "No delegate pass: nothing is rendered.");
+    vtkWarningMacro(<< "No delegate pass: only the background is rendered.");
+    // what an empty renderer shows, rather than whatever the framebuffer held
+    if (renWin->GetErase() && ren->GetErase())
+    {
+      vtkOpenGLState* ostate = renWin->GetState();
+      int w = 0;
+      int h = 0;
+      int x = 0;
+      int y = 0;
+      ren->GetTiledSizeAndOrigin(&w, &h, &x, &y);
+      vtkOpenGLState::ScopedglScissor scissorSaver(ostate);
+      vtkOpenGLState::ScopedglEnableDisable scissorTestSaver(ostate, GL_SCISSOR_TEST);
+      ostate->vtkglScissor(x, y, w, h);
+      ostate->vtkglEnable(GL_SCISSOR_TEST);
+      ren->Clear();
+    }
     return;
   }
 

@@ -204,6 +204,14 @@ public:
    */
   vtkGetMacro(ShaderBuildCount, int);
 
+  /**
+   * Diagnostic: how many OpenGL objects (textures and framebuffers) this pass has created since
+   * it was created. They are created on the first frame (and again after
+   * ReleaseGraphicsResources or a move to another window), then reused: frames and resizes
+   * create none.
+   */
+  vtkGetMacro(GraphicsResourceCreationCount, int);
+
   ///@{
   /**
    * Shader-replacement hooks through which the delegate's mappers fill the G-buffer.
@@ -231,6 +239,7 @@ protected:
   bool Blur = true;
   int OutputMode = Composite;
   int ShaderBuildCount = 0;
+  int GraphicsResourceCreationCount = 0;
 
 private:
   vtkSSAORenderPass(const vtkSSAORenderPass&) = delete;

@@ -5,6 +5,7 @@
 vtk_add_test_cxx(vtkSSAOCxxTests tests
   TestSSAORenderPassAOOnly.cxx
   TestSSAORenderPassIsosurface.cxx
+  TestSSAORenderPassMappers.cxx
   TestSSAORenderPassParallel.cxx
   TestSSAORenderPassResize.cxx
   TestSSAORenderPassSpheres.cxx
@@ -13,6 +14,7 @@ vtk_add_test_cxx(vtkSSAOCxxTests tests
   TestSSAORenderPassVolumeOverlay.cxx
   TestSSAORenderPassCorner.cxx,NO_VALID
   TestSSAORenderPassFlatPlane.cxx,NO_VALID
+  TestSSAORenderPassMisuse.cxx,NO_VALID
   TestSSAORenderPassParameters.cxx,NO_VALID)
 vtk_test_cxx_executable(vtkSSAOCxxTests tests
   RENDERING_FACTORY

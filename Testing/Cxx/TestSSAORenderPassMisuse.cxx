@@ -1,0 +1,307 @@
+// Numeric test: misuse and faults. Each case must give a clear warning or error where one is
+// due, a sensible frame (read back and checked), no OpenGL error left behind, and no crash:
+// no delegate, a delegate that renders nothing, an empty renderer, a 1x1 window and a zero-size
+// viewport, a
+// resize on every frame for 200 frames, NaN / Inf / negative parameters, sample counts 0 and
+// huge, switching sample count and output mode on every frame, ReleaseGraphicsResources then
+// rendering again, moving the pass to another renderer and window, destroying the window
+// before the pass. And resources: GPU objects are created once and reused (counted through
+// GetGraphicsResourceCreationCount and GetShaderBuildCount), never per frame or per resize.
+#include "SSAOScenes.h"
+#include "vtkSSAORenderPass.h"
+#include "vtkSSAOTestUtilities.h"
+
+#include "vtkCommand.h"
+#include "vtkNew.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkRenderPassCollection.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkSequencePass.h"
+#include "vtkSmartPointer.h"
+#include "vtkTestErrorObserver.h"
+#include "vtk_glew.h"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <functional>
+#include <limits>
+#include <string>
+
+namespace
+{
+int failures = 0;
+
+void Check(bool ok, const std::string& what)
+{
+  std::printf("%s %s\n", ok ? "ok    " : "FAILED", what.c_str());
+  failures += ok ? 0 : 1;
+}
+
+bool NoGLError(vtkRenderWindow* window, const char* when)
+{
+  window->MakeCurrent();
+  const GLenum error = glGetError();
+  if (error != GL_NO_ERROR)
+  {
+    std::printf("  OpenGL error 0x%x %s\n", error, when);
+  }
+  return error == GL_NO_ERROR;
+}
+
+// fraction of pixels of the window equal (within 2 levels) to the colour c
+double Fraction(vtkRenderWindow* window, const double c[3])
+{
+  const SSAOTest::FloatImage image = SSAOTest::GrabWindow(window);
+  long count = 0;
+  for (int y = 0; y < image.Height; ++y)
+  {
+    for (int x = 0; x < image.Width; ++x)
+    {
+      const float* p = image.At(x, y);
+      count += std::fabs(p[0] - c[0]) < 2.5 / 255 && std::fabs(p[1] - c[1]) < 2.5 / 255 &&
+          std::fabs(p[2] - c[2]) < 2.5 / 255
+        ? 1
+        : 0;
+    }
+  }
+  return image.Width * image.Height ? static_cast<double>(count) / (image.Width * image.Height)
+                                    : 0.0;
+}
+
+// mean gray level of the window
+double Mean(vtkRenderWindow* window)
+{
+  const SSAOTest::FloatImage image = SSAOTest::GrabWindow(window);
+  double sum = 0.0;
+  for (size_t i = 0; i < image.RGBA.size(); i += 4)
+  {
+    sum += (image.RGBA[i] + image.RGBA[i + 1] + image.RGBA[i + 2]) / 3.0;
+  }
+  return image.RGBA.empty() ? 0.0 : sum / (image.RGBA.size() / 4);
+}
+
+const double Background[3] = { 0.3, 0.35, 0.45 };
+
+// a 160x120 window showing `ren`, which renders through `pass`
+vtkSmartPointer<vtkRenderWindow> MakeWindow(vtkRenderer* ren, vtkRenderPass* pass)
+{
+  ren->SetPass(pass);
+  auto window = vtkSmartPointer<vtkRenderWindow>::New();
+  window->SetSize(160, 120);
+  window->AddRenderer(ren);
+  return window;
+}
+
+vtkSmartPointer<vtkRenderer> SceneRenderer()
+{
+  auto ren = vtkSmartPointer<vtkRenderer>::New();
+  ren->SetBackground(Background[0], Background[1], Background[2]);
+  SSAOScenes::AddSpheresOnPlane(ren);
+  return ren;
+}
+}
+
+int TestSSAORenderPassMisuse(int, char*[])
+{
+  vtkNew<vtkTest::ErrorObserver> observer;
+
+  // --- no delegate: a warning, the background
+  {
+    vtkSmartPointer<vtkRenderer> ren = SceneRenderer();
+    vtkNew<vtkSSAORenderPass> pass;
+    pass->AddObserver(vtkCommand::WarningEvent, observer);
+    pass->SetDelegatePass(nullptr);
+    vtkSmartPointer<vtkRenderWindow> window = MakeWindow(ren, pass);
+    observer->Clear();
+    window->Render();
+    Check(observer->GetWarning() && Fraction(window, Background) == 1.0 &&
+        NoGLError(window, "without delegate"),
+      "no delegate: warning, background frame, no GL error");
+  }
+
+  // --- a delegate that renders nothing; an empty renderer: the background, no warning
+  {
+    vtkSmartPointer<vtkRenderer> ren = SceneRenderer();
+    vtkNew<vtkSSAORenderPass> pass;
+    pass->AddObserver(vtkCommand::WarningEvent, observer);
+    pass->AddObserver(vtkCommand::ErrorEvent, observer);
+    vtkNew<vtkSequencePass> nothing;
+    vtkNew<vtkRenderPassCollection> none;
+    nothing->SetPasses(none);
+    pass->SetDelegatePass(nothing);
+    vtkSmartPointer<vtkRenderWindow> window = MakeWindow(ren, pass);
+    observer->Clear();
+    window->Render();
+    Check(!observer->GetWarning() && !observer->GetError() &&
+        Fraction(window, Background) == 1.0 && NoGLError(window, "empty delegate"),
+      "delegate rendering nothing: background frame, no message, no GL error");
+
+    vtkNew<vtkRenderer> empty;
+    empty->SetBackground(Background[0], Background[1], Background[2]);
+    vtkNew<vtkSSAORenderPass> pass2;
+    empty->SetPass(pass2);
+    window->RemoveRenderer(ren);
+    window->AddRenderer(empty);
+    window->Render();
+    Check(Fraction(window, Background) == 1.0 && NoGLError(window, "empty renderer"),
+      "empty renderer: background frame, no GL error");
+  }
+
+  // --- tiny windows, a resize on every frame; resources created once
+  {
+    vtkSmartPointer<vtkRenderer> ren = SceneRenderer();
+    vtkNew<vtkSSAORenderPass> pass;
+    pass->AddObserver(vtkCommand::ErrorEvent, observer);
+    ren->SetPass(pass);
+    vtkNew<vtkRenderWindow> window;
+    window->AddRenderer(ren);
+    observer->Clear();
+    window->SetSize(1, 1);
+    window->Render();
+    Check(!observer->GetError() && NoGLError(window, "1x1"), "1x1 window: no error");
+    // a zero-size viewport (X11 refuses a 0x0 window itself)
+    window->SetSize(160, 120);
+    ren->SetViewport(0.5, 0.5, 0.5, 0.5);
+    window->Render();
+    Check(!observer->GetError() && NoGLError(window, "0x0"),
+      "zero-size viewport: no error, no crash");
+    ren->SetViewport(0, 0, 1, 1);
+
+    window->SetSize(200, 150);
+    window->Render();
+    const int created = pass->GetGraphicsResourceCreationCount();
+    const int builds = pass->GetShaderBuildCount();
+    for (int i = 0; i < 100; ++i)
+    {
+      window->Render();
+    }
+    Check(pass->GetGraphicsResourceCreationCount() == created &&
+        pass->GetShaderBuildCount() == builds,
+      "100 frames: no GPU object created, no shader built");
+    bool ok = true;
+    for (int i = 0; i < 200; ++i)
+    {
+      window->SetSize(50 + (i * 37) % 251, 40 + (i * 53) % 197);
+      window->Render();
+      ok = ok && NoGLError(window, "resizing");
+    }
+    std::printf("  GPU objects created: %d, shader builds: %d\n",
+      pass->GetGraphicsResourceCreationCount(), pass->GetShaderBuildCount());
+    Check(ok && !observer->GetError() && pass->GetGraphicsResourceCreationCount() == created &&
+        pass->GetShaderBuildCount() == builds,
+      "200 frames, each at a new size: no error, no GPU object created, no shader built");
+    window->SetSize(200, 150);
+    window->Render();
+    Check(Mean(window) > 0.2, "after the resizes: a lit frame");
+  }
+
+  // --- bad parameters: a warning each, a sensible frame
+  {
+    vtkSmartPointer<vtkRenderer> ren = SceneRenderer();
+    vtkNew<vtkSSAORenderPass> pass;
+    pass->AddObserver(vtkCommand::WarningEvent, observer);
+    vtkSmartPointer<vtkRenderWindow> window = MakeWindow(ren, pass);
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    const double inf = std::numeric_limits<double>::infinity();
+    struct Bad
+    {
+      const char* Name;
+      std::function<void()> Apply;
+    };
+    const Bad bad[] = { { "radius NaN", [&] { pass->SetRadius(nan); } },
+      { "radius +Inf", [&] { pass->SetRadius(inf); } },
+      { "radius -1", [&] { pass->SetRadius(-1.0); } },
+      { "radius fraction -Inf", [&] { pass->SetRadiusFraction(-inf); } },
+      { "bias NaN", [&] { pass->SetBias(nan); } }, { "bias -1", [&] { pass->SetBias(-1.0); } },
+      { "intensity +Inf", [&] { pass->SetIntensity(inf); } },
+      { "intensity -2", [&] { pass->SetIntensity(-2.0); } },
+      { "kernel size 0", [&] { pass->SetKernelSize(0); } },
+      { "kernel size 1e9", [&] { pass->SetKernelSize(1000000000); } },
+      { "output mode 7", [&] { pass->SetOutputMode(7); } } };
+    for (const Bad& b : bad)
+    {
+      observer->Clear();
+      b.Apply();
+      const bool warned = observer->GetWarning();
+      window->Render();
+      const double mean = Mean(window);
+      Check(warned && mean > 0.2 && NoGLError(window, b.Name),
+        std::string(b.Name) + ": warning, a lit frame, no GL error");
+    }
+  }
+
+  // --- switching sample count and output mode on every frame
+  {
+    vtkSmartPointer<vtkRenderer> ren = SceneRenderer();
+    vtkNew<vtkSSAORenderPass> pass;
+    vtkSmartPointer<vtkRenderWindow> window = MakeWindow(ren, pass);
+    bool ok = true;
+    for (int i = 0; i < 40; ++i)
+    {
+      pass->SetKernelSize(1 + (i * 7) % 64);
+      pass->SetOutputMode(i % 2);
+      window->Render();
+      ok = ok && NoGLError(window, "switching") && Mean(window) > 0.2;
+    }
+    Check(ok, "kernel size and output mode switched on every frame: lit frames, no GL error");
+  }
+
+  // --- release, move to another renderer and window, destroy the window first
+  {
+    vtkSmartPointer<vtkRenderer> ren = SceneRenderer();
+    vtkNew<vtkSSAORenderPass> pass;
+    pass->AddObserver(vtkCommand::ErrorEvent, observer);
+    ren->SetPass(pass);
+    auto window = vtkSmartPointer<vtkRenderWindow>::New();
+    window->SetSize(160, 120);
+    window->AddRenderer(ren);
+    window->Render();
+    const SSAOTest::FloatImage first = SSAOTest::GrabWindow(window);
+    pass->ReleaseGraphicsResources(window);
+    window->Render();
+    const SSAOTest::FloatImage again = SSAOTest::GrabWindow(window);
+    Check(first.RGBA == again.RGBA && NoGLError(window, "after release"),
+      "ReleaseGraphicsResources, then render: the same frame");
+
+    // the same pass on another renderer of another window
+    vtkSmartPointer<vtkRenderer> other = SceneRenderer();
+    ren->SetPass(nullptr);
+    other->SetPass(pass);
+    vtkNew<vtkRenderWindow> window2;
+    window2->SetSize(160, 120);
+    window2->AddRenderer(other);
+    observer->Clear();
+    window2->Render();
+    const SSAOTest::FloatImage moved = SSAOTest::GrabWindow(window2);
+    Check(!observer->GetError() && moved.RGBA == first.RGBA && NoGLError(window2, "moved"),
+      "moved to another renderer and window: the same frame");
+
+    // destroy the first window while the pass lives on, render again in the second
+    window->RemoveRenderer(ren);
+    window = nullptr;
+    window2->Render();
+    Check(SSAOTest::GrabWindow(window2).RGBA == first.RGBA && NoGLError(window2, "after"),
+      "another window destroyed: rendering goes on");
+  }
+  {
+    // destroy the window before the pass
+    auto pass = vtkSmartPointer<vtkSSAORenderPass>::New();
+    vtkSmartPointer<vtkRenderer> ren = SceneRenderer();
+    ren->SetPass(pass);
+    {
+      vtkNew<vtkRenderWindow> window;
+      window->SetSize(160, 120);
+      window->AddRenderer(ren);
+      window->Render();
+      window->RemoveRenderer(ren);
+    }
+    ren->SetPass(nullptr);
+    pass = nullptr;
+    Check(true, "window destroyed before the pass: no crash");
+  }
+
+  std::printf("%d failure(s)\n", failures);
+  return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+}
