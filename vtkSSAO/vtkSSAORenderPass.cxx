@@ -2,6 +2,7 @@
 
 #include "vtkCamera.h"
 #include "vtkCameraPass.h"
+#include "vtkHardwareSelector.h"
 #include "vtkMath.h"
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
@@ -235,6 +236,28 @@ protected:
   ~vtkSSAOGBufferClearPass() override = default;
 };
 vtkStandardNewMacro(vtkSSAOGBufferClearPass);
+
+// Hardware selection through a render pass: the props are drawn by the selector, as
+// vtkRenderer::UpdateGeometry does without passes (a vtkRenderStepsPass would draw them
+// without announcing each prop to the selector, and the selection would come back empty).
+class vtkSSAOSelectionPass : public vtkRenderPass
+{
+public:
+  static vtkSSAOSelectionPass* New();
+  vtkTypeMacro(vtkSSAOSelectionPass, vtkRenderPass);
+  void Render(const vtkRenderState* s) override
+  {
+    vtkRenderer* ren = s->GetRenderer();
+    this->NumberOfRenderedProps = ren->GetSelector()
+      ? ren->GetSelector()->Render(ren, s->GetPropArray(), s->GetPropArrayCount())
+      : 0;
+  }
+
+protected:
+  vtkSSAOSelectionPass() = default;
+  ~vtkSSAOSelectionPass() override = default;
+};
+vtkStandardNewMacro(vtkSSAOSelectionPass);
 }
 
 //------------------------------------------------------------------------------
@@ -274,11 +297,14 @@ public:
 
   // stages of a vtkRenderStepsPass delegate: before and after the composite
   vtkNew<vtkSSAOGBufferClearPass> ClearTargets;
+  vtkNew<vtkCameraPass> SelectionCamera; // camera, then the selector's own prop rendering
   vtkNew<vtkSequencePass> OpaqueSequence;
   vtkNew<vtkSequencePass> AfterSequence;
 
   vtkInternals()
   {
+    vtkNew<vtkSSAOSelectionPass> selection;
+    this->SelectionCamera->SetDelegatePass(selection);
     vtkNew<vtkRenderPassCollection> opaque;
     this->OpaqueSequence->SetPasses(opaque);
     vtkNew<vtkRenderPassCollection> after;
@@ -599,11 +625,12 @@ void vtkSSAORenderPass::Render(const vtkRenderState* s)
     return;
   }
 
-  // Hardware selection renders ids, not colours: no occlusion then.
+  // Hardware selection renders ids, not colours: no occlusion then, and the selector draws
+  // the props itself.
   if (ren->GetSelector())
   {
-    this->DelegatePass->Render(s);
-    this->NumberOfRenderedProps = this->DelegatePass->GetNumberOfRenderedProps();
+    this->Internals->SelectionCamera->Render(s);
+    this->NumberOfRenderedProps = this->Internals->SelectionCamera->GetNumberOfRenderedProps();
     return;
   }
 

@@ -15,9 +15,30 @@ vtk_add_test_cxx(vtkSSAOCxxTests tests
   TestSSAORenderPassCorner.cxx,NO_VALID
   TestSSAORenderPassFlatPlane.cxx,NO_VALID
   TestSSAORenderPassMisuse.cxx,NO_VALID
+  TestSSAORenderPassWithPasses.cxx,NO_VALID
   TestSSAORenderPassParameters.cxx,NO_VALID)
 vtk_test_cxx_executable(vtkSSAOCxxTests tests
   RENDERING_FACTORY
   vtkSSAOFloatCapturePass.cxx
   vtkSSAOTestUtilities.cxx)
 target_link_libraries(vtkSSAOCxxTests PRIVATE vtkSSAOScenes)
+
+# Variants of TestSSAORenderPassWithPasses (the test without argument checks hardware
+# selection): image variants with their own baselines, and a numeric one.
+set(_ssao_test_args
+  -D "${CMAKE_BINARY_DIR}/Testing/Data"
+  -T "${CMAKE_BINARY_DIR}/Testing/Temporary")
+foreach (variant IN ITEMS fxaa fxaapass tonemapping sequence peeling layers multisamples stereo)
+  add_test(NAME "vtkSSAO::vtkSSAOCxx-TestSSAORenderPassWithPasses-${variant}"
+    COMMAND vtkSSAOCxxTests TestSSAORenderPassWithPasses ${variant} ${_ssao_test_args}
+      -V "${CMAKE_CURRENT_SOURCE_DIR}/../Data/Baseline/TestSSAORenderPassWithPasses-${variant}.png")
+endforeach ()
+add_test(NAME "vtkSSAO::vtkSSAOCxx-TestSSAORenderPassWithPasses-scaled"
+  COMMAND vtkSSAOCxxTests TestSSAORenderPassWithPasses scaled ${_ssao_test_args})
+foreach (variant IN ITEMS fxaa fxaapass tonemapping sequence peeling layers multisamples stereo
+                          scaled)
+  set_tests_properties("vtkSSAO::vtkSSAOCxx-TestSSAORenderPassWithPasses-${variant}"
+    PROPERTIES
+      LABELS "vtkSSAO"
+      FAIL_REGULAR_EXPRESSION "(\n|^)ERROR: ;ERR\\|;instances? still around")
+endforeach ()

@@ -153,10 +153,11 @@ FloatImage RenderFloat(vtkRenderWindow* window, vtkRenderer* renderer, vtkRender
   return image;
 }
 
-FloatImage GrabWindow(vtkRenderWindow* window)
+FloatImage GrabWindow(vtkRenderWindow* window, int scale)
 {
   vtkNew<vtkWindowToImageFilter> grab;
   grab->SetInput(window);
+  grab->SetScale(scale);
   grab->SetInputBufferTypeToRGB();
   grab->ReadFrontBufferOff();
   grab->Update();

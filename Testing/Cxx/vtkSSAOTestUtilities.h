@@ -54,8 +54,10 @@ inline bool IsMagentaBackground(const float* rgba)
   return rgba[0] == 1.f && rgba[1] == 0.f && rgba[2] == 1.f;
 }
 
-/// The window's current colour buffer as a FloatImage (8-bit values / 255, alpha 1).
-FloatImage GrabWindow(vtkRenderWindow* window);
+/// The window's current colour buffer as a FloatImage (8-bit values / 255, alpha 1). With
+/// scale > 1 the window is rendered again in scale x scale tiles (vtkWindowToImageFilter) into
+/// an image that much larger.
+FloatImage GrabWindow(vtkRenderWindow* window, int scale = 1);
 
 /// Checks that every pixel of `image` is finite and each channel within [0, 1]; prints the
 /// first offender. Returns true when all are.
