@@ -36,6 +36,7 @@ int failures = 0;
 void Check(bool ok, const std::string& what)
 {
   std::printf("%s %s\n", ok ? "ok    " : "FAILED", what.c_str());
+  std::fflush(stdout); // shown even if a later case aborts
   failures += ok ? 0 : 1;
 }
 
@@ -89,6 +90,7 @@ vtkSmartPointer<vtkRenderWindow> MakeWindow(vtkRenderer* ren, vtkRenderPass* pas
 {
   ren->SetPass(pass);
   auto window = vtkSmartPointer<vtkRenderWindow>::New();
+  window->SetOffScreenRendering(1); // no X window to map, resize and unmap 200 times
   window->SetSize(160, 120);
   window->AddRenderer(ren);
   return window;
@@ -156,6 +158,7 @@ int TestSSAORenderPassMisuse(int, char*[])
     pass->AddObserver(vtkCommand::ErrorEvent, observer);
     ren->SetPass(pass);
     vtkNew<vtkRenderWindow> window;
+    window->SetOffScreenRendering(1);
     window->AddRenderer(ren);
     observer->Clear();
     window->SetSize(1, 1);
@@ -255,6 +258,7 @@ int TestSSAORenderPassMisuse(int, char*[])
     pass->AddObserver(vtkCommand::ErrorEvent, observer);
     ren->SetPass(pass);
     auto window = vtkSmartPointer<vtkRenderWindow>::New();
+    window->SetOffScreenRendering(1);
     window->SetSize(160, 120);
     window->AddRenderer(ren);
     window->Render();
@@ -270,6 +274,7 @@ int TestSSAORenderPassMisuse(int, char*[])
     ren->SetPass(nullptr);
     other->SetPass(pass);
     vtkNew<vtkRenderWindow> window2;
+    window2->SetOffScreenRendering(1);
     window2->SetSize(160, 120);
     window2->AddRenderer(other);
     observer->Clear();
@@ -292,6 +297,7 @@ int TestSSAORenderPassMisuse(int, char*[])
     ren->SetPass(pass);
     {
       vtkNew<vtkRenderWindow> window;
+      window->SetOffScreenRendering(1);
       window->SetSize(160, 120);
       window->AddRenderer(ren);
       window->Render();

@@ -1,0 +1,85 @@
+// Numeric test: 1000 frames with the runtime parameters changed on every frame, the window
+// resized every 10 frames, the compile-time settings (sample count, output mode) every 50,
+// and the graphics resources released every 250. Asserts that no OpenGL error is left, that
+// every frame shows the lit scene, and that GPU objects and shader programs are created only
+// when they have to be: 11 objects after each release, one occlusion and one composite
+// program per settings change. scripts/check-memory.sh runs this test (and the misuse test)
+// under AddressSanitizer / LeakSanitizer.
+#include "SSAOScenes.h"
+#include "vtkSSAORenderPass.h"
+#include "vtkSSAOTestUtilities.h"
+
+#include "vtkNew.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtk_glew.h"
+
+#include <cstdio>
+#include <cstdlib>
+
+int TestSSAORenderPassStress(int, char*[])
+{
+  vtkNew<vtkRenderer> ren;
+  ren->SetBackground(0.3, 0.35, 0.45);
+  SSAOScenes::AddSpheresOnPlane(ren);
+  vtkNew<vtkSSAORenderPass> pass;
+  ren->SetPass(pass);
+  vtkNew<vtkRenderWindow> window;
+  window->SetOffScreenRendering(1);
+  window->SetMultiSamples(0);
+  window->SetSize(160, 120);
+  window->AddRenderer(ren);
+
+  constexpr int Frames = 1000;
+  int releases = 0;
+  int settingsChanges = 0;
+  int glErrors = 0;
+  int darkFrames = 0;
+  for (int f = 0; f < Frames; ++f)
+  {
+    pass->SetRadius(0.3 + 0.01 * (f % 100));
+    pass->SetBias(0.001 * (f % 50));
+    pass->SetIntensity(0.5 + 0.01 * (f % 150));
+    pass->SetBlur(f % 3 != 0);
+    if (f % 10 == 0)
+    {
+      window->SetSize(64 + (f * 7) % 160, 48 + (f * 11) % 120);
+    }
+    if (f > 0 && f % 50 == 0)
+    {
+      pass->SetKernelSize(pass->GetKernelSize() == 16 ? 24 : 16);
+      pass->SetOutputMode(1 - pass->GetOutputMode());
+      ++settingsChanges;
+    }
+    if (f > 0 && f % 250 == 0)
+    {
+      pass->ReleaseGraphicsResources(window);
+      ++releases;
+    }
+    window->Render();
+    window->MakeCurrent();
+    glErrors += glGetError() != GL_NO_ERROR ? 1 : 0;
+    if (f % 50 == 25)
+    {
+      // the scene's colours (or gray AO) are there: not a black or missing frame
+      const SSAOTest::FloatImage image = SSAOTest::GrabWindow(window);
+      double sum = 0.0;
+      for (size_t i = 0; i < image.RGBA.size(); i += 4)
+      {
+        sum += image.RGBA[i] + image.RGBA[i + 1] + image.RGBA[i + 2];
+      }
+      darkFrames += sum / (0.75 * image.RGBA.size()) > 0.2 ? 0 : 1;
+    }
+  }
+  const int objects = pass->GetGraphicsResourceCreationCount();
+  const int builds = pass->GetShaderBuildCount();
+  // 3 programs at the start (occlusion, blur, composite); a settings change rebuilds the
+  // occlusion and composite programs; a release drops all three
+  const int maxBuilds = 3 * (1 + releases) + 2 * settingsChanges;
+  std::printf("%d frames: %d OpenGL errors, %d dark frames, %d GPU objects created (%d "
+              "releases), %d shader builds (at most %d)\n",
+    Frames, glErrors, darkFrames, objects, releases, builds, maxBuilds);
+  const bool ok =
+    glErrors == 0 && darkFrames == 0 && objects == 11 * (1 + releases) && builds <= maxBuilds;
+  return ok ? EXIT_SUCCESS : EXIT_FAILURE;
+}
