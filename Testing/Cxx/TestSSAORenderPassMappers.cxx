@@ -7,7 +7,8 @@
 //   sphere impostors (vtkOpenGLSphereMapper) | ball-and-stick molecule (vtkMoleculeMapper:
 //   sphere and stick impostors)
 //   point-gaussian sphere splats | assembly with a user transform | open hemisphere seen from
-//   the back, two-sided lighting | clipping plane
+//   the back, two-sided lighting | clipping plane | an image actor (no polydata mapper: its
+//   view z comes from the depth buffer, through the pass's resolve step)
 // Read-back assertions per tile, from the same window rendered with and without the passes:
 // AO only darkens (no pixel brighter by more than 2 levels), it darkens the contact region
 // (at least MinDarkened pixels by 8 levels or more), and the tile is neither black nor empty.
@@ -28,7 +29,9 @@
 #include "vtkElevationFilter.h"
 #include "vtkFloatArray.h"
 #include "vtkGlyph3DMapper.h"
+#include "vtkImageActor.h"
 #include "vtkImageCanvasSource2D.h"
+#include "vtkImageMapper3D.h"
 #include "vtkLineSource.h"
 #include "vtkMolecule.h"
 #include "vtkMoleculeMapper.h"
@@ -59,7 +62,7 @@
 
 namespace
 {
-constexpr int Columns = 4;
+constexpr int Columns = 5;
 constexpr int Rows = 3;
 constexpr int TileWidth = 200;
 constexpr int TileHeight = 160;
@@ -335,6 +338,23 @@ void Clipped(vtkRenderer* ren)
   AddActor(ren, mapper, 0.5, 0.8, 0.4);
 }
 
+void ImageActor(vtkRenderer* ren)
+{
+  // a gray 3 x 1.5 image standing upright on the plate
+  vtkNew<vtkImageCanvasSource2D> image;
+  image->SetScalarTypeToUnsignedChar();
+  image->SetNumberOfScalarComponents(3);
+  image->SetExtent(0, 59, 0, 29, 0, 0);
+  image->SetDrawColor(210, 200, 170);
+  image->FillBox(0, 59, 0, 29);
+  vtkNew<vtkImageActor> actor;
+  actor->GetMapper()->SetInputConnection(image->GetOutputPort());
+  actor->SetScale(0.05, 0.05, 1.0);
+  actor->RotateX(90);
+  actor->SetPosition(-1.5, 0.3, 0.0);
+  ren->AddActor(actor);
+}
+
 struct Tile
 {
   const char* Name;
@@ -378,20 +398,25 @@ int TestSSAORenderPassMappers(int argc, char* argv[])
     { "wide lines, points", LinesAndPoints }, { "sphere impostors", SphereImpostors },
     { "molecule", Molecule }, { "point gaussian", PointGaussian },
     { "assembly, user transform", Assembly }, { "two-sided, back faces", TwoSidedBack },
-    { "clipping plane", Clipped } };
+    { "clipping plane", Clipped }, { "image actor", ImageActor } };
 
   vtkNew<vtkRenderWindow> window;
   window->SetSize(Columns * TileWidth, Rows * TileHeight);
   window->SetMultiSamples(0);
   std::vector<vtkSmartPointer<vtkRenderer>> renderers;
   std::vector<vtkSmartPointer<vtkSSAORenderPass>> passes;
-  for (size_t i = 0; i < tiles.size(); ++i)
+  for (size_t i = 0; i < static_cast<size_t>(Columns * Rows); ++i)
   {
     auto ren = vtkSmartPointer<vtkRenderer>::New();
     const double col = static_cast<double>(i % Columns);
     const double row = static_cast<double>(Rows - 1 - static_cast<int>(i) / Columns);
     ren->SetViewport(col / Columns, row / Rows, (col + 1) / Columns, (row + 1) / Rows);
     ren->SetBackground(0.3, 0.35, 0.45);
+    if (i >= tiles.size())
+    {
+      window->AddRenderer(ren); // an empty tile: the background only
+      continue;
+    }
     AddPlate(ren);
     tiles[i].Build(ren);
     SSAOScenes::SetThreeQuarterView(ren);

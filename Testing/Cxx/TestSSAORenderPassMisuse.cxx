@@ -309,5 +309,6 @@ int TestSSAORenderPassMisuse(int, char*[])
   }
 
   std::printf("%d failure(s)\n", failures);
+  std::fflush(stdout);
   return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }

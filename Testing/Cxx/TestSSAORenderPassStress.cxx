@@ -81,5 +81,7 @@ int TestSSAORenderPassStress(int, char*[])
     Frames, glErrors, darkFrames, objects, releases, builds, maxBuilds);
   const bool ok =
     glErrors == 0 && darkFrames == 0 && objects == 11 * (1 + releases) && builds <= maxBuilds;
+  std::printf("result: %s\n", ok ? "ok" : "FAILED");
+  std::fflush(stdout);
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }
