@@ -9,7 +9,7 @@
 //  - the AO error against the reference (RMSE over pixels covered in both and away from
 //    silhouettes) within the case's bound, stated relative to the same scene at unit scale.
 // The cases: the scene scaled by 1e-6 and 1e6, translated 1e7 from the origin, a near/far
-// ratio of 1e-6, surfaces at 85-89 degrees from the view direction, walls thinner than the
+// ratio of 1e-6, surfaces seen 85-89 degrees away from their normal, walls thinner than the
 // radius, radii 100x larger and 100x smaller than the scene, features narrower than a pixel,
 // silhouettes against the background, and parallel projections with extreme scales.
 #include "SSAOReference.h"

@@ -12,17 +12,20 @@ MUTATIONS=(
   "radius doubled|$S/vtkSSAOOcclusionFS.glsl|s/mat3 tangentToView = radius \* tbn;/mat3 tangentToView = 2.0 * radius * tbn;/"
   "radius halved|$S/vtkSSAOOcclusionFS.glsl|s/mat3 tangentToView = radius \* tbn;/mat3 tangentToView = 0.5 * radius * tbn;/"
   "blur removed|$S/vtkSSAOCompositeFS.glsl|s/if (blur != 0)/if (false)/"
-  "bias removed|$S/vtkSSAOOcclusionFS.glsl|s/sceneZ >= sampleZ + bias/sceneZ >= sampleZ/"
+  "bias removed|$S/vtkSSAOOcclusionFS.glsl|s/(sampleZ + bias) \\* den/sampleZ * den/"
   "range check removed|$S/vtkSSAOOcclusionFS.glsl|s/? range : 0.0;/? 1.0 : 0.0;/"
   "intensity doubled|$S/vtkSSAOOcclusionFS.glsl|s/pow(ao, intensity)/pow(ao, 2.0 * intensity)/"
   "composite does not multiply|$S/vtkSSAOCompositeFS.glsl|s/vec4(color.rgb \* ao, color.a)/vec4(color.rgb, color.a)/"
-  "normals always from depth|$S/vtkSSAOOcclusionFS.glsl|s/if (ssaoHasNormal(enc))/if (false)/"
+  "normals always from depth|$S/vtkSSAOViewSpace.glsl|s/if (ssaoHasNormal(enc))/if (false)/"
   "no per-pixel rotation|$S/vtkSSAOOcclusionFS.glsl|s/pix \& (SSAO_NOISE_SIZE - 1)/ivec2(0)/"
   "half the samples|$S/vtkSSAOOcclusionFS.glsl|s/for (int i = 0; i < SSAO_KERNEL_SIZE; ++i)/for (int i = 0; i < SSAO_KERNEL_SIZE; i += 2)/"
   "samples off screen count|$S/vtkSSAOOcclusionFS.glsl|s/bool valid = clip.w > 0.0 \&\& all/bool valid = clip.w > 0.0 || all/"
   "blur leaves background in|$S/vtkSSAOBlurFS.glsl|s/if (ao >= 0.0)/if (true)/"
-  "z from depth, not the linear z|$S/vtkSSAOOcclusionFS.glsl|s/if (!ssaoHasViewZ(z))/if (true)/"
   "no slope-scaled push-back|$S/vtkSSAOOcclusionFS.glsl|s/vec2 push = ssaoPushBack(ssaoHalfTexelSlope(n, p));/vec2 push = vec2(0.0);/"
+  "background view z finite|$S/vtkSSAOViewSpace.glsl|s/return texelFetch(viewZTex, p, 0).r;/return max(texelFetch(viewZTex, p, 0).r, -1.0e30);/"
+  "horizon: inner integral without the projected length|$S/vtkSSAOHorizonFS.glsl|s/visibility += projectedLength \\* (arc0 + arc1);/visibility += arc0 + arc1;/"
+  "horizon: no radius cut-off|$S/vtkSSAOHorizonFS.glsl|s/float weight = clamp((1.025 \\* radius - dist)/float weight = 1.0 + 0.0 * ((1.025 * radius - dist)/"
+  "horizon: one side only|$S/vtkSSAOHorizonFS.glsl|s/cos0 = max(cos0, ssaoHorizonCos(centre - offset, p, n, v, push, low0));/cos0 = low0;/"
 )
 
 restore() { git checkout -- "$S"/*.glsl; }

@@ -8,8 +8,10 @@ set(shaders
   vtkSSAOCompositeFS
   vtkSSAOGBufferFS
   vtkSSAOGBufferViewZFS
+  vtkSSAOHorizonFS
   vtkSSAOOcclusionFS
-  vtkSSAOResolveFS)
+  vtkSSAOResolveFS
+  vtkSSAOViewSpace)
 
 set(shader_sources)
 set(shader_headers)

@@ -47,6 +47,8 @@ void main()
     }
     ao = acc.y > 0.0 ? acc.x / acc.y : ao;
   }
+  // the horizon estimator's raw values may exceed 1 (see vtkSSAOHorizonFS.glsl)
+  ao = clamp(ao, 0.0, 1.0);
 #if SSAO_OUTPUT_MODE == 1
   gl_FragData[0] = vec4(vec3(ao), 1.0);
 #else

@@ -25,128 +25,28 @@ in vec2 texCoord;
 
 //VTK::SSAO::Common
 
-uniform sampler2D depthTex;
-uniform sampler2D viewZTex;  // linear view z of the G-buffer, ssaoFarViewZ on background
-uniform sampler2D normalTex;
+//VTK::SSAO::ViewSpace
+
 uniform sampler2D noiseTex;
 
 // Kernel offsets k_i in tangent space, |k_i| <= 1, generated on the CPU.
 uniform vec3 kernel[SSAO_KERNEL_SIZE];
 
-uniform mat4 projMatrix;    // view -> clip, OpenGL convention (column-major)
-uniform ivec2 size;         // G-buffer size in pixels
 uniform float radius;       // R, view (= world) units
 uniform float bias;         // view units
 uniform float intensity;    // exponent of the factor
-
-// Scene view z at integer pixel p.
-float ssaoSceneZ(ivec2 p)
-{
-  return texelFetch(viewZTex, p, 0).r;
-}
-
-// View-space position of the point with view z at pixel coordinates `pixel`, inverting the
-// projection's x and y rows for the known z: clip.x = P00 x + P02 z + P03 and
-// clip.w = P32 z + P33, so x = (ndc.x clip.w - P02 z - P03) / P00 (y alike). Perspective and
-// parallel projections alike (P32 = -1, P33 = 0, or P32 = 0, P33 = 1), off-axis too.
-vec3 ssaoViewPosition(vec2 pixel, float z)
-{
-  vec2 ndc = 2.0 * pixel / vec2(size) - 1.0;
-  float w = projMatrix[2][3] * z + projMatrix[3][3];
-  vec2 xy = (ndc * w - vec2(projMatrix[2][0], projMatrix[2][1]) * z -
-              vec2(projMatrix[3][0], projMatrix[3][1])) / vec2(projMatrix[0][0], projMatrix[1][1]);
-  return vec3(xy, z);
-}
-
-// Half-texel change of P's tangent plane (normal n) in screen space (the slope-scaled bias
-// described at the top). With K = |n.x| / (W P00) + |n.y| / (H P11): K / |n . p| in -1/z for
-// a perspective projection (there z = n.p / (n.x a + n.y b + n.z), a and b affine in the
-// pixel), and K / |D| in z for a parallel one, D = n.z - n.x P02 / P00 - n.y P12 / P11.
-// Infinite when the plane is seen edge-on: nothing behind its pixels is then known.
-float ssaoHalfTexelSlope(vec3 n, vec3 p)
-{
-  float k = abs(n.x) / (float(size.x) * projMatrix[0][0]) +
-    abs(n.y) / (float(size.y) * projMatrix[1][1]);
-  float d = projMatrix[3][3] > 0.5
-    ? n.z - n.x * projMatrix[2][0] / projMatrix[0][0] - n.y * projMatrix[2][1] / projMatrix[1][1]
-    : dot(n, p);
-  return k / max(abs(d), 1e-30);
-}
-
-// The push-back of a scene z by the half-texel slope s, as the linear-fractional map
-// z' = (z - push.y) / (1 + push.x z): perspective, -1/z' = -1/z - s gives push = (s, 0), and
-// 1 + s z <= 0 means "pushed beyond infinity"; parallel, z' = z - s gives push = (0, s).
-// Kept as a fraction so that the loop compares without dividing.
-vec2 ssaoPushBack(float slope)
-{
-  return projMatrix[3][3] > 0.5 ? vec2(0.0, slope) : vec2(slope, 0.0);
-}
-
-// Direction from P towards the eye.
-vec3 ssaoViewDirection(vec3 p)
-{
-  // projMatrix[3][3] is 1 for a parallel projection and 0 for a perspective one
-  return projMatrix[3][3] > 0.5 ? vec3(0.0, 0.0, 1.0) : normalize(-p);
-}
-
-// Position difference along one axis at P (pixel pix): towards the forward or the backward
-// neighbour, whichever is closer in depth (not across a depth discontinuity); a background
-// neighbour is never used, and with both background the difference is zero.
-vec3 ssaoDifference(ivec2 forward, ivec2 backward, vec3 p)
-{
-  float zf = ssaoSceneZ(forward);
-  float zb = ssaoSceneZ(backward);
-  vec3 df = ssaoViewPosition(vec2(forward) + 0.5, zf) - p;
-  vec3 db = p - ssaoViewPosition(vec2(backward) + 0.5, zb);
-  if (ssaoIsFar(zf))
-  {
-    return ssaoIsFar(zb) ? vec3(0.0) : db;
-  }
-  return ssaoIsFar(zb) || abs(df.z) < abs(db.z) ? df : db;
-}
-
-// Normal from the G-buffer's positions, for pixels whose mapper did not provide one: the
-// cross product of the position differences along x and y.
-vec3 ssaoNormalFromDepth(ivec2 pix, vec3 p)
-{
-  ivec2 maxPix = size - ivec2(1);
-  vec3 dx = ssaoDifference(min(pix + ivec2(1, 0), maxPix), max(pix - ivec2(1, 0), ivec2(0)), p);
-  vec3 dy = ssaoDifference(min(pix + ivec2(0, 1), maxPix), max(pix - ivec2(0, 1), ivec2(0)), p);
-  vec3 n = cross(dx, dy);
-  float len = length(n);
-  if (!(len > 0.0) || len > 1e30)
-  {
-    return ssaoViewDirection(p);
-  }
-  n /= len;
-  return dot(n, ssaoViewDirection(p)) < 0.0 ? -n : n;
-}
 
 void main()
 {
   // pixel of the G-buffer under this fragment (texCoord is at the pixel centre)
   ivec2 pix = ivec2(texCoord * vec2(size));
-  float d = texelFetch(depthTex, pix, 0).r;
-  float z = ssaoSceneZ(pix);
-  // background: nothing to occlude, no sample taken; -1 keeps it out of the blur (so are
-  // pixels without a view z, which the resolve pass did not get to)
-  if (d >= 1.0 || ssaoIsFar(z))
+  vec3 p;
+  vec3 n;
+  // background: nothing to occlude, no sample taken; -1 keeps it out of the blur
+  if (!ssaoShadingPoint(pix, p, n))
   {
     gl_FragData[0] = vec4(-1.0);
     return;
-  }
-
-  vec3 p = ssaoViewPosition(vec2(pix) + 0.5, z);
-  vec2 enc = texelFetch(normalTex, pix, 0).rg;
-  // (an if, not a ?: select, so that the depth-derived normal costs only where it is used)
-  vec3 n;
-  if (ssaoHasNormal(enc))
-  {
-    n = ssaoDecodeNormal(enc);
-  }
-  else
-  {
-    n = ssaoNormalFromDepth(pix, p);
   }
 
   // Per-pixel rotation about the normal from the 4x4 tiled noise texture, and the

@@ -33,12 +33,15 @@
 #include "vtkSSAOCompositeFS.h"
 #include "vtkSSAOGBufferFS.h"
 #include "vtkSSAOGBufferViewZFS.h"
+#include "vtkSSAOHorizonFS.h"
 #include "vtkSSAOOcclusionFS.h"
 #include "vtkSSAOResolveFS.h"
+#include "vtkSSAOViewSpace.h"
 
 #include <glm/glm.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cctype>
 #include <cmath>
@@ -60,6 +63,8 @@ constexpr double MinRadius = 1e-30;
 constexpr double MaxRadius = 1e30;
 constexpr double MaxBias = 0.5;
 constexpr int MaxKernelSize = 256;
+constexpr int MaxHorizonSlices = 16;
+constexpr int MaxHorizonSteps = 32;
 constexpr double MaxIntensity = 10.0;
 
 // Radical inverse of i in the given base: the i-th point of a van der Corput sequence.
@@ -127,6 +132,7 @@ std::string PrepareShader(const char* source, const std::string& settings)
   std::string fs = source;
   vtkShaderProgram::Substitute(fs, "//VTK::SSAO::Settings", settings);
   vtkShaderProgram::Substitute(fs, "//VTK::SSAO::Common", vtkSSAOCommon);
+  vtkShaderProgram::Substitute(fs, "//VTK::SSAO::ViewSpace", vtkSSAOViewSpace);
   return fs;
 }
 
@@ -285,7 +291,7 @@ public:
   std::unique_ptr<vtkOpenGLQuadHelper> BlurQuad;
   std::unique_ptr<vtkOpenGLQuadHelper> CompositeQuad;
   // compile-time settings the current programs were built with
-  int OcclusionKernelSize = 0;
+  std::string OcclusionSettings;
   int CompositeOutputMode = -1;
 
   std::vector<float> Kernel;
@@ -317,7 +323,7 @@ public:
     this->OcclusionQuad.reset();
     this->BlurQuad.reset();
     this->CompositeQuad.reset();
-    this->OcclusionKernelSize = 0;
+    this->OcclusionSettings.clear();
     this->CompositeOutputMode = -1;
     for (auto* fbo : { &this->GBufferFBO, &this->ResolveFBO, &this->AOFBO, &this->BlurFBO })
     {
@@ -385,6 +391,9 @@ void vtkSSAORenderPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Radius: " << this->Radius << "\n";
   os << indent << "EffectiveRadius: " << this->EffectiveRadius << "\n";
   os << indent << "Bias: " << this->Bias << "\n";
+  os << indent << "Method: " << (this->Method == Horizon ? "Horizon" : "Hemisphere") << "\n";
+  os << indent << "HorizonSlices: " << this->HorizonSlices << "\n";
+  os << indent << "HorizonSteps: " << this->HorizonSteps << "\n";
   os << indent << "KernelSize: " << this->KernelSize << "\n";
   os << indent << "Intensity: " << this->Intensity << "\n";
   os << indent << "Blur: " << (this->Blur ? "On" : "Off") << "\n";
@@ -431,6 +440,9 @@ bool CheckedValue(vtkObject* self, const char* name, T value, T lo, T hi, T& res
 vtkSSAOCheckedSetMacro(RadiusFraction, double, MinRadiusFraction, MaxRadiusFraction);
 vtkSSAOCheckedSetMacro(Bias, double, 0.0, MaxBias);
 vtkSSAOCheckedSetMacro(KernelSize, int, 1, MaxKernelSize);
+vtkSSAOCheckedSetMacro(Method, int, static_cast<int>(Hemisphere), static_cast<int>(Horizon));
+vtkSSAOCheckedSetMacro(HorizonSlices, int, 1, MaxHorizonSlices);
+vtkSSAOCheckedSetMacro(HorizonSteps, int, 1, MaxHorizonSteps);
 vtkSSAOCheckedSetMacro(Intensity, double, 0.0, MaxIntensity);
 vtkSSAOCheckedSetMacro(OutputMode, int, static_cast<int>(Composite),
   static_cast<int>(AmbientOcclusion));
@@ -876,12 +888,16 @@ void vtkSSAORenderPass::RenderOcclusion(
   vtkInternals& in = *this->Internals;
   vtkOpenGLState* ostate = renWin->GetState();
 
-  const bool rebuild = in.OcclusionKernelSize != this->KernelSize;
-  const bool ready = in.ReadyQuad(renWin, in.OcclusionQuad, rebuild, vtkSSAOOcclusionFS,
-    Define("SSAO_KERNEL_SIZE", this->KernelSize) + Define("SSAO_NOISE_SIZE", NoiseSize),
-    this->ShaderBuildCount);
-  in.OcclusionKernelSize = this->KernelSize;
-  if (rebuild || in.Kernel.empty())
+  // compile-time settings of the chosen estimator; the program is rebuilt when they change
+  const bool horizon = this->Method == Horizon;
+  const std::string settings = Define("SSAO_NOISE_SIZE", NoiseSize) +
+    (horizon ? Define("SSAO_SLICES", this->HorizonSlices) + Define("SSAO_STEPS", this->HorizonSteps)
+             : Define("SSAO_KERNEL_SIZE", this->KernelSize));
+  const bool rebuild = in.OcclusionSettings != settings;
+  const bool ready = in.ReadyQuad(renWin, in.OcclusionQuad, rebuild,
+    horizon ? vtkSSAOHorizonFS : vtkSSAOOcclusionFS, settings, this->ShaderBuildCount);
+  in.OcclusionSettings = settings;
+  if (!horizon && (rebuild || in.Kernel.size() != 3 * static_cast<size_t>(this->KernelSize)))
   {
     in.Kernel = MakeKernel(this->KernelSize);
   }
@@ -914,12 +930,19 @@ void vtkSSAORenderPass::RenderOcclusion(
   program->SetUniformi("viewZTex", in.ViewZ->GetTextureUnit());
   program->SetUniformi("normalTex", in.Normal->GetTextureUnit());
   program->SetUniformi("noiseTex", in.Noise->GetTextureUnit());
-  program->SetUniform3fv("kernel", this->KernelSize, in.Kernel.data());
+  program->SetUniformf("bias", static_cast<float>(this->Bias * this->EffectiveRadius));
+  if (!horizon)
+  {
+    program->SetUniform3fv("kernel", this->KernelSize, in.Kernel.data());
+  }
+  else
+  {
+    program->SetUniformf("maxScreenRadius", static_cast<float>(std::max(w, h)));
+  }
   program->SetUniformMatrix4x4("projMatrix", glm::value_ptr(projF));
   const int size[2] = { w, h };
   program->SetUniform2i("size", size);
   program->SetUniformf("radius", static_cast<float>(this->EffectiveRadius));
-  program->SetUniformf("bias", static_cast<float>(this->Bias * this->EffectiveRadius));
   program->SetUniformf("intensity", static_cast<float>(this->Intensity));
 
   in.OcclusionQuad->Render();

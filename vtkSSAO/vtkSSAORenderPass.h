@@ -47,10 +47,13 @@
  * not change the AO (no occluder is farther away) but keeps the samples inside the scene.
  *
  * Render sequence: clear GL errors; create or resize textures lazily; render the opaque part
- * of the delegate into the G-buffer (colour, normal and depth through the shader-replacement
- * hooks PreReplaceShaderValues / PostReplaceShaderValues / SetShaderParameters); run the AO,
- * blur and composite full-screen passes; check GL errors. Background pixels are detected from
- * the depth buffer and take no AO samples; they keep the background colour.
+ * of the delegate into the G-buffer (colour, normal, view z and depth through the
+ * shader-replacement hooks PreReplaceShaderValues / PostReplaceShaderValues /
+ * SetShaderParameters); when opaque props drawn by other mappers are present, take their view
+ * z from depth (resolve step); run the AO, blur and composite full-screen passes; check GL
+ * errors. Background pixels are detected from the depth buffer and take no AO samples; they
+ * keep the background colour. During hardware selection the pass draws no AO: the selector
+ * renders the props itself, as it does without passes, and selects the same cells.
  *
  * Translucent geometry, volumes and 2D overlays neither cast nor receive AO. When the delegate
  * is a vtkRenderStepsPass (the default), its lights and opaque passes fill the G-buffer and its
@@ -94,6 +97,17 @@ public:
   /**
    * What the pass writes into the renderer's framebuffer.
    */
+  enum Methods
+  {
+    /** Normal-oriented hemisphere kernel (Chapman 2011, after Mittring 2007). */
+    Hemisphere = 0,
+    /**
+     * Horizon-based ground-truth AO (GTAO, Jimenez et al. 2016): per-pixel slices, a horizon
+     * search on both sides of each, the analytic cosine-weighted inner integral.
+     */
+    Horizon = 1
+  };
+
   enum OutputModes
   {
     /** Lit colour multiplied by the (blurred) occlusion factor. */
@@ -160,8 +174,33 @@ public:
 
   ///@{
   /**
+   * Occlusion estimator, see Methods. A compile-time switch: changing it builds the other AO
+   * shader once. Default Hemisphere.
+   */
+  virtual void SetMethod(int method);
+  vtkGetMacro(Method, int);
+  void SetMethodToHemisphere() { this->SetMethod(Hemisphere); }
+  void SetMethodToHorizon() { this->SetMethod(Horizon); }
+  ///@}
+
+  ///@{
+  /**
+   * Horizon method: slice directions per pixel and horizon-search steps on each side of a
+   * slice, so 2 x HorizonSlices x HorizonSteps depth samples per pixel whatever the radius
+   * (the steps spread over the radius's projection, capped at the viewport). Compile-time
+   * switches. Defaults 3 and 4, ranges [1, 16] and [1, 32]. Presets: 2 x 3 (fast), 3 x 4
+   * (default), 4 x 8 (high).
+   */
+  virtual void SetHorizonSlices(int slices);
+  vtkGetMacro(HorizonSlices, int);
+  virtual void SetHorizonSteps(int steps);
+  vtkGetMacro(HorizonSteps, int);
+  ///@}
+
+  ///@{
+  /**
    * Number of kernel samples per pixel. A compile-time switch of the AO shader: changing it
-   * rebuilds that shader once. Default 16, range [1, 256].
+   * rebuilds that shader once. Default 16, range [1, 256]. Hemisphere method only.
    */
   virtual void SetKernelSize(int size);
   vtkGetMacro(KernelSize, int);
@@ -235,6 +274,9 @@ protected:
   double EffectiveRadius = 1.0;
   double Bias = 0.025;
   int KernelSize = 16;
+  int Method = Hemisphere;
+  int HorizonSlices = 3;
+  int HorizonSteps = 4;
   double Intensity = 1.0;
   bool Blur = true;
   int OutputMode = Composite;

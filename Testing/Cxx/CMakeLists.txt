@@ -4,6 +4,7 @@
 # pixels instead.
 vtk_add_test_cxx(vtkSSAOCxxTests tests
   TestSSAORenderPassAOOnly.cxx
+  TestSSAORenderPassHorizon.cxx
   TestSSAORenderPassIsosurface.cxx
   TestSSAORenderPassMappers.cxx
   TestSSAORenderPassParallel.cxx

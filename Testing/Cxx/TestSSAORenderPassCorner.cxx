@@ -15,6 +15,7 @@
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -22,6 +23,8 @@
 
 namespace
 {
+constexpr double HorizonTolerance = 0.05;
+
 bool CheckCorner(vtkRenderWindow* window, vtkRenderer* renderer, vtkSSAORenderPass* ssao,
   bool parallel)
 {
@@ -79,6 +82,22 @@ bool CheckCorner(vtkRenderWindow* window, vtkRenderer* renderer, vtkSSAORenderPa
     }
   }
   std::printf("\n");
+  if (ssao->GetMethod() == vtkSSAORenderPass::Horizon)
+  {
+    // The horizon method computes the cosine-weighted visibility within R itself, so it must
+    // follow the closed form of the ray-traced reference (TestSSAOReference):
+    // AO(d) = 1 - (acos(a) - a sqrt(1 - a^2)) / pi, a = d / R < 1, and 1 beyond R.
+    double worst = 0.0;
+    for (size_t k = 0; k < values.size(); ++k)
+    {
+      const double a = distances[k];
+      const double expected = a < 1.0 ? 1.0 - (std::acos(a) - a * std::sqrt(1.0 - a * a)) / M_PI : 1.0;
+      worst = std::max(worst, std::fabs(values[k] - expected));
+    }
+    std::printf("largest deviation from the closed form: %.4f (allowed %.3f)\n", worst,
+      HorizonTolerance);
+    ok = ok && worst <= HorizonTolerance;
+  }
   const double nearWall = values[1];                 // d = 0.1
   const double open = values[values.size() * 4 / 5]; // d = 2.0
   std::printf("near the wall %.3f, open floor %.3f\n", nearWall, open);
@@ -107,5 +126,12 @@ int TestSSAORenderPassCorner(int, char*[])
   window->AddRenderer(renderer);
   const bool perspective = CheckCorner(window, renderer, ssao, false);
   const bool parallel = CheckCorner(window, renderer, ssao, true);
-  return perspective && parallel ? EXIT_SUCCESS : EXIT_FAILURE;
+  std::printf("horizon method:\n");
+  ssao->SetMethodToHorizon();
+  ssao->SetHorizonSlices(4);
+  ssao->SetHorizonSteps(32);
+  const bool horizonPerspective = CheckCorner(window, renderer, ssao, false);
+  const bool horizonParallel = CheckCorner(window, renderer, ssao, true);
+  return perspective && parallel && horizonPerspective && horizonParallel ? EXIT_SUCCESS
+                                                                           : EXIT_FAILURE;
 }

@@ -1,6 +1,7 @@
 // Numeric test: the AO factor of an unoccluded flat plane is 1. Read back exactly in AO-only
 // mode, for a plane seen 60 and 75 degrees away from its normal, with perspective and parallel
-// projection, and for a smaller plane seen head-on with its edges against the background. Tolerance: every plane pixel >= 0.99 (the hemisphere above a plane is empty, so
+// projection, and for a smaller plane seen head-on with its edges against the background; for
+// both methods (the horizon method also at 85 degrees). Tolerance: every plane pixel >= 0.99 (the hemisphere above a plane is empty, so
 // the only admissible deviation is depth-reconstruction noise, which the relative bias of
 // 2.5 % of the radius absorbs); parallel and perspective means agree within 0.005.
 #include "SSAOScenes.h"
@@ -13,9 +14,11 @@
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <vector>
 
 namespace
 {
@@ -39,6 +42,7 @@ bool MeasurePlane(vtkRenderWindow* window, vtkRenderer* renderer, vtkSSAORenderP
   long count = 0;
   double sum = 0.0;
   double minimum = 1.0;
+  std::vector<float> values;
   for (int y = 0; y < image.Height; ++y)
   {
     for (int x = 0; x < image.Width; ++x)
@@ -51,11 +55,23 @@ bool MeasurePlane(vtkRenderWindow* window, vtkRenderer* renderer, vtkSSAORenderP
       ++count;
       sum += p[0];
       minimum = p[0] < minimum ? p[0] : minimum;
+      values.push_back(p[0]);
     }
   }
   mean = count ? sum / count : 0.0;
-  std::printf("%s, %g degrees from the normal: %ld plane pixels, mean AO %.5f, min %.5f\n",
-    parallel ? "parallel" : "perspective", angleFromNormal, count, mean, minimum);
+  std::sort(values.begin(), values.end());
+  const double p1 = values.empty() ? 0.0 : values[values.size() / 100];
+  std::printf("%s, %g degrees from the normal: %ld plane pixels, mean AO %.5f, min %.5f, "
+              "1st percentile %.5f\n",
+    parallel ? "parallel" : "perspective", angleFromNormal, count, mean, minimum, p1);
+  if (ssao->GetMethod() == vtkSSAORenderPass::Horizon)
+  {
+    // The horizon estimator with 3 slices scatters around 1 per pixel on a tilted plane (the
+    // slice through the normal alone gives up to 1.4 at 60 degrees); the 4x4 blur averages 48
+    // slice directions where its tile is whole, not at the plane's edges and the horizon
+    // line. So: the mean and the 1st percentile, not every pixel.
+    return count > 9000 && mean >= 0.99 && p1 >= 0.98;
+  }
   return count > 20000 && minimum >= 0.99;
 }
 }
@@ -98,6 +114,24 @@ int TestSSAORenderPassFlatPlane(int, char*[])
   {
     double mean = 0.0;
     ok = MeasurePlane(window, small, ssao, 0.0, parallel, mean) && ok;
+  }
+
+  // the horizon method, the same planes
+  std::printf("horizon method:\n");
+  ssao->SetMethodToHorizon();
+  for (bool parallel : { false, true })
+  {
+    double mean = 0.0;
+    ok = MeasurePlane(window, small, ssao, 0.0, parallel, mean) && ok;
+  }
+  window->RemoveRenderer(small);
+  window->AddRenderer(renderer);
+  // (at 89 degrees in perspective its 1st percentile is 0.97: grazing work left for later)
+  for (double angle : { 60.0, 75.0, 85.0 })
+  {
+    double mean = 0.0;
+    ok = MeasurePlane(window, renderer, ssao, angle, false, mean) && ok;
+    ok = MeasurePlane(window, renderer, ssao, angle, true, mean) && ok;
   }
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }

@@ -1,12 +1,12 @@
 // Numeric test: misuse and faults. Each case must give a clear warning or error where one is
 // due, a sensible frame (read back and checked), no OpenGL error left behind, and no crash:
-// no delegate, a delegate that renders nothing, an empty renderer, a 1x1 window and a zero-size
-// viewport, a
-// resize on every frame for 200 frames, NaN / Inf / negative parameters, sample counts 0 and
-// huge, switching sample count and output mode on every frame, ReleaseGraphicsResources then
-// rendering again, moving the pass to another renderer and window, destroying the window
-// before the pass. And resources: GPU objects are created once and reused (counted through
-// GetGraphicsResourceCreationCount and GetShaderBuildCount), never per frame or per resize.
+// no delegate, a delegate that renders nothing, an empty renderer, a 1x1 window and a
+// zero-size viewport, a resize on every frame for 200 frames, NaN / Inf / negative
+// parameters, sample counts 0 and huge, switching method, sample counts and output mode on
+// every frame, ReleaseGraphicsResources then rendering again, moving the pass to another
+// renderer and window, destroying the window before the pass. And resources: GPU objects are
+// created once and reused (counted through GetGraphicsResourceCreationCount and
+// GetShaderBuildCount), never per frame or per resize.
 #include "SSAOScenes.h"
 #include "vtkSSAORenderPass.h"
 #include "vtkSSAOTestUtilities.h"
@@ -222,7 +222,10 @@ int TestSSAORenderPassMisuse(int, char*[])
       { "intensity -2", [&] { pass->SetIntensity(-2.0); } },
       { "kernel size 0", [&] { pass->SetKernelSize(0); } },
       { "kernel size 1e9", [&] { pass->SetKernelSize(1000000000); } },
-      { "output mode 7", [&] { pass->SetOutputMode(7); } } };
+      { "output mode 7", [&] { pass->SetOutputMode(7); } },
+      { "method -1", [&] { pass->SetMethod(-1); } },
+      { "horizon slices 0", [&] { pass->SetHorizonSlices(0); } },
+      { "horizon steps 1000", [&] { pass->SetHorizonSteps(1000); } } };
     for (const Bad& b : bad)
     {
       observer->Clear();
@@ -235,7 +238,7 @@ int TestSSAORenderPassMisuse(int, char*[])
     }
   }
 
-  // --- switching sample count and output mode on every frame
+  // --- switching method, sample counts and output mode on every frame
   {
     vtkSmartPointer<vtkRenderer> ren = SceneRenderer();
     vtkNew<vtkSSAORenderPass> pass;
@@ -245,10 +248,13 @@ int TestSSAORenderPassMisuse(int, char*[])
     {
       pass->SetKernelSize(1 + (i * 7) % 64);
       pass->SetOutputMode(i % 2);
+      pass->SetMethod((i / 2) % 2);
+      pass->SetHorizonSteps(1 + i % 8);
       window->Render();
       ok = ok && NoGLError(window, "switching") && Mean(window) > 0.2;
     }
-    Check(ok, "kernel size and output mode switched on every frame: lit frames, no GL error");
+    Check(ok, "method, sample counts and output mode switched on every frame: lit frames, no GL "
+              "error");
   }
 
   // --- release, move to another renderer and window, destroy the window first

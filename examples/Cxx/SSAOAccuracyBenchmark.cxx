@@ -55,9 +55,15 @@ struct Scene
 struct Config
 {
   std::string Name;
-  std::string Family; // plain, vtkSSAOPass, vtkSSAORenderPass
-  int Kernel;
+  std::string Family; // plain, vtkSSAOPass, vtkSSAORenderPass, vtkSSAORenderPass horizon
+  int Kernel;         // kernel size; slices for the horizon method
   bool Blur;
+  int Steps = 0;      // horizon method: steps per side of a slice
+  std::string Label() const
+  {
+    return this->Steps ? std::to_string(this->Kernel) + "x" + std::to_string(this->Steps)
+                       : std::to_string(this->Kernel);
+  }
 };
 
 struct Run
@@ -185,6 +191,15 @@ int main(int argc, char* argv[])
       "vtkSSAORenderPass", k, true });
   }
   configs.push_back({ "vtkSSAORenderPass kernel 16, no blur", "vtkSSAORenderPass", 16, false });
+  // horizon method (GTAO) presets: slices x steps
+  for (const auto& preset : { std::make_pair(2, 3), std::make_pair(3, 4), std::make_pair(4, 8) })
+  {
+    Config c{ "vtkSSAORenderPass horizon " + std::to_string(preset.first) + "x" +
+        std::to_string(preset.second) + ", blur",
+      "vtkSSAORenderPass horizon", preset.first, true };
+    c.Steps = preset.second;
+    configs.push_back(c);
+  }
 
   std::ofstream csv(out + "/accuracy.csv");
   csv << "scene,configuration,family,kernel,blur,median_ms,rmse,bias,p95,pixels\n";
@@ -231,11 +246,20 @@ int main(int argc, char* argv[])
         pass->SetBlur(config.Blur);
         run.Pass = pass;
       }
-      else if (config.Family == "vtkSSAORenderPass")
+      else if (config.Family.rfind("vtkSSAORenderPass", 0) == 0)
       {
         vtkNew<vtkSSAORenderPass> pass;
         pass->SetRadius(radius);
-        pass->SetKernelSize(config.Kernel);
+        if (config.Steps)
+        {
+          pass->SetMethodToHorizon();
+          pass->SetHorizonSlices(config.Kernel);
+          pass->SetHorizonSteps(config.Steps);
+        }
+        else
+        {
+          pass->SetKernelSize(config.Kernel);
+        }
         pass->SetBlur(config.Blur);
         pass->SetOutputModeToAmbientOcclusion();
         run.Pass = pass;
@@ -334,7 +358,7 @@ int main(int argc, char* argv[])
         configs[c].Name.c_str(), ms, rmse, bias, p95);
       md << row;
       csv << scene.Name << ",\"" << configs[c].Name << "\"," << configs[c].Family << ","
-          << configs[c].Kernel << "," << (configs[c].Blur ? 1 : 0) << "," << ms << "," << rmse
+          << configs[c].Label() << "," << (configs[c].Blur ? 1 : 0) << "," << ms << "," << rmse
           << "," << bias << "," << p95 << "," << errors.size() << "\n";
       std::printf("  %-40s %8.2f ms  RMSE %.4f  bias %+.4f  P95 %.4f\n", configs[c].Name.c_str(),
         ms, rmse, bias, p95);
@@ -382,7 +406,12 @@ int main(int argc, char* argv[])
 
     // side by side: ours (kernel 16, blur) | VTK's (kernel 32, its default) | reference |
     // |ours - reference|
-    const Run& ours = runs[configs.size() - 4];
+    size_t oursIndex = 0;
+    for (size_t c = 0; c < configs.size(); ++c)
+    {
+      oursIndex = configs[c].Name == "vtkSSAORenderPass kernel 16, blur" ? c : oursIndex;
+    }
+    const Run& ours = runs[oursIndex];
     std::vector<bool> refCovered(n);
     std::vector<float> error(n);
     for (size_t i = 0; i < n; ++i)

@@ -118,6 +118,13 @@ int main(int argc, char* argv[])
     pass->SetBlur(blur);
     return vtkSmartPointer<vtkRenderPass>(pass);
   };
+  auto horizonPass = [](int slices, int steps) {
+    auto pass = vtkSmartPointer<vtkSSAORenderPass>::New();
+    pass->SetMethodToHorizon();
+    pass->SetHorizonSlices(slices);
+    pass->SetHorizonSteps(steps);
+    return vtkSmartPointer<vtkRenderPass>(pass);
+  };
   std::vector<Config> configs = {
     { "plain VTK (no AO)", nullptr, nullptr, {} },
     { "vtkSSAOPass defaults (kernel 32, blur off)", vtkPass(32, false), nullptr, {} },
@@ -126,6 +133,9 @@ int main(int argc, char* argv[])
     { "vtkSSAORenderPass kernel 16, blur off", ourPass(16, false), nullptr, {} },
     { "vtkSSAORenderPass kernel 8, blur on", ourPass(8, true), nullptr, {} },
     { "vtkSSAORenderPass kernel 32, blur on", ourPass(32, true), nullptr, {} },
+    { "vtkSSAORenderPass horizon 2x3, blur on", horizonPass(2, 3), nullptr, {} },
+    { "vtkSSAORenderPass horizon 3x4 (its default), blur on", horizonPass(3, 4), nullptr, {} },
+    { "vtkSSAORenderPass horizon 4x8, blur on", horizonPass(4, 8), nullptr, {} },
   };
 
   std::printf("vtkSSAO benchmark: default scene, %dx%d, radius %g, %d warm-up frames, then %d "

@@ -1,0 +1,108 @@
+// Image test of the horizon method (GTAO) in AO-only mode on the gyroid scene: perspective
+// (left) and parallel projection (right), each renderer with its own pass, default preset
+// (3 slices x 4 steps). Read-back checks on the exact float output of each: every pixel
+// finite and in [0, 1], foreground gray, background the background colour, occlusion
+// present in the tunnels, and the ground plane unoccluded (>= 0.99) where nothing lies within
+// the radius (1.8): at (4.5, -4.5), 2.1 from the gyroid's bounding box.
+#include "SSAOScenes.h"
+#include "vtkSSAORenderPass.h"
+#include "vtkSSAOTestUtilities.h"
+
+#include "vtkCamera.h"
+#include "vtkNew.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+
+namespace
+{
+bool Check(vtkRenderer* renderer, vtkSSAORenderPass* ssao, const char* name)
+{
+  vtkNew<vtkRenderWindow> window;
+  window->SetSize(300, 300);
+  window->AddRenderer(renderer);
+  const SSAOTest::FloatImage image = SSAOTest::RenderFloat(window, renderer, ssao);
+  const double open[3] = { 4.5, -4.5, -0.01 };
+  double pixel[2];
+  SSAOTest::WorldToPixel(renderer, open, pixel);
+  window->RemoveRenderer(renderer);
+  if (!SSAOTest::AllFiniteInUnitRange(image))
+  {
+    return false;
+  }
+  long foreground = 0;
+  long darker = 0;
+  for (int y = 0; y < image.Height; ++y)
+  {
+    for (int x = 0; x < image.Width; ++x)
+    {
+      const float* p = image.At(x, y);
+      if (SSAOTest::IsMagentaBackground(p))
+      {
+        continue;
+      }
+      if (p[0] != p[1] || p[1] != p[2])
+      {
+        std::printf("%s: pixel (%d, %d) is neither gray nor background\n", name, x, y);
+        return false;
+      }
+      ++foreground;
+      darker += p[0] < 0.8f ? 1 : 0;
+    }
+  }
+  const int px = static_cast<int>(pixel[0]);
+  const int py = static_cast<int>(pixel[1]);
+  float openMin = 0.f;
+  if (px >= 2 && py >= 2 && px < image.Width - 2 && py < image.Height - 2)
+  {
+    openMin = 1.f;
+    for (int j = -2; j <= 2; ++j)
+    {
+      for (int i = -2; i <= 2; ++i)
+      {
+        openMin = std::min(openMin, image.At(px + i, py + j)[0]);
+      }
+    }
+  }
+  std::printf("%s: foreground %ld, darker than 0.8: %ld, open plane at pixel (%d, %d): %.4f\n",
+    name, foreground, darker, px, py, openMin);
+  return foreground > 10000 && darker > 500 && openMin >= 0.99f;
+}
+}
+
+int TestSSAORenderPassHorizon(int argc, char* argv[])
+{
+  vtkNew<vtkRenderer> left;
+  vtkNew<vtkRenderer> right;
+  vtkNew<vtkSSAORenderPass> leftPass;
+  vtkNew<vtkSSAORenderPass> rightPass;
+  for (vtkRenderer* ren : { left.Get(), right.Get() })
+  {
+    ren->SetBackground(1.0, 0.0, 1.0);
+    SSAOScenes::AddGyroidScene(ren);
+  }
+  right->GetActiveCamera()->ParallelProjectionOn();
+  right->ResetCamera();
+  for (vtkSSAORenderPass* pass : { leftPass.Get(), rightPass.Get() })
+  {
+    pass->SetMethodToHorizon();
+    pass->SetOutputModeToAmbientOcclusion();
+  }
+  const bool ok =
+    Check(left, leftPass, "perspective") && Check(right, rightPass, "parallel");
+
+  left->SetViewport(0.0, 0.0, 0.5, 1.0);
+  right->SetViewport(0.5, 0.0, 1.0, 1.0);
+  left->SetPass(leftPass);
+  right->SetPass(rightPass);
+  vtkNew<vtkRenderWindow> window;
+  window->SetSize(600, 300);
+  window->AddRenderer(left);
+  window->AddRenderer(right);
+  window->Render();
+  const int result = SSAOTest::CompareWithBaseline(argc, argv, window);
+  return ok ? result : EXIT_FAILURE;
+}
