@@ -14,11 +14,11 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 STYLE = {"vtkSSAOPass": ("tab:red", "s"), "vtkSSAORenderPass": ("tab:blue", "o"),
-         "plain": ("gray", "x")}
+         "vtkSSAORenderPass horizon": ("tab:green", "^"), "plain": ("gray", "x")}
 
 
 def draw(ax, rows, title):
-    for family in ("vtkSSAOPass", "vtkSSAORenderPass", "plain"):
+    for family in STYLE:
         color, marker = STYLE[family]
         for blur in (0, 1):
             pts = sorted((float(r["median_ms"]), float(r["rmse"]), r["kernel"])

@@ -28,7 +28,7 @@ from vtkmodules.vtkRenderingCore import (vtkActor, vtkColorTransferFunction, vtk
 from .vtkSSAO import vtkSSAORenderPass
 
 # Ambient-occlusion estimators the pass offers (SetOutputMode aside).
-METHODS = ("hemisphere",)
+METHODS = ("hemisphere", "horizon")  # vtkSSAORenderPass.Hemisphere, .Horizon
 
 # Control points (position in [0, 1], r, g, b) of the colour maps offered by name.
 COLORMAPS = {
@@ -242,15 +242,18 @@ def show(data=None, color=(0.85, 0.85, 0.85), color_by=None, colormap="viridis",
 
 
 def ambient_occlusion(enabled=True, radius=None, radius_fraction=None, kernel_size=None,
-                      bias=None, intensity=None, blur=None, ao_only=None, method="hemisphere"):
+                      bias=None, intensity=None, blur=None, ao_only=None, method=None):
     """Turns ambient occlusion on or off and sets its parameters (None: leave as is). `radius`
     in world units turns the automatic radius off; `radius_fraction` (of the scene's bounding
-    diagonal) turns it on. Returns the vtkSSAORenderPass."""
-    if method not in METHODS:
+    diagonal) turns it on; `method` is "hemisphere" or "horizon" (GTAO). Returns the
+    vtkSSAORenderPass."""
+    if method is not None and method not in METHODS:
         raise ValueError(f"unknown AO method '{method}': choose from " + ", ".join(METHODS))
     view = get_view()
     ssao = view.ssao
     view.renderer.SetPass(ssao if enabled else None)
+    if method is not None:
+        ssao.SetMethod(METHODS.index(method))
     if radius is not None:
         ssao.SetRadius(radius)
     if radius_fraction is not None:

@@ -72,6 +72,7 @@ class Viewer:
             self.view.renderer.SetPass(ssao if self.ao else None)
         elif key == "m":
             self.method = (self.method + 1) % len(simple.METHODS)
+            ssao.SetMethod(self.method)
         elif key == "o":
             ssao.SetOutputMode(vtkSSAORenderPass.Composite
                                if ssao.GetOutputMode() == vtkSSAORenderPass.AmbientOcclusion
