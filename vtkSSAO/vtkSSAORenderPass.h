@@ -16,6 +16,13 @@
  * depth bias and a range check. The sample directions are cosine-distributed and come from a
  * Halton (2,3) sequence, so the kernel is the same on every platform and baselines do not drift.
  *
+ * The second estimator (SetMethodToHorizon) is horizon-based ground-truth AO: J. Jimenez,
+ * X.-C. Wu, A. Pesce, A. Jarabo, "Practical Realtime Strategies for Accurate Indirect
+ * Occlusion", SIGGRAPH 2016 course. Per pixel, HorizonSlices slices through the view
+ * direction, a horizon search of HorizonSteps depth samples on each side within the radius,
+ * and the analytic cosine-weighted visibility of each slice: the quantity the ray-traced
+ * reference computes (binary visibility within R), for perspective and parallel cameras.
+ *
  * G-buffer (what AO needs, nothing more). View-space position is not stored: only its z, linear
  * and in float, from which x and y follow with the projection, for perspective and parallel
  * cameras alike. The depth buffer alone would not do: near 1 it resolves z only to
