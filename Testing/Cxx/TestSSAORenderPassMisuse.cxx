@@ -17,6 +17,7 @@
 #include "vtkRenderPassCollection.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
+#include "vtkRendererCollection.h"
 #include "vtkSequencePass.h"
 #include "vtkSmartPointer.h"
 #include "vtkTestErrorObserver.h"
@@ -85,13 +86,26 @@ double Mean(vtkRenderWindow* window)
 
 const double Background[3] = { 0.3, 0.35, 0.45 };
 
-// a 160x120 window showing `ren`, which renders through `pass`
+// The 160x120 off-screen window most cases share (one X connection and GL context for the
+// whole test: X servers are the flaky part of a long series of windows), showing only `ren`,
+// which renders through `pass`.
+vtkSmartPointer<vtkRenderWindow>& SharedWindow()
+{
+  static vtkSmartPointer<vtkRenderWindow> window;
+  return window;
+}
+
 vtkSmartPointer<vtkRenderWindow> MakeWindow(vtkRenderer* ren, vtkRenderPass* pass)
 {
-  ren->SetPass(pass);
-  auto window = vtkSmartPointer<vtkRenderWindow>::New();
-  window->SetOffScreenRendering(1); // no X window to map, resize and unmap 200 times
+  vtkSmartPointer<vtkRenderWindow>& window = SharedWindow();
+  if (!window)
+  {
+    window = vtkSmartPointer<vtkRenderWindow>::New();
+    window->SetOffScreenRendering(1);
+  }
+  window->GetRenderers()->RemoveAllItems();
   window->SetSize(160, 120);
+  ren->SetPass(pass);
   window->AddRenderer(ren);
   return window;
 }
@@ -157,9 +171,7 @@ int TestSSAORenderPassMisuse(int, char*[])
     vtkNew<vtkSSAORenderPass> pass;
     pass->AddObserver(vtkCommand::ErrorEvent, observer);
     ren->SetPass(pass);
-    vtkNew<vtkRenderWindow> window;
-    window->SetOffScreenRendering(1);
-    window->AddRenderer(ren);
+    vtkSmartPointer<vtkRenderWindow> window = MakeWindow(ren, pass);
     observer->Clear();
     window->SetSize(1, 1);
     window->Render();
@@ -314,6 +326,7 @@ int TestSSAORenderPassMisuse(int, char*[])
     Check(true, "window destroyed before the pass: no crash");
   }
 
+  SharedWindow() = nullptr; // closed here, not during static destruction
   std::printf("%d failure(s)\n", failures);
   std::fflush(stdout);
   return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
