@@ -8,6 +8,8 @@ cd "${VTKSSAO_ROOT}"
 S=vtkSSAO
 
 # label | file | sed expression (must change the file)
+# (Tried and dropped as equivalent: clamping the background's view z to -1e30 instead of
+# -3e38; it is still farther than every sample, so no test can tell.)
 MUTATIONS=(
   "radius doubled|$S/vtkSSAOOcclusionFS.glsl|s/mat3 tangentToView = radius \* tbn;/mat3 tangentToView = 2.0 * radius * tbn;/"
   "radius halved|$S/vtkSSAOOcclusionFS.glsl|s/mat3 tangentToView = radius \* tbn;/mat3 tangentToView = 0.5 * radius * tbn;/"
@@ -22,7 +24,6 @@ MUTATIONS=(
   "samples off screen count|$S/vtkSSAOOcclusionFS.glsl|s/bool valid = clip.w > 0.0 \&\& all/bool valid = clip.w > 0.0 || all/"
   "blur leaves background in|$S/vtkSSAOBlurFS.glsl|s/if (ao >= 0.0)/if (true)/"
   "no slope-scaled push-back|$S/vtkSSAOOcclusionFS.glsl|s/vec2 push = ssaoPushBack(ssaoHalfTexelSlope(n, p));/vec2 push = vec2(0.0);/"
-  "background view z finite|$S/vtkSSAOViewSpace.glsl|s/return texelFetch(viewZTex, p, 0).r;/return max(texelFetch(viewZTex, p, 0).r, -1.0e30);/"
   "horizon: inner integral without the projected length|$S/vtkSSAOHorizonFS.glsl|s/visibility += projectedLength \\* (arc0 + arc1);/visibility += arc0 + arc1;/"
   "horizon: no radius cut-off|$S/vtkSSAOHorizonFS.glsl|s/float weight = clamp((1.025 \\* radius - dist)/float weight = 1.0 + 0.0 * ((1.025 * radius - dist)/"
   "horizon: one side only|$S/vtkSSAOHorizonFS.glsl|s/cos0 = max(cos0, ssaoHorizonCos(centre - offset, p, n, v, push, low0));/cos0 = low0;/"
