@@ -89,7 +89,10 @@ struct Measure
   double NoAORMSE = 0.0; // of AO = 1 everywhere (plain VTK), same pixels
   long Silhouette = 0;  // covered pixels next to the background
   double SilhouetteSum2 = 0.0;
-  double SilhouetteRMSE() const { return this->Silhouette ? std::sqrt(this->SilhouetteSum2 / this->Silhouette) : 0.0; }
+  double SilhouetteRMSE() const
+  {
+    return this->Silhouette ? std::sqrt(this->SilhouetteSum2 / this->Silhouette) : 0.0;
+  }
 };
 
 // Replaces every actor's input by a copy transformed in double precision (the points of a
@@ -482,7 +485,8 @@ int main(int argc, char* argv[])
     if (zoom < 1.0)
     {
       // a few pixels, none of them away from the silhouette: valid and present (above)
-      std::snprintf(what, sizeof(what), "parallel scale x %g: valid, every pixel present", 1 / zoom);
+      std::snprintf(
+        what, sizeof(what), "parallel scale x %g: valid, every pixel present", 1 / zoom);
       Check(m.Valid, what);
     }
     else

@@ -31,7 +31,7 @@ in vec2 texCoord;
 
 uniform sampler2D noiseTex;
 uniform float radius;          // R, view (= world) units
-uniform float bias;            // view units: occluders must rise this far above the tangent plane
+uniform float bias;            // view units: how far occluders must rise above the tangent plane
 uniform float intensity;       // exponent of the factor
 uniform float maxScreenRadius; // cap of R's projection, pixels: cost bound for close-ups
 
@@ -110,7 +110,8 @@ void main()
     vec3 projectedNormal = n - axisVec * dot(n, axisVec);
     float projectedLength = length(projectedNormal);
     float cosGamma = clamp(dot(projectedNormal, v) / max(projectedLength, 1e-20), 0.0, 1.0);
-    float gamma = (dot(orthoDirectionVec, projectedNormal) >= 0.0 ? 1.0 : -1.0) * ssaoAcos(cosGamma);
+    float side = dot(orthoDirectionVec, projectedNormal) >= 0.0 ? 1.0 : -1.0;
+    float gamma = side * ssaoAcos(cosGamma);
 
     // horizons start at the tangent plane: gamma + pi/2 on the +dir side, gamma - pi/2 on
     // the other

@@ -35,11 +35,12 @@ bool ssaoParallel()
   return projMatrix[3][3] > 0.5;
 }
 
-// Half-texel change of P's tangent plane (normal n) in screen space (a slope-scaled bias: the
-// scene z at a texel centre is compared with a sample up to half a texel away). With K = |n.x| / (W P00) + |n.y| / (H P11): K / |n . p| in -1/z for
-// a perspective projection (there z = n.p / (n.x a + n.y b + n.z), a and b affine in the
-// pixel), and K / |D| in z for a parallel one, D = n.z - n.x P02 / P00 - n.y P12 / P11.
-// Infinite when the plane is seen edge-on: nothing behind its pixels is then known.
+// Half-texel change of P's tangent plane (normal n) in screen space, a slope-scaled bias: the
+// scene z at a texel centre is compared with a sample up to half a texel away. With
+// K = |n.x| / (W P00) + |n.y| / (H P11): K / |n . p| in -1/z for a perspective projection
+// (there z = n.p / (n.x a + n.y b + n.z), a and b affine in the pixel), and K / |D| in z for a
+// parallel one, D = n.z - n.x P02 / P00 - n.y P12 / P11. Infinite when the plane is seen
+// edge-on: nothing behind its pixels is then known.
 float ssaoHalfTexelSlope(vec3 n, vec3 p)
 {
   float k = abs(n.x) / (float(size.x) * projMatrix[0][0]) +

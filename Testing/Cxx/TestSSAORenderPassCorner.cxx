@@ -91,7 +91,8 @@ bool CheckCorner(vtkRenderWindow* window, vtkRenderer* renderer, vtkSSAORenderPa
     for (size_t k = 0; k < values.size(); ++k)
     {
       const double a = distances[k];
-      const double expected = a < 1.0 ? 1.0 - (std::acos(a) - a * std::sqrt(1.0 - a * a)) / M_PI : 1.0;
+      const double expected =
+        a < 1.0 ? 1.0 - (std::acos(a) - a * std::sqrt(1.0 - a * a)) / M_PI : 1.0;
       worst = std::max(worst, std::fabs(values[k] - expected));
     }
     std::printf("largest deviation from the closed form: %.4f (allowed %.3f)\n", worst,

@@ -445,7 +445,8 @@ int TestSSAORenderPassMappers(int argc, char* argv[])
   {
     const Stats s = Compare(with, without, static_cast<int>(i));
     const bool tileOk = s.Darkened >= MinDarkened && s.Brightened == 0 && s.Mean > 0.2;
-    std::printf("%s %-26s darkened %5ld, brightened %3ld, mean %.3f\n", tileOk ? "ok    " : "FAILED",
+    std::printf("%s %-26s darkened %5ld, brightened %3ld, mean %.3f\n",
+      tileOk ? "ok    " : "FAILED",
       tiles[i].Name, s.Darkened, s.Brightened, s.Mean);
     ok = ok && tileOk;
   }
