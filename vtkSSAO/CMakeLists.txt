@@ -6,10 +6,12 @@ set(shaders
   vtkSSAOBlurFS
   vtkSSAOCommon
   vtkSSAOCompositeFS
+  vtkSSAODenoise
   vtkSSAOGBufferFS
   vtkSSAOGBufferViewZFS
   vtkSSAOHorizonFS
   vtkSSAOOcclusionFS
+  vtkSSAOOutput
   vtkSSAOResolveFS
   vtkSSAOViewSpace)
 

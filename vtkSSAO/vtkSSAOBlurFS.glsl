@@ -1,12 +1,13 @@
 //VTK::System::Dec
 //=========================================================================
-// vtkSSAO: first, horizontal half of the blur of the raw occlusion factor over one tile of
+// vtkSSAO: first, horizontal half of the denoiser of the raw occlusion factor over one tile of
 // the rotation noise (SSAO_NOISE_SIZE^2 pixels, offsets -SSAO_NOISE_SIZE/2 ..
 // SSAO_NOISE_SIZE/2-1), so that every output pixel averages each of the tile's rotations once
-// (Chapman 2011, "SSAO Tutorial"). The box filter is separable when the sums and the counts
-// of valid pixels are carried separately: this pass writes (sum, count) of its row segment,
-// the composite adds the column of segments and divides. Background pixels (raw factor
-// written as -1) are left out: they carry no occlusion and would brighten silhouettes.
+// (Chapman 2011, "SSAO Tutorial"). Separable: this pass writes the weighted sum and the sum of
+// weights of its row segment, the composite combines the column of segments and divides.
+// The weights (vtkSSAODenoise.glsl) stop at silhouettes and creases (SSAO_DENOISER 1, the
+// default) or are 1 (box filter, SSAO_DENOISER 0); background pixels (raw factor written as
+// -1) never count: they carry no occlusion and would brighten silhouettes.
 //=========================================================================
 
 //VTK::SSAO::Settings
@@ -15,22 +16,31 @@
 
 in vec2 texCoord;
 
+//VTK::SSAO::Common
+
+//VTK::SSAO::ViewSpace
+
+//VTK::SSAO::Denoise
+
 uniform sampler2D aoTex;
 
 void main()
 {
-  ivec2 size = textureSize(aoTex, 0);
   ivec2 pix = ivec2(texCoord * vec2(size));
-  float sum = 0.0;
-  float count = 0.0;
+  if (texelFetch(aoTex, pix, 0).r < 0.0)
+  {
+    gl_FragData[0] = vec4(0.0, 0.0, ssaoNoGBuffer); // background: no weight
+    return;
+  }
+  ssaoDenoiseCentre centre = ssaoDenoiseCentreAt(pix, vec2(1.0, 0.0));
+  vec2 acc = vec2(0.0);
   for (int x = -SSAO_NOISE_SIZE / 2; x < SSAO_NOISE_SIZE / 2; ++x)
   {
-    float ao = texelFetch(aoTex, ivec2(clamp(pix.x + x, 0, size.x - 1), pix.y), 0).r;
-    if (ao >= 0.0)
-    {
-      sum += ao;
-      count += 1.0;
-    }
+    ivec2 q = ivec2(clamp(pix.x + x, 0, size.x - 1), pix.y);
+    float ao = texelFetch(aoTex, q, 0).r;
+    float w = ssaoDenoiseWeight(centre, q, float(q.x - pix.x), texelFetch(normalTex, q, 0).rg, ao);
+    acc += vec2(w * ao, w);
   }
-  gl_FragData[0] = vec4(sum, count, 0.0, 1.0);
+  // the centre's encoded normal travels with its sums to the vertical half
+  gl_FragData[0] = vec4(acc, centre.e);
 }

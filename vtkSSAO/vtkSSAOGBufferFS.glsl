@@ -15,3 +15,10 @@ void ssaoWriteGBuffer(vec3 normalVC, float viewZ)
   gl_FragData[1] = vec4(ssaoEncodeNormal(normalVC), 0.0, 1.0);
   gl_FragData[2] = vec4(viewZ, 0.0, 0.0, 1.0);
 }
+
+// CompositeMode AmbientDiffuseOnly: the specular light of the fragment, left unoccluded by
+// the composite.
+void ssaoWriteSpecular(vec3 specular)
+{
+  gl_FragData[3] = vec4(specular, 1.0);
+}

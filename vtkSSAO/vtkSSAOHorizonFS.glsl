@@ -12,10 +12,23 @@
 // the horizon angles on both sides: the highest occluder within the radius R found along the
 // slice, clamped to the hemisphere around n (gamma -+ pi/2). The slice integral uses
 // SSAO_SLICES directions per pixel and SSAO_STEPS samples on each side, rotated and jittered
-// per pixel through the 4x4 noise tile (the blur averages the tile). Only occluders within R
+// per pixel through the 4x4 noise tile (the blur averages the tile) and, when the view is
+// still, per frame (progressive refinement averages the frames). Only occluders within R
 // count (binary visibility within R, as the ray-traced reference), with a short falloff at R.
 // Perspective and parallel projections: v is -p normalised or +z, and the slice directions
 // are screen directions in both.
+//
+// Thickness heuristic (paper, section 4.3, "thickness heuristic"): the depth buffer is a
+// height field, so a thin occluder seems to extend infinitely far behind itself. With
+// thinOccluderCompensation c > 0 a horizon relaxes towards each farther sample that lies
+// below it, h <- mix(h, s, c), instead of keeping its maximum: the occlusion of an object is
+// forgotten once the search has passed behind it. c = 0 is the plain maximum.
+//
+// Cost per step: one texel fetch, a division (the slope-scaled push-back) and an inverse
+// square root; the view position of a sample is affine in its distance along the slice for a
+// given z, so it is formed from per-slice constants; the bounds check is one comparison with
+// the distance at which the slice leaves the viewport. Per slice: two arc cosines (a
+// polynomial, |error| < 7e-5) and no other transcendental function.
 //=========================================================================
 
 // Compile-time switches (slices and steps), substituted by vtkSSAORenderPass.
@@ -29,44 +42,65 @@ in vec2 texCoord;
 
 //VTK::SSAO::ViewSpace
 
+//VTK::SSAO::Output
+
 uniform sampler2D noiseTex;
 uniform float radius;          // R, view (= world) units
 uniform float bias;            // view units: how far occluders must rise above the tangent plane
-uniform float intensity;       // exponent of the factor
 uniform float maxScreenRadius; // cap of R's projection, pixels: cost bound for close-ups
+uniform float thinOccluderCompensation; // c of the thickness heuristic, [0, 1]
+uniform vec2 frameJitter;      // per-frame offsets of the slice angle and step positions
 
 const float ssaoPi = 3.14159265358979;
-const float ssaoHalfPi = 1.57079632679490;
 
-float ssaoAcos(float x)
+// arccos(x) for x in [-1, 1]: Abramowitz and Stegun 4.4.45, |error| <= 6.7e-5 rad.
+float ssaoFastAcos(float x)
 {
-  return acos(clamp(x, -1.0, 1.0));
+  float a = min(abs(x), 1.0);
+  float r = sqrt(1.0 - a) * (1.5707288 + a * (-0.2121144 + a * (0.0742610 - 0.0187293 * a)));
+  return x >= 0.0 ? r : ssaoPi - r;
 }
 
-// Cosine of the horizon seen from P towards the sample at pixel coordinates s (texel centre),
-// or `low` where the sample is off screen, background, or farther than R. The sample is
-// lowered by the bias along n, so that P's own surface (rounding puts its samples a hair
-// above or below the tangent plane) does not occlude it.
-float ssaoHorizonCos(vec2 s, vec3 p, vec3 n, vec3 v, vec2 push, float low)
+// Distance along `dir` from `c` (pixel coordinates) at which the slice leaves the viewport
+// [0, size)^2: samples at larger distances are off screen.
+float ssaoExitDistance(vec2 c, vec2 dir)
 {
-  if (any(lessThan(s, vec2(0.0))) || any(greaterThanEqual(s, vec2(size))))
+  vec2 room = vec2(dir.x >= 0.0 ? float(size.x) - c.x : c.x, dir.y >= 0.0 ? float(size.y) - c.y : c.y);
+  vec2 d = abs(dir);
+  return min(d.x > 1e-6 ? room.x / d.x : 1e30, d.y > 1e-6 ? room.y / d.y : 1e30);
+}
+
+// One side of a slice's horizon search. For a given z, a sample's view position is
+// (z * (alpha + t dAlpha) + beta + t dBeta, z) at distance t (pixels) from P along the slice
+// (ssaoViewPosition is affine in the pixel coordinates for a fixed z).
+float ssaoHorizonSide(vec2 c, vec2 dir, float exitDistance, vec2 alpha, vec2 beta, vec2 dAlpha,
+  vec2 dBeta, vec3 pb, vec3 v, vec2 push, float low, float screenRadius, float stepJitter)
+{
+  // binary visibility within R, softened between 0.975 R and 1.025 R (on the squared
+  // distance), so that on average it cuts at R; background is infinitely far
+  float hi = 1.050625 * radius * radius;
+  float invRange = 1.0 / (0.1 * radius * radius);
+  ivec2 maxPix = size - ivec2(1);
+  float horizon = low;
+  for (int step = 0; step < SSAO_STEPS; ++step)
   {
-    return low;
+    // distances from 1 pixel to R, denser near P (squared distribution)
+    float u = (float(step) + stepJitter) / float(SSAO_STEPS);
+    float t = 1.0 + u * u * (screenRadius - 1.0);
+    // the texel's z, pushed back by half a texel of P's slope (ssaoPushBack), at the sample's
+    // exact position
+    float z = ssaoSceneZ(clamp(ivec2(c + t * dir), ivec2(0), maxPix));
+    float den = 1.0 + push.x * z;
+    z = (z - push.y) / den;
+    vec3 delta = vec3(z * (alpha + t * dAlpha) + beta + t * dBeta, z) - pb;
+    float d2 = dot(delta, delta);
+    float weight = clamp((hi - d2) * invRange, 0.0, 1.0);
+    float cosine = dot(delta, v) * inversesqrt(max(d2, 1e-30));
+    bool valid = t < exitDistance && den > 0.0 && weight > 0.0;
+    float s = valid ? max(mix(low, cosine, weight), low) : low;
+    horizon = s >= horizon ? s : mix(horizon, s, valid ? thinOccluderCompensation : 0.0);
   }
-  // the texel's z, pushed back by half a texel of P's slope (ssaoPushBack), at the sample's
-  // exact position
-  float z = ssaoSceneZ(ivec2(s));
-  float den = 1.0 + push.x * z;
-  if (!(den > 0.0))
-  {
-    return low;
-  }
-  vec3 delta = ssaoViewPosition(s, (z - push.y) / den) - p - bias * n;
-  float dist = length(delta);
-  // binary visibility within R, softened over 5 % of R centred on R (so that on average it
-  // cuts at R); background is infinitely far
-  float weight = clamp((1.025 * radius - dist) / (0.05 * radius), 0.0, 1.0);
-  return weight > 0.0 ? mix(low, dot(delta, v) / dist, weight) : low;
+  return horizon;
 }
 
 void main()
@@ -76,26 +110,38 @@ void main()
   vec3 n;
   if (!ssaoShadingPoint(pix, p, n))
   {
-    gl_FragData[0] = vec4(-1.0); // background: no samples, left out of the blur
+    gl_FragData[0] = vec4(-1.0); // background: no samples, left out of the denoiser
     return;
   }
   vec3 v = ssaoViewDirection(p);
   vec2 push = ssaoPushBack(ssaoHalfTexelSlope(n, p));
+  // samples are lowered by the bias along n, so that P's own surface (rounding puts its
+  // samples a hair above or below the tangent plane) does not occlude it
+  vec3 pb = p + bias * n;
 
   // R projected at P's depth, in pixels (clip w is -z in perspective, 1 in parallel)
   float w = projMatrix[2][3] * p.z + projMatrix[3][3];
   float screenRadius = min(radius * 0.5 * float(size.x) * projMatrix[0][0] / w, maxScreenRadius);
   if (screenRadius < 1.0)
   {
-    gl_FragData[0] = vec4(1.0, 0.0, 0.0, 1.0); // R within one pixel: nothing to find
+    ssaoWriteAO(pix, 1.0); // R within one pixel: nothing to find
     return;
   }
 
-  // per-pixel rotation of the slices and jitter of the steps, from the noise tile's angle
+  // ssaoViewPosition(s, z) = (z alpha(s) + beta(s), z), alpha and beta affine in s
+  vec2 c = vec2(pix) + 0.5;
+  vec2 diag = vec2(projMatrix[0][0], projMatrix[1][1]);
+  vec2 ndc = 2.0 * c / vec2(size) - 1.0;
+  vec2 alpha = (ndc * projMatrix[2][3] - vec2(projMatrix[2][0], projMatrix[2][1])) / diag;
+  vec2 beta = (ndc * projMatrix[3][3] - vec2(projMatrix[3][0], projMatrix[3][1])) / diag;
+  vec2 gradient = 2.0 / (vec2(size) * diag); // d ndc / d pixel, divided by the diagonal
+
+  // per-pixel rotation of the slices and jitter of the steps, from the noise tile's angle,
+  // shifted every frame by frameJitter (zero unless the view is still)
   vec2 rot = texelFetch(noiseTex, pix & (SSAO_NOISE_SIZE - 1), 0).rg;
   float u = fract(atan(rot.y, rot.x) / (2.0 * ssaoPi) + 1.0);
-  float sliceJitter = u;
-  float stepJitter = fract(u * float(SSAO_NOISE_SIZE) + 0.5);
+  float sliceJitter = fract(u + frameJitter.x);
+  float stepJitter = fract(u * float(SSAO_NOISE_SIZE) + 0.5 + frameJitter.y);
 
   float visibility = 0.0;
   for (int slice = 0; slice < SSAO_SLICES; ++slice)
@@ -111,32 +157,30 @@ void main()
     float projectedLength = length(projectedNormal);
     float cosGamma = clamp(dot(projectedNormal, v) / max(projectedLength, 1e-20), 0.0, 1.0);
     float side = dot(orthoDirectionVec, projectedNormal) >= 0.0 ? 1.0 : -1.0;
-    float gamma = side * ssaoAcos(cosGamma);
+    float gamma = side * ssaoFastAcos(cosGamma);
+    float sinGamma = side * sqrt(1.0 - cosGamma * cosGamma);
 
-    // horizons start at the tangent plane: gamma + pi/2 on the +dir side, gamma - pi/2 on
-    // the other
-    float low1 = cos(gamma + ssaoHalfPi);
-    float low0 = cos(gamma - ssaoHalfPi);
-    float cos1 = low1;
-    float cos0 = low0;
-    for (int step = 0; step < SSAO_STEPS; ++step)
-    {
-      // distances from 1 pixel to R, denser near P (squared distribution)
-      float t = (float(step) + stepJitter) / float(SSAO_STEPS);
-      vec2 offset = dir * (1.0 + t * t * (screenRadius - 1.0));
-      vec2 centre = vec2(pix) + 0.5;
-      cos1 = max(cos1, ssaoHorizonCos(centre + offset, p, n, v, push, low1));
-      cos0 = max(cos0, ssaoHorizonCos(centre - offset, p, n, v, push, low0));
-    }
-    float h1 = ssaoAcos(cos1);
-    float h0 = -ssaoAcos(cos0);
-    h1 = gamma + min(h1 - gamma, ssaoHalfPi);
-    h0 = gamma + max(h0 - gamma, -ssaoHalfPi);
+    // horizons start at the tangent plane: h = gamma + pi/2 on the +dir side (cos h =
+    // -sin gamma), gamma - pi/2 on the other (cos h = sin gamma)
+    vec2 dAlpha = gradient * projMatrix[2][3] * dir;
+    vec2 dBeta = gradient * projMatrix[3][3] * dir;
+    float cos1 = ssaoHorizonSide(c, dir, ssaoExitDistance(c, dir), alpha, beta, dAlpha, dBeta,
+      pb, v, push, -sinGamma, screenRadius, stepJitter);
+    float cos0 = ssaoHorizonSide(c, -dir, ssaoExitDistance(c, -dir), alpha, beta, -dAlpha,
+      -dBeta, pb, v, push, sinGamma, screenRadius, stepJitter);
+    // starting at the tangent plane and taking maxima keeps gamma - pi/2 <= h0 <= 0 <= h1 <=
+    // gamma + pi/2; the thickness heuristic relaxes only towards samples above the plane
+    float h1 = ssaoFastAcos(cos1);
+    float h0 = -ssaoFastAcos(cos0);
 
-    // inner integral, eq. 10 of the paper
-    float sinGamma = sin(gamma);
-    float arc0 = (cosGamma + 2.0 * h0 * sinGamma - cos(2.0 * h0 - gamma)) / 4.0;
-    float arc1 = (cosGamma + 2.0 * h1 * sinGamma - cos(2.0 * h1 - gamma)) / 4.0;
+    // inner integral, eq. 10 of the paper, with cos(2h - gamma) = cos 2h cos gamma +
+    // sin 2h sin gamma, cos 2h = 2 cos^2 h - 1, sin 2h = 2 sin h cos h
+    float sin1 = sqrt(max(1.0 - cos1 * cos1, 0.0));
+    float sin0 = -sqrt(max(1.0 - cos0 * cos0, 0.0));
+    float c1 = (2.0 * cos1 * cos1 - 1.0) * cosGamma + 2.0 * sin1 * cos1 * sinGamma;
+    float c0 = (2.0 * cos0 * cos0 - 1.0) * cosGamma + 2.0 * sin0 * cos0 * sinGamma;
+    float arc0 = (cosGamma + 2.0 * h0 * sinGamma - c0) / 4.0;
+    float arc1 = (cosGamma + 2.0 * h1 * sinGamma - c1) / 4.0;
     visibility += projectedLength * (arc0 + arc1);
   }
 
@@ -144,5 +188,5 @@ void main()
   // (the slice through a tilted normal alone gives up to 1.4 on an open plane), and the blur
   // over the noise tile must average the scatter, not its clipped part. The composite clamps.
   float ao = max(visibility / float(SSAO_SLICES), 0.0);
-  gl_FragData[0] = vec4(pow(ao, intensity), 0.0, 0.0, 1.0);
+  ssaoWriteAO(pix, ao);
 }

@@ -6,7 +6,7 @@
 //   O(P) = 1/N * sum_i  [z_scene(s_i) >= z(s_i) + bias] * range(P, s_i),
 //   s_i  = P + R * TBN * k_i,                          (kernel sample in tangent space)
 //   range = smoothstep(0, 1, R / |z(P) - z_scene(s_i)|) (no occlusion from far behind),
-// and the output factor is AO = (1 - O)^intensity. View space is VTK's: camera at the
+// and the factor is AO = 1 - O (the composite raises it to the power intensity). View space is VTK's: camera at the
 // origin (perspective) looking down -z, so a larger z is closer to the camera.
 //
 // z_scene(s) is the z stored at the centre of the texel s falls in, up to half a texel away
@@ -14,6 +14,10 @@
 // the difference would make a plane occlude itself. So z_scene is pushed back by the change
 // of P's tangent plane over half a texel (a slope-scaled bias, exact for planes): in 1/z,
 // which is affine in screen space for a perspective projection, and in z for a parallel one.
+//
+// Progressive refinement: each still frame rotates the tile's rotations by frameRotation and
+// takes the next points of the kernel's Halton sequence (the CPU regenerates the kernel), so
+// the running mean (vtkSSAOOutput.glsl) averages ever more directions and distances.
 //=========================================================================
 
 // Compile-time switches (sample count), substituted by vtkSSAORenderPass.
@@ -27,6 +31,8 @@ in vec2 texCoord;
 
 //VTK::SSAO::ViewSpace
 
+//VTK::SSAO::Output
+
 uniform sampler2D noiseTex;
 
 // Kernel offsets k_i in tangent space, |k_i| <= 1, generated on the CPU.
@@ -34,7 +40,7 @@ uniform vec3 kernel[SSAO_KERNEL_SIZE];
 
 uniform float radius;       // R, view (= world) units
 uniform float bias;         // view units
-uniform float intensity;    // exponent of the factor
+uniform vec2 frameRotation; // (cos, sin) of this frame's extra rotation; (1, 0) unless refining
 
 void main()
 {
@@ -42,7 +48,7 @@ void main()
   ivec2 pix = ivec2(texCoord * vec2(size));
   vec3 p;
   vec3 n;
-  // background: nothing to occlude, no sample taken; -1 keeps it out of the blur
+  // background: nothing to occlude, no sample taken; -1 keeps it out of the denoiser
   if (!ssaoShadingPoint(pix, p, n))
   {
     gl_FragData[0] = vec4(-1.0);
@@ -52,7 +58,9 @@ void main()
   // Per-pixel rotation about the normal from the 4x4 tiled noise texture, and the
   // Gram-Schmidt tangent frame (T, B, n). The rotation vector lies in the view xy plane; when
   // the normal is (nearly) parallel to it, the perpendicular in-plane vector is used instead.
-  vec3 rvec = vec3(texelFetch(noiseTex, pix & (SSAO_NOISE_SIZE - 1), 0).rg, 0.0);
+  vec2 tile = texelFetch(noiseTex, pix & (SSAO_NOISE_SIZE - 1), 0).rg;
+  vec3 rvec = vec3(tile.x * frameRotation.x - tile.y * frameRotation.y,
+    tile.x * frameRotation.y + tile.y * frameRotation.x, 0.0);
   vec3 t = rvec - n * dot(rvec, n);
   if (dot(t, t) < 1e-6)
   {
@@ -94,5 +102,5 @@ void main()
   }
 
   float ao = clamp(1.0 - occlusion / float(SSAO_KERNEL_SIZE), 0.0, 1.0);
-  gl_FragData[0] = vec4(pow(ao, intensity), 0.0, 0.0, 1.0);
+  ssaoWriteAO(pix, ao);
 }

@@ -31,10 +31,12 @@
 #include "vtkSSAOBlurFS.h"
 #include "vtkSSAOCommon.h"
 #include "vtkSSAOCompositeFS.h"
+#include "vtkSSAODenoise.h"
 #include "vtkSSAOGBufferFS.h"
 #include "vtkSSAOGBufferViewZFS.h"
 #include "vtkSSAOHorizonFS.h"
 #include "vtkSSAOOcclusionFS.h"
+#include "vtkSSAOOutput.h"
 #include "vtkSSAOResolveFS.h"
 #include "vtkSSAOViewSpace.h"
 
@@ -45,6 +47,7 @@
 #include <array>
 #include <cctype>
 #include <cmath>
+#include <cstdint>
 #include <sstream>
 #include <vector>
 
@@ -66,6 +69,23 @@ constexpr int MaxKernelSize = 256;
 constexpr int MaxHorizonSlices = 16;
 constexpr int MaxHorizonSteps = 32;
 constexpr double MaxIntensity = 10.0;
+constexpr int MaxRefinementFrames = 4096;
+
+// Tangent-plane distance, as a fraction of R, at which the bilateral denoiser's weight
+// reaches zero (vtkSSAODenoise.glsl).
+constexpr double DenoiseTolerance = 0.1;
+
+// Frame offsets of progressive refinement: the R2 sequence (M. Roberts, "The Unreasonable
+// Effectiveness of Quasirandom Sequences", 2018), frame j at fract(j / g), fract(j / g^2),
+// g the plastic number; and the golden-ratio sequence for one dimension.
+constexpr double R2A1 = 0.7548776662466927;
+constexpr double R2A2 = 0.5698402909980532;
+constexpr double GoldenA = 0.6180339887498949;
+
+double Fract(double x)
+{
+  return x - std::floor(x);
+}
 
 // Radical inverse of i in the given base: the i-th point of a van der Corput sequence.
 double RadicalInverse(unsigned int i, unsigned int base)
@@ -85,16 +105,19 @@ double RadicalInverse(unsigned int i, unsigned int base)
 // Hemisphere kernel in tangent space (+z along the normal). Directions are cosine-distributed
 // (Malley's method on the Halton (2,3) points); lengths follow the accelerating interpolation
 // 0.1 + 0.9 s^2 of the reference design, so that more samples lie close to the shaded point.
-std::vector<float> MakeKernel(int n)
+// Refinement frame j takes the next n points of the sequence and shifts the length strata.
+std::vector<float> MakeKernel(int n, int frame)
 {
   std::vector<float> kernel(3 * static_cast<size_t>(n));
+  const double shift = frame == 0 ? 0.5 : Fract(0.5 + frame * GoldenA);
   for (int i = 0; i < n; ++i)
   {
-    const double u = RadicalInverse(static_cast<unsigned int>(i + 1), 2);
-    const double v = RadicalInverse(static_cast<unsigned int>(i + 1), 3);
+    const auto index = static_cast<unsigned int>(i + 1 + static_cast<long long>(frame) * n);
+    const double u = RadicalInverse(index, 2);
+    const double v = RadicalInverse(index, 3);
     const double r = std::sqrt(u);
     const double phi = 2.0 * vtkMath::Pi() * v;
-    const double s = (i + 0.5) / n;
+    const double s = (i + shift) / n;
     const double scale = 0.1 + 0.9 * s * s;
     kernel[3 * i + 0] = static_cast<float>(scale * r * std::cos(phi));
     kernel[3 * i + 1] = static_cast<float>(scale * r * std::sin(phi));
@@ -133,6 +156,8 @@ std::string PrepareShader(const char* source, const std::string& settings)
   vtkShaderProgram::Substitute(fs, "//VTK::SSAO::Settings", settings);
   vtkShaderProgram::Substitute(fs, "//VTK::SSAO::Common", vtkSSAOCommon);
   vtkShaderProgram::Substitute(fs, "//VTK::SSAO::ViewSpace", vtkSSAOViewSpace);
+  vtkShaderProgram::Substitute(fs, "//VTK::SSAO::Output", vtkSSAOOutput);
+  vtkShaderProgram::Substitute(fs, "//VTK::SSAO::Denoise", vtkSSAODenoise);
   return fs;
 }
 
@@ -200,23 +225,30 @@ vtkSmartPointer<vtkTextureObject> NewColorTexture(vtkOpenGLRenderWindow* renWin,
 namespace
 {
 // Clears the G-buffer's normal and view-z targets to "no G-buffer data" and "infinitely far"
-// (ssaoNoGBuffer, ssaoFarViewZ in vtkSSAOCommon.glsl), then leaves only the colour target
-// active: clears and background quads of the delegate do not write the other two, and a
-// shader that does not write an active target leaves it undefined. The polydata mappers turn
-// both targets on for their own draws (SetShaderParameters).
+// (ssaoNoGBuffer, ssaoFarViewZ in vtkSSAOCommon.glsl), and the specular target (when there
+// is one) to none, then leaves only the colour target active: clears and background quads of
+// the delegate do not write the others, and a shader that does not write an active target
+// leaves it undefined. The polydata mappers turn the targets on for their own draws
+// (SetShaderParameters).
 void ClearGBufferTargets(vtkOpenGLFramebufferObject* fbo, vtkOpenGLState* ostate)
 {
+  const int targets = fbo->GetNumberOfColorAttachments();
   int size[2];
   fbo->GetLastSize(size);
   vtkOpenGLState::ScopedglScissor scissorSaver(ostate);
   vtkOpenGLState::ScopedglEnableDisable scissorTestSaver(ostate, GL_SCISSOR_TEST);
   ostate->vtkglScissor(0, 0, size[0], size[1]);
   ostate->vtkglEnable(GL_SCISSOR_TEST);
-  fbo->ActivateDrawBuffers(3);
+  fbo->ActivateDrawBuffers(targets);
   const float noGBuffer[4] = { 8.f, 8.f, 0.f, 0.f };
   glClearBufferfv(GL_COLOR, 1, noGBuffer);
   const float farViewZ[4] = { -3.0e38f, 0.f, 0.f, 0.f };
   glClearBufferfv(GL_COLOR, 2, farViewZ);
+  if (targets > 3)
+  {
+    const float noSpecular[4] = { 0.f, 0.f, 0.f, 0.f };
+    glClearBufferfv(GL_COLOR, 3, noSpecular);
+  }
   fbo->ActivateDrawBuffers(1);
 }
 
@@ -279,7 +311,9 @@ public:
   vtkSmartPointer<vtkTextureObject> ViewZ; // linear view-space z, R32F
   vtkSmartPointer<vtkTextureObject> Depth;
   vtkSmartPointer<vtkTextureObject> AO;
-  vtkSmartPointer<vtkTextureObject> BlurSums; // (sum, count) of the horizontal blur
+  vtkSmartPointer<vtkTextureObject> AOHistory; // progressive refinement: previous mean AO
+  vtkSmartPointer<vtkTextureObject> Specular;  // AmbientDiffuseOnly: specular light
+  vtkSmartPointer<vtkTextureObject> BlurSums;  // (weighted sum, weight) of the horizontal blur
   vtkSmartPointer<vtkTextureObject> Noise;
   vtkSmartPointer<vtkOpenGLFramebufferObject> GBufferFBO;
   vtkSmartPointer<vtkOpenGLFramebufferObject> ResolveFBO; // view z only
@@ -292,9 +326,19 @@ public:
   std::unique_ptr<vtkOpenGLQuadHelper> CompositeQuad;
   // compile-time settings the current programs were built with
   std::string OcclusionSettings;
-  int CompositeOutputMode = -1;
+  std::string BlurSettings;
+  std::string CompositeSettings;
+
+  // progressive refinement: what the accumulated AO was computed for, and whether the AO
+  // and blur targets still hold it
+  std::vector<double> RefinementKey;
+  bool AOValid = false;
+  // when the G-buffer layout the mappers write last changed (GetShaderStageMTime)
+  vtkTimeStamp ShaderStageTime;
 
   std::vector<float> Kernel;
+  int KernelFrame = 0; // refinement frame the kernel was generated for
+  glm::mat4 Projection = glm::mat4(1.f); // this frame's view -> clip
 
   // true while the delegate fills the G-buffer
   bool RenderingGBuffer = false;
@@ -324,7 +368,10 @@ public:
     this->BlurQuad.reset();
     this->CompositeQuad.reset();
     this->OcclusionSettings.clear();
-    this->CompositeOutputMode = -1;
+    this->BlurSettings.clear();
+    this->CompositeSettings.clear();
+    this->RefinementKey.clear();
+    this->AOValid = false;
     for (auto* fbo : { &this->GBufferFBO, &this->ResolveFBO, &this->AOFBO, &this->BlurFBO })
     {
       if (*fbo)
@@ -334,8 +381,8 @@ public:
       }
     }
     for (auto* tex :
-      { &this->Color, &this->Normal, &this->ViewZ, &this->Depth, &this->AO, &this->BlurSums,
-        &this->Noise })
+      { &this->Color, &this->Normal, &this->ViewZ, &this->Depth, &this->AO, &this->AOHistory,
+        &this->Specular, &this->BlurSums, &this->Noise })
     {
       if (*tex)
       {
@@ -397,6 +444,17 @@ void vtkSSAORenderPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "KernelSize: " << this->KernelSize << "\n";
   os << indent << "Intensity: " << this->Intensity << "\n";
   os << indent << "Blur: " << (this->Blur ? "On" : "Off") << "\n";
+  os << indent << "Denoiser: " << (this->Denoiser == BoxDenoiser ? "Box" : "Bilateral") << "\n";
+  os << indent << "CompositeMode: "
+     << (this->CompositeMode == AmbientDiffuseOnly ? "AmbientDiffuseOnly" : "MultiplyColor")
+     << "\n";
+  os << indent << "AOColor: (" << this->AOColor[0] << ", " << this->AOColor[1] << ", "
+     << this->AOColor[2] << ")\n";
+  os << indent << "ThinOccluderCompensation: " << this->ThinOccluderCompensation << "\n";
+  os << indent << "ProgressiveRefinement: " << (this->ProgressiveRefinement ? "On" : "Off")
+     << "\n";
+  os << indent << "RefinementFrames: " << this->RefinementFrames << "\n";
+  os << indent << "RefinementFrame: " << this->RefinementFrame << "\n";
   os << indent << "OutputMode: "
      << (this->OutputMode == AmbientOcclusion ? "AmbientOcclusion" : "Composite") << "\n";
   os << indent << "ShaderBuildCount: " << this->ShaderBuildCount << "\n";
@@ -446,6 +504,53 @@ vtkSSAOCheckedSetMacro(HorizonSteps, int, 1, MaxHorizonSteps);
 vtkSSAOCheckedSetMacro(Intensity, double, 0.0, MaxIntensity);
 vtkSSAOCheckedSetMacro(OutputMode, int, static_cast<int>(Composite),
   static_cast<int>(AmbientOcclusion));
+vtkSSAOCheckedSetMacro(Denoiser, int, static_cast<int>(BoxDenoiser),
+  static_cast<int>(BilateralDenoiser));
+vtkSSAOCheckedSetMacro(ThinOccluderCompensation, double, 0.0, 1.0);
+vtkSSAOCheckedSetMacro(RefinementFrames, int, 1, MaxRefinementFrames);
+
+void vtkSSAORenderPass::SetCompositeMode(int value)
+{
+  int checked;
+  if (CheckedValue<int>(this, "CompositeMode", value, static_cast<int>(MultiplyColor),
+        static_cast<int>(AmbientDiffuseOnly), checked) &&
+    checked != this->CompositeMode)
+  {
+    this->CompositeMode = checked;
+    // the mappers write one more (or one less) G-buffer target: their shaders change
+    this->Internals->ShaderStageTime.Modified();
+    this->Modified();
+  }
+}
+
+void vtkSSAORenderPass::SetAOColor(double r, double g, double b)
+{
+  const double rgb[3] = { r, g, b };
+  double checked[3];
+  for (int i = 0; i < 3; ++i)
+  {
+    if (!CheckedValue<double>(this, "AOColor", rgb[i], 0.0, 1.0, checked[i]))
+    {
+      return;
+    }
+  }
+  if (checked[0] != this->AOColor[0] || checked[1] != this->AOColor[1] ||
+    checked[2] != this->AOColor[2])
+  {
+    std::copy(checked, checked + 3, this->AOColor);
+    this->Modified();
+  }
+}
+
+void vtkSSAORenderPass::ResetRefinement()
+{
+  this->Internals->RefinementKey.clear();
+}
+
+vtkMTimeType vtkSSAORenderPass::GetShaderStageMTime()
+{
+  return this->Internals->ShaderStageTime.GetMTime();
+}
 
 void vtkSSAORenderPass::SetRadius(double value)
 {
@@ -518,7 +623,7 @@ bool vtkSSAORenderPass::UpdateGraphicsResources(vtkOpenGLRenderWindow* renWin, i
     in.Normal = NewColorTexture(renWin, GL_RG16F, GL_RG, 2, VTK_FLOAT, w, h);
     in.ViewZ = NewColorTexture(renWin, GL_R32F, GL_RED, 1, VTK_FLOAT, w, h);
     in.AO = NewColorTexture(renWin, GL_R16F, GL_RED, 1, VTK_FLOAT, w, h);
-    in.BlurSums = NewColorTexture(renWin, GL_RG16F, GL_RG, 2, VTK_FLOAT, w, h);
+    in.BlurSums = NewColorTexture(renWin, GL_RGBA16F, GL_RGBA, 4, VTK_FLOAT, w, h);
     in.Depth = NewTexture(renWin);
     const bool depthOk = in.Depth->AllocateDepth(w, h, vtkTextureObject::Float32);
     const std::vector<float> noise = MakeNoise();
@@ -589,6 +694,10 @@ bool vtkSSAORenderPass::UpdateGraphicsResources(vtkOpenGLRenderWindow* renWin, i
     in.BlurFBO->Resize(w, h);
     in.BlurFBO->ActivateDrawBuffers(1);
     complete = complete && vtkOpenGLFramebufferObject::GetFrameBufferStatus(GL_FRAMEBUFFER, desc);
+    if (in.AOHistory)
+    {
+      in.AOHistory->Resize(w, h); // not attached: the AO target swaps with it
+    }
     ostate->PopFramebufferBindings();
     if (!complete)
     {
@@ -599,7 +708,108 @@ bool vtkSSAORenderPass::UpdateGraphicsResources(vtkOpenGLRenderWindow* renWin, i
     }
     in.Width = w;
     in.Height = h;
+    in.AOValid = false;
   }
+  return this->UpdateOptionalTargets(renWin, w, h);
+}
+
+//------------------------------------------------------------------------------
+bool vtkSSAORenderPass::UpdateOptionalTargets(vtkOpenGLRenderWindow* renWin, int w, int h)
+{
+  vtkInternals& in = *this->Internals;
+  // the specular light, for CompositeMode AmbientDiffuseOnly: G-buffer target 3
+  const bool needSpecular = this->CompositeMode == AmbientDiffuseOnly;
+  if (needSpecular != (in.Specular != nullptr))
+  {
+    vtkOpenGLState* ostate = renWin->GetState();
+    ostate->PushFramebufferBindings();
+    in.GBufferFBO->Bind();
+    if (needSpecular)
+    {
+      in.Specular = NewColorTexture(renWin, GL_RGBA8, GL_RGBA, 4, VTK_UNSIGNED_CHAR, w, h);
+      if (in.Specular)
+      {
+        in.GBufferFBO->AddColorAttachment(3, in.Specular);
+        ++this->GraphicsResourceCreationCount;
+      }
+    }
+    else
+    {
+      in.GBufferFBO->RemoveColorAttachment(3);
+      in.Specular->ReleaseGraphicsResources(renWin);
+      in.Specular = nullptr;
+    }
+    in.GBufferFBO->ActivateDrawBuffers(1);
+    ostate->PopFramebufferBindings();
+    if (needSpecular && !in.Specular)
+    {
+      vtkErrorMacro(<< "Could not allocate the specular target (" << w << "x" << h
+                    << "); rendering without ambient occlusion.");
+      return false;
+    }
+  }
+  // the previous frames' mean AO, for progressive refinement
+  if (this->ProgressiveRefinement && !in.AOHistory)
+  {
+    in.AOHistory = NewColorTexture(renWin, GL_R16F, GL_RED, 1, VTK_FLOAT, w, h);
+    if (!in.AOHistory)
+    {
+      vtkWarningMacro(<< "Could not allocate the refinement target; refining is off.");
+    }
+    else
+    {
+      ++this->GraphicsResourceCreationCount;
+    }
+  }
+  else if (!this->ProgressiveRefinement && in.AOHistory)
+  {
+    in.AOHistory->ReleaseGraphicsResources(renWin);
+    in.AOHistory = nullptr;
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkSSAORenderPass::UpdateRefinement(const vtkRenderState* s, int w, int h)
+{
+  vtkInternals& in = *this->Internals;
+  if (!this->ProgressiveRefinement || !in.AOHistory)
+  {
+    in.RefinementKey.clear();
+    this->RefinementFrame = 1;
+    return true;
+  }
+  // What the AO depends on: camera, viewport, props (anything that redraws them differently,
+  // their data included), and the settings of the estimator.
+  vtkRenderer* ren = s->GetRenderer();
+  std::vector<double> key;
+  vtkMatrix4x4* view = ren->GetActiveCamera()->GetViewTransformMatrix();
+  key.insert(key.end(), &view->GetData()[0], &view->GetData()[0] + 16);
+  const glm::dmat4 proj = ProjectionMatrix(ren);
+  key.insert(key.end(), glm::value_ptr(proj), glm::value_ptr(proj) + 16);
+  key.insert(key.end(),
+    { static_cast<double>(w), static_cast<double>(h), this->EffectiveRadius, this->Bias,
+      static_cast<double>(this->Method), static_cast<double>(this->KernelSize),
+      static_cast<double>(this->HorizonSlices), static_cast<double>(this->HorizonSteps),
+      this->ThinOccluderCompensation, static_cast<double>(s->GetPropArrayCount()) });
+  for (int i = 0; i < s->GetPropArrayCount(); ++i)
+  {
+    vtkProp* prop = s->GetPropArray()[i];
+    key.push_back(static_cast<double>(reinterpret_cast<std::uintptr_t>(prop)));
+    key.push_back(prop->GetVisibility() ? static_cast<double>(prop->GetRedrawMTime()) : -1.0);
+  }
+  const bool still = in.AOValid && key == in.RefinementKey;
+  if (!still)
+  {
+    in.RefinementKey = std::move(key);
+    this->RefinementFrame = 1;
+    return true;
+  }
+  if (this->RefinementFrame >= this->RefinementFrames)
+  {
+    return false; // converged: the AO target holds the mean of RefinementFrames frames
+  }
+  ++this->RefinementFrame;
   return true;
 }
 
@@ -671,6 +881,9 @@ void vtkSSAORenderPass::Render(const vtkRenderState* s)
     return;
   }
   this->EffectiveRadius = this->ComputeRadius(ren);
+  this->Internals->Projection = glm::mat4(ProjectionMatrix(ren));
+  // false when progressive refinement has converged on this view: the AO target holds it
+  const bool computeOcclusion = this->UpdateRefinement(s, w, h);
 
   vtkOpenGLState* ostate = renWin->GetState();
   {
@@ -690,7 +903,10 @@ void vtkSSAORenderPass::Render(const vtkRenderState* s)
     {
       this->RenderViewZResolve(renWin, ren, w, h);
     }
-    this->RenderOcclusion(renWin, ren, w, h);
+    if (computeOcclusion)
+    {
+      this->RenderOcclusion(renWin, w, h);
+    }
     if (this->Blur)
     {
       this->RenderBlur(renWin, w, h);
@@ -801,6 +1017,10 @@ void vtkSSAORenderPass::RenderGBuffer(const vtkRenderState* s, int w, int h)
   {
     glEnablei(GL_BLEND, 1);
     glEnablei(GL_BLEND, 2);
+    if (in.Specular)
+    {
+      glEnablei(GL_BLEND, 3);
+    }
   }
 
   ostate->PopFramebufferBindings();
@@ -882,8 +1102,7 @@ void vtkSSAORenderPass::RenderViewZResolve(
 }
 
 //------------------------------------------------------------------------------
-void vtkSSAORenderPass::RenderOcclusion(
-  vtkOpenGLRenderWindow* renWin, vtkRenderer* ren, int w, int h)
+void vtkSSAORenderPass::RenderOcclusion(vtkOpenGLRenderWindow* renWin, int w, int h)
 {
   vtkInternals& in = *this->Internals;
   vtkOpenGLState* ostate = renWin->GetState();
@@ -897,13 +1116,25 @@ void vtkSSAORenderPass::RenderOcclusion(
   const bool ready = in.ReadyQuad(renWin, in.OcclusionQuad, rebuild,
     horizon ? vtkSSAOHorizonFS : vtkSSAOOcclusionFS, settings, this->ShaderBuildCount);
   in.OcclusionSettings = settings;
-  if (!horizon && (rebuild || in.Kernel.size() != 3 * static_cast<size_t>(this->KernelSize)))
+  // progressive refinement: frame j = k - 1 of the still view, its mean with the previous ones
+  const int frame = this->ProgressiveRefinement ? this->RefinementFrame - 1 : 0;
+  const bool accumulate = frame > 0 && in.AOHistory;
+  if (!horizon &&
+    (rebuild || in.Kernel.size() != 3 * static_cast<size_t>(this->KernelSize) ||
+      in.KernelFrame != frame))
   {
-    in.Kernel = MakeKernel(this->KernelSize);
+    in.Kernel = MakeKernel(this->KernelSize, frame);
+    in.KernelFrame = frame;
   }
 
   ostate->PushFramebufferBindings();
   in.AOFBO->Bind();
+  if (accumulate)
+  {
+    // the last mean becomes the history, the other target receives the new mean
+    std::swap(in.AO, in.AOHistory);
+    in.AOFBO->AddColorAttachment(0, in.AO);
+  }
   in.AOFBO->ActivateDrawBuffers(1);
   ostate->vtkglViewport(0, 0, w, h);
   ostate->vtkglScissor(0, 0, w, h);
@@ -914,44 +1145,64 @@ void vtkSSAORenderPass::RenderOcclusion(
     ostate->vtkglClearColor(1.f, 1.f, 1.f, 1.f);
     ostate->vtkglClear(GL_COLOR_BUFFER_BIT);
     ostate->PopFramebufferBindings();
+    in.AOValid = false;
     return;
   }
-
-  // Projection of the renderer's camera for this tile.
-  const glm::dmat4 projD = ProjectionMatrix(ren);
-  glm::mat4 projF(projD);
 
   vtkShaderProgram* program = in.OcclusionQuad->Program;
   in.Depth->Activate();
   in.ViewZ->Activate();
   in.Normal->Activate();
   in.Noise->Activate();
+  if (accumulate)
+  {
+    in.AOHistory->Activate();
+  }
   program->SetUniformi("depthTex", in.Depth->GetTextureUnit());
   program->SetUniformi("viewZTex", in.ViewZ->GetTextureUnit());
   program->SetUniformi("normalTex", in.Normal->GetTextureUnit());
   program->SetUniformi("noiseTex", in.Noise->GetTextureUnit());
+  // (without history the sampler points at the noise texture, which it never reads)
+  program->SetUniformi("historyTex",
+    accumulate ? in.AOHistory->GetTextureUnit() : in.Noise->GetTextureUnit());
+  program->SetUniformf(
+    "historyWeight", accumulate ? static_cast<float>(1.0 - 1.0 / this->RefinementFrame) : 0.f);
   program->SetUniformf("bias", static_cast<float>(this->Bias * this->EffectiveRadius));
   if (!horizon)
   {
     program->SetUniform3fv("kernel", this->KernelSize, in.Kernel.data());
+    // this frame's extra rotation: a fraction of the tile's angular step, golden-ratio spaced
+    const double angle = 2.0 * vtkMath::Pi() / (NoiseSize * NoiseSize) * Fract(frame * GoldenA);
+    const float rotation[2] = { static_cast<float>(std::cos(angle)),
+      static_cast<float>(std::sin(angle)) };
+    program->SetUniform2f("frameRotation", rotation);
   }
   else
   {
     program->SetUniformf("maxScreenRadius", static_cast<float>(std::max(w, h)));
+    program->SetUniformf(
+      "thinOccluderCompensation", static_cast<float>(this->ThinOccluderCompensation));
+    const float jitter[2] = { static_cast<float>(Fract(frame * R2A1)),
+      static_cast<float>(Fract(frame * R2A2)) };
+    program->SetUniform2f("frameJitter", jitter);
   }
-  program->SetUniformMatrix4x4("projMatrix", glm::value_ptr(projF));
+  program->SetUniformMatrix4x4("projMatrix", glm::value_ptr(in.Projection));
   const int size[2] = { w, h };
   program->SetUniform2i("size", size);
   program->SetUniformf("radius", static_cast<float>(this->EffectiveRadius));
-  program->SetUniformf("intensity", static_cast<float>(this->Intensity));
 
   in.OcclusionQuad->Render();
 
+  if (accumulate)
+  {
+    in.AOHistory->Deactivate();
+  }
   in.Noise->Deactivate();
   in.Normal->Deactivate();
   in.ViewZ->Deactivate();
   in.Depth->Deactivate();
   ostate->PopFramebufferBindings();
+  in.AOValid = true;
 }
 
 //------------------------------------------------------------------------------
@@ -960,8 +1211,11 @@ void vtkSSAORenderPass::RenderBlur(vtkOpenGLRenderWindow* renWin, int w, int h)
   vtkInternals& in = *this->Internals;
   vtkOpenGLState* ostate = renWin->GetState();
 
-  const bool ready = in.ReadyQuad(renWin, in.BlurQuad, false, vtkSSAOBlurFS,
-    Define("SSAO_NOISE_SIZE", NoiseSize), this->ShaderBuildCount);
+  const std::string settings =
+    Define("SSAO_NOISE_SIZE", NoiseSize) + Define("SSAO_DENOISER", this->Denoiser);
+  const bool ready = in.ReadyQuad(renWin, in.BlurQuad, in.BlurSettings != settings,
+    vtkSSAOBlurFS, settings, this->ShaderBuildCount);
+  in.BlurSettings = settings;
   if (!ready)
   {
     vtkErrorMacro(<< "Could not build the blur shader; the occlusion is not blurred.");
@@ -976,11 +1230,29 @@ void vtkSSAORenderPass::RenderBlur(vtkOpenGLRenderWindow* renWin, int w, int h)
 
   vtkShaderProgram* program = in.BlurQuad->Program;
   in.AO->Activate();
+  in.ViewZ->Activate();
+  in.Normal->Activate();
   program->SetUniformi("aoTex", in.AO->GetTextureUnit());
+  this->SetDenoiseUniforms(program, w, h);
   in.BlurQuad->Render();
+  in.Normal->Deactivate();
+  in.ViewZ->Deactivate();
   in.AO->Deactivate();
 
   ostate->PopFramebufferBindings();
+}
+
+//------------------------------------------------------------------------------
+void vtkSSAORenderPass::SetDenoiseUniforms(vtkShaderProgram* program, int w, int h)
+{
+  vtkInternals& in = *this->Internals;
+  program->SetUniformi("viewZTex", in.ViewZ->GetTextureUnit());
+  program->SetUniformi("normalTex", in.Normal->GetTextureUnit());
+  program->SetUniformMatrix4x4("projMatrix", glm::value_ptr(in.Projection));
+  const int size[2] = { w, h };
+  program->SetUniform2i("size", size);
+  program->SetUniformf(
+    "denoiseInvTolerance", static_cast<float>(1.0 / (DenoiseTolerance * this->EffectiveRadius)));
 }
 
 //------------------------------------------------------------------------------
@@ -989,11 +1261,13 @@ void vtkSSAORenderPass::RenderComposite(vtkOpenGLRenderWindow* renWin, vtkRender
   vtkInternals& in = *this->Internals;
   vtkOpenGLState* ostate = renWin->GetState();
 
-  const bool rebuild = in.CompositeOutputMode != this->OutputMode;
-  const bool ready = in.ReadyQuad(renWin, in.CompositeQuad, rebuild, vtkSSAOCompositeFS,
-    Define("SSAO_OUTPUT_MODE", this->OutputMode) + Define("SSAO_NOISE_SIZE", NoiseSize),
-    this->ShaderBuildCount);
-  in.CompositeOutputMode = this->OutputMode;
+  const bool specular = this->CompositeMode == AmbientDiffuseOnly && in.Specular;
+  const std::string settings = Define("SSAO_OUTPUT_MODE", this->OutputMode) +
+    Define("SSAO_COMPOSITE_MODE", specular ? 1 : 0) + Define("SSAO_NOISE_SIZE", NoiseSize) +
+    Define("SSAO_DENOISER", this->Denoiser);
+  const bool ready = in.ReadyQuad(renWin, in.CompositeQuad, in.CompositeSettings != settings,
+    vtkSSAOCompositeFS, settings, this->ShaderBuildCount);
+  in.CompositeSettings = settings;
 
   // a renderer that does not erase, or a transparent layer, keeps what lies under its
   // background pixels
@@ -1026,13 +1300,31 @@ void vtkSSAORenderPass::RenderComposite(vtkOpenGLRenderWindow* renWin, vtkRender
   in.AO->Activate();
   in.BlurSums->Activate();
   in.Depth->Activate();
+  in.ViewZ->Activate();
+  in.Normal->Activate();
+  if (specular)
+  {
+    in.Specular->Activate();
+    program->SetUniformi("specularTex", in.Specular->GetTextureUnit());
+  }
   program->SetUniformi("colorTex", in.Color->GetTextureUnit());
   program->SetUniformi("aoTex", in.AO->GetTextureUnit());
   program->SetUniformi("blurTex", in.BlurSums->GetTextureUnit());
   program->SetUniformi("depthTex", in.Depth->GetTextureUnit());
   program->SetUniformi("blur", blur ? 1 : 0);
   program->SetUniformi("keepBackground", keepBackground ? 1 : 0);
+  program->SetUniformf("intensity", static_cast<float>(this->Intensity));
+  const float aoColor[3] = { static_cast<float>(this->AOColor[0]),
+    static_cast<float>(this->AOColor[1]), static_cast<float>(this->AOColor[2]) };
+  program->SetUniform3f("aoColor", aoColor);
+  this->SetDenoiseUniforms(program, in.Width, in.Height);
   in.CompositeQuad->Render();
+  if (specular)
+  {
+    in.Specular->Deactivate();
+  }
+  in.Normal->Deactivate();
+  in.ViewZ->Deactivate();
   in.Depth->Deactivate();
   in.BlurSums->Deactivate();
   in.AO->Deactivate();
@@ -1105,6 +1397,13 @@ bool vtkSSAORenderPass::PostReplaceShaderValues(std::string&, std::string&,
   std::string write = "ssaoWriteGBuffer(";
   write += hasNormal ? "normalVCVSOutput, " : "vec3(0.0), ";
   write += hasPosition ? "vertexVC.z);" : "ssaoFragmentViewZ());";
+  if (this->CompositeMode == AmbientDiffuseOnly)
+  {
+    // VTK's Phong lighting sums ambient, diffuse and specular light; other lighting has no
+    // separate specular term (all of it is then attenuated)
+    const bool phong = fragmentShader.find("ambientColor + diffuse + specular") != std::string::npos;
+    write += phong ? "\n  ssaoWriteSpecular(specular);" : "\n  ssaoWriteSpecular(vec3(0.0));";
+  }
   vtkShaderProgram::Substitute(fragmentShader, "//VTK::SSAO::GBuffer::Impl", write, false);
   return true;
 }
@@ -1118,7 +1417,8 @@ bool vtkSSAORenderPass::SetShaderParameters(
   {
     // polydata mappers write the normal and view-z targets; other mappers only colour
     const bool gbuffer = vtkOpenGLPolyDataMapper::SafeDownCast(mapper) != nullptr;
-    in.GBufferFBO->ActivateDrawBuffers(gbuffer ? 3 : 1);
+    const bool specular = this->CompositeMode == AmbientDiffuseOnly && in.Specular;
+    in.GBufferFBO->ActivateDrawBuffers(gbuffer ? (specular ? 4 : 3) : 1);
     if (gbuffer)
     {
       // Normals and z are written, never blended: with VTK's usual blending on, the targets
@@ -1126,6 +1426,10 @@ bool vtkSSAORenderPass::SetShaderParameters(
       // number, e.g. where a background quad left a target undefined).
       glDisablei(GL_BLEND, 1);
       glDisablei(GL_BLEND, 2);
+      if (specular)
+      {
+        glDisablei(GL_BLEND, 3);
+      }
       if (program && program->IsUniformUsed("ssaoFragCoordToViewZ"))
       {
         program->SetUniform4f("ssaoFragCoordToViewZ", glm::value_ptr(in.FragCoordToViewZ));

@@ -36,13 +36,29 @@
  * | normal        | RG16F, octahedral encoding     | 4           |
  * | view z        | R32F                           | 4           |
  * | AO (raw)      | R16F                           | 2           |
- * | blur sums     | RG16F (sum, count of a row)    | 4           |
- * | **total**     |                                | **22**      |
+ * | denoiser sums | RGBA16F (sums of a row, normal)| 8           |
+ * | **total**     |                                | **26**      |
  *
  * VTK's vtkSSAOPass holds colour RGBA32F (16) + position RGBA16F (8) + normal RGBA16F (8) +
- * AO R8 (1) + depth 32F (4) = 37 bytes per pixel, so this pass needs 59 % of its memory.
- * The blur is separable: a horizontal pass writes the sums and counts of 4-pixel row
- * segments, the composite adds 4 of them vertically (8 taps instead of 16).
+ * AO R8 (1) + depth 32F (4) = 37 bytes per pixel, so this pass needs 70 % of its memory.
+ * Two targets exist only when a setting needs them: the previous frames' mean AO (R16F,
+ * 2 bytes) with ProgressiveRefinement, the specular light (RGBA8, 4 bytes) with
+ * CompositeMode AmbientDiffuseOnly.
+ *
+ * Denoising: the noise of the per-pixel rotations is filtered over one 4x4 tile by a
+ * separable cross-bilateral filter guided by the G-buffer (default): a neighbour counts by
+ * its distance from the centre's tangent plane and the agreement of the normals, so AO does
+ * not bleed across silhouettes and creases (Dammertz et al., "Edge-Avoiding A-Trous Wavelet
+ * Transform for fast Global Illumination Filtering", HPG 2010). A plain box filter over the
+ * tile is the alternative. A horizontal pass writes weighted sums of 4-pixel row segments,
+ * the composite combines 4 of them vertically (8 taps instead of 16).
+ *
+ * Progressive refinement (off by default): while camera, props, viewport and the AO
+ * settings stay the same, each render uses new sample rotations (and, for the hemisphere
+ * kernel, new kernel points; for the horizon method, new step offsets) and stores the running
+ * mean of all frames since the last change, so the AO converges towards the estimator's
+ * noise-free value. After RefinementFrames frames it is converged: later renders of the
+ * same view reuse it and skip the AO and denoiser passes. Any change starts again.
  *
  * Numerical robustness: the bias is a fraction of the radius, and the radius a fraction of the
  * scene's size, so the result does not change when the scene is scaled (tested from 1e-6 to
@@ -69,9 +85,10 @@
  * depth-test correctly against the AO-shaded opaque surfaces. Any other delegate is rendered
  * entirely into the G-buffer.
  *
- * Settings and per-frame constants are split: the sample count and the output mode are
- * compile-time switches of the shaders, which are rebuilt only when they change; the radius,
- * bias and intensity are uniforms, so changing them never recompiles anything.
+ * Settings and per-frame constants are split: the method, sample counts, denoiser,
+ * composite and output modes are compile-time switches of the shaders, which are rebuilt
+ * only when they change; the radius, bias, intensity, AO colour, thickness heuristic and
+ * blur toggle are uniforms, so changing them never recompiles anything.
  *
  * The pass uses only the OpenGL context of the render window it renders into; it works the same
  * with X/GLX, OSMesa or EGL windows.
@@ -113,6 +130,35 @@ public:
      * search on both sides of each, the analytic cosine-weighted inner integral.
      */
     Horizon = 1
+  };
+
+  /**
+   * How the noise of the per-pixel sample rotations is filtered.
+   */
+  enum Denoisers
+  {
+    /** Average over the 4x4 noise tile, background excluded. */
+    BoxDenoiser = 0,
+    /**
+     * Cross-bilateral filter over the 4x4 tile, weighted by tangent-plane distance and normal
+     * agreement: does not bleed across silhouettes and creases.
+     */
+    BilateralDenoiser = 1
+  };
+
+  /**
+   * Which light the occlusion factor attenuates.
+   */
+  enum CompositeModes
+  {
+    /** The lit colour, as VTK's vtkSSAOPass does. */
+    MultiplyColor = 0,
+    /**
+     * Ambient and diffuse light only; specular highlights are left untouched (they need one
+     * more G-buffer target, 4 bytes per pixel, allocated only in this mode). Applies to
+     * VTK's Phong lighting; with PBR or without lighting all the colour is attenuated.
+     */
+    AmbientDiffuseOnly = 1
   };
 
   enum OutputModes
@@ -224,14 +270,103 @@ public:
 
   ///@{
   /**
-   * Blur the occlusion factor over the 4x4 noise tile to remove the rotation noise.
-   * Background pixels do not contribute to the blur. A uniform: toggling it never
+   * Denoise the occlusion factor over the 4x4 noise tile (with the Denoiser) to remove the
+   * rotation noise. Background pixels do not contribute. A uniform: toggling it never
    * recompiles. Default on.
    */
   vtkSetMacro(Blur, bool);
   vtkGetMacro(Blur, bool);
   vtkBooleanMacro(Blur, bool);
   ///@}
+
+  ///@{
+  /**
+   * Denoiser, see Denoisers; used when Blur is on. A compile-time switch of the denoiser
+   * shaders. Default BilateralDenoiser.
+   */
+  virtual void SetDenoiser(int denoiser);
+  vtkGetMacro(Denoiser, int);
+  void SetDenoiserToBox() { this->SetDenoiser(BoxDenoiser); }
+  void SetDenoiserToBilateral() { this->SetDenoiser(BilateralDenoiser); }
+  ///@}
+
+  ///@{
+  /**
+   * Which light the occlusion attenuates, see CompositeModes. A compile-time switch of the
+   * composite shader and of the G-buffer's layout (the delegate's mappers rebuild their
+   * shaders once when it changes). Default MultiplyColor.
+   */
+  virtual void SetCompositeMode(int mode);
+  vtkGetMacro(CompositeMode, int);
+  void SetCompositeModeToMultiplyColor() { this->SetCompositeMode(MultiplyColor); }
+  void SetCompositeModeToAmbientDiffuseOnly() { this->SetCompositeMode(AmbientDiffuseOnly); }
+  ///@}
+
+  ///@{
+  /**
+   * Colour that fully occluded light turns into: the attenuated light is
+   * light * (AOColor + (1 - AOColor) * AO). Black (default) removes it, as VTK does; a dark
+   * blue, for instance, tints creases. A uniform. Components in [0, 1].
+   */
+  virtual void SetAOColor(double r, double g, double b);
+  virtual void SetAOColor(const double rgb[3]) { this->SetAOColor(rgb[0], rgb[1], rgb[2]); }
+  vtkGetVector3Macro(AOColor, double);
+  ///@}
+
+  ///@{
+  /**
+   * Horizon method: thickness heuristic of the GTAO paper. The depth buffer is a height
+   * field, so a thin occluder (a pole, a fin) seems to extend infinitely far behind itself
+   * and over-occludes; with a value c > 0 a slice's horizon relaxes towards each farther,
+   * lower sample by the fraction c, so an occluder's effect fades once the search has passed
+   * it. 0 (default) keeps the highest horizon (the height-field assumption), 1 keeps only the
+   * last sample. A uniform. Range [0, 1].
+   */
+  virtual void SetThinOccluderCompensation(double c);
+  vtkGetMacro(ThinOccluderCompensation, double);
+  ///@}
+
+  ///@{
+  /**
+   * Progressive refinement while the view is still: each render of an unchanged view (same
+   * camera, props, viewport and AO settings) adds a frame with new sample rotations to the
+   * running mean, up to RefinementFrames frames. Default off.
+   */
+  vtkSetMacro(ProgressiveRefinement, bool);
+  vtkGetMacro(ProgressiveRefinement, bool);
+  vtkBooleanMacro(ProgressiveRefinement, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Number of frames progressive refinement accumulates before it is converged; renders of
+   * the same view after that reuse the converged AO and skip its passes. Default 16, range
+   * [1, 4096]. Changing it does not restart the accumulation.
+   */
+  virtual void SetRefinementFrames(int frames);
+  vtkGetMacro(RefinementFrames, int);
+  ///@}
+
+  /**
+   * Frames in the AO of the last render: 1 after any change of the view (and always without
+   * progressive refinement), up to RefinementFrames while it stays still.
+   */
+  vtkGetMacro(RefinementFrame, int);
+
+  /**
+   * True when progressive refinement is on and the last render's AO holds RefinementFrames
+   * frames: rendering the same view again changes nothing. An application that wants a
+   * converged screenshot renders until this is true.
+   */
+  bool GetConverged() const
+  {
+    return this->ProgressiveRefinement && this->RefinementFrame >= this->RefinementFrames;
+  }
+
+  /**
+   * Start the accumulation again with the next render, as a change of the view would.
+   */
+  void ResetRefinement();
 
   ///@{
   /**
@@ -269,6 +404,7 @@ public:
     std::string& fragmentShader, vtkAbstractMapper* mapper, vtkProp* prop) override;
   bool SetShaderParameters(vtkShaderProgram* program, vtkAbstractMapper* mapper, vtkProp* prop,
     vtkOpenGLVertexArrayObject* VAO = nullptr) override;
+  vtkMTimeType GetShaderStageMTime() override;
   ///@}
 
 protected:
@@ -286,6 +422,13 @@ protected:
   int HorizonSteps = 4;
   double Intensity = 1.0;
   bool Blur = true;
+  int Denoiser = BilateralDenoiser;
+  int CompositeMode = MultiplyColor;
+  double AOColor[3] = { 0.0, 0.0, 0.0 };
+  double ThinOccluderCompensation = 0.0;
+  bool ProgressiveRefinement = false;
+  int RefinementFrames = 16;
+  int RefinementFrame = 0;
   int OutputMode = Composite;
   int ShaderBuildCount = 0;
   int GraphicsResourceCreationCount = 0;
@@ -299,11 +442,14 @@ private:
 
   double ComputeRadius(vtkRenderer* ren);
   bool UpdateGraphicsResources(vtkOpenGLRenderWindow* renWin, int width, int height);
+  bool UpdateOptionalTargets(vtkOpenGLRenderWindow* renWin, int width, int height);
+  bool UpdateRefinement(const vtkRenderState* s, int width, int height);
   void RenderGBuffer(const vtkRenderState* s, int width, int height);
   bool NeedsViewZResolve(const vtkRenderState* s);
   void RenderViewZResolve(vtkOpenGLRenderWindow* renWin, vtkRenderer* ren, int width, int height);
-  void RenderOcclusion(vtkOpenGLRenderWindow* renWin, vtkRenderer* ren, int width, int height);
+  void RenderOcclusion(vtkOpenGLRenderWindow* renWin, int width, int height);
   void RenderBlur(vtkOpenGLRenderWindow* renWin, int width, int height);
+  void SetDenoiseUniforms(vtkShaderProgram* program, int width, int height);
   void RenderComposite(vtkOpenGLRenderWindow* renWin, vtkRenderer* ren);
   void RenderAfterComposite(const vtkRenderState* s);
 };
