@@ -1,8 +1,10 @@
 """Plots the speed-against-error results of SSAOAccuracyBenchmark: one PNG per scene (RMSE
-against median ms/frame, one line per family, kernel sizes labelled) and accuracy-all.png with
-every scene.
+against median ms/frame, one line per family, kernel sizes labelled), accuracy-all.png with
+every scene, and progressive.png (RMSE against the number of still frames accumulated by
+progressive refinement, one panel per scene).
 
-usage: /usr/bin/python3 scripts/plot-accuracy.py DIR   (reads DIR/accuracy.csv)
+usage: /usr/bin/python3 scripts/plot-accuracy.py DIR   (reads DIR/accuracy.csv and
+DIR/progressive.csv)
 """
 import csv
 import os
@@ -14,7 +16,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 STYLE = {"vtkSSAOPass": ("tab:red", "s"), "vtkSSAORenderPass": ("tab:blue", "o"),
-         "vtkSSAORenderPass horizon": ("tab:green", "^"), "plain": ("gray", "x")}
+         "vtkSSAORenderPass horizon": ("tab:green", "^"),
+         "vtkSSAORenderPass box": ("tab:purple", "v"), "plain": ("gray", "x")}
 
 
 def draw(ax, rows, title):
@@ -60,7 +63,31 @@ def main(folder):
     axes.flat[0].legend(fontsize=7)
     fig.tight_layout()
     fig.savefig(os.path.join(folder, "accuracy-all.png"), dpi=90)
-    print(f"wrote {len(scenes)} scene plots and accuracy-all.png to {folder}")
+    progressive_path = os.path.join(folder, "progressive.csv")
+    if os.path.exists(progressive_path):
+        with open(progressive_path) as f:
+            prog = list(csv.DictReader(f))
+        fig, axes = plt.subplots((len(scenes) + cols - 1) // cols, cols,
+                                 figsize=(5 * cols, 3.6 * ((len(scenes) + cols - 1) // cols)),
+                                 squeeze=False)
+        for ax, scene in zip(axes.flat, scenes):
+            rows_s = [r for r in prog if r["scene"] == scene]
+            for name in dict.fromkeys(r["configuration"] for r in rows_s):
+                pts = [(int(r["frames"]), float(r["rmse"])) for r in rows_s
+                       if r["configuration"] == name]
+                ax.plot([p[0] for p in pts], [p[1] for p in pts], marker="o",
+                        label=name.replace("vtkSSAORenderPass ", ""))
+            ax.set_xscale("log", base=2)
+            ax.set_title(scene)
+            ax.set_xlabel("still frames accumulated")
+            ax.set_ylabel("RMSE against ray-traced AO")
+            ax.grid(True, alpha=0.3)
+        for ax in list(axes.flat)[len(scenes):]:
+            ax.axis("off")
+        axes.flat[0].legend(fontsize=7)
+        fig.tight_layout()
+        fig.savefig(os.path.join(folder, "progressive.png"), dpi=90)
+    print(f"wrote {len(scenes)} scene plots, accuracy-all.png and progressive.png to {folder}")
 
 
 if __name__ == "__main__":

@@ -332,6 +332,7 @@ public:
   // progressive refinement: what the accumulated AO was computed for, and whether the AO
   // and blur targets still hold it
   std::vector<double> RefinementKey;
+  std::vector<std::uintptr_t> RefinementProps;
   bool AOValid = false;
   // when the G-buffer layout the mappers write last changed (GetShaderStageMTime)
   vtkTimeStamp ShaderStageTime;
@@ -791,17 +792,28 @@ bool vtkSSAORenderPass::UpdateRefinement(const vtkRenderState* s, int w, int h)
     { static_cast<double>(w), static_cast<double>(h), this->EffectiveRadius, this->Bias,
       static_cast<double>(this->Method), static_cast<double>(this->KernelSize),
       static_cast<double>(this->HorizonSlices), static_cast<double>(this->HorizonSteps),
-      this->ThinOccluderCompensation, static_cast<double>(s->GetPropArrayCount()) });
+      this->ThinOccluderCompensation });
+  std::vector<std::uintptr_t> props;
   for (int i = 0; i < s->GetPropArrayCount(); ++i)
   {
     vtkProp* prop = s->GetPropArray()[i];
-    key.push_back(static_cast<double>(reinterpret_cast<std::uintptr_t>(prop)));
-    key.push_back(prop->GetVisibility() ? static_cast<double>(prop->GetRedrawMTime()) : -1.0);
+    props.push_back(reinterpret_cast<std::uintptr_t>(prop));
+    props.push_back(prop->GetVisibility() ? prop->GetRedrawMTime() : 0);
   }
-  const bool still = in.AOValid && key == in.RefinementKey;
+  // The camera's matrices are compared to 1e-6 (relative): a capture such as
+  // vtkWindowToImageFilter recomputes the tile's aspect ratio in single precision, which
+  // changes them by about 1e-8 (a change of 1e-6 moves a 4000-pixel image by 0.004 pixels:
+  // no change of the view); the props exactly.
+  bool still = in.AOValid && key.size() == in.RefinementKey.size() && props == in.RefinementProps;
+  for (size_t i = 0; still && i < key.size(); ++i)
+  {
+    still = std::fabs(key[i] - in.RefinementKey[i]) <=
+      1e-6 * std::max(std::fabs(key[i]), std::fabs(in.RefinementKey[i]));
+  }
   if (!still)
   {
     in.RefinementKey = std::move(key);
+    in.RefinementProps = std::move(props);
     this->RefinementFrame = 1;
     return true;
   }

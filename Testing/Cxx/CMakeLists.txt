@@ -4,10 +4,13 @@
 # pixels instead.
 vtk_add_test_cxx(vtkSSAOCxxTests tests
   TestSSAORenderPassAOOnly.cxx
+  TestSSAORenderPassComposite.cxx
+  TestSSAORenderPassDenoise.cxx
   TestSSAORenderPassHorizon.cxx
   TestSSAORenderPassIsosurface.cxx
   TestSSAORenderPassMappers.cxx
   TestSSAORenderPassParallel.cxx
+  TestSSAORenderPassProgressive.cxx
   TestSSAORenderPassResize.cxx
   TestSSAORenderPassSpheres.cxx
   TestSSAORenderPassTranslucent.cxx

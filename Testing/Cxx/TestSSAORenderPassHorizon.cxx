@@ -91,8 +91,41 @@ int TestSSAORenderPassHorizon(int argc, char* argv[])
     pass->SetMethodToHorizon();
     pass->SetOutputModeToAmbientOcclusion();
   }
-  const bool ok =
-    Check(left, leftPass, "perspective") && Check(right, rightPass, "parallel");
+  bool ok = Check(left, leftPass, "perspective") && Check(right, rightPass, "parallel");
+
+  // thickness heuristic: a uniform (no build), and it only ever removes occlusion (with
+  // c = 1 a horizon keeps only the last sample, never more than the maximum)
+  {
+    vtkNew<vtkRenderWindow> window;
+    window->SetSize(300, 300);
+    window->AddRenderer(left);
+    const SSAOTest::FloatImage thick = SSAOTest::RenderFloat(window, left, leftPass);
+    const int builds = leftPass->GetShaderBuildCount();
+    leftPass->SetThinOccluderCompensation(1.0);
+    const SSAOTest::FloatImage thin = SSAOTest::RenderFloat(window, left, leftPass);
+    leftPass->SetThinOccluderCompensation(0.0);
+    window->RemoveRenderer(left);
+    double sumThick = 0.0;
+    double sumThin = 0.0;
+    long darker = 0;
+    long foreground = 0;
+    for (size_t i = 0; i < thick.RGBA.size(); i += 4)
+    {
+      if (!SSAOTest::IsMagentaBackground(&thick.RGBA[i]))
+      {
+        ++foreground;
+        sumThick += thick.RGBA[i];
+        sumThin += thin.RGBA[i];
+        darker += thin.RGBA[i] < thick.RGBA[i] - 1e-3f ? 1 : 0;
+      }
+    }
+    std::printf("thin occluder compensation 0 / 1: mean AO %.4f / %.4f, pixels darker with 1: "
+                "%ld, shader builds %d\n",
+      sumThick / std::max(1L, foreground), sumThin / std::max(1L, foreground), darker,
+      leftPass->GetShaderBuildCount() - builds);
+    ok = ok && leftPass->GetShaderBuildCount() == builds && sumThin > sumThick + 1.0 &&
+      darker == 0;
+  }
 
   left->SetViewport(0.0, 0.0, 0.5, 1.0);
   right->SetViewport(0.5, 0.0, 1.0, 1.0);

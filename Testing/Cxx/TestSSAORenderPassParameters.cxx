@@ -62,6 +62,14 @@ int TestSSAORenderPassParameters(int, char*[])
   Check(ssao->GetIntensity() == 1.0, "Intensity defaults to 1");
   Check(ssao->GetBlur(), "Blur defaults to on");
   Check(ssao->GetOutputMode() == vtkSSAORenderPass::Composite, "OutputMode defaults to Composite");
+  Check(ssao->GetMethod() == vtkSSAORenderPass::Hemisphere, "Method defaults to Hemisphere");
+  Check(ssao->GetDenoiser() == vtkSSAORenderPass::BilateralDenoiser,
+    "Denoiser defaults to BilateralDenoiser");
+  Check(ssao->GetCompositeMode() == vtkSSAORenderPass::MultiplyColor,
+    "CompositeMode defaults to MultiplyColor");
+  Check(ssao->GetThinOccluderCompensation() == 0.0, "ThinOccluderCompensation defaults to 0");
+  Check(!ssao->GetProgressiveRefinement() && ssao->GetRefinementFrames() == 16,
+    "ProgressiveRefinement defaults to off, RefinementFrames to 16");
   Check(vtkRenderStepsPass::SafeDownCast(ssao->GetDelegatePass()) != nullptr,
     "the default delegate is a vtkRenderStepsPass");
 
@@ -96,6 +104,21 @@ int TestSSAORenderPassParameters(int, char*[])
       [&] { return ssao->GetRadius() == 1.0 && ssao->GetAutomaticRadius(); } },
     { "Radius -2 -> 1e-30", [&] { ssao->SetRadius(-2); },
       [&] { return ssao->GetRadius() == 1e-30 && !ssao->GetAutomaticRadius(); } },
+    { "Denoiser 5 -> Bilateral", [&] { ssao->SetDenoiser(5); },
+      [&] { return ssao->GetDenoiser() == vtkSSAORenderPass::BilateralDenoiser; } },
+    { "CompositeMode -1 -> MultiplyColor", [&] { ssao->SetCompositeMode(-1); },
+      [&] { return ssao->GetCompositeMode() == vtkSSAORenderPass::MultiplyColor; } },
+    { "AOColor (2, 0.5, -1) -> (1, 0.5, 0)", [&] { ssao->SetAOColor(2, 0.5, -1); },
+      [&] {
+        return ssao->GetAOColor()[0] == 1.0 && ssao->GetAOColor()[1] == 0.5 &&
+          ssao->GetAOColor()[2] == 0.0;
+      } },
+    { "AOColor NaN unchanged", [&] { ssao->SetAOColor(nan, 0, 0); },
+      [&] { return ssao->GetAOColor()[0] == 1.0; } },
+    { "ThinOccluderCompensation 3 -> 1", [&] { ssao->SetThinOccluderCompensation(3); },
+      [&] { return ssao->GetThinOccluderCompensation() == 1.0; } },
+    { "RefinementFrames 0 -> 1", [&] { ssao->SetRefinementFrames(0); },
+      [&] { return ssao->GetRefinementFrames() == 1; } },
   };
   for (const Case& c : cases)
   {
@@ -114,6 +137,9 @@ int TestSSAORenderPassParameters(int, char*[])
   ssao->SetIntensity(1.0);
   ssao->SetRadiusFraction(0.1);
   ssao->SetOutputModeToComposite();
+  ssao->SetAOColor(0, 0, 0);
+  ssao->SetThinOccluderCompensation(0);
+  ssao->SetRefinementFrames(16);
   ssao->SetRadius(0.7);
   Check(!observer->GetWarning() && ssao->GetRadius() == 0.7 && !ssao->GetAutomaticRadius(),
     "valid values without warning; SetRadius turns AutomaticRadius off");
@@ -146,6 +172,8 @@ int TestSSAORenderPassParameters(int, char*[])
     { "radius", [&] { ssao->SetRadius(1.5); }, 0 },
     { "bias", [&] { ssao->SetBias(0.2); }, 0 },
     { "intensity", [&] { ssao->SetIntensity(3.0); }, 0 },
+    { "AO colour", [&] { ssao->SetAOColor(0.2, 0.1, 0.3); }, 0 },
+    { "box denoiser (denoiser and composite)", [&] { ssao->SetDenoiserToBox(); }, 2 },
     { "blur off", [&] { ssao->BlurOff(); }, 0 },
     { "kernel size", [&] { ssao->SetKernelSize(32); }, 1 },
     { "output mode", [&] { ssao->SetOutputModeToAmbientOcclusion(); }, 1 },

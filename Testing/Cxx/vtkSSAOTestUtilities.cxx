@@ -149,6 +149,9 @@ FloatImage RenderFloat(vtkRenderWindow* window, vtkRenderer* renderer, vtkRender
   image.Height = capture->GetHeight();
   image.RGBA = capture->GetPixels();
   renderer->SetPass(previous);
+  // the capture's own objects only: the pass keeps its resources (and its accumulated
+  // refinement) from one call to the next, as between an application's frames
+  capture->SetDelegatePass(nullptr);
   capture->ReleaseGraphicsResources(window);
   return image;
 }

@@ -44,7 +44,7 @@ struct FloatImage
 
 /// Renders `window` once with `pass` on `renderer`, the pass's output going into an RGBA32F
 /// framebuffer that is read back exactly (no 8-bit quantisation, NaN and Inf preserved).
-/// Restores the renderer's previous pass.
+/// Restores the renderer's previous pass; `pass` keeps its graphics resources.
 FloatImage RenderFloat(vtkRenderWindow* window, vtkRenderer* renderer, vtkRenderPass* pass);
 
 /// True for the magenta background (1, 0, 1) the AO-only tests use: never a gray level, so

@@ -59,6 +59,7 @@ struct Config
   int Kernel;         // kernel size; slices for the horizon method
   bool Blur;
   int Steps = 0;      // horizon method: steps per side of a slice
+  bool Box = false;   // vtkSSAORenderPass: box filter instead of the bilateral denoiser
   std::string Label() const
   {
     return this->Steps ? std::to_string(this->Kernel) + "x" + std::to_string(this->Steps)
@@ -101,6 +102,19 @@ void Grab(Run& run)
     run.Covered[i] = !(c[0] == 255 && c[1] == 0 && c[2] == 255);
     run.AO[i] = c[1] / 255.f; // gray: R = G = B
   }
+}
+
+// The scene's renderer as every configuration sees it: magenta background, white actors
+// lit by ambient light only (their colour is the AO factor), the scene's projection.
+vtkSmartPointer<vtkRenderer> MakeSceneRenderer(const Scene& scene)
+{
+  auto renderer = vtkSmartPointer<vtkRenderer>::New();
+  renderer->SetBackground(1.0, 0.0, 1.0);
+  scene.Build(renderer);
+  SSAOScenes::MakeAmbientWhite(renderer);
+  renderer->GetActiveCamera()->SetParallelProjection(scene.Parallel);
+  renderer->ResetCameraClippingRange();
+  return renderer;
 }
 
 vtkSmartPointer<vtkImageData> GrayImage(const std::vector<float>& values,
@@ -191,6 +205,11 @@ int main(int argc, char* argv[])
       "vtkSSAORenderPass", k, true });
   }
   configs.push_back({ "vtkSSAORenderPass kernel 16, no blur", "vtkSSAORenderPass", 16, false });
+  {
+    Config c{ "vtkSSAORenderPass kernel 16, box filter", "vtkSSAORenderPass box", 16, true };
+    c.Box = true;
+    configs.push_back(c);
+  }
   // horizon method (GTAO) presets: slices x steps
   for (const auto& preset : { std::make_pair(2, 3), std::make_pair(3, 4), std::make_pair(4, 8) })
   {
@@ -202,14 +221,19 @@ int main(int argc, char* argv[])
   }
 
   std::ofstream csv(out + "/accuracy.csv");
-  csv << "scene,configuration,family,kernel,blur,median_ms,rmse,bias,p95,pixels\n";
+  csv << "scene,configuration,family,kernel,blur,median_ms,rmse,bias,p95,pixels,band_rmse\n";
+  std::ofstream progressiveCsv(out + "/progressive.csv");
+  progressiveCsv << "scene,configuration,frames,rmse,bias\n";
   std::ostringstream md;
   md << "# Speed against error: vtkSSAORenderPass and VTK's vtkSSAOPass\n\n"
      << width << "x" << height << ", median of " << frames << " frames after " << warmup
      << " warm-up frames (round-robin, one window per configuration), Mesa llvmpipe. Error of "
         "the AO factor against the ray-traced reference (binary visibility within R, cosine-"
         "weighted, standard error < 0.005 per pixel) with the same radius R = 10 % of the "
-        "scene's bounding diagonal, over pixels covered in both and not on a silhouette.\n";
+        "scene's bounding diagonal, over pixels covered in both and not on a silhouette. The "
+        "silhouette-band RMSE is taken over the covered pixels within 3 pixels of a depth "
+        "discontinuity or the coverage's edge (where a blur bleeds). vtkSSAORenderPass "
+        "configurations use the bilateral denoiser unless marked \"box filter\".\n";
 
   for (const Scene& scene : scenes)
   {
@@ -224,12 +248,7 @@ int main(int argc, char* argv[])
     for (size_t c = 0; c < configs.size(); ++c)
     {
       Run& run = runs[c];
-      run.Renderer = vtkSmartPointer<vtkRenderer>::New();
-      run.Renderer->SetBackground(1.0, 0.0, 1.0);
-      scene.Build(run.Renderer);
-      SSAOScenes::MakeAmbientWhite(run.Renderer);
-      run.Renderer->GetActiveCamera()->SetParallelProjection(scene.Parallel);
-      run.Renderer->ResetCameraClippingRange();
+      run.Renderer = MakeSceneRenderer(scene);
       double b[6];
       run.Renderer->ComputeVisiblePropBounds(b);
       radius = 0.1 * std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
@@ -261,6 +280,10 @@ int main(int argc, char* argv[])
           pass->SetKernelSize(config.Kernel);
         }
         pass->SetBlur(config.Blur);
+        if (config.Box)
+        {
+          pass->SetDenoiserToBox();
+        }
         pass->SetOutputModeToAmbientOcclusion();
         run.Pass = pass;
       }
@@ -322,13 +345,41 @@ int main(int argc, char* argv[])
         interior[i] = ok;
       }
     }
+    // silhouette band: covered pixels within 3 pixels of a covered pixel that is not interior
+    // (a depth discontinuity or the edge of the coverage)
+    std::vector<bool> band(n, false);
+    for (int y = 0; y < height; ++y)
+    {
+      for (int x = 0; x < width; ++x)
+      {
+        const size_t i = static_cast<size_t>(y) * width + x;
+        if (!ref.Covered[i])
+        {
+          continue;
+        }
+        for (int dy = -3; dy <= 3 && !band[i]; ++dy)
+        {
+          for (int dx = -3; dx <= 3 && !band[i]; ++dx)
+          {
+            const int nx = x + dx;
+            const int ny = y + dy;
+            if (nx > 0 && ny > 0 && nx < width - 1 && ny < height - 1)
+            {
+              const size_t j = static_cast<size_t>(ny) * width + nx;
+              band[i] = ref.Covered[j] && !interior[j];
+            }
+          }
+        }
+      }
+    }
 
     const Run& vtk32 = runs[3]; // vtkSSAOPass kernel 32, blur off (its default)
     md << "\n## " << scene.Name << (scene.Parallel ? " (parallel projection)" : "")
        << "\n\nRadius " << radius << "; reference " << tracer.GetNumberOfTriangles()
        << " triangles, " << ref.Rays << " rays.\n\n"
-       << "| configuration | median ms/frame | RMSE | mean signed bias | P95 abs error |\n"
-       << "|---|---:|---:|---:|---:|\n";
+       << "| configuration | median ms/frame | RMSE | mean signed bias | P95 abs error | "
+          "silhouette-band RMSE |\n"
+       << "|---|---:|---:|---:|---:|---:|\n";
     for (size_t c = 0; c < configs.size(); ++c)
     {
       const Run& run = runs[c];
@@ -353,15 +404,27 @@ int main(int argc, char* argv[])
       const double rmse = std::sqrt(sum2 / count);
       const double bias = sum / count;
       const double ms = Median(run.Times);
+      double bandSum2 = 0.0;
+      long bandCount = 0;
+      for (size_t i = 0; i < n; ++i)
+      {
+        if (band[i] && run.Covered[i])
+        {
+          const double e = (plain ? 1.0 : run.AO[i]) - ref.AO[i];
+          bandSum2 += e * e;
+          ++bandCount;
+        }
+      }
+      const double bandRmse = bandCount ? std::sqrt(bandSum2 / bandCount) : 0.0;
       char row[512];
-      std::snprintf(row, sizeof(row), "| %s | %.2f | %.4f | %+.4f | %.4f |\n",
-        configs[c].Name.c_str(), ms, rmse, bias, p95);
+      std::snprintf(row, sizeof(row), "| %s | %.2f | %.4f | %+.4f | %.4f | %.4f |\n",
+        configs[c].Name.c_str(), ms, rmse, bias, p95, bandRmse);
       md << row;
       csv << scene.Name << ",\"" << configs[c].Name << "\"," << configs[c].Family << ","
           << configs[c].Label() << "," << (configs[c].Blur ? 1 : 0) << "," << ms << "," << rmse
-          << "," << bias << "," << p95 << "," << errors.size() << "\n";
-      std::printf("  %-40s %8.2f ms  RMSE %.4f  bias %+.4f  P95 %.4f\n", configs[c].Name.c_str(),
-        ms, rmse, bias, p95);
+          << "," << bias << "," << p95 << "," << errors.size() << "," << bandRmse << "\n";
+      std::printf("  %-40s %8.2f ms  RMSE %.4f  bias %+.4f  P95 %.4f  band %.4f\n",
+        configs[c].Name.c_str(), ms, rmse, bias, p95, bandRmse);
     }
     std::fflush(stdout);
 
@@ -404,6 +467,81 @@ int main(int argc, char* argv[])
       }
     }
 
+    // Progressive refinement: the same view rendered again and again, error after k frames.
+    md << "\nProgressive refinement (still view, RMSE after k frames):\n\n"
+       << "| configuration | 1 | 2 | 4 | 8 | 16 | 32 | 64 | 16 / 1 |\n"
+       << "|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+    for (const auto& preset : { std::make_pair(0, 16), std::make_pair(2, 3),
+           std::make_pair(3, 4), std::make_pair(4, 8) })
+    {
+      Run run;
+      run.Renderer = MakeSceneRenderer(scene);
+      vtkNew<vtkSSAORenderPass> pass;
+      pass->SetRadius(radius);
+      std::string name;
+      if (preset.first == 0)
+      {
+        pass->SetKernelSize(preset.second);
+        name = "vtkSSAORenderPass kernel " + std::to_string(preset.second) + ", blur";
+      }
+      else
+      {
+        pass->SetMethodToHorizon();
+        pass->SetHorizonSlices(preset.first);
+        pass->SetHorizonSteps(preset.second);
+        name = "vtkSSAORenderPass horizon " + std::to_string(preset.first) + "x" +
+          std::to_string(preset.second) + ", blur";
+      }
+      pass->SetOutputModeToAmbientOcclusion();
+      pass->ProgressiveRefinementOn();
+      pass->SetRefinementFrames(64);
+      run.Renderer->SetPass(pass);
+      run.Window = vtkSmartPointer<vtkRenderWindow>::New();
+      run.Window->SetOffScreenRendering(1);
+      run.Window->SetMultiSamples(0);
+      run.Window->SetSize(width, height);
+      run.Window->AddRenderer(run.Renderer);
+      md << "| " << name;
+      double first = 0.0;
+      double at16 = 0.0;
+      int rendered = 0;
+      for (int k : { 1, 2, 4, 8, 16, 32, 64 })
+      {
+        while ((pass->GetRefinementFrame() < k || rendered == 0) && rendered < 4 * 64)
+        {
+          run.Window->Render();
+          ++rendered;
+        }
+        Grab(run);
+        double sum2 = 0.0;
+        double sum = 0.0;
+        long count = 0;
+        for (size_t i = 0; i < n; ++i)
+        {
+          if (interior[i] && run.Covered[i])
+          {
+            const double e = run.AO[i] - ref.AO[i];
+            sum += e;
+            sum2 += e * e;
+            ++count;
+          }
+        }
+        const double rmse = count ? std::sqrt(sum2 / count) : 0.0;
+        first = k == 1 ? rmse : first;
+        at16 = k == 16 ? rmse : at16;
+        char cell[64];
+        std::snprintf(cell, sizeof(cell), " | %.4f", rmse);
+        md << cell;
+        progressiveCsv << scene.Name << ",\"" << name << "\"," << pass->GetRefinementFrame() << ","
+                       << rmse << "," << (count ? sum / count : 0.0) << "\n";
+      }
+      char ratio[64];
+      std::snprintf(ratio, sizeof(ratio), " | %.2f |\n", first > 0.0 ? at16 / first : 0.0);
+      md << ratio;
+      std::printf("  progressive %-32s RMSE after 1 / 16 frames %.4f / %.4f\n", name.c_str(),
+        first, at16);
+    }
+
     // side by side: ours (kernel 16, blur) | VTK's (kernel 32, its default) | reference |
     // |ours - reference|
     size_t oursIndex = 0;
@@ -434,7 +572,8 @@ int main(int argc, char* argv[])
           "|ours - reference| (white >= 0.5)\n";
   }
   std::ofstream(out + "/accuracy.md") << md.str();
-  std::printf("wrote %s/accuracy.csv, %s/accuracy.md and the side-by-side images\n", out.c_str(),
-    out.c_str());
+  std::printf("wrote %s/accuracy.csv, %s/progressive.csv, %s/accuracy.md and the side-by-side "
+              "images\n",
+    out.c_str(), out.c_str(), out.c_str());
   return EXIT_SUCCESS;
 }

@@ -118,6 +118,17 @@ int main(int argc, char* argv[])
     pass->SetBlur(blur);
     return vtkSmartPointer<vtkRenderPass>(pass);
   };
+  auto boxPass = []() {
+    auto pass = vtkSmartPointer<vtkSSAORenderPass>::New();
+    pass->SetDenoiserToBox();
+    return vtkSmartPointer<vtkRenderPass>(pass);
+  };
+  // a still view: after 16 refinement frames the AO is reused and its pass skipped
+  auto convergedPass = []() {
+    auto pass = vtkSmartPointer<vtkSSAORenderPass>::New();
+    pass->ProgressiveRefinementOn();
+    return vtkSmartPointer<vtkRenderPass>(pass);
+  };
   auto horizonPass = [](int slices, int steps) {
     auto pass = vtkSmartPointer<vtkSSAORenderPass>::New();
     pass->SetMethodToHorizon();
@@ -129,7 +140,11 @@ int main(int argc, char* argv[])
     { "plain VTK (no AO)", nullptr, nullptr, {} },
     { "vtkSSAOPass defaults (kernel 32, blur off)", vtkPass(32, false), nullptr, {} },
     { "vtkSSAOPass kernel 32, blur on", vtkPass(32, true), nullptr, {} },
-    { "vtkSSAORenderPass defaults (kernel 16, blur on)", ourPass(16, true), nullptr, {} },
+    { "vtkSSAORenderPass defaults (kernel 16, bilateral denoiser)", ourPass(16, true), nullptr,
+      {} },
+    { "vtkSSAORenderPass kernel 16, box filter", boxPass(), nullptr, {} },
+    { "vtkSSAORenderPass defaults, refinement converged (still view)", convergedPass(), nullptr,
+      {} },
     { "vtkSSAORenderPass kernel 16, blur off", ourPass(16, false), nullptr, {} },
     { "vtkSSAORenderPass kernel 8, blur on", ourPass(8, true), nullptr, {} },
     { "vtkSSAORenderPass kernel 32, blur on", ourPass(32, true), nullptr, {} },
@@ -144,7 +159,10 @@ int main(int argc, char* argv[])
   for (Config& config : configs)
   {
     config.Window = makeWindow(config.Pass);
-    for (int f = 0; f < warmup; ++f)
+    auto* ours = vtkSSAORenderPass::SafeDownCast(config.Pass);
+    for (int f = 0; f < warmup || (ours && ours->GetProgressiveRefinement() &&
+                                    !ours->GetConverged() && f < 100);
+         ++f)
     {
       config.Window->Render();
       config.Window->WaitForCompletion();
@@ -189,8 +207,8 @@ int main(int argc, char* argv[])
       << " frames per configuration, timed round-robin after " << warmup
       << " warm-up frames, each frame ended with glFinish; Mesa llvmpipe on 2 cores.\n\n"
       << table
-      << "\nG-buffer memory at this size: vtkSSAORenderPass 22 bytes/pixel ("
-      << 22.0 * width * height / 1048576.0 << " MiB), vtkSSAOPass 37 bytes/pixel ("
+      << "\nG-buffer memory at this size: vtkSSAORenderPass 26 bytes/pixel ("
+      << 26.0 * width * height / 1048576.0 << " MiB), vtkSSAOPass 37 bytes/pixel ("
       << 37.0 * width * height / 1048576.0 << " MiB).\n\n"
       << "Regenerate: `cd build && xvfb-run -a -s \"-screen 0 1280x1024x24\" "
          "bin/SSAOBenchmark --report ../docs/benchmark.md` (after `bash scripts/run-tests.sh`).\n";
