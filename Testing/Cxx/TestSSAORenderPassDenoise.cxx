@@ -134,11 +134,11 @@ Errors Measure(const SSAOTest::FloatImage& image, const SSAOTest::FloatImage& li
   return e;
 }
 
-void CheckDenoisers(vtkRenderer* renderer, const char* name)
+// (one window for the checks and the image: Xvfb on Debian 13 sometimes refuses a process's
+// fourth window)
+void CheckDenoisers(vtkRenderWindow* window, vtkRenderer* renderer, const char* name)
 {
-  vtkNew<vtkRenderWindow> window;
   window->SetSize(300, 200);
-  window->SetMultiSamples(0);
   window->AddRenderer(renderer);
   vtkNew<vtkSSAORenderPass> ssao;
   ssao->SetOutputModeToAmbientOcclusion();
@@ -196,10 +196,11 @@ int TestSSAORenderPassDenoise(int argc, char* argv[])
       renderers[i]->ResetCamera();
     }
   }
-  CheckDenoisers(renderers[0], "perspective");
-  CheckDenoisers(renderers[2], "parallel");
-
   vtkNew<vtkRenderWindow> window;
+  window->SetMultiSamples(0);
+  CheckDenoisers(window, renderers[0], "perspective");
+  CheckDenoisers(window, renderers[2], "parallel");
+
   window->SetSize(600, 400);
   for (int i = 0; i < 4; ++i)
   {

@@ -19,9 +19,11 @@
 
 namespace
 {
-bool Check(vtkRenderer* renderer, vtkSSAORenderPass* ssao, const char* name)
+// (one window for all the checks and the image: Xvfb on Debian 13 sometimes refuses a
+// process's fourth window)
+bool Check(
+  vtkRenderWindow* window, vtkRenderer* renderer, vtkSSAORenderPass* ssao, const char* name)
 {
-  vtkNew<vtkRenderWindow> window;
   window->SetSize(300, 300);
   window->AddRenderer(renderer);
   const SSAOTest::FloatImage image = SSAOTest::RenderFloat(window, renderer, ssao);
@@ -91,12 +93,13 @@ int TestSSAORenderPassHorizon(int argc, char* argv[])
     pass->SetMethodToHorizon();
     pass->SetOutputModeToAmbientOcclusion();
   }
-  bool ok = Check(left, leftPass, "perspective") && Check(right, rightPass, "parallel");
+  vtkNew<vtkRenderWindow> window;
+  bool ok = Check(window, left, leftPass, "perspective") &&
+    Check(window, right, rightPass, "parallel");
 
   // thickness heuristic: a uniform (no build), and it only ever removes occlusion (with
   // c = 1 a horizon keeps only the last sample, never more than the maximum)
   {
-    vtkNew<vtkRenderWindow> window;
     window->SetSize(300, 300);
     window->AddRenderer(left);
     const SSAOTest::FloatImage thick = SSAOTest::RenderFloat(window, left, leftPass);
@@ -131,7 +134,6 @@ int TestSSAORenderPassHorizon(int argc, char* argv[])
   right->SetViewport(0.5, 0.0, 1.0, 1.0);
   left->SetPass(leftPass);
   right->SetPass(rightPass);
-  vtkNew<vtkRenderWindow> window;
   window->SetSize(600, 300);
   window->AddRenderer(left);
   window->AddRenderer(right);

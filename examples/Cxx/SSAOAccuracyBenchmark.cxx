@@ -501,18 +501,23 @@ int main(int argc, char* argv[])
       run.Window->SetMultiSamples(0);
       run.Window->SetSize(width, height);
       run.Window->AddRenderer(run.Renderer);
+      // one render settles the camera's clipping range; the count starts after it
+      run.Window->Render();
+      pass->ResetRefinement();
       md << "| " << name;
       double first = 0.0;
       double at16 = 0.0;
       int rendered = 0;
       for (int k : { 1, 2, 4, 8, 16, 32, 64 })
       {
-        while ((pass->GetRefinementFrame() < k || rendered == 0) && rendered < 4 * 64)
+        // Grab renders once more (vtkWindowToImageFilter): that render is frame k
+        while (rendered < 4 * 64 && (rendered == 0 ? k > 1 : pass->GetRefinementFrame() < k - 1))
         {
           run.Window->Render();
           ++rendered;
         }
         Grab(run);
+        ++rendered;
         double sum2 = 0.0;
         double sum = 0.0;
         long count = 0;
