@@ -16,7 +16,7 @@ MUTATIONS=(
   "blur removed|$S/vtkSSAOCompositeFS.glsl|s/if (blur != 0 \&\& ao >= 0.0)/if (false)/"
   "bias removed|$S/vtkSSAOOcclusionFS.glsl|s/(sampleZ + bias) \\* den/sampleZ * den/"
   "range check removed|$S/vtkSSAOOcclusionFS.glsl|s/? range : 0.0;/? 1.0 : 0.0;/"
-  "intensity doubled|$S/vtkSSAOCompositeFS.glsl|s/pow(clamp(ao, 0.0, 1.0), intensity)/pow(clamp(ao, 0.0, 1.0), 2.0 * intensity)/"
+  "intensity doubled|$S/vtkSSAOCompositeFS.glsl|s/f = intensity != 1.0 ? pow(f, intensity) : f;/f = pow(f, 2.0 * intensity);/"
   "composite does not multiply|$S/vtkSSAOCompositeFS.glsl|s/vec4(color.rgb \* attenuation, color.a)/vec4(color.rgb, color.a)/"
   "normals always from depth|$S/vtkSSAOViewSpace.glsl|s/if (ssaoHasNormal(enc))/if (false)/"
   "no per-pixel rotation|$S/vtkSSAOOcclusionFS.glsl|s/pix \& (SSAO_NOISE_SIZE - 1)/ivec2(0)/"

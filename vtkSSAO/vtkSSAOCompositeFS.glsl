@@ -39,9 +39,10 @@ uniform int keepBackground;
 
 void main()
 {
-  // the G-buffer matches the viewport texel for texel; the textures use nearest filtering
-  float d = texture(depthTex, texCoord).r;
-  vec4 color = texture(colorTex, texCoord);
+  // the G-buffer matches the viewport texel for texel
+  ivec2 pix = ivec2(texCoord * vec2(size));
+  float d = texelFetch(depthTex, pix, 0).r;
+  vec4 color = texelFetch(colorTex, pix, 0);
   if (d >= 1.0)
   {
     if (keepBackground != 0)
@@ -52,7 +53,6 @@ void main()
     gl_FragDepth = d;
     return;
   }
-  ivec2 pix = ivec2(texCoord * vec2(size));
   float ao = texelFetch(aoTex, pix, 0).r;
   if (blur != 0 && ao >= 0.0)
   {
@@ -70,13 +70,14 @@ void main()
     ao = acc.y > 0.0 ? acc.x / acc.y : ao;
   }
   // the horizon estimator's raw values may exceed 1 (see vtkSSAOHorizonFS.glsl)
-  float f = pow(clamp(ao, 0.0, 1.0), intensity);
+  float f = clamp(ao, 0.0, 1.0);
+  f = intensity != 1.0 ? pow(f, intensity) : f;
 #if SSAO_OUTPUT_MODE == 1
   gl_FragData[0] = vec4(vec3(f), 1.0);
 #else
   vec3 attenuation = mix(aoColor, vec3(1.0), f);
 #if SSAO_COMPOSITE_MODE == 1
-  vec3 specular = min(texture(specularTex, texCoord).rgb, color.rgb);
+  vec3 specular = min(texelFetch(specularTex, pix, 0).rgb, color.rgb);
   gl_FragData[0] = vec4((color.rgb - specular) * attenuation + specular, color.a);
 #else
   gl_FragData[0] = vec4(color.rgb * attenuation, color.a);

@@ -62,6 +62,32 @@ def grab(window):
     return vtk_to_numpy(image.GetPointData().GetScalars()).reshape(h, w, 3).astype(int), image
 
 
+def check_simple_refinement():
+    """vtkssao.simple: the denoiser and progressive refinement options; a capture renders
+    until the AO has converged; bad values are refused."""
+    from vtkssao import scenes, simple
+    failures = []
+    surface, _ = scenes.gyroid(n=24)
+    simple.show(surface)
+    ssao = simple.ambient_occlusion(denoiser="box", refine=8)
+    simple.capture((120, 90))
+    if not (ssao.GetConverged() and ssao.GetRefinementFrame() == 8
+            and ssao.GetDenoiser() == vtkssao.vtkSSAORenderPass.BoxDenoiser):
+        failures.append(f"simple: refine=8 gave frame {ssao.GetRefinementFrame()}, converged "
+                        f"{ssao.GetConverged()}, denoiser {ssao.GetDenoiser()}")
+    simple.ambient_occlusion(refine=0, denoiser="bilateral")
+    simple.capture()
+    if ssao.GetProgressiveRefinement() or ssao.GetRefinementFrame() != 1:
+        failures.append("simple: refine=0 does not turn refinement off")
+    for bad in ({"denoiser": "median"}, {"refine": -1}, {"refine": 2.5}):
+        try:
+            simple.ambient_occlusion(**bad)
+            failures.append(f"simple: {bad} was accepted")
+        except ValueError as error:
+            print(f"refused {bad}: {error}")
+    return failures
+
+
 def main(baseline, output_dir):
     renderer = vtk.vtkRenderer()
     renderer.SetBackground(0.3, 0.35, 0.45)
@@ -100,6 +126,7 @@ def main(baseline, output_dir):
     writer.Write()
     if not ssao_testing.matches_baseline(baseline, shaded):
         failures.append(f"strict comparison with the baseline failed; this run's image is {out}")
+    failures += check_simple_refinement()
     for failure in failures:
         print("FAILED:", failure)
     return 1 if failures else 0

@@ -29,6 +29,7 @@ from .vtkSSAO import vtkSSAORenderPass
 
 # Ambient-occlusion estimators the pass offers (SetOutputMode aside).
 METHODS = ("hemisphere", "horizon")  # vtkSSAORenderPass.Hemisphere, .Horizon
+DENOISERS = ("box", "bilateral")  # vtkSSAORenderPass.BoxDenoiser, .BilateralDenoiser
 
 # Control points (position in [0, 1], r, g, b) of the colour maps offered by name.
 COLORMAPS = {
@@ -242,13 +243,20 @@ def show(data=None, color=(0.85, 0.85, 0.85), color_by=None, colormap="viridis",
 
 
 def ambient_occlusion(enabled=True, radius=None, radius_fraction=None, kernel_size=None,
-                      bias=None, intensity=None, blur=None, ao_only=None, method=None):
+                      bias=None, intensity=None, blur=None, ao_only=None, method=None,
+                      denoiser=None, refine=None):
     """Turns ambient occlusion on or off and sets its parameters (None: leave as is). `radius`
     in world units turns the automatic radius off; `radius_fraction` (of the scene's bounding
-    diagonal) turns it on; `method` is "hemisphere" or "horizon" (GTAO). Returns the
-    vtkSSAORenderPass."""
+    diagonal) turns it on; `method` is "hemisphere" or "horizon" (GTAO); `denoiser` is
+    "bilateral" (default) or "box"; `refine` = N > 0 turns progressive refinement on with N
+    frames (capture() and screenshot() then render until it has converged), 0 turns it off.
+    Returns the vtkSSAORenderPass."""
     if method is not None and method not in METHODS:
         raise ValueError(f"unknown AO method '{method}': choose from " + ", ".join(METHODS))
+    if denoiser is not None and denoiser not in DENOISERS:
+        raise ValueError(f"unknown denoiser '{denoiser}': choose from " + ", ".join(DENOISERS))
+    if refine is not None and (int(refine) != refine or refine < 0):
+        raise ValueError(f"refine wants a number of frames >= 0, not {refine!r}")
     view = get_view()
     ssao = view.ssao
     view.renderer.SetPass(ssao if enabled else None)
@@ -270,6 +278,12 @@ def ambient_occlusion(enabled=True, radius=None, radius_fraction=None, kernel_si
     if ao_only is not None:
         ssao.SetOutputMode(vtkSSAORenderPass.AmbientOcclusion if ao_only
                            else vtkSSAORenderPass.Composite)
+    if denoiser is not None:
+        ssao.SetDenoiser(DENOISERS.index(denoiser))
+    if refine is not None:
+        ssao.SetProgressiveRefinement(refine > 0)
+        if refine > 0:
+            ssao.SetRefinementFrames(int(refine))
     return ssao
 
 
@@ -295,12 +309,19 @@ def background(color):
 
 
 def render(size=None):
-    """Renders the active view (offscreen) at `size` = (width, height)."""
+    """Renders the active view (offscreen) at `size` = (width, height); with progressive
+    refinement on, until the AO has converged."""
     view = get_view()
     if size is not None:
         view.window.SetSize(int(size[0]), int(size[1]))
     view.window.SetOffScreenRendering(1)
     view.window.Render()
+    ssao = view.ssao
+    refining = view.renderer.GetPass() is ssao and ssao.GetProgressiveRefinement()
+    for _ in range(ssao.GetRefinementFrames() + 2 if refining else 0):
+        if ssao.GetConverged():
+            break
+        view.window.Render()
     return view.window
 
 
