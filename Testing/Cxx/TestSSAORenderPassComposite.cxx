@@ -32,13 +32,7 @@
 
 namespace
 {
-int Failures = 0;
-
-void Check(bool condition, const char* what)
-{
-  std::printf("%s: %s\n", condition ? "ok" : "FAILED", what);
-  Failures += condition ? 0 : 1;
-}
+using SSAOTest::Check;
 
 vtkActor* BuildScene(vtkRenderer* renderer)
 {
@@ -213,6 +207,5 @@ int TestSSAORenderPassComposite(int argc, char* argv[])
   }
   tiles->Render();
   const int result = SSAOTest::CompareWithBaseline(argc, argv, tiles);
-  std::printf("%d failure(s)\n", Failures);
-  return Failures == 0 ? result : EXIT_FAILURE;
+  return SSAOTest::Finish(result);
 }

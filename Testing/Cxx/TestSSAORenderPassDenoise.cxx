@@ -29,13 +29,7 @@
 
 namespace
 {
-int Failures = 0;
-
-void Check(bool condition, const char* what)
-{
-  std::printf("%s: %s\n", condition ? "ok" : "FAILED", what);
-  Failures += condition ? 0 : 1;
-}
+using SSAOTest::Check;
 
 // Pixels within 3 pixels of a depth discontinuity, from the window's depth buffer.
 std::vector<bool> SilhouetteBand(vtkRenderWindow* window, vtkRenderer* renderer, int w, int h)
@@ -217,6 +211,5 @@ int TestSSAORenderPassDenoise(int argc, char* argv[])
   }
   window->Render();
   const int result = SSAOTest::CompareWithBaseline(argc, argv, window);
-  std::printf("%d failure(s)\n", Failures);
-  return Failures == 0 ? result : EXIT_FAILURE;
+  return SSAOTest::Finish(result);
 }

@@ -32,14 +32,7 @@
 
 namespace
 {
-int failures = 0;
-
-void Check(bool ok, const std::string& what)
-{
-  std::printf("%s %s\n", ok ? "ok    " : "FAILED", what.c_str());
-  std::fflush(stdout); // shown even if a later case aborts
-  failures += ok ? 0 : 1;
-}
+using SSAOTest::Check;
 
 bool NoGLError(vtkRenderWindow* window, const char* when)
 {
@@ -327,7 +320,5 @@ int TestSSAORenderPassMisuse(int, char*[])
   }
 
   SharedWindow() = nullptr; // closed here, not during static destruction
-  std::printf("%d failure(s)\n", failures);
-  std::fflush(stdout);
-  return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+  return SSAOTest::Finish();
 }

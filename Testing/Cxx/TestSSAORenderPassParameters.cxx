@@ -23,16 +23,7 @@
 
 namespace
 {
-int failures = 0;
-
-void Check(bool condition, const char* what)
-{
-  if (!condition)
-  {
-    std::printf("FAILED: %s\n", what);
-    ++failures;
-  }
-}
+using SSAOTest::Check;
 
 // Sum of the red channel of the window: a cheap fingerprint of the frame.
 double Fingerprint(vtkRenderWindow* window)
@@ -217,6 +208,5 @@ int TestSSAORenderPassParameters(int, char*[])
   std::printf("glGetError after all renders: 0x%x\n", error);
   Check(error == GL_NO_ERROR, "no OpenGL error left behind");
 
-  std::printf("%d failure(s)\n", failures);
-  return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+  return SSAOTest::Finish();
 }

@@ -26,13 +26,7 @@
 
 namespace
 {
-int Failures = 0;
-
-void Check(bool condition, const char* what)
-{
-  std::printf("%s: %s\n", condition ? "ok" : "FAILED", what);
-  Failures += condition ? 0 : 1;
-}
+using SSAOTest::Check;
 
 // RMSE of the gray level between two AO-only images over the pixels that are foreground in
 // both.
@@ -196,6 +190,5 @@ int TestSSAORenderPassProgressive(int argc, char* argv[])
   Check(ssao->GetRefinementFrame() == 16 && SSAOTest::GrabWindow(window).RGBA == captured.RGBA,
     "a window capture (vtkWindowToImageFilter) neither restarts nor changes the converged AO");
   const int result = SSAOTest::CompareWithBaseline(argc, argv, window);
-  std::printf("%d failure(s)\n", Failures);
-  return Failures == 0 ? result : EXIT_FAILURE;
+  return SSAOTest::Finish(result);
 }

@@ -156,6 +156,24 @@ FloatImage RenderFloat(vtkRenderWindow* window, vtkRenderer* renderer, vtkRender
   return image;
 }
 
+namespace
+{
+int CheckFailures = 0;
+}
+
+void Check(bool condition, const std::string& what)
+{
+  std::printf("%s: %s\n", condition ? "ok" : "FAILED", what.c_str());
+  std::fflush(stdout);
+  CheckFailures += condition ? 0 : 1;
+}
+
+int Finish(int result)
+{
+  std::printf("%d failure(s)\n", CheckFailures);
+  return CheckFailures == 0 ? result : EXIT_FAILURE;
+}
+
 FloatImage GrabWindow(vtkRenderWindow* window, int scale)
 {
   vtkNew<vtkWindowToImageFilter> grab;

@@ -4,6 +4,8 @@
 #define vtkSSAOTestUtilities_h
 
 #include <cstddef>
+#include <cstdlib>
+#include <string>
 #include <vector>
 
 class vtkRenderWindow;
@@ -62,6 +64,14 @@ FloatImage GrabWindow(vtkRenderWindow* window, int scale = 1);
 /// Checks that every pixel of `image` is finite and each channel within [0, 1]; prints the
 /// first offender. Returns true when all are.
 bool AllFiniteInUnitRange(const FloatImage& image);
+
+/// One assertion of a numeric test: prints "ok" or "FAILED" and what it checks (flushed, so
+/// that it shows even if a later case aborts), and counts the failures for Finish().
+void Check(bool condition, const std::string& what);
+
+/// Prints the number of failed Check()s; returns `result` when there was none, else
+/// EXIT_FAILURE.
+int Finish(int result = EXIT_SUCCESS);
 
 /// Display (pixel) coordinates of a world point for `renderer`'s current camera.
 void WorldToPixel(vtkRenderer* renderer, const double world[3], double pixel[2]);
