@@ -339,7 +339,8 @@ public:
 
   std::vector<float> Kernel;
   int KernelFrame = 0; // refinement frame the kernel was generated for
-  glm::mat4 Projection = glm::mat4(1.f); // this frame's view -> clip
+  glm::dmat4 ProjectionD = glm::dmat4(1.0); // this frame's view -> clip (ProjectionMatrix)
+  glm::mat4 Projection = glm::mat4(1.f);     // the same, for the shaders
 
   // true while the delegate fills the G-buffer
   bool RenderingGBuffer = false;
@@ -786,7 +787,7 @@ bool vtkSSAORenderPass::UpdateRefinement(const vtkRenderState* s, int w, int h)
   std::vector<double> key;
   vtkMatrix4x4* view = ren->GetActiveCamera()->GetViewTransformMatrix();
   key.insert(key.end(), &view->GetData()[0], &view->GetData()[0] + 16);
-  const glm::dmat4 proj = ProjectionMatrix(ren);
+  const glm::dmat4& proj = in.ProjectionD;
   key.insert(key.end(), glm::value_ptr(proj), glm::value_ptr(proj) + 16);
   key.insert(key.end(),
     { static_cast<double>(w), static_cast<double>(h), this->EffectiveRadius, this->Bias,
@@ -893,7 +894,8 @@ void vtkSSAORenderPass::Render(const vtkRenderState* s)
     return;
   }
   this->EffectiveRadius = this->ComputeRadius(ren);
-  this->Internals->Projection = glm::mat4(ProjectionMatrix(ren));
+  this->Internals->ProjectionD = ProjectionMatrix(ren);
+  this->Internals->Projection = glm::mat4(this->Internals->ProjectionD);
   // false when progressive refinement has converged on this view: the AO target holds it
   const bool computeOcclusion = this->UpdateRefinement(s, w, h);
 
@@ -959,7 +961,7 @@ void vtkSSAORenderPass::RenderGBuffer(const vtkRenderState* s, int w, int h)
 
   // view z from window coordinates for unlit mappers (vtkSSAOGBufferViewZFS.glsl)
   {
-    const glm::dmat4 proj = ProjectionMatrix(ren); // proj[column][row]
+    const glm::dmat4& proj = in.ProjectionD; // proj[column][row]
     const double p22 = proj[2][2];
     const double p23 = proj[3][2];
     const double p32 = proj[2][3];
@@ -1078,7 +1080,7 @@ void vtkSSAORenderPass::RenderViewZResolve(
                      "mappers neither cast nor receive occlusion.");
     return;
   }
-  const glm::dmat4 invProjD = glm::inverse(ProjectionMatrix(ren));
+  const glm::dmat4 invProjD = glm::inverse(in.ProjectionD);
   // View z as a ratio of two affine functions of pixel coordinates (x, y) and depth d:
   // ndc = (2x/w - 1, 2y/h - 1, 2d - 1, 1), so row . ndc = (2 r0/w) x + (2 r1/h) y + 2 r2 d +
   // (r3 - r0 - r1 - r2), for the z and w rows r of the inverse projection (double precision).
