@@ -17,7 +17,9 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 STYLE = {"vtkSSAOPass": ("tab:red", "s"), "vtkSSAORenderPass": ("tab:blue", "o"),
          "vtkSSAORenderPass horizon": ("tab:green", "^"),
-         "vtkSSAORenderPass box": ("tab:purple", "v"), "plain": ("gray", "x")}
+         "vtkSSAORenderPass box": ("tab:purple", "v"),
+         "vtkSSAORenderPass half": ("tab:cyan", "o"),
+         "vtkSSAORenderPass horizon half": ("tab:olive", "^"), "plain": ("gray", "x")}
 
 
 def draw(ax, rows, title):

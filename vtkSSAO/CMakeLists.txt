@@ -7,6 +7,7 @@ set(shaders
   vtkSSAOCommon
   vtkSSAOCompositeFS
   vtkSSAODenoise
+  vtkSSAODenoiseColumnFS
   vtkSSAOGBufferFS
   vtkSSAOGBufferViewZFS
   vtkSSAOHorizonFS

@@ -7,7 +7,9 @@
 // weights of its row segment, the composite combines the column of segments and divides.
 // The weights (vtkSSAODenoise.glsl) stop at silhouettes and creases (SSAO_DENOISER 1, the
 // default) or are 1 (box filter, SSAO_DENOISER 0); background pixels (raw factor written as
-// -1) never count: they carry no occlusion and would brighten silhouettes.
+// -1) never count: they carry no occlusion and would brighten silhouettes. It runs on the AO
+// targets' grid (half the G-buffer's at SSAO_SCALE 2), guided by each AO pixel's G-buffer
+// pixel.
 //=========================================================================
 
 //VTK::SSAO::Settings
@@ -26,19 +28,22 @@ uniform sampler2D aoTex;
 
 void main()
 {
-  ivec2 pix = ivec2(texCoord * vec2(size));
+  ivec2 pix = ivec2(texCoord * vec2(ssaoAOSize())); // AO pixel (texCoord is at its centre)
   if (texelFetch(aoTex, pix, 0).r < 0.0)
   {
     gl_FragData[0] = vec4(0.0, 0.0, ssaoNoGBuffer); // background: no weight
     return;
   }
-  ssaoDenoiseCentre centre = ssaoDenoiseCentreAt(pix, vec2(1.0, 0.0));
+  ivec2 g = ssaoGBufferPixel(pix);
+  ssaoDenoiseCentre centre = ssaoDenoiseCentreAt(g, vec2(1.0, 0.0));
+  int last = ssaoAOSize().x - 1;
   vec2 acc = vec2(0.0);
   for (int x = -SSAO_NOISE_SIZE / 2; x < SSAO_NOISE_SIZE / 2; ++x)
   {
-    ivec2 q = ivec2(clamp(pix.x + x, 0, size.x - 1), pix.y);
+    ivec2 q = ivec2(clamp(pix.x + x, 0, last), pix.y);
+    ivec2 gq = ssaoGBufferPixel(q);
     float ao = texelFetch(aoTex, q, 0).r;
-    float w = ssaoDenoiseWeight(centre, q, float(q.x - pix.x), texelFetch(normalTex, q, 0).rg, ao);
+    float w = ssaoDenoiseWeight(centre, gq, float(gq.x - g.x), texelFetch(normalTex, gq, 0).rg, ao);
     acc += vec2(w * ao, w);
   }
   // the centre's encoded normal travels with its sums to the vertical half

@@ -8,6 +8,7 @@
 //   highlights (their own G-buffer target) are added back unchanged:
 //   (colour - specular) * mix(aoColor, 1, f) + specular. Ambient occlusion attenuates light
 //   arriving from the environment; a highlight is the reflection of one light's direct beam.
+// At half resolution (SSAO_SCALE 2) the factor is upsampled from the denoised AO instead.
 // SSAO_OUTPUT_MODE 1 shows f in gray instead. Background pixels keep the background colour,
 // and the opaque scene's depth is restored, so translucent geometry, volumes and later passes
 // depth-test against it.
@@ -26,8 +27,7 @@ in vec2 texCoord;
 //VTK::SSAO::Denoise
 
 uniform sampler2D colorTex;
-uniform sampler2D aoTex;   // raw factor (R), -1 on background
-uniform sampler2D blurTex; // (weighted sum, sum of weights, encoded normal) of the segments
+uniform sampler2D aoTex;   // raw factor (R), -1 on background; denoised at SSAO_SCALE 2
 uniform int blur;          // 1: finish the denoiser (vertical half), 0: raw factor
 uniform float intensity;   // exponent of the factor
 uniform vec3 aoColor;      // what fully occluded light turns into (black: none of it)
@@ -36,6 +36,48 @@ uniform sampler2D specularTex;
 #endif
 // 1 when the renderer does not erase: its background pixels are left as they are
 uniform int keepBackground;
+
+// Joint-bilateral upsampling (Kopf, Cohen, Lischinski, Uyttendaele, "Joint Bilateral
+// Upsampling", SIGGRAPH 2007) of AO computed at half resolution (SSAO_SCALE 2) to G-buffer
+// pixel pix (position p, encoded normal e): AO pixel a holds the occlusion of G-buffer pixel
+// 2a, so pix lies on that lattice (its own value), or halfway between two or four of its
+// points. Each of those counts with its bilinear weight times the denoiser's edge-stopping
+// weights (distance from pix's tangent plane, agreement of the normals), so that AO does not
+// cross silhouettes or creases. When none agrees (pix is on a thin feature that no lattice
+// point hit), the lattice point closest to pix's tangent plane is taken; with only background
+// around, pix is left unoccluded.
+float ssaoUpsample(ivec2 pix, vec3 p, vec2 e)
+{
+  bool hasNormal = ssaoHasNormal(e);
+  vec3 n = hasNormal ? ssaoDecodeNormal(e) : ssaoViewDirection(p);
+  ivec2 base = pix / SSAO_SCALE;
+  ivec2 odd = pix - base * SSAO_SCALE; // 0 on the lattice, 1 halfway (SSAO_SCALE 2)
+  ivec2 last = ssaoAOSize() - ivec2(1);
+  vec2 acc = vec2(0.0);
+  float nearest = 1.0;
+  float nearestDistance = 3.0e38;
+  for (int j = 0; j <= odd.y; ++j)
+  {
+    for (int i = 0; i <= odd.x; ++i)
+    {
+      ivec2 a = min(base + ivec2(i, j), last);
+      float ao = texelFetch(aoTex, a, 0).r;
+      ivec2 g = ssaoGBufferPixel(a);
+      float distance = abs(dot(n, ssaoViewPosition(vec2(g) + 0.5, ssaoSceneZ(g)) - p));
+      vec2 eq = texelFetch(normalTex, g, 0).rg;
+      float normalWeight = hasNormal && ssaoHasNormal(eq)
+        ? max(0.0, 1.0 - 2.0 * dot(abs(eq - e), vec2(1.0))) : 1.0;
+      float w = max(0.0, 1.0 - distance * denoiseInvTolerance) * normalWeight;
+      // (background: ao < 0, its distance possibly not a number; both selects drop it)
+      bool valid = ao >= 0.0;
+      acc += valid && w > 0.0 ? vec2(w * ao, w) : vec2(0.0);
+      bool closer = valid && distance < nearestDistance;
+      nearest = closer ? ao : nearest;
+      nearestDistance = closer ? distance : nearestDistance;
+    }
+  }
+  return acc.y > 0.0 ? acc.x / acc.y : nearest;
+}
 
 void main()
 {
@@ -53,22 +95,16 @@ void main()
     gl_FragDepth = d;
     return;
   }
+#if SSAO_SCALE == 1
   float ao = texelFetch(aoTex, pix, 0).r;
   if (blur != 0 && ao >= 0.0)
   {
-    // vertical half of the separable denoiser: the row segments' sums, weighted by their
-    // centres' agreement with this pixel (a segment without weight is background)
-    ssaoDenoiseCentre centre = ssaoDenoiseCentreAt(pix, vec2(0.0, 1.0));
-    vec2 acc = vec2(0.0);
-    for (int y = -SSAO_NOISE_SIZE / 2; y < SSAO_NOISE_SIZE / 2; ++y)
-    {
-      ivec2 q = ivec2(pix.x, clamp(pix.y + y, 0, size.y - 1));
-      vec4 segment = texelFetch(blurTex, q, 0);
-      acc += ssaoDenoiseWeight(centre, q, float(q.y - pix.y), segment.ba,
-               segment.y > 0.0 ? 1.0 : -1.0) * segment.rg;
-    }
-    ao = acc.y > 0.0 ? acc.x / acc.y : ao;
+    ao = ssaoDenoiseColumn(pix, ao); // the denoiser's vertical half
   }
+#else
+  float ao = ssaoUpsample(pix, ssaoViewPosition(vec2(pix) + 0.5, ssaoSceneZ(pix)),
+    texelFetch(normalTex, pix, 0).rg);
+#endif
   // the horizon estimator's raw values may exceed 1 (see vtkSSAOHorizonFS.glsl)
   float f = clamp(ao, 0.0, 1.0);
   f = intensity != 1.0 ? pow(f, intensity) : f;

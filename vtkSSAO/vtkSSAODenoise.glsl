@@ -53,8 +53,8 @@ ssaoDenoiseCentre ssaoDenoiseCentreAt(ivec2 pix, vec2 axis)
   return c;
 }
 
-// Weight of the neighbour q, k pixels from the centre c along its axis, with encoded normal
-// e; `ao` is q's factor (negative on background, which gets no weight).
+// Weight of the neighbour at G-buffer pixel q, k pixels from the centre c along its axis,
+// with encoded normal e; `ao` is q's factor (negative on background, which gets no weight).
 float ssaoDenoiseWeight(ssaoDenoiseCentre c, ivec2 q, float k, vec2 e, float ao)
 {
 #if SSAO_DENOISER == 1
@@ -69,4 +69,26 @@ float ssaoDenoiseWeight(ssaoDenoiseCentre c, ivec2 q, float k, vec2 e, float ao)
 #else
   return ao >= 0.0 ? 1.0 : 0.0;
 #endif
+}
+
+uniform sampler2D blurTex; // (weighted sum, sum of weights, encoded normal) of the row segments
+
+// Vertical half of the separable denoiser at AO pixel a with raw factor ao >= 0: the row
+// segments' sums, weighted by their centres' agreement with a's G-buffer pixel (a segment
+// without weight is background).
+float ssaoDenoiseColumn(ivec2 a, float ao)
+{
+  ivec2 g = ssaoGBufferPixel(a);
+  ssaoDenoiseCentre centre = ssaoDenoiseCentreAt(g, vec2(0.0, 1.0));
+  int last = ssaoAOSize().y - 1;
+  vec2 acc = vec2(0.0);
+  for (int y = -SSAO_NOISE_SIZE / 2; y < SSAO_NOISE_SIZE / 2; ++y)
+  {
+    ivec2 q = ivec2(a.x, clamp(a.y + y, 0, last));
+    ivec2 gq = ssaoGBufferPixel(q);
+    vec4 segment = texelFetch(blurTex, q, 0);
+    acc += ssaoDenoiseWeight(centre, gq, float(gq.y - g.y), segment.ba,
+             segment.y > 0.0 ? 1.0 : -1.0) * segment.rg;
+  }
+  return acc.y > 0.0 ? acc.x / acc.y : ao;
 }

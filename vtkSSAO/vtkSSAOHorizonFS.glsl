@@ -105,7 +105,9 @@ float ssaoHorizonSide(vec2 c, vec2 dir, float exitDistance, vec2 alpha, vec2 bet
 
 void main()
 {
-  ivec2 pix = ivec2(texCoord * vec2(size));
+  // this fragment's AO pixel (texCoord is at its centre) and its G-buffer pixel
+  ivec2 aoPix = ivec2(texCoord * vec2(ssaoAOSize()));
+  ivec2 pix = ssaoGBufferPixel(aoPix);
   vec3 p;
   vec3 n;
   if (!ssaoShadingPoint(pix, p, n))
@@ -124,7 +126,7 @@ void main()
   float screenRadius = min(radius * 0.5 * float(size.x) * projMatrix[0][0] / w, maxScreenRadius);
   if (screenRadius < 1.0)
   {
-    ssaoWriteAO(pix, 1.0); // R within one pixel: nothing to find
+    ssaoWriteAO(aoPix, 1.0); // R within one pixel: nothing to find
     return;
   }
 
@@ -138,7 +140,7 @@ void main()
 
   // per-pixel rotation of the slices and jitter of the steps, from the noise tile's angle,
   // shifted every frame by frameJitter (zero unless the view is still)
-  vec2 rot = texelFetch(noiseTex, pix & (SSAO_NOISE_SIZE - 1), 0).rg;
+  vec2 rot = texelFetch(noiseTex, aoPix & (SSAO_NOISE_SIZE - 1), 0).rg;
   float u = fract(atan(rot.y, rot.x) / (2.0 * ssaoPi) + 1.0);
   float sliceJitter = fract(u + frameJitter.x);
   float stepJitter = fract(u * float(SSAO_NOISE_SIZE) + 0.5 + frameJitter.y);
@@ -188,5 +190,5 @@ void main()
   // (the slice through a tilted normal alone gives up to 1.4 on an open plane), and the blur
   // over the noise tile must average the scatter, not its clipped part. The composite clamps.
   float ao = max(visibility / float(SSAO_SLICES), 0.0);
-  ssaoWriteAO(pix, ao);
+  ssaoWriteAO(aoPix, ao);
 }

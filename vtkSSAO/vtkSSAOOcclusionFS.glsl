@@ -44,8 +44,9 @@ uniform vec2 frameRotation; // (cos, sin) of this frame's extra rotation; (1, 0)
 
 void main()
 {
-  // pixel of the G-buffer under this fragment (texCoord is at the pixel centre)
-  ivec2 pix = ivec2(texCoord * vec2(size));
+  // this fragment's AO pixel (texCoord is at its centre) and its G-buffer pixel
+  ivec2 aoPix = ivec2(texCoord * vec2(ssaoAOSize()));
+  ivec2 pix = ssaoGBufferPixel(aoPix);
   vec3 p;
   vec3 n;
   // background: nothing to occlude, no sample taken; -1 keeps it out of the denoiser
@@ -58,7 +59,7 @@ void main()
   // Per-pixel rotation about the normal from the 4x4 tiled noise texture, and the
   // Gram-Schmidt tangent frame (T, B, n). The rotation vector lies in the view xy plane; when
   // the normal is (nearly) parallel to it, the perpendicular in-plane vector is used instead.
-  vec2 tile = texelFetch(noiseTex, pix & (SSAO_NOISE_SIZE - 1), 0).rg;
+  vec2 tile = texelFetch(noiseTex, aoPix & (SSAO_NOISE_SIZE - 1), 0).rg;
   vec3 rvec = vec3(tile.x * frameRotation.x - tile.y * frameRotation.y,
     tile.x * frameRotation.y + tile.y * frameRotation.x, 0.0);
   vec3 t = rvec - n * dot(rvec, n);
@@ -102,5 +103,5 @@ void main()
   }
 
   float ao = clamp(1.0 - occlusion / float(SSAO_KERNEL_SIZE), 0.0, 1.0);
-  ssaoWriteAO(pix, ao);
+  ssaoWriteAO(aoPix, ao);
 }

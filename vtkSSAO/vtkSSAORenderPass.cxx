@@ -32,6 +32,7 @@
 #include "vtkSSAOCommon.h"
 #include "vtkSSAOCompositeFS.h"
 #include "vtkSSAODenoise.h"
+#include "vtkSSAODenoiseColumnFS.h"
 #include "vtkSSAOGBufferFS.h"
 #include "vtkSSAOGBufferViewZFS.h"
 #include "vtkSSAOHorizonFS.h"
@@ -305,6 +306,9 @@ public:
   vtkWeakPointer<vtkOpenGLRenderWindow> Context;
   int Width = 0;
   int Height = 0;
+  int AOScale = 1; // G-buffer pixels per AO pixel along each axis (2: HalfResolution)
+  int AOWidth() const { return (this->Width + this->AOScale - 1) / this->AOScale; }
+  int AOHeight() const { return (this->Height + this->AOScale - 1) / this->AOScale; }
 
   vtkSmartPointer<vtkTextureObject> Color;
   vtkSmartPointer<vtkTextureObject> Normal;
@@ -315,18 +319,22 @@ public:
   vtkSmartPointer<vtkTextureObject> Specular;  // AmbientDiffuseOnly: specular light
   vtkSmartPointer<vtkTextureObject> BlurSums;  // (weighted sum, weight) of the horizontal blur
   vtkSmartPointer<vtkTextureObject> Noise;
+  vtkSmartPointer<vtkTextureObject> AODenoised; // HalfResolution: denoised AO to upsample
   vtkSmartPointer<vtkOpenGLFramebufferObject> GBufferFBO;
   vtkSmartPointer<vtkOpenGLFramebufferObject> ResolveFBO; // view z only
   vtkSmartPointer<vtkOpenGLFramebufferObject> AOFBO;
   vtkSmartPointer<vtkOpenGLFramebufferObject> BlurFBO;
+  vtkSmartPointer<vtkOpenGLFramebufferObject> ColumnFBO; // HalfResolution: AODenoised
 
   std::unique_ptr<vtkOpenGLQuadHelper> ResolveQuad;
   std::unique_ptr<vtkOpenGLQuadHelper> OcclusionQuad;
   std::unique_ptr<vtkOpenGLQuadHelper> BlurQuad;
+  std::unique_ptr<vtkOpenGLQuadHelper> ColumnQuad;
   std::unique_ptr<vtkOpenGLQuadHelper> CompositeQuad;
   // compile-time settings the current programs were built with
   std::string OcclusionSettings;
   std::string BlurSettings;
+  std::string ColumnSettings;
   std::string CompositeSettings;
 
   // progressive refinement: what the accumulated AO was computed for, and whether the AO
@@ -368,13 +376,15 @@ public:
     this->ResolveQuad.reset();
     this->OcclusionQuad.reset();
     this->BlurQuad.reset();
+    this->ColumnQuad.reset();
     this->CompositeQuad.reset();
     this->OcclusionSettings.clear();
     this->BlurSettings.clear();
+    this->ColumnSettings.clear();
     this->CompositeSettings.clear();
     this->RefinementKey.clear();
     this->AOValid = false;
-    for (auto* fbo : { &this->GBufferFBO, &this->ResolveFBO, &this->AOFBO, &this->BlurFBO })
+    for (auto* fbo : { &this->GBufferFBO, &this->ResolveFBO, &this->AOFBO, &this->BlurFBO, &this->ColumnFBO })
     {
       if (*fbo)
       {
@@ -384,7 +394,7 @@ public:
     }
     for (auto* tex :
       { &this->Color, &this->Normal, &this->ViewZ, &this->Depth, &this->AO, &this->AOHistory,
-        &this->Specular, &this->BlurSums, &this->Noise })
+        &this->Specular, &this->BlurSums, &this->Noise, &this->AODenoised })
     {
       if (*tex)
       {
@@ -394,7 +404,24 @@ public:
     }
     this->Width = 0;
     this->Height = 0;
+    this->AOScale = 1;
     this->Context = nullptr;
+  }
+
+  void ReleaseColumn(vtkWindow* w)
+  {
+    this->ColumnQuad.reset();
+    this->ColumnSettings.clear();
+    if (this->ColumnFBO)
+    {
+      this->ColumnFBO->ReleaseGraphicsResources(w);
+      this->ColumnFBO = nullptr;
+    }
+    if (this->AODenoised)
+    {
+      this->AODenoised->ReleaseGraphicsResources(w);
+      this->AODenoised = nullptr;
+    }
   }
 
   // Build (when its settings changed) or bind a full-screen program; false when unusable.
@@ -447,6 +474,7 @@ void vtkSSAORenderPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Intensity: " << this->Intensity << "\n";
   os << indent << "Blur: " << (this->Blur ? "On" : "Off") << "\n";
   os << indent << "Denoiser: " << (this->Denoiser == BoxDenoiser ? "Box" : "Bilateral") << "\n";
+  os << indent << "HalfResolution: " << (this->HalfResolution ? "On" : "Off") << "\n";
   os << indent << "CompositeMode: "
      << (this->CompositeMode == AmbientDiffuseOnly ? "AmbientDiffuseOnly" : "MultiplyColor")
      << "\n";
@@ -652,7 +680,11 @@ bool vtkSSAORenderPass::UpdateGraphicsResources(vtkOpenGLRenderWindow* renWin, i
     this->GraphicsResourceCreationCount += 7 + 4;
   }
 
-  if (in.Width != w || in.Height != h)
+  // the AO targets: the viewport's size, or half of it (rounded up) with HalfResolution
+  const int scale = this->HalfResolution ? 2 : 1;
+  const int aw = (w + scale - 1) / scale;
+  const int ah = (h + scale - 1) / scale;
+  if (in.Width != w || in.Height != h || in.AOScale != scale)
   {
     vtkOpenGLState* ostate = renWin->GetState();
     ostate->PushFramebufferBindings();
@@ -685,7 +717,7 @@ bool vtkSSAORenderPass::UpdateGraphicsResources(vtkOpenGLRenderWindow* renWin, i
     {
       in.AOFBO->AddColorAttachment(0, in.AO);
     }
-    in.AOFBO->Resize(w, h);
+    in.AOFBO->Resize(aw, ah);
     in.AOFBO->ActivateDrawBuffers(1);
     complete = complete && vtkOpenGLFramebufferObject::GetFrameBufferStatus(GL_FRAMEBUFFER, desc);
     in.BlurFBO->Bind();
@@ -693,12 +725,20 @@ bool vtkSSAORenderPass::UpdateGraphicsResources(vtkOpenGLRenderWindow* renWin, i
     {
       in.BlurFBO->AddColorAttachment(0, in.BlurSums);
     }
-    in.BlurFBO->Resize(w, h);
+    in.BlurFBO->Resize(aw, ah);
     in.BlurFBO->ActivateDrawBuffers(1);
     complete = complete && vtkOpenGLFramebufferObject::GetFrameBufferStatus(GL_FRAMEBUFFER, desc);
     if (in.AOHistory)
     {
-      in.AOHistory->Resize(w, h); // not attached: the AO target swaps with it
+      in.AOHistory->Resize(aw, ah); // not attached: the AO target swaps with it
+    }
+    if (in.ColumnFBO)
+    {
+      in.ColumnFBO->Bind();
+      in.ColumnFBO->Resize(aw, ah);
+      in.ColumnFBO->ActivateDrawBuffers(1);
+      complete =
+        complete && vtkOpenGLFramebufferObject::GetFrameBufferStatus(GL_FRAMEBUFFER, desc);
     }
     ostate->PopFramebufferBindings();
     if (!complete)
@@ -710,15 +750,18 @@ bool vtkSSAORenderPass::UpdateGraphicsResources(vtkOpenGLRenderWindow* renWin, i
     }
     in.Width = w;
     in.Height = h;
+    in.AOScale = scale;
     in.AOValid = false;
   }
-  return this->UpdateOptionalTargets(renWin, w, h);
+  return this->UpdateOptionalTargets(renWin, aw, ah);
 }
 
 //------------------------------------------------------------------------------
-bool vtkSSAORenderPass::UpdateOptionalTargets(vtkOpenGLRenderWindow* renWin, int w, int h)
+bool vtkSSAORenderPass::UpdateOptionalTargets(vtkOpenGLRenderWindow* renWin, int aw, int ah)
 {
   vtkInternals& in = *this->Internals;
+  const int w = in.Width;
+  const int h = in.Height;
   // the specular light, for CompositeMode AmbientDiffuseOnly: G-buffer target 3
   const bool needSpecular = this->CompositeMode == AmbientDiffuseOnly;
   if (needSpecular != (in.Specular != nullptr))
@@ -753,7 +796,7 @@ bool vtkSSAORenderPass::UpdateOptionalTargets(vtkOpenGLRenderWindow* renWin, int
   // the previous frames' mean AO, for progressive refinement
   if (this->ProgressiveRefinement && !in.AOHistory)
   {
-    in.AOHistory = NewColorTexture(renWin, GL_R16F, GL_RED, 1, VTK_FLOAT, w, h);
+    in.AOHistory = NewColorTexture(renWin, GL_R16F, GL_RED, 1, VTK_FLOAT, aw, ah);
     if (!in.AOHistory)
     {
       vtkWarningMacro(<< "Could not allocate the refinement target; refining is off.");
@@ -767,6 +810,43 @@ bool vtkSSAORenderPass::UpdateOptionalTargets(vtkOpenGLRenderWindow* renWin, int
   {
     in.AOHistory->ReleaseGraphicsResources(renWin);
     in.AOHistory = nullptr;
+  }
+  // the denoised AO at half resolution, which the composite upsamples
+  if (this->HalfResolution && !in.ColumnFBO)
+  {
+    in.AODenoised = NewColorTexture(renWin, GL_R16F, GL_RED, 1, VTK_FLOAT, aw, ah);
+    if (in.AODenoised)
+    {
+      vtkOpenGLState* ostate = renWin->GetState();
+      ostate->PushFramebufferBindings();
+      in.ColumnFBO = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
+      in.ColumnFBO->SetContext(renWin);
+      in.ColumnFBO->Bind();
+      in.ColumnFBO->AddColorAttachment(0, in.AODenoised);
+      in.ColumnFBO->ActivateDrawBuffers(1);
+      const char* desc = nullptr;
+      const bool complete =
+        vtkOpenGLFramebufferObject::GetFrameBufferStatus(GL_FRAMEBUFFER, desc);
+      ostate->PopFramebufferBindings();
+      this->GraphicsResourceCreationCount += 2;
+      if (!complete)
+      {
+        vtkErrorMacro(<< "Incomplete half-resolution AO framebuffer ("
+                      << (desc ? desc : "unknown") << "); rendering without ambient occlusion.");
+        in.ReleaseColumn(renWin);
+        return false;
+      }
+    }
+    else
+    {
+      vtkErrorMacro(<< "Could not allocate the half-resolution AO target (" << aw << "x" << ah
+                    << "); rendering without ambient occlusion.");
+      return false;
+    }
+  }
+  else if (!this->HalfResolution && in.ColumnFBO)
+  {
+    in.ReleaseColumn(renWin);
   }
   return true;
 }
@@ -793,7 +873,7 @@ bool vtkSSAORenderPass::UpdateRefinement(const vtkRenderState* s, int w, int h)
     { static_cast<double>(w), static_cast<double>(h), this->EffectiveRadius, this->Bias,
       static_cast<double>(this->Method), static_cast<double>(this->KernelSize),
       static_cast<double>(this->HorizonSlices), static_cast<double>(this->HorizonSteps),
-      this->ThinOccluderCompensation });
+      this->ThinOccluderCompensation, static_cast<double>(in.AOScale) });
   std::vector<std::uintptr_t> props;
   for (int i = 0; i < s->GetPropArrayCount(); ++i)
   {
@@ -924,6 +1004,10 @@ void vtkSSAORenderPass::Render(const vtkRenderState* s)
     if (this->Blur)
     {
       this->RenderBlur(renWin, w, h);
+      if (this->Internals->AOScale > 1)
+      {
+        this->RenderDenoiseColumn(renWin, w, h);
+      }
     }
 
     ostate->vtkglViewport(x, y, w, h);
@@ -1124,6 +1208,7 @@ void vtkSSAORenderPass::RenderOcclusion(vtkOpenGLRenderWindow* renWin, int w, in
   // compile-time settings of the chosen estimator; the program is rebuilt when they change
   const bool horizon = this->Method == Horizon;
   const std::string settings = Define("SSAO_NOISE_SIZE", NoiseSize) +
+    Define("SSAO_SCALE", in.AOScale) +
     (horizon ? Define("SSAO_SLICES", this->HorizonSlices) + Define("SSAO_STEPS", this->HorizonSteps)
              : Define("SSAO_KERNEL_SIZE", this->KernelSize));
   const bool rebuild = in.OcclusionSettings != settings;
@@ -1150,8 +1235,8 @@ void vtkSSAORenderPass::RenderOcclusion(vtkOpenGLRenderWindow* renWin, int w, in
     in.AOFBO->AddColorAttachment(0, in.AO);
   }
   in.AOFBO->ActivateDrawBuffers(1);
-  ostate->vtkglViewport(0, 0, w, h);
-  ostate->vtkglScissor(0, 0, w, h);
+  ostate->vtkglViewport(0, 0, in.AOWidth(), in.AOHeight());
+  ostate->vtkglScissor(0, 0, in.AOWidth(), in.AOHeight());
 
   if (!ready)
   {
@@ -1225,8 +1310,8 @@ void vtkSSAORenderPass::RenderBlur(vtkOpenGLRenderWindow* renWin, int w, int h)
   vtkInternals& in = *this->Internals;
   vtkOpenGLState* ostate = renWin->GetState();
 
-  const std::string settings =
-    Define("SSAO_NOISE_SIZE", NoiseSize) + Define("SSAO_DENOISER", this->Denoiser);
+  const std::string settings = Define("SSAO_NOISE_SIZE", NoiseSize) +
+    Define("SSAO_DENOISER", this->Denoiser) + Define("SSAO_SCALE", in.AOScale);
   const bool ready = in.ReadyQuad(renWin, in.BlurQuad, in.BlurSettings != settings,
     vtkSSAOBlurFS, settings, this->ShaderBuildCount);
   in.BlurSettings = settings;
@@ -1239,8 +1324,8 @@ void vtkSSAORenderPass::RenderBlur(vtkOpenGLRenderWindow* renWin, int w, int h)
   ostate->PushFramebufferBindings();
   in.BlurFBO->Bind();
   in.BlurFBO->ActivateDrawBuffers(1);
-  ostate->vtkglViewport(0, 0, w, h);
-  ostate->vtkglScissor(0, 0, w, h);
+  ostate->vtkglViewport(0, 0, in.AOWidth(), in.AOHeight());
+  ostate->vtkglScissor(0, 0, in.AOWidth(), in.AOHeight());
 
   vtkShaderProgram* program = in.BlurQuad->Program;
   in.AO->Activate();
@@ -1254,6 +1339,49 @@ void vtkSSAORenderPass::RenderBlur(vtkOpenGLRenderWindow* renWin, int w, int h)
   in.AO->Deactivate();
 
   ostate->PopFramebufferBindings();
+}
+
+//------------------------------------------------------------------------------
+bool vtkSSAORenderPass::RenderDenoiseColumn(vtkOpenGLRenderWindow* renWin, int w, int h)
+{
+  vtkInternals& in = *this->Internals;
+  vtkOpenGLState* ostate = renWin->GetState();
+  if (!in.BlurQuad || !in.BlurQuad->Program->GetCompiled() || !in.ColumnFBO)
+  {
+    return false; // no row sums to combine (RenderBlur reported why)
+  }
+  const std::string settings = Define("SSAO_NOISE_SIZE", NoiseSize) +
+    Define("SSAO_DENOISER", this->Denoiser) + Define("SSAO_SCALE", in.AOScale);
+  const bool ready = in.ReadyQuad(renWin, in.ColumnQuad, in.ColumnSettings != settings,
+    vtkSSAODenoiseColumnFS, settings, this->ShaderBuildCount);
+  in.ColumnSettings = settings;
+  if (!ready)
+  {
+    vtkErrorMacro(<< "Could not build the denoiser's column shader; the occlusion is not "
+                     "blurred.");
+    return false;
+  }
+
+  ostate->PushFramebufferBindings();
+  in.ColumnFBO->Bind();
+  in.ColumnFBO->ActivateDrawBuffers(1);
+  ostate->vtkglViewport(0, 0, in.AOWidth(), in.AOHeight());
+  ostate->vtkglScissor(0, 0, in.AOWidth(), in.AOHeight());
+  vtkShaderProgram* program = in.ColumnQuad->Program;
+  in.AO->Activate();
+  in.BlurSums->Activate();
+  in.ViewZ->Activate();
+  in.Normal->Activate();
+  program->SetUniformi("aoTex", in.AO->GetTextureUnit());
+  program->SetUniformi("blurTex", in.BlurSums->GetTextureUnit());
+  this->SetDenoiseUniforms(program, w, h);
+  in.ColumnQuad->Render();
+  in.Normal->Deactivate();
+  in.ViewZ->Deactivate();
+  in.BlurSums->Deactivate();
+  in.AO->Deactivate();
+  ostate->PopFramebufferBindings();
+  return true;
 }
 
 //------------------------------------------------------------------------------
@@ -1278,7 +1406,7 @@ void vtkSSAORenderPass::RenderComposite(vtkOpenGLRenderWindow* renWin, vtkRender
   const bool specular = this->CompositeMode == AmbientDiffuseOnly && in.Specular;
   const std::string settings = Define("SSAO_OUTPUT_MODE", this->OutputMode) +
     Define("SSAO_COMPOSITE_MODE", specular ? 1 : 0) + Define("SSAO_NOISE_SIZE", NoiseSize) +
-    Define("SSAO_DENOISER", this->Denoiser);
+    Define("SSAO_DENOISER", this->Denoiser) + Define("SSAO_SCALE", in.AOScale);
   const bool ready = in.ReadyQuad(renWin, in.CompositeQuad, in.CompositeSettings != settings,
     vtkSSAOCompositeFS, settings, this->ShaderBuildCount);
   in.CompositeSettings = settings;
@@ -1308,10 +1436,14 @@ void vtkSSAORenderPass::RenderComposite(vtkOpenGLRenderWindow* renWin, vtkRender
   ostate->vtkglDepthMask(GL_TRUE);
 
   vtkShaderProgram* program = in.CompositeQuad->Program;
-  // the blur's second half runs here, unless the first half could not run
+  // the blur's second half runs here, unless the first half could not run; at half
+  // resolution it ran in its own pass, and the composite upsamples its result
   const bool blur = this->Blur && in.BlurQuad && in.BlurQuad->Program->GetCompiled();
+  const bool denoised = blur && in.AOScale > 1 && in.ColumnQuad &&
+    in.ColumnQuad->Program->GetCompiled();
+  vtkTextureObject* ao = denoised ? in.AODenoised.GetPointer() : in.AO.GetPointer();
   in.Color->Activate();
-  in.AO->Activate();
+  ao->Activate();
   in.BlurSums->Activate();
   in.Depth->Activate();
   in.ViewZ->Activate();
@@ -1322,7 +1454,7 @@ void vtkSSAORenderPass::RenderComposite(vtkOpenGLRenderWindow* renWin, vtkRender
     program->SetUniformi("specularTex", in.Specular->GetTextureUnit());
   }
   program->SetUniformi("colorTex", in.Color->GetTextureUnit());
-  program->SetUniformi("aoTex", in.AO->GetTextureUnit());
+  program->SetUniformi("aoTex", ao->GetTextureUnit());
   program->SetUniformi("blurTex", in.BlurSums->GetTextureUnit());
   program->SetUniformi("depthTex", in.Depth->GetTextureUnit());
   program->SetUniformi("blur", blur ? 1 : 0);
@@ -1341,7 +1473,7 @@ void vtkSSAORenderPass::RenderComposite(vtkOpenGLRenderWindow* renWin, vtkRender
   in.ViewZ->Deactivate();
   in.Depth->Deactivate();
   in.BlurSums->Deactivate();
-  in.AO->Deactivate();
+  ao->Deactivate();
   in.Color->Deactivate();
 }
 

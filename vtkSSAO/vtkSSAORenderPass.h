@@ -43,7 +43,9 @@
  * AO R8 (1) + depth 32F (4) = 37 bytes per pixel, so this pass needs 70 % of its memory.
  * Two targets exist only when a setting needs them: the previous frames' mean AO (R16F,
  * 2 bytes) with ProgressiveRefinement, the specular light (RGBA8, 4 bytes) with
- * CompositeMode AmbientDiffuseOnly.
+ * CompositeMode AmbientDiffuseOnly. With HalfResolution the AO targets (raw, denoiser sums,
+ * history) have a quarter of the pixels, and a denoised half-resolution AO (R16F) is added:
+ * 16 + (2 + 8 + 2) / 4 = 19 bytes per pixel.
  *
  * Denoising: the noise of the per-pixel rotations is filtered over one 4x4 tile by a
  * separable cross-bilateral filter guided by the G-buffer (default): a neighbour counts by
@@ -292,6 +294,22 @@ public:
 
   ///@{
   /**
+   * Compute the occlusion at half the viewport's resolution along each axis: one shading
+   * point per 2x2 pixels (the lower-left one), denoised on that grid and brought back to
+   * every pixel by joint-bilateral upsampling, guided by the full-resolution depth and normals
+   * so that AO does not cross silhouettes or creases. About a quarter of the cost of the
+   * occlusion and denoiser passes, at the price of detail finer than two pixels (a pixel that
+   * no shading point of its neighbourhood lies on, e.g. a one-pixel line, gets the nearest
+   * plausible value, or none). Changes the AO targets' size and rebuilds the AO shaders once.
+   * Default off.
+   */
+  vtkSetMacro(HalfResolution, bool);
+  vtkGetMacro(HalfResolution, bool);
+  vtkBooleanMacro(HalfResolution, bool);
+  ///@}
+
+  ///@{
+  /**
    * Which light the occlusion attenuates, see CompositeModes. A compile-time switch of the
    * composite shader and of the G-buffer's layout (the delegate's mappers rebuild their
    * shaders once when it changes). Default MultiplyColor.
@@ -423,6 +441,7 @@ protected:
   double Intensity = 1.0;
   bool Blur = true;
   int Denoiser = BilateralDenoiser;
+  bool HalfResolution = false;
   int CompositeMode = MultiplyColor;
   double AOColor[3] = { 0.0, 0.0, 0.0 };
   double ThinOccluderCompensation = 0.0;
@@ -442,13 +461,14 @@ private:
 
   double ComputeRadius(vtkRenderer* ren);
   bool UpdateGraphicsResources(vtkOpenGLRenderWindow* renWin, int width, int height);
-  bool UpdateOptionalTargets(vtkOpenGLRenderWindow* renWin, int width, int height);
+  bool UpdateOptionalTargets(vtkOpenGLRenderWindow* renWin, int aoWidth, int aoHeight);
   bool UpdateRefinement(const vtkRenderState* s, int width, int height);
   void RenderGBuffer(const vtkRenderState* s, int width, int height);
   bool NeedsViewZResolve(const vtkRenderState* s);
   void RenderViewZResolve(vtkOpenGLRenderWindow* renWin, vtkRenderer* ren, int width, int height);
   void RenderOcclusion(vtkOpenGLRenderWindow* renWin, int width, int height);
   void RenderBlur(vtkOpenGLRenderWindow* renWin, int width, int height);
+  bool RenderDenoiseColumn(vtkOpenGLRenderWindow* renWin, int width, int height);
   void SetDenoiseUniforms(vtkShaderProgram* program, int width, int height);
   void RenderComposite(vtkOpenGLRenderWindow* renWin, vtkRenderer* ren);
   void RenderAfterComposite(const vtkRenderState* s);

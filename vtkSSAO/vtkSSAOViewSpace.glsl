@@ -10,6 +10,24 @@ uniform sampler2D normalTex;
 uniform mat4 projMatrix;     // view -> clip, OpenGL convention (column-major)
 uniform ivec2 size;          // G-buffer size in pixels
 
+// Resolution of the AO targets: SSAO_SCALE G-buffer pixels per AO pixel along each axis, 1
+// (full resolution, the default) or 2 (HalfResolution). AO pixel a is the occlusion of its
+// block's lower-left G-buffer pixel SSAO_SCALE a, whose position and normal also guide the
+// denoiser and the upsampling in the composite.
+#ifndef SSAO_SCALE
+#define SSAO_SCALE 1
+#endif
+
+ivec2 ssaoAOSize()
+{
+  return (size + (SSAO_SCALE - 1)) / SSAO_SCALE;
+}
+
+ivec2 ssaoGBufferPixel(ivec2 a)
+{
+  return min(a * SSAO_SCALE, size - ivec2(1));
+}
+
 // Scene view z at integer pixel p.
 float ssaoSceneZ(ivec2 p)
 {

@@ -60,6 +60,7 @@ struct Config
   bool Blur;
   int Steps = 0;      // horizon method: steps per side of a slice
   bool Box = false;   // vtkSSAORenderPass: box filter instead of the bilateral denoiser
+  bool Half = false;  // vtkSSAORenderPass: HalfResolution
   std::string Label() const
   {
     return this->Steps ? std::to_string(this->Kernel) + "x" + std::to_string(this->Steps)
@@ -210,14 +211,26 @@ int main(int argc, char* argv[])
     c.Box = true;
     configs.push_back(c);
   }
-  // horizon method (GTAO) presets: slices x steps
-  for (const auto& preset : { std::make_pair(2, 3), std::make_pair(3, 4), std::make_pair(4, 8) })
+  // horizon method (GTAO) presets, slices x steps, at full and at half resolution (one
+  // shading point per 2x2 pixels, joint-bilateral upsampling), and the hemisphere kernel at
+  // half resolution
+  using Preset = std::pair<int, int>;
+  for (bool half : { false, true })
   {
-    Config c{ "vtkSSAORenderPass horizon " + std::to_string(preset.first) + "x" +
-        std::to_string(preset.second) + ", blur",
-      "vtkSSAORenderPass horizon", preset.first, true };
-    c.Steps = preset.second;
-    configs.push_back(c);
+    for (const Preset& preset : half ? std::vector<Preset>{ { 32, 0 }, { 3, 4 }, { 4, 8 }, { 6, 8 } }
+                                     : std::vector<Preset>{ { 2, 3 }, { 3, 4 }, { 4, 8 } })
+    {
+      const bool horizon = preset.second > 0;
+      Config c{ horizon ? "vtkSSAORenderPass horizon " + std::to_string(preset.first) + "x" +
+            std::to_string(preset.second) + ", blur"
+                        : "vtkSSAORenderPass kernel " + std::to_string(preset.first) + ", blur",
+        std::string("vtkSSAORenderPass") + (horizon ? " horizon" : "") + (half ? " half" : ""),
+        preset.first, true };
+      c.Name += half ? ", half resolution" : "";
+      c.Steps = preset.second;
+      c.Half = half;
+      configs.push_back(c);
+    }
   }
 
   std::ofstream csv(out + "/accuracy.csv");
@@ -284,6 +297,7 @@ int main(int argc, char* argv[])
         {
           pass->SetDenoiserToBox();
         }
+        pass->SetHalfResolution(config.Half);
         pass->SetOutputModeToAmbientOcclusion();
         run.Pass = pass;
       }
@@ -380,6 +394,8 @@ int main(int argc, char* argv[])
        << "| configuration | median ms/frame | RMSE | mean signed bias | P95 abs error | "
           "silhouette-band RMSE |\n"
        << "|---|---:|---:|---:|---:|---:|\n";
+    std::vector<double> rmses(configs.size(), 0.0);
+    std::vector<double> medians(configs.size(), 0.0);
     for (size_t c = 0; c < configs.size(); ++c)
     {
       const Run& run = runs[c];
@@ -416,6 +432,8 @@ int main(int argc, char* argv[])
         }
       }
       const double bandRmse = bandCount ? std::sqrt(bandSum2 / bandCount) : 0.0;
+      rmses[c] = rmse;
+      medians[c] = ms;
       char row[512];
       std::snprintf(row, sizeof(row), "| %s | %.2f | %.4f | %+.4f | %.4f | %.4f |\n",
         configs[c].Name.c_str(), ms, rmse, bias, p95, bandRmse);
@@ -427,6 +445,53 @@ int main(int argc, char* argv[])
         configs[c].Name.c_str(), ms, rmse, bias, p95, bandRmse);
     }
     std::fflush(stdout);
+
+    // The speed-against-error criteria of this scene, from the table above: (1) a
+    // configuration of ours more accurate than vtkSSAOPass's most accurate one, in no more
+    // time than vtkSSAOPass at its default (kernel 32, no blur); (2) at that time, our lowest
+    // error against vtkSSAOPass's default error.
+    {
+      double bestVtk = 1e30;
+      std::string bestVtkName;
+      for (size_t c = 0; c < configs.size(); ++c)
+      {
+        if (configs[c].Family == "vtkSSAOPass" && rmses[c] < bestVtk)
+        {
+          bestVtk = rmses[c];
+          bestVtkName = configs[c].Name;
+        }
+      }
+      const double budget = medians[3]; // vtkSSAOPass kernel 32, blur off
+      std::string winners;
+      double bestOurs = 1e30;
+      std::string bestOursName = "none";
+      for (size_t c = 0; c < configs.size(); ++c)
+      {
+        if (configs[c].Family.rfind("vtkSSAORenderPass", 0) != 0 || medians[c] > budget)
+        {
+          continue;
+        }
+        if (rmses[c] < bestVtk)
+        {
+          winners += (winners.empty() ? "" : "; ") + configs[c].Name;
+        }
+        if (rmses[c] < bestOurs)
+        {
+          bestOurs = rmses[c];
+          bestOursName = configs[c].Name;
+        }
+      }
+      char line[1024];
+      std::snprintf(line, sizeof(line),
+        "Criteria: vtkSSAOPass's lowest RMSE %.4f (%s); its default time %.2f ms. Ours within "
+        "that time and below that RMSE: %s. Our lowest RMSE within that time: %.4f (%s), "
+        "%.2f of vtkSSAOPass's default RMSE %.4f.\n",
+        bestVtk, bestVtkName.c_str(), budget, winners.empty() ? "none" : winners.c_str(),
+        bestOurs < 1e30 ? bestOurs : 0.0, bestOursName.c_str(),
+        bestOurs < 1e30 ? bestOurs / rmses[3] : 0.0, rmses[3]);
+      md << "\n" << line;
+      std::printf("  %s", line);
+    }
 
     // Read-out check. The AO factor of a pass is read as the colour of white actors with
     // ambient 1, diffuse 0, specular 0: plain VTK must then read exactly 1 on every covered
