@@ -6,6 +6,7 @@ vtk_add_test_cxx(vtkSSAOCxxTests tests
   TestSSAORenderPassAOOnly.cxx
   TestSSAORenderPassComposite.cxx
   TestSSAORenderPassDenoise.cxx
+  TestSSAORenderPassHalfResolution.cxx
   TestSSAORenderPassHorizon.cxx
   TestSSAORenderPassIsosurface.cxx
   TestSSAORenderPassMappers.cxx

@@ -59,6 +59,7 @@ int TestSSAORenderPassParameters(int, char*[])
   Check(ssao->GetCompositeMode() == vtkSSAORenderPass::MultiplyColor,
     "CompositeMode defaults to MultiplyColor");
   Check(ssao->GetThinOccluderCompensation() == 0.0, "ThinOccluderCompensation defaults to 0");
+  Check(!ssao->GetHalfResolution(), "HalfResolution defaults to off");
   Check(!ssao->GetProgressiveRefinement() && ssao->GetRefinementFrames() == 16,
     "ProgressiveRefinement defaults to off, RefinementFrames to 16");
   Check(vtkRenderStepsPass::SafeDownCast(ssao->GetDelegatePass()) != nullptr,
@@ -168,6 +169,10 @@ int TestSSAORenderPassParameters(int, char*[])
     { "blur off", [&] { ssao->BlurOff(); }, 0 },
     { "kernel size", [&] { ssao->SetKernelSize(32); }, 1 },
     { "output mode", [&] { ssao->SetOutputModeToAmbientOcclusion(); }, 1 },
+    // (the AO targets change size; occlusion and composite rebuild, the blur is off)
+    { "half resolution", [&] { ssao->HalfResolutionOn(); }, 2 },
+    { "blur on at half resolution (denoiser's row and column passes)", [&] { ssao->BlurOn(); },
+      2 },
   };
   for (const Change& change : changes)
   {

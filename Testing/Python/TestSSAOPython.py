@@ -79,6 +79,20 @@ def check_simple_refinement():
     simple.capture()
     if ssao.GetProgressiveRefinement() or ssao.GetRefinementFrame() != 1:
         failures.append("simple: refine=0 does not turn refinement off")
+    full = simple.capture((120, 90))
+    simple.ambient_occlusion(half_resolution=True)
+    half = simple.capture((120, 90))
+    if not ssao.GetHalfResolution() or full is None or half is None:
+        failures.append("simple: half_resolution=True does not turn half resolution on")
+    else:
+        a = vtk_to_numpy(full.GetPointData().GetScalars()).astype(float)
+        b = vtk_to_numpy(half.GetPointData().GetScalars()).astype(float)
+        diff = abs(a - b).mean()
+        print(f"simple: mean difference full / half resolution {diff:.3f} levels")
+        # the same AO up to the resolution's detail: close, yet computed differently
+        if not 0.0 < diff < 8.0:
+            failures.append(f"simple: half resolution differs by {diff:.3f} levels on average")
+    simple.ambient_occlusion(half_resolution=False)
     for bad in ({"denoiser": "median"}, {"refine": -1}, {"refine": 2.5}):
         try:
             simple.ambient_occlusion(**bad)
