@@ -53,6 +53,9 @@ if (BUILD_TESTING)
       VTK::opengl)
   vtk_module_autoinit(TARGETS TestSSAORenderPassHardCases MODULES VTK::RenderingOpenGL2)
   add_test(NAME vtkSSAOReference-TestSSAORenderPassHardCases COMMAND TestSSAORenderPassHardCases)
+  # the same cases with HalfResolution: the same bounds hold
+  add_test(NAME vtkSSAOReference-TestSSAORenderPassHardCases-half
+    COMMAND TestSSAORenderPassHardCases --half-resolution)
 endif ()
 
 if (VTKSSAO_BUILD_EXAMPLES)

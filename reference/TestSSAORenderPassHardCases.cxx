@@ -50,6 +50,9 @@ constexpr int Width = 160;
 constexpr int Height = 120;
 // with --images DIR, each case writes DIR/<case>.png: ours | reference | 2 |error|
 std::string ImageDir;
+// with --half-resolution / --horizon, every case runs with HalfResolution / the horizon method
+bool HalfResolution = false;
+bool HorizonMethod = false;
 
 // One window for all cases (one X connection, one context), each case's renderer in turn.
 vtkRenderWindow* Window()
@@ -69,6 +72,11 @@ vtkRenderWindow* Window()
 SSAOTest::FloatImage RenderAlone(vtkRenderer* ren, vtkSSAORenderPass* pass)
 {
   vtkRenderWindow* window = Window();
+  pass->SetHalfResolution(HalfResolution);
+  if (HorizonMethod)
+  {
+    pass->SetMethodToHorizon();
+  }
   window->GetRenderers()->RemoveAllItems();
   window->AddRenderer(ren);
   SSAOTest::FloatImage image = SSAOTest::RenderFloat(window, ren, pass);
@@ -355,13 +363,28 @@ void AddPins(vtkRenderer* ren)
 
 int main(int argc, char* argv[])
 {
-  for (int i = 1; i + 1 < argc; ++i)
+  for (int i = 1; i < argc; ++i)
   {
-    if (std::string(argv[i]) == "--images")
+    if (std::string(argv[i]) == "--images" && i + 1 < argc)
     {
-      ImageDir = argv[i + 1];
+      ImageDir = argv[++i];
+    }
+    else if (std::string(argv[i]) == "--half-resolution")
+    {
+      HalfResolution = true;
+    }
+    else if (std::string(argv[i]) == "--horizon")
+    {
+      HorizonMethod = true;
+    }
+    else
+    {
+      std::fprintf(stderr, "usage: %s [--images DIR] [--half-resolution] [--horizon]\n", argv[0]);
+      return EXIT_FAILURE;
     }
   }
+  std::printf("settings: %s, %s resolution\n", HorizonMethod ? "horizon method" : "hemisphere kernel",
+    HalfResolution ? "half" : "full");
 
   // 1. Invariance. AO is invariant under similarity transforms and does not depend on the
   // clipping range, so in every variant the error may exceed the same scene's error at unit

@@ -19,7 +19,7 @@ MUTATIONS=(
   "intensity doubled|$S/vtkSSAOCompositeFS.glsl|s/f = intensity != 1.0 ? pow(f, intensity) : f;/f = pow(f, 2.0 * intensity);/"
   "composite does not multiply|$S/vtkSSAOCompositeFS.glsl|s/vec4(color.rgb \* attenuation, color.a)/vec4(color.rgb, color.a)/"
   "normals always from depth|$S/vtkSSAOViewSpace.glsl|s/if (ssaoHasNormal(enc))/if (false)/"
-  "no per-pixel rotation|$S/vtkSSAOOcclusionFS.glsl|s/pix \& (SSAO_NOISE_SIZE - 1)/ivec2(0)/"
+  "no per-pixel rotation|$S/vtkSSAOOcclusionFS.glsl|s/aoPix \& (SSAO_NOISE_SIZE - 1)/ivec2(0)/"
   "half the samples|$S/vtkSSAOOcclusionFS.glsl|s/for (int i = 0; i < SSAO_KERNEL_SIZE; ++i)/for (int i = 0; i < SSAO_KERNEL_SIZE; i += 2)/"
   "samples off screen count|$S/vtkSSAOOcclusionFS.glsl|s/bool valid = clip.w > 0.0 \&\& all/bool valid = clip.w > 0.0 || all/"
   "box filter leaves background in|$S/vtkSSAODenoise.glsl|s/return ao >= 0.0 ? 1.0 : 0.0;/return 1.0;/"
@@ -33,6 +33,12 @@ MUTATIONS=(
   "horizon: no radius cut-off|$S/vtkSSAOHorizonFS.glsl|s/float weight = clamp((hi - d2) \\* invRange, 0.0, 1.0);/float weight = 1.0;/"
   "horizon: one side only|$S/vtkSSAOHorizonFS.glsl|s/float cos0 = ssaoHorizonSide(/float cos0 = sinGamma + 0.0 * ssaoHorizonSide(/"
   "horizon: thickness heuristic inverted|$S/vtkSSAOHorizonFS.glsl|s/mix(horizon, s, valid ? thinOccluderCompensation : 0.0)/mix(horizon, s, valid ? 1.0 - thinOccluderCompensation : 0.0)/"
+  "half resolution: upsampling ignores depth|$S/vtkSSAOCompositeFS.glsl|s/float w = max(0.0, 1.0 - distance \* denoiseInvTolerance) \* normalWeight;/float w = normalWeight;/"
+  "half resolution: upsampling ignores normals|$S/vtkSSAOCompositeFS.glsl|s/hasNormal \&\& ssaoHasNormal(eq)/false/"
+  "half resolution: upsampling footprint shifted|$S/vtkSSAOCompositeFS.glsl|s/ivec2 base = pix \/ SSAO_SCALE;/ivec2 base = (pix + 1) \/ SSAO_SCALE;/"
+  "half resolution: shading point off its block|$S/vtkSSAOViewSpace.glsl|s/return min(a \* SSAO_SCALE, size - ivec2(1));/return min(a * SSAO_SCALE + (SSAO_SCALE - 1), size - ivec2(1));/"
+  "half resolution: column pass does not denoise|$S/vtkSSAODenoiseColumnFS.glsl|s/ao >= 0.0 ? ssaoDenoiseColumn(a, ao) : ao/ao/"
+  "half resolution: no fallback to the closest point|$S/vtkSSAOCompositeFS.glsl|s/acc.y > 0.0 ? acc.x \/ acc.y : nearest/acc.y > 0.0 ? acc.x \/ acc.y : 1.0/"
 )
 
 restore() { git checkout -- "$S"/*.glsl; }

@@ -8,8 +8,9 @@
 // texture allocation), the configurations are timed round-robin, one frame each in turn, for
 // `frames` rounds: a slow drift or a burst of load on this shared machine then hits all of
 // them alike. Each frame ends with glFinish (WaitForCompletion). The table shows the median
-// per configuration and its ratio to vtkSSAOPass with its defaults. Prints a table and writes
-// it as Markdown.
+// per configuration and its ratio to vtkSSAOPass with its defaults. A second table times
+// three passes at 0.5 to 4 times the radius (the screen-space footprint of the samples grows
+// with it; the sample counts do not). Prints the tables and writes them as Markdown.
 #include "SSAOScenes.h"
 #include "vtkSSAORenderPass.h"
 
@@ -37,6 +38,8 @@ struct Config
   vtkSmartPointer<vtkRenderPass> Pass; // null: plain VTK
   vtkSmartPointer<vtkRenderWindow> Window;
   std::vector<double> Times;
+  std::string Sweep;  // radius sweep: the pass's row in the sweep table (empty: main table)
+  double Scale = 1.0; // radius sweep: radius as a multiple of the scene's automatic one
 };
 
 double Median(std::vector<double> v)
@@ -102,12 +105,12 @@ int main(int argc, char* argv[])
   makeWindow(probe)->Render();
   const double radius = probe->GetEffectiveRadius();
 
-  auto vtkPass = [radius](int kernel, bool blur) {
+  auto vtkPass = [radius](int kernel, bool blur, double scale = 1.0) {
     auto pass = vtkSmartPointer<vtkSSAOPass>::New();
     vtkNew<vtkRenderStepsPass> steps;
     pass->SetDelegatePass(steps);
-    pass->SetRadius(radius);
-    pass->SetBias(0.01 * radius / 0.5); // VTK's default bias relative to its default radius
+    pass->SetRadius(scale * radius);
+    pass->SetBias(0.01 * scale * radius / 0.5); // VTK's default bias relative to its radius
     pass->SetKernelSize(kernel);
     pass->SetBlur(blur);
     return vtkSmartPointer<vtkRenderPass>(pass);
@@ -129,12 +132,24 @@ int main(int argc, char* argv[])
     pass->ProgressiveRefinementOn();
     return vtkSmartPointer<vtkRenderPass>(pass);
   };
-  auto horizonPass = [](int slices, int steps) {
+  auto horizonPass = [](int slices, int steps, bool half = false) {
     auto pass = vtkSmartPointer<vtkSSAORenderPass>::New();
     pass->SetMethodToHorizon();
     pass->SetHorizonSlices(slices);
     pass->SetHorizonSteps(steps);
+    pass->SetHalfResolution(half);
     return vtkSmartPointer<vtkRenderPass>(pass);
+  };
+  auto halfPass = [](int kernel) {
+    auto pass = vtkSmartPointer<vtkSSAORenderPass>::New();
+    pass->SetKernelSize(kernel);
+    pass->HalfResolutionOn();
+    return vtkSmartPointer<vtkRenderPass>(pass);
+  };
+  // our passes at a multiple of the automatic radius
+  auto scaled = [radius](vtkSmartPointer<vtkRenderPass> pass, double scale) {
+    vtkSSAORenderPass::SafeDownCast(pass)->SetRadius(scale * radius);
+    return pass;
   };
   std::vector<Config> configs = {
     { "plain VTK (no AO)", nullptr, nullptr, {} },
@@ -151,7 +166,28 @@ int main(int argc, char* argv[])
     { "vtkSSAORenderPass horizon 2x3, blur on", horizonPass(2, 3), nullptr, {} },
     { "vtkSSAORenderPass horizon 3x4 (its default), blur on", horizonPass(3, 4), nullptr, {} },
     { "vtkSSAORenderPass horizon 4x8, blur on", horizonPass(4, 8), nullptr, {} },
+    { "vtkSSAORenderPass defaults, half resolution", halfPass(16), nullptr, {} },
+    { "vtkSSAORenderPass kernel 32, half resolution", halfPass(32), nullptr, {} },
+    { "vtkSSAORenderPass horizon 4x8, half resolution", horizonPass(4, 8, true), nullptr, {} },
+    { "vtkSSAORenderPass horizon 4x16, half resolution", horizonPass(4, 16, true), nullptr, {} },
+    { "vtkSSAORenderPass horizon 4x32, half resolution", horizonPass(4, 32, true), nullptr, {} },
   };
+  const std::vector<double> sweepScales = { 0.5, 1.0, 2.0, 4.0 };
+  for (double scale : sweepScales)
+  {
+    const std::pair<const char*, vtkSmartPointer<vtkRenderPass>> passes[] = {
+      { "vtkSSAOPass defaults (kernel 32)", vtkPass(32, false, scale) },
+      { "vtkSSAORenderPass defaults (kernel 16)", scaled(ourPass(16, true), scale) },
+      { "vtkSSAORenderPass horizon 4x8", scaled(horizonPass(4, 8), scale) },
+      { "vtkSSAORenderPass horizon 4x8, half resolution", scaled(horizonPass(4, 8, true), scale) },
+    };
+    for (const auto& pass : passes)
+    {
+      char name[128];
+      std::snprintf(name, sizeof(name), "%s, radius x%g", pass.first, scale);
+      configs.push_back({ name, pass.second, nullptr, {}, pass.first, scale });
+    }
+  }
 
   std::printf("vtkSSAO benchmark: default scene, %dx%d, radius %g, %d warm-up frames, then %d "
               "round-robin rounds\n",
@@ -192,6 +228,10 @@ int main(int argc, char* argv[])
                       "|---|---:|---:|\n";
   for (const Config& config : configs)
   {
+    if (!config.Sweep.empty())
+    {
+      continue;
+    }
     char row[256];
     const double m = Median(config.Times);
     std::snprintf(row, sizeof(row), "| %s | %.2f | %.2f |\n", config.Name.c_str(), m,
@@ -200,6 +240,48 @@ int main(int argc, char* argv[])
   }
   std::printf("\n%s", table.c_str());
 
+  // radius sweep: ms/frame, and its ratio to the same pass at the scene's radius
+  std::string sweep = "| pass |";
+  std::string rule = "|---|";
+  for (double scale : sweepScales)
+  {
+    char head[64];
+    std::snprintf(head, sizeof(head), " R x%g |", scale);
+    sweep += head;
+    rule += "---:|";
+  }
+  sweep += "\n" + rule + "\n";
+  std::vector<std::string> sweepRows;
+  for (const Config& config : configs)
+  {
+    if (!config.Sweep.empty() &&
+      std::find(sweepRows.begin(), sweepRows.end(), config.Sweep) == sweepRows.end())
+    {
+      sweepRows.push_back(config.Sweep);
+    }
+  }
+  for (const std::string& name : sweepRows)
+  {
+    double atOne = 0.0;
+    for (const Config& config : configs)
+    {
+      atOne = config.Sweep == name && config.Scale == 1.0 ? Median(config.Times) : atOne;
+    }
+    sweep += "| " + name + " |";
+    for (const Config& config : configs)
+    {
+      if (config.Sweep == name)
+      {
+        char cell[64];
+        const double m = Median(config.Times);
+        std::snprintf(cell, sizeof(cell), " %.1f (%.2f) |", m, atOne > 0 ? m / atOne : 0.0);
+        sweep += cell;
+      }
+    }
+    sweep += "\n";
+  }
+  std::printf("\nradius sweep, ms/frame (ratio to the scene's radius):\n%s", sweep.c_str());
+
   std::ofstream out(report);
   out << "# vtkSSAO speed benchmark\n\n"
       << "Default scene (gyroid isosurface on a ground plane), " << width << "x" << height
@@ -207,8 +289,14 @@ int main(int argc, char* argv[])
       << " frames per configuration, timed round-robin after " << warmup
       << " warm-up frames, each frame ended with glFinish; Mesa llvmpipe on 2 cores.\n\n"
       << table
+      << "\nRadius sweep: median ms/frame at a multiple of the radius above, and in parentheses "
+         "its ratio to the same pass at that radius. Every pass takes a fixed number of samples "
+         "per pixel; a larger radius spreads them over more pixels (less cache reuse). The "
+         "horizon method also caps R's projection at the viewport's size.\n\n"
+      << sweep
       << "\nG-buffer memory at this size: vtkSSAORenderPass 26 bytes/pixel ("
-      << 26.0 * width * height / 1048576.0 << " MiB), vtkSSAOPass 37 bytes/pixel ("
+      << 26.0 * width * height / 1048576.0 << " MiB; 19 bytes/pixel at half resolution, "
+      << 19.0 * width * height / 1048576.0 << " MiB), vtkSSAOPass 37 bytes/pixel ("
       << 37.0 * width * height / 1048576.0 << " MiB).\n\n"
       << "Regenerate: `cd build && xvfb-run -a -s \"-screen 0 1280x1024x24\" "
          "bin/SSAOBenchmark --report ../docs/benchmark.md` (after `bash scripts/run-tests.sh`).\n";
