@@ -5,7 +5,8 @@
 //    left by the 4x4 blur (one grey level is 0.004; the raw 16-sample estimate moves in
 //    steps of 1/16 before the blur averages 16 rotations);
 //  - beyond the radius (d >= 1.25 R) no sample can reach the wall: AO >= 0.98.
-// Both for a perspective and a parallel camera; all pixels finite and within [0, 1].
+// Both for a perspective and a parallel camera, at full and at half resolution; all pixels
+// finite and within [0, 1].
 #include "SSAOScenes.h"
 #include "vtkSSAORenderPass.h"
 #include "vtkSSAOTestUtilities.h"
@@ -24,6 +25,13 @@
 namespace
 {
 constexpr double HorizonTolerance = 0.05;
+// Raised at half resolution, where the AO is resolved on a 2-pixel lattice and denoised over
+// 8x8 pixels instead of 4x4: next to the wall the filter's footprint is one-sided (the wall's
+// pixels get no weight), so it averages floor points farther out, and the closed form rises
+// there with slope 2 sqrt(1 - a^2) / pi = 0.64 per R. Two more pixels of one-sided footprint
+// (0.03 R in this view) add 0.64 x 0.03 = 0.02, plus the lattice's pixel: 0.075. (Measured:
+// 0.065 at d = 0.05 R, 0.04 from d = 0.1 R on.)
+constexpr double HalfResolutionHorizonTolerance = 0.075;
 
 bool CheckCorner(vtkRenderWindow* window, vtkRenderer* renderer, vtkSSAORenderPass* ssao,
   bool parallel)
@@ -95,9 +103,10 @@ bool CheckCorner(vtkRenderWindow* window, vtkRenderer* renderer, vtkSSAORenderPa
         a < 1.0 ? 1.0 - (std::acos(a) - a * std::sqrt(1.0 - a * a)) / M_PI : 1.0;
       worst = std::max(worst, std::fabs(values[k] - expected));
     }
-    std::printf("largest deviation from the closed form: %.4f (allowed %.3f)\n", worst,
-      HorizonTolerance);
-    ok = ok && worst <= HorizonTolerance;
+    const double tolerance =
+      ssao->GetHalfResolution() ? HalfResolutionHorizonTolerance : HorizonTolerance;
+    std::printf("largest deviation from the closed form: %.4f (allowed %.3f)\n", worst, tolerance);
+    ok = ok && worst <= tolerance;
   }
   const double nearWall = values[1];                 // d = 0.1
   const double open = values[values.size() * 4 / 5]; // d = 2.0
@@ -133,6 +142,19 @@ int TestSSAORenderPassCorner(int, char*[])
   ssao->SetHorizonSteps(32);
   const bool horizonPerspective = CheckCorner(window, renderer, ssao, false);
   const bool horizonParallel = CheckCorner(window, renderer, ssao, true);
-  return perspective && parallel && horizonPerspective && horizonParallel ? EXIT_SUCCESS
-                                                                           : EXIT_FAILURE;
+  // the same profiles at half resolution (the 3x3 means straddle lattice and interpolated
+  // pixels)
+  std::printf("half resolution, horizon method:\n");
+  ssao->HalfResolutionOn();
+  const bool halfHorizonPerspective = CheckCorner(window, renderer, ssao, false);
+  const bool halfHorizonParallel = CheckCorner(window, renderer, ssao, true);
+  std::printf("half resolution, hemisphere method:\n");
+  ssao->SetMethodToHemisphere();
+  const bool halfHemispherePerspective = CheckCorner(window, renderer, ssao, false);
+  const bool halfHemisphereParallel = CheckCorner(window, renderer, ssao, true);
+  return perspective && parallel && horizonPerspective && horizonParallel &&
+      halfHorizonPerspective && halfHorizonParallel && halfHemispherePerspective &&
+      halfHemisphereParallel
+    ? EXIT_SUCCESS
+    : EXIT_FAILURE;
 }

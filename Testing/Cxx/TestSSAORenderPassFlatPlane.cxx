@@ -1,7 +1,7 @@
 // Numeric test: the AO factor of an unoccluded flat plane is 1. Read back exactly in AO-only
 // mode, for a plane seen 60 and 75 degrees away from its normal, with perspective and parallel
 // projection, and for a smaller plane seen head-on with its edges against the background; for
-// both methods (the horizon method also at 85 degrees). Tolerance: every plane pixel >= 0.99 (the hemisphere above a plane is empty, so
+// both methods (the horizon method also at 85 degrees), and both at half resolution. Tolerance: every plane pixel >= 0.99 (the hemisphere above a plane is empty, so
 // the only admissible deviation is depth-reconstruction noise, which the relative bias of
 // 2.5 % of the radius absorbs); parallel and perspective means agree within 0.005.
 #include "SSAOScenes.h"
@@ -132,6 +132,22 @@ int TestSSAORenderPassFlatPlane(int, char*[])
     double mean = 0.0;
     ok = MeasurePlane(window, renderer, ssao, angle, false, mean) && ok;
     ok = MeasurePlane(window, renderer, ssao, angle, true, mean) && ok;
+  }
+
+  // half resolution, both methods: the same bound on every pixel (the upsampling weights
+  // pixels of one plane by their distance from its tangent plane, which is zero)
+  ssao->HalfResolutionOn();
+  for (int method : { vtkSSAORenderPass::Hemisphere, vtkSSAORenderPass::Horizon })
+  {
+    std::printf("half resolution, %s method:\n",
+      method == vtkSSAORenderPass::Horizon ? "horizon" : "hemisphere");
+    ssao->SetMethod(method);
+    for (double angle : { 60.0, 75.0 })
+    {
+      double mean = 0.0;
+      ok = MeasurePlane(window, renderer, ssao, angle, false, mean) && ok;
+      ok = MeasurePlane(window, renderer, ssao, angle, true, mean) && ok;
+    }
   }
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }
