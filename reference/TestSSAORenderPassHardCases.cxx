@@ -383,8 +383,8 @@ int main(int argc, char* argv[])
       return EXIT_FAILURE;
     }
   }
-  std::printf("settings: %s, %s resolution\n", HorizonMethod ? "horizon method" : "hemisphere kernel",
-    HalfResolution ? "half" : "full");
+  std::printf("settings: %s, %s resolution\n",
+    HorizonMethod ? "horizon method" : "hemisphere kernel", HalfResolution ? "half" : "full");
 
   // 1. Invariance. AO is invariant under similarity transforms and does not depend on the
   // clipping range, so in every variant the error may exceed the same scene's error at unit

@@ -384,7 +384,8 @@ public:
     this->CompositeSettings.clear();
     this->RefinementKey.clear();
     this->AOValid = false;
-    for (auto* fbo : { &this->GBufferFBO, &this->ResolveFBO, &this->AOFBO, &this->BlurFBO, &this->ColumnFBO })
+    for (auto* fbo :
+      { &this->GBufferFBO, &this->ResolveFBO, &this->AOFBO, &this->BlurFBO, &this->ColumnFBO })
     {
       if (*fbo)
       {

@@ -363,7 +363,8 @@ void ShowTiles(vtkRenderWindow* window, const GyroidTiles& tiles,
 }
 
 //------------------------------------------------------------------------------
-FloatImage RenderNoiseFreeAO(vtkRenderWindow* window, vtkRenderer* renderer, vtkSSAORenderPass* ssao)
+FloatImage RenderNoiseFreeAO(
+  vtkRenderWindow* window, vtkRenderer* renderer, vtkSSAORenderPass* ssao)
 {
   const bool blur = ssao->GetBlur();
   const bool refinement = ssao->GetProgressiveRefinement();

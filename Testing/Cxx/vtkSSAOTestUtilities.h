@@ -80,7 +80,8 @@ int Finish(int result = EXIT_SUCCESS);
 /// The estimator's own noise-free AO for `ssao`'s settings: the mean of 64 still frames of
 /// progressive refinement without denoiser (each frame has new rotations), read back as floats.
 /// Restores the pass's Blur, ProgressiveRefinement and RefinementFrames.
-FloatImage RenderNoiseFreeAO(vtkRenderWindow* window, vtkRenderer* renderer, vtkSSAORenderPass* ssao);
+FloatImage RenderNoiseFreeAO(
+  vtkRenderWindow* window, vtkRenderer* renderer, vtkSSAORenderPass* ssao);
 
 /// Foreground pixels of the window's last frame within 3 pixels of a depth discontinuity (a
 /// 4-neighbour whose view depth differs by more than 5 %, or background), from its depth

@@ -217,8 +217,10 @@ int main(int argc, char* argv[])
   using Preset = std::pair<int, int>;
   for (bool half : { false, true })
   {
-    for (const Preset& preset : half ? std::vector<Preset>{ { 32, 0 }, { 3, 4 }, { 4, 8 }, { 4, 16 }, { 4, 32 } }
-                                     : std::vector<Preset>{ { 2, 3 }, { 3, 4 }, { 4, 8 } })
+    const std::vector<Preset> presets = half
+      ? std::vector<Preset>{ { 32, 0 }, { 3, 4 }, { 4, 8 }, { 4, 16 }, { 4, 32 } }
+      : std::vector<Preset>{ { 2, 3 }, { 3, 4 }, { 4, 8 } };
+    for (const Preset& preset : presets)
     {
       const bool horizon = preset.second > 0;
       Config c{ horizon ? "vtkSSAORenderPass horizon " + std::to_string(preset.first) + "x" +
