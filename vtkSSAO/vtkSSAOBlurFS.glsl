@@ -37,10 +37,11 @@ void main()
   ivec2 g = ssaoGBufferPixel(pix);
   ssaoDenoiseCentre centre = ssaoDenoiseCentreAt(g, vec2(1.0, 0.0));
   int last = ssaoAOSize().x - 1;
+  int start = ssaoDenoiseWindowStart(pix.x, last);
   vec2 acc = vec2(0.0);
-  for (int x = -SSAO_NOISE_SIZE / 2; x < SSAO_NOISE_SIZE / 2; ++x)
+  for (int k = 0; k < SSAO_NOISE_SIZE; ++k)
   {
-    ivec2 q = ivec2(clamp(pix.x + x, 0, last), pix.y);
+    ivec2 q = ivec2(min(start + k, last), pix.y);
     ivec2 gq = ssaoGBufferPixel(q);
     float ao = texelFetch(aoTex, q, 0).r;
     float w = ssaoDenoiseWeight(centre, gq, float(gq.x - g.x), texelFetch(normalTex, gq, 0).rg, ao);

@@ -18,6 +18,17 @@
 
 uniform float denoiseInvTolerance; // 1 / tau, view units
 
+// First pixel of the SSAO_NOISE_SIZE-pixel window around pixel i along one axis (offsets
+// -SSAO_NOISE_SIZE/2 .. SSAO_NOISE_SIZE/2-1), moved inside [0, last] at the image's borders.
+// Consecutive pixels hold each of the tile's rotations once, so the window always averages
+// all of them; a window clamped at the border would count the border pixel's rotation several
+// times and leave the estimator's per-rotation scatter (up to 0.4 for the horizon method on an
+// open plane) in the border pixels.
+int ssaoDenoiseWindowStart(int i, int last)
+{
+  return clamp(i - SSAO_NOISE_SIZE / 2, 0, max(last + 1 - SSAO_NOISE_SIZE, 0));
+}
+
 // The centre of the filter along one axis (`axis`, (1, 0) or (0, 1)): its tangent plane in a
 // form that gives the plane distance of a neighbour at offset k pixels along the axis from
 // that neighbour's z alone. With ssaoViewPosition(s, z) = (z alpha(s) + beta(s), z), alpha
@@ -81,10 +92,11 @@ float ssaoDenoiseColumn(ivec2 a, float ao)
   ivec2 g = ssaoGBufferPixel(a);
   ssaoDenoiseCentre centre = ssaoDenoiseCentreAt(g, vec2(0.0, 1.0));
   int last = ssaoAOSize().y - 1;
+  int start = ssaoDenoiseWindowStart(a.y, last);
   vec2 acc = vec2(0.0);
-  for (int y = -SSAO_NOISE_SIZE / 2; y < SSAO_NOISE_SIZE / 2; ++y)
+  for (int k = 0; k < SSAO_NOISE_SIZE; ++k)
   {
-    ivec2 q = ivec2(a.x, clamp(a.y + y, 0, last));
+    ivec2 q = ivec2(a.x, min(start + k, last));
     ivec2 gq = ssaoGBufferPixel(q);
     vec4 segment = texelFetch(blurTex, q, 0);
     acc += ssaoDenoiseWeight(centre, gq, float(gq.y - g.y), segment.ba,

@@ -1,7 +1,8 @@
 // Numeric test: the AO factor of an unoccluded flat plane is 1. Read back exactly in AO-only
 // mode, for a plane seen 60 and 75 degrees away from its normal, with perspective and parallel
 // projection, and for a smaller plane seen head-on with its edges against the background; for
-// both methods (the horizon method also at 85 degrees), and both at half resolution. Tolerance: every plane pixel >= 0.99 (the hemisphere above a plane is empty, so
+// both methods (the horizon method also at 85 and 87 degrees, and 89 in parallel projection),
+// and both at half resolution. Tolerance: every plane pixel >= 0.99 (the hemisphere above a plane is empty, so
 // the only admissible deviation is depth-reconstruction noise, which the relative bias of
 // 2.5 % of the radius absorbs); parallel and perspective means agree within 0.005.
 #include "SSAOScenes.h"
@@ -126,12 +127,17 @@ int TestSSAORenderPassFlatPlane(int, char*[])
   }
   window->RemoveRenderer(small);
   window->AddRenderer(renderer);
-  // (at 89 degrees in perspective its 1st percentile is 0.97: grazing work left for later)
-  for (double angle : { 60.0, 75.0, 85.0 })
+  for (double angle : { 60.0, 75.0, 85.0, 87.0 })
   {
     double mean = 0.0;
     ok = MeasurePlane(window, renderer, ssao, angle, false, mean) && ok;
     ok = MeasurePlane(window, renderer, ssao, angle, true, mean) && ok;
+  }
+  // 89 degrees in parallel projection (in perspective the 1st percentile is 0.97, along the
+  // horizon line, where the plane's far edge breaks the denoiser's tiles: left for later)
+  {
+    double mean = 0.0;
+    ok = MeasurePlane(window, renderer, ssao, 89.0, true, mean) && ok;
   }
 
   // half resolution, both methods: the same bound on every pixel (the upsampling weights
