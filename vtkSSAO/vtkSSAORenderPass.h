@@ -55,6 +55,13 @@
  * tile is the alternative. A horizontal pass writes weighted sums of 4-pixel row segments,
  * the composite combines 4 of them vertically (8 taps instead of 16).
  *
+ * Half resolution (HalfResolution, off by default): the occlusion and the denoiser run for
+ * one pixel of each 2x2 block, and the composite brings the result back to every pixel by
+ * joint-bilateral upsampling (J. Kopf, M. Cohen, D. Lischinski, M. Uyttendaele, "Joint
+ * Bilateral Upsampling", SIGGRAPH 2007) guided by the full-resolution depth and normals, with
+ * the denoiser's edge-stopping weights: about a quarter of the occlusion's cost, nearly the
+ * same error against ray-traced AO on the benchmark scenes, less detail below two pixels.
+ *
  * Progressive refinement (off by default): while camera, props, viewport and the AO
  * settings stay the same, each render uses new sample rotations (and, for the hemisphere
  * kernel, new kernel points; for the horizon method, new step offsets) and stores the running
@@ -87,7 +94,7 @@
  * depth-test correctly against the AO-shaded opaque surfaces. Any other delegate is rendered
  * entirely into the G-buffer.
  *
- * Settings and per-frame constants are split: the method, sample counts, denoiser,
+ * Settings and per-frame constants are split: the method, sample counts, denoiser, resolution,
  * composite and output modes are compile-time switches of the shaders, which are rebuilt
  * only when they change; the radius, bias, intensity, AO colour, thickness heuristic and
  * blur toggle are uniforms, so changing them never recompiles anything.
