@@ -1,9 +1,10 @@
 // Numeric test: 1000 frames with the runtime parameters changed on every frame, the window
 // resized every 10 frames, the compile-time settings (sample count, output mode) every 50,
-// and the graphics resources released every 250. Asserts that no OpenGL error is left, that
+// half resolution switched every 100, and the graphics resources released every 250. Asserts that no OpenGL error is left, that
 // every frame shows the lit scene, and that GPU objects and shader programs are created only
-// when they have to be: 11 objects after each release, one occlusion and one composite
-// program per settings change. scripts/check-memory.sh runs this test (and the misuse test)
+// when they have to be: 11 objects after each release, 2 more whenever half resolution needs
+// its target again, one occlusion and one composite program per settings change, at most 4
+// programs per switch of the resolution. scripts/check-memory.sh runs this test (and the misuse test)
 // under AddressSanitizer / LeakSanitizer.
 #include "SSAOScenes.h"
 #include "vtkSSAORenderPass.h"
@@ -33,6 +34,8 @@ int TestSSAORenderPassStress(int, char*[])
   constexpr int Frames = 1000;
   int releases = 0;
   int settingsChanges = 0;
+  int resolutionSwitches = 0;
+  int halfAllocations = 0; // renders that need the half-resolution target anew
   int glErrors = 0;
   int darkFrames = 0;
   for (int f = 0; f < Frames; ++f)
@@ -51,11 +54,20 @@ int TestSSAORenderPassStress(int, char*[])
       pass->SetOutputMode(1 - pass->GetOutputMode());
       ++settingsChanges;
     }
+    bool allocate = false;
+    if (f > 0 && f % 100 == 0)
+    {
+      pass->SetHalfResolution(!pass->GetHalfResolution());
+      ++resolutionSwitches;
+      allocate = pass->GetHalfResolution();
+    }
     if (f > 0 && f % 250 == 0)
     {
       pass->ReleaseGraphicsResources(window);
       ++releases;
+      allocate = pass->GetHalfResolution();
     }
+    halfAllocations += allocate ? 1 : 0;
     window->Render();
     window->MakeCurrent();
     glErrors += glGetError() != GL_NO_ERROR ? 1 : 0;
@@ -74,13 +86,19 @@ int TestSSAORenderPassStress(int, char*[])
   const int objects = pass->GetGraphicsResourceCreationCount();
   const int builds = pass->GetShaderBuildCount();
   // 3 programs at the start (occlusion, blur, composite); a settings change rebuilds the
-  // occlusion and composite programs; a release drops all three
-  const int maxBuilds = 3 * (1 + releases) + 2 * settingsChanges;
+  // occlusion and composite programs; a release drops them all (and the column program, when
+  // at half resolution); a switch of the resolution rebuilds occlusion, blur, composite and,
+  // when on, builds the column program
+  const int maxBuilds =
+    3 * (1 + releases) + 2 * settingsChanges + 4 * resolutionSwitches + releases;
   std::printf("%d frames: %d OpenGL errors, %d dark frames, %d GPU objects created (%d "
               "releases), %d shader builds (at most %d)\n",
     Frames, glErrors, darkFrames, objects, releases, builds, maxBuilds);
+  const int expectedObjects = 11 * (1 + releases) + 2 * halfAllocations;
+  std::printf("expected GPU objects: %d (%d half-resolution allocations)\n", expectedObjects,
+    halfAllocations);
   const bool ok =
-    glErrors == 0 && darkFrames == 0 && objects == 11 * (1 + releases) && builds <= maxBuilds;
+    glErrors == 0 && darkFrames == 0 && objects == expectedObjects && builds <= maxBuilds;
   std::printf("result: %s\n", ok ? "ok" : "FAILED");
   std::fflush(stdout);
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
