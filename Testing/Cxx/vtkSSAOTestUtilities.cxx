@@ -175,6 +175,8 @@ void Check(bool condition, const std::string& what)
 int Finish(int result)
 {
   std::printf("%d failure(s)\n", CheckFailures);
+  // flushed: LeakSanitizer ends the process without flushing stdio when it reports leaks
+  std::fflush(stdout);
   return CheckFailures == 0 ? result : EXIT_FAILURE;
 }
 
