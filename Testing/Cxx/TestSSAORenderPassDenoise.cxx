@@ -39,13 +39,10 @@ void CheckDenoisers(vtkRenderWindow* window, vtkRenderer* renderer, const char* 
   vtkNew<vtkSSAORenderPass> ssao;
   ssao->SetOutputModeToAmbientOcclusion();
 
-  ssao->BlurOff();
-  const SSAOTest::FloatImage raw = SSAOTest::RenderFloat(window, renderer, ssao);
-  ssao->BlurOn();
-  ssao->SetDenoiserToBox();
-  const SSAOTest::FloatImage box = SSAOTest::RenderFloat(window, renderer, ssao);
-  ssao->SetDenoiserToBilateral();
-  const SSAOTest::FloatImage bilateral = SSAOTest::RenderFloat(window, renderer, ssao);
+  const SSAOTest::DenoiserImages images = SSAOTest::RenderDenoisers(window, renderer, ssao);
+  const SSAOTest::FloatImage& raw = images.Raw;
+  const SSAOTest::FloatImage& box = images.Box;
+  const SSAOTest::FloatImage& bilateral = images.Bilateral;
   Check(SSAOTest::AllFiniteInUnitRange(box) && SSAOTest::AllFiniteInUnitRange(bilateral),
     "denoised AO finite and in [0, 1]");
 

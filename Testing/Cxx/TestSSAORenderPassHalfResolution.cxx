@@ -83,13 +83,10 @@ void CheckHalfResolution(
   window->Render(); // depth of the same view for the band
   const std::vector<bool> band = SSAOTest::SilhouetteBand(window, renderer);
 
-  ssao->BlurOff();
-  const SSAOTest::FloatImage raw = SSAOTest::RenderFloat(window, renderer, ssao);
-  ssao->BlurOn();
-  ssao->SetDenoiserToBox();
-  const SSAOTest::FloatImage box = SSAOTest::RenderFloat(window, renderer, ssao);
-  ssao->SetDenoiserToBilateral();
-  const SSAOTest::FloatImage full = SSAOTest::RenderFloat(window, renderer, ssao);
+  const SSAOTest::DenoiserImages images = SSAOTest::RenderDenoisers(window, renderer, ssao);
+  const SSAOTest::FloatImage& raw = images.Raw;
+  const SSAOTest::FloatImage& box = images.Box;
+  const SSAOTest::FloatImage& full = images.Bilateral;
   const int resources = ssao->GetGraphicsResourceCreationCount();
   ssao->HalfResolutionOn();
   const SSAOTest::FloatImage half = SSAOTest::RenderFloat(window, renderer, ssao);

@@ -385,4 +385,19 @@ FloatImage RenderNoiseFreeAO(
   ssao->SetRefinementFrames(frames);
   return limit;
 }
+
+//------------------------------------------------------------------------------
+DenoiserImages RenderDenoisers(
+  vtkRenderWindow* window, vtkRenderer* renderer, vtkSSAORenderPass* ssao)
+{
+  DenoiserImages images;
+  ssao->BlurOff();
+  images.Raw = RenderFloat(window, renderer, ssao);
+  ssao->BlurOn();
+  ssao->SetDenoiserToBox();
+  images.Box = RenderFloat(window, renderer, ssao);
+  ssao->SetDenoiserToBilateral();
+  images.Bilateral = RenderFloat(window, renderer, ssao);
+  return images;
+}
 }

@@ -83,6 +83,17 @@ int Finish(int result = EXIT_SUCCESS);
 FloatImage RenderNoiseFreeAO(
   vtkRenderWindow* window, vtkRenderer* renderer, vtkSSAORenderPass* ssao);
 
+/// One frame each without denoiser, with the box filter and with the bilateral filter (read
+/// back as floats); leaves `ssao` with Blur on and the bilateral filter.
+struct DenoiserImages
+{
+  FloatImage Raw;
+  FloatImage Box;
+  FloatImage Bilateral;
+};
+DenoiserImages RenderDenoisers(
+  vtkRenderWindow* window, vtkRenderer* renderer, vtkSSAORenderPass* ssao);
+
 /// Foreground pixels of the window's last frame within 3 pixels of a depth discontinuity (a
 /// 4-neighbour whose view depth differs by more than 5 %, or background), from its depth
 /// buffer: where a filter or an upsampling can mix in the AO of the other side.
