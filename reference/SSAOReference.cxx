@@ -175,22 +175,21 @@ std::size_t Tracer::GetNumberOfTriangles() const
   return this->Impl->Triangles;
 }
 
-double Tracer::AmbientOcclusion(const double pw[3], const double nw[3], const Options& options,
-  double* stdError, int* samples, std::uint32_t seed) const
+namespace
 {
-  const glm::dvec3 n = glm::normalize(glm::dvec3(nw[0], nw[1], nw[2]));
+// Fraction of unoccluded cosine-weighted directions around (p, n), `visible(d)` deciding each
+// direction d: Roberts' R2 sequence rotated by `seed`, in batches, until the standard error is
+// below options.TargetStdError (and at least options.MinSamples directions).
+template <class Visible>
+double EstimateAO(const glm::dvec3& n, const Options& options, std::uint32_t seed,
+  double* stdError, int* samples, const Visible& visible)
+{
   glm::dvec3 t;
   glm::dvec3 b;
   Basis(n, t, b);
-  // Start rays a little off the surface: float vertices (relative to the scene centre) carry
-  // errors of about 1e-7 of the scene size; 1e-5 R keeps the shift negligible against R.
-  const double offset = 1e-6 * this->Impl->Diagonal + 1e-5 * options.Radius;
-  const glm::dvec3 p = glm::dvec3(pw[0], pw[1], pw[2]) - this->Impl->Origin + offset * n;
-
   const std::uint32_t h = Hash(seed);
   const double s1 = (h & 0xffff) / 65536.0;
   const double s2 = (h >> 16) / 65536.0;
-  EmbreeQuery query;
   int open = 0;
   int count = 0;
   double se = 0.0;
@@ -208,21 +207,7 @@ double Tracer::AmbientOcclusion(const double pw[3], const double nw[3], const Op
       const double phi = 2.0 * M_PI * w;
       const glm::dvec3 d =
         r * std::cos(phi) * t + r * std::sin(phi) * b + std::sqrt(std::max(0.0, 1.0 - u)) * n;
-      RTCRay ray;
-      ray.org_x = static_cast<float>(p.x);
-      ray.org_y = static_cast<float>(p.y);
-      ray.org_z = static_cast<float>(p.z);
-      ray.dir_x = static_cast<float>(d.x);
-      ray.dir_y = static_cast<float>(d.y);
-      ray.dir_z = static_cast<float>(d.z);
-      ray.tnear = 0.0f;
-      ray.tfar = static_cast<float>(options.Radius);
-      ray.mask = 0xffffffffU;
-      ray.id = 0;
-      ray.flags = 0;
-      ray.time = 0.0f;
-      query.Occluded(this->Impl->Scene, &ray);
-      open += ray.tfar >= 0.0f ? 1 : 0; // rtcOccluded1 sets tfar to -inf on a hit
+      open += visible(d) ? 1 : 0;
     }
     // Standard deviation of the Beta(open + 1, closed + 1) posterior: unlike the plain
     // binomial estimate it is not zero after a run of identical outcomes, so a pixel with a
@@ -246,19 +231,35 @@ double Tracer::AmbientOcclusion(const double pw[3], const double nw[3], const Op
   return static_cast<double>(open) / count;
 }
 
-Image Tracer::Render(int width, int height, const Options& options) const
+// Runs work(y) for every row y on `threads` threads (0: one per hardware thread).
+template <class Work>
+void ForEachRow(int height, int threads, const Work& work)
 {
-  Image image;
-  image.Width = width;
-  image.Height = height;
-  const std::size_t n = static_cast<std::size_t>(width) * height;
-  image.AO.assign(n, 1.0f);
-  image.StdError.assign(n, 0.0f);
-  image.Covered.assign(n, 0);
-  image.Depth.assign(n, 0.0f);
+  std::atomic<int> nextRow(0);
+  auto loop = [&]() {
+    for (int y = nextRow++; y < height; y = nextRow++)
+    {
+      work(y);
+    }
+  };
+  const int n =
+    threads > 0 ? threads : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  std::vector<std::thread> pool;
+  for (int k = 1; k < n; ++k)
+  {
+    pool.emplace_back(loop);
+  }
+  loop();
+  for (std::thread& thread : pool)
+  {
+    thread.join();
+  }
+}
 
-  // world -> normalised device coordinates for this aspect, inverted in double precision
-  vtkMatrix4x4* composite = this->Renderer->GetActiveCamera()->GetCompositeProjectionTransformMatrix(
+// The camera's world -> normalised device coordinates transform for a width x height view.
+glm::dmat4 WorldToNDC(vtkRenderer* renderer, int width, int height)
+{
+  vtkMatrix4x4* composite = renderer->GetActiveCamera()->GetCompositeProjectionTransformMatrix(
     static_cast<double>(width) / height, -1, 1);
   glm::dmat4 toNDC;
   for (int i = 0; i < 4; ++i)
@@ -268,83 +269,248 @@ Image Tracer::Render(int width, int height, const Options& options) const
       toNDC[j][i] = composite->GetElement(i, j);
     }
   }
-  const glm::dmat4 fromNDC = glm::inverse(toNDC);
+  return toNDC;
+}
+}
+
+double Tracer::AmbientOcclusion(const double pw[3], const double nw[3], const Options& options,
+  double* stdError, int* samples, std::uint32_t seed) const
+{
+  const glm::dvec3 n = glm::normalize(glm::dvec3(nw[0], nw[1], nw[2]));
+  // Start rays a little off the surface: float vertices (relative to the scene centre) carry
+  // errors of about 1e-7 of the scene size; 1e-5 R keeps the shift negligible against R.
+  const double offset = 1e-6 * this->Impl->Diagonal + 1e-5 * options.Radius;
+  const glm::dvec3 p = glm::dvec3(pw[0], pw[1], pw[2]) - this->Impl->Origin + offset * n;
+  EmbreeQuery query;
+  return EstimateAO(n, options, seed, stdError, samples, [&](const glm::dvec3& d) {
+    RTCRay ray;
+    ray.org_x = static_cast<float>(p.x);
+    ray.org_y = static_cast<float>(p.y);
+    ray.org_z = static_cast<float>(p.z);
+    ray.dir_x = static_cast<float>(d.x);
+    ray.dir_y = static_cast<float>(d.y);
+    ray.dir_z = static_cast<float>(d.z);
+    ray.tnear = 0.0f;
+    ray.tfar = static_cast<float>(options.Radius);
+    ray.mask = 0xffffffffU;
+    ray.id = 0;
+    ray.flags = 0;
+    ray.time = 0.0f;
+    query.Occluded(this->Impl->Scene, &ray);
+    return ray.tfar >= 0.0f; // rtcOccluded1 sets tfar to -inf on a hit
+  });
+}
+
+std::vector<Tracer::Hit> Tracer::PrimaryHits(int width, int height, int threads) const
+{
+  std::vector<Hit> hits(static_cast<std::size_t>(width) * height);
+  const glm::dmat4 fromNDC = glm::inverse(WorldToNDC(this->Renderer, width, height));
   auto unproject = [&](double x, double y, double z) {
     const glm::dvec4 w = fromNDC * glm::dvec4(x, y, z, 1.0);
     return glm::dvec3(w) / w.w;
   };
-
-  std::atomic<int> nextRow(0);
-  std::atomic<std::int64_t> rays(0);
-  auto work = [&]() {
+  ForEachRow(height, threads, [&](int y) {
     EmbreeQuery query;
-    for (int y = nextRow++; y < height; y = nextRow++)
+    for (int x = 0; x < width; ++x)
     {
-      std::int64_t rowRays = 0;
-      for (int x = 0; x < width; ++x)
+      const double nx = 2.0 * (x + 0.5) / width - 1.0;
+      const double ny = 2.0 * (y + 0.5) / height - 1.0;
+      const glm::dvec3 nearP = unproject(nx, ny, -1.0);
+      const glm::dvec3 farP = unproject(nx, ny, 1.0);
+      const glm::dvec3 o = nearP - this->Impl->Origin;
+      const double length = glm::length(farP - nearP);
+      const glm::dvec3 d = (farP - nearP) / length;
+      RTCRayHit rh;
+      rh.ray.org_x = static_cast<float>(o.x);
+      rh.ray.org_y = static_cast<float>(o.y);
+      rh.ray.org_z = static_cast<float>(o.z);
+      rh.ray.dir_x = static_cast<float>(d.x);
+      rh.ray.dir_y = static_cast<float>(d.y);
+      rh.ray.dir_z = static_cast<float>(d.z);
+      rh.ray.tnear = 0.0f;
+      rh.ray.tfar = static_cast<float>(length);
+      rh.ray.mask = 0xffffffffU;
+      rh.ray.id = 0;
+      rh.ray.flags = 0;
+      rh.ray.time = 0.0f;
+      rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+      rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+      query.Intersect(this->Impl->Scene, &rh);
+      if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID)
       {
-        const double nx = 2.0 * (x + 0.5) / width - 1.0;
-        const double ny = 2.0 * (y + 0.5) / height - 1.0;
-        const glm::dvec3 nearP = unproject(nx, ny, -1.0);
-        const glm::dvec3 farP = unproject(nx, ny, 1.0);
-        const glm::dvec3 o = nearP - this->Impl->Origin;
-        const double length = glm::length(farP - nearP);
-        const glm::dvec3 d = (farP - nearP) / length;
-        RTCRayHit rh;
-        rh.ray.org_x = static_cast<float>(o.x);
-        rh.ray.org_y = static_cast<float>(o.y);
-        rh.ray.org_z = static_cast<float>(o.z);
-        rh.ray.dir_x = static_cast<float>(d.x);
-        rh.ray.dir_y = static_cast<float>(d.y);
-        rh.ray.dir_z = static_cast<float>(d.z);
-        rh.ray.tnear = 0.0f;
-        rh.ray.tfar = static_cast<float>(length);
-        rh.ray.mask = 0xffffffffU;
-        rh.ray.id = 0;
-        rh.ray.flags = 0;
-        rh.ray.time = 0.0f;
-        rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-        rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-        query.Intersect(this->Impl->Scene, &rh);
-        if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID)
-        {
-          continue;
-        }
-        glm::dvec3 normal = glm::normalize(glm::dvec3(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z));
-        if (glm::dot(normal, d) > 0.0)
-        {
-          normal = -normal; // the side facing the camera
-        }
-        const glm::dvec3 p = o + static_cast<double>(rh.ray.tfar) * d + this->Impl->Origin;
-        const double pw[3] = { p.x, p.y, p.z };
-        const double nw[3] = { normal.x, normal.y, normal.z };
-        double se = 0.0;
-        int samples = 0;
-        const std::size_t i = static_cast<std::size_t>(y) * width + x;
-        image.AO[i] = static_cast<float>(this->AmbientOcclusion(
-          pw, nw, options, &se, &samples, static_cast<std::uint32_t>(i)));
-        image.StdError[i] = static_cast<float>(se);
-        image.Covered[i] = 1;
-        image.Depth[i] = rh.ray.tfar;
-        rowRays += samples;
+        continue;
       }
-      rays += rowRays;
+      Hit& hit = hits[static_cast<std::size_t>(y) * width + x];
+      hit.Normal = glm::normalize(glm::dvec3(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z));
+      if (glm::dot(hit.Normal, d) > 0.0)
+      {
+        hit.Normal = -hit.Normal; // the side facing the camera
+      }
+      hit.Position = o + static_cast<double>(rh.ray.tfar) * d + this->Impl->Origin;
+      hit.Distance = rh.ray.tfar;
+      hit.Covered = true;
     }
-  };
-  const int threads = options.Threads > 0
-    ? options.Threads
-    : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-  std::vector<std::thread> pool;
-  for (int k = 1; k < threads; ++k)
-  {
-    pool.emplace_back(work);
-  }
-  work();
-  for (std::thread& thread : pool)
-  {
-    thread.join();
-  }
+  });
+  return hits;
+}
+
+namespace
+{
+// An image of `estimate(i, hit, stdError, samples)` at every covered pixel i of `hits`, on
+// `threads` threads.
+template <class Estimate, class Hit>
+Image ShadeHits(int width, int height, int threads, const std::vector<Hit>& hits,
+  const Estimate& estimate)
+{
+  Image image;
+  image.Width = width;
+  image.Height = height;
+  const std::size_t n = static_cast<std::size_t>(width) * height;
+  image.AO.assign(n, 1.0f);
+  image.StdError.assign(n, 0.0f);
+  image.Covered.assign(n, 0);
+  image.Depth.assign(n, 0.0f);
+  std::atomic<std::int64_t> rays(0);
+  ForEachRow(height, threads, [&](int y) {
+    std::int64_t rowRays = 0;
+    for (int x = 0; x < width; ++x)
+    {
+      const std::size_t i = static_cast<std::size_t>(y) * width + x;
+      const Hit& hit = hits[i];
+      if (!hit.Covered)
+      {
+        continue;
+      }
+      double se = 0.0;
+      int samples = 0;
+      image.AO[i] = static_cast<float>(estimate(i, hit, &se, &samples));
+      image.StdError[i] = static_cast<float>(se);
+      image.Covered[i] = 1;
+      image.Depth[i] = static_cast<float>(hit.Distance);
+      rowRays += samples;
+    }
+    rays += rowRays;
+  });
   image.Rays = rays;
   return image;
+}
+}
+
+Image Tracer::Render(int width, int height, const Options& options) const
+{
+  return ShadeHits(width, height, options.Threads,
+    this->PrimaryHits(width, height, options.Threads),
+    [&](std::size_t i, const Hit& hit, double* se, int* samples) {
+      const double pw[3] = { hit.Position.x, hit.Position.y, hit.Position.z };
+      const double nw[3] = { hit.Normal.x, hit.Normal.y, hit.Normal.z };
+      return this->AmbientOcclusion(pw, nw, options, se, samples, static_cast<std::uint32_t>(i));
+    });
+}
+
+Image Tracer::RenderHeightField(int width, int height, const Options& options) const
+{
+  const std::size_t n = static_cast<std::size_t>(width) * height;
+  const std::vector<Hit> hits = this->PrimaryHits(width, height, options.Threads);
+  const glm::dmat4 toNDC = WorldToNDC(this->Renderer, width, height);
+  const glm::dmat4 fromNDC = glm::inverse(toNDC);
+
+  // The visible surface as a function on the screen: NDC z of the primary hits, which is
+  // affine in the screen coordinates on a plane (perspective and parallel projections alike),
+  // so bilinear interpolation between pixel centres reproduces planes exactly.
+  std::vector<double> ndcZ(n, 0.0);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    if (hits[i].Covered)
+    {
+      const glm::dvec4 c = toNDC * glm::dvec4(hits[i].Position, 1.0);
+      ndcZ[i] = c.z / c.w;
+    }
+  }
+  // A point is behind the visible surface when it is farther than it along the camera ray,
+  // by more than eps in world units (rounding, and chords of curved surfaces between pixel
+  // centres): 1e-3 R, negligible against R.
+  const double eps = 1e-3 * options.Radius;
+  // NDC z of the visible surface at screen position (sx, sy) in pixels (centres at k + 0.5);
+  // false on the background. Bilinear where the 4 nearest pixels are covered (across a depth
+  // discontinuity that is a skirt narrower than a pixel between the two surfaces), else the
+  // nearest pixel's.
+  auto surfaceZ = [&](double sx, double sy, double& z) {
+    const double fx = sx - 0.5;
+    const double fy = sy - 0.5;
+    const int x0 = std::min(std::max(static_cast<int>(std::floor(fx)), 0), width - 2);
+    const int y0 = std::min(std::max(static_cast<int>(std::floor(fy)), 0), height - 2);
+    // (extrapolated by up to half a pixel beyond the outermost pixel centres)
+    const double ax = fx - x0;
+    const double ay = fy - y0;
+    const std::size_t i00 = static_cast<std::size_t>(y0) * width + x0;
+    const std::size_t ids[4] = { i00, i00 + 1, i00 + width, i00 + width + 1 };
+    bool all = true;
+    for (std::size_t i : ids)
+    {
+      all = all && hits[i].Covered;
+    }
+    if (all)
+    {
+      z = (1 - ay) * ((1 - ax) * ndcZ[ids[0]] + ax * ndcZ[ids[1]]) +
+        ay * ((1 - ax) * ndcZ[ids[2]] + ax * ndcZ[ids[3]]);
+      return true;
+    }
+    const std::size_t nearest = ids[(ax < 0.5 ? 0 : 1) + (ay < 0.5 ? 0 : 2)];
+    z = ndcZ[nearest];
+    return static_cast<bool>(hits[nearest].Covered);
+  };
+
+  return ShadeHits(width, height, options.Threads, hits,
+    [&](std::size_t i, const Hit& hit, double* se, int* samples) {
+      const glm::dvec3 p = hit.Position;
+      const glm::dvec4 c0 = toNDC * glm::dvec4(p, 1.0);
+      return EstimateAO(hit.Normal, options, static_cast<std::uint32_t>(i), se, samples,
+        [&](const glm::dvec3& d) {
+          // the ray's points p + s d, s in (0, R], in clip coordinates: affine in s
+          const glm::dvec4 c1 = toNDC * glm::dvec4(p + options.Radius * d, 1.0);
+          const glm::dvec2 s0 = (glm::dvec2(c0) / c0.w + 1.0) * 0.5 * glm::dvec2(width, height);
+          const glm::dvec2 s1 = c1.w > 0.0
+            ? (glm::dvec2(c1) / c1.w + 1.0) * 0.5 * glm::dvec2(width, height)
+            : s0;
+          // two points per pixel of the ray's projection, so that no pixel is skipped
+          const double pixels = glm::length(s1 - s0);
+          const int steps = std::min(4096, std::max(4, static_cast<int>(std::ceil(2 * pixels))));
+          for (int k = 0; k < steps; ++k)
+          {
+            const double f = (k + 0.5) / steps;
+            const glm::dvec4 c = c0 + f * (c1 - c0);
+            if (c.w <= 0.0)
+            {
+              return true; // behind the eye: the rest of the ray is not on screen
+            }
+            const glm::dvec3 q = glm::dvec3(c) / c.w;
+            if (q.x < -1.0 || q.x > 1.0 || q.y < -1.0 || q.y > 1.0 || q.z < -1.0)
+            {
+              return true; // left the view (the frustum is convex: it does not come back)
+            }
+            double z = 0.0;
+            const double sx = (q.x + 1.0) * 0.5 * width;
+            const double sy = (q.y + 1.0) * 0.5 * height;
+            if (!surfaceZ(sx, sy, z) || q.z <= z)
+            {
+              continue; // background, or in front of the visible surface
+            }
+            // behind it in NDC: compare in world units along the camera ray
+            const glm::dvec4 m = fromNDC * glm::dvec4(q.x, q.y, z, 1.0);
+            const glm::dvec3 surface = glm::dvec3(m) / m.w;
+            const glm::dvec3 point = p + f * options.Radius * d;
+            const glm::dvec4 e = fromNDC * glm::dvec4(q.x, q.y, -1.0, 1.0);
+            const glm::dvec3 eye = glm::dvec3(e) / e.w; // the ray's point on the near plane
+            // occluded behind a visible surface point within R of p (screen-space estimators
+            // take their occluders from the depth buffer within R)
+            const double behind = glm::length(point - eye) - glm::length(surface - eye);
+            if (behind > eps && glm::length(surface - p) <= options.Radius)
+            {
+              return false;
+            }
+          }
+          return true;
+        });
+    });
 }
 }

@@ -12,6 +12,8 @@
 #ifndef SSAOReference_h
 #define SSAOReference_h
 
+#include <glm/glm.hpp>
+
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -62,7 +64,28 @@ public:
   double AmbientOcclusion(const double p[3], const double n[3], const Options& options,
     double* stdError = nullptr, int* samples = nullptr, std::uint32_t seed = 0) const;
 
+  /// The same AO for the height field of what the camera sees, with exact integration: a ray
+  /// is occluded when a point of it within R lies behind the visible surface (the primary
+  /// hits, interpolated between pixel centres) at the screen position it projects to, and
+  /// that surface point lies within R of p; background and points off screen do not occlude.
+  /// This is what a screen-space estimator reading one depth layer as a height field (each
+  /// visible point within R infinitely deep behind itself, the horizon method's assumption)
+  /// would compute without sampling error: its error against Render() is the error of that
+  /// assumption and of what the depth buffer does not show. Same sampling and stopping rule
+  /// as Render(); Depth as in Render().
+  Image RenderHeightField(int width, int height, const Options& options) const;
+
 private:
+  struct Hit
+  {
+    glm::dvec3 Position{ 0.0 }; // world
+    glm::dvec3 Normal{ 0.0 };   // unit, facing the camera
+    double Distance = 0.0;      // along the primary ray from the near plane
+    bool Covered = false;
+  };
+  /// Primary hits at every pixel centre of a width x height view.
+  std::vector<Hit> PrimaryHits(int width, int height, int threads) const;
+
   struct Internals;
   std::unique_ptr<Internals> Impl;
   vtkRenderer* Renderer;

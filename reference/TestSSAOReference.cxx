@@ -8,16 +8,29 @@
 //    cosine-weighted sampling).
 // Tolerance: 0.015, three times the target standard error 0.005 of each estimate.
 // Then images through perspective and parallel cameras: coverage, range, standard errors.
+//
+// The height-field AO (RenderHeightField: the visible surface as a height field, what the
+// horizon method assumes), through both cameras:
+//  - an open plane seen at 60 and 85 degrees from its normal: exactly 1 on every pixel (the
+//    visible surface is interpolated exactly on planes, so nothing is falsely behind it);
+//  - the corner, where the depth buffer holds everything that occludes the visible floor:
+//    equal to the ray-traced AO on floor pixels whose radius stays on screen, mean absolute
+//    difference <= 0.01 and every pixel within 5 standard errors of the difference;
+//  - a thin pole on the floor: the height field extends it away from the camera into a fin, so
+//    the floor beside it is darker than the ray-traced AO (by more than 0.02 on average over
+//    the image).
 #include "SSAOReference.h"
 #include "SSAOScenes.h"
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
+#include "vtkCubeSource.h"
 #include "vtkNew.h"
 #include "vtkPlaneSource.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkRenderer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -88,6 +101,129 @@ void CheckImage(vtkRenderer* ren, double radius, bool parallel)
              : "perspective image: finite, in [0,1], SE <= 0.005, corner occluded",
     static_cast<double>(covered) / image.AO.size(), 1.0);
 }
+
+// Fraction of image `a`'s covered pixels with a projected radius fully on screen, mean
+// absolute difference from `b` and the largest difference in units of the two pixels'
+// combined standard error, over pixels where `select(i)` holds.
+struct Difference
+{
+  long Pixels = 0;
+  double MeanAbs = 0.0;
+  double MeanSigned = 0.0;
+  double MaxSigmas = 0.0;
+};
+
+template <class Select>
+Difference Compare(const SSAOReference::Image& a, const SSAOReference::Image& b, Select select)
+{
+  Difference d;
+  for (std::size_t i = 0; i < a.AO.size(); ++i)
+  {
+    if (!a.Covered[i] || !b.Covered[i] || !select(i))
+    {
+      continue;
+    }
+    const double e = a.AO[i] - b.AO[i];
+    const double sigma = std::sqrt(a.StdError[i] * a.StdError[i] + b.StdError[i] * b.StdError[i]);
+    ++d.Pixels;
+    d.MeanAbs += std::fabs(e);
+    d.MeanSigned += e;
+    d.MaxSigmas = std::max(d.MaxSigmas, std::fabs(e) / std::max(sigma, 1e-6));
+  }
+  d.MeanAbs /= std::max(d.Pixels, 1L);
+  d.MeanSigned /= std::max(d.Pixels, 1L);
+  return d;
+}
+
+void CheckHeightField(bool parallel)
+{
+  const char* camera = parallel ? "parallel" : "perspective";
+  const int w = 64;
+  const int h = 48;
+  SSAOReference::Options options;
+  options.Radius = 1.0;
+  options.TargetStdError = 0.01;
+  char what[128];
+  for (double angle : { 60.0, 85.0 })
+  {
+    vtkNew<vtkRenderer> ren;
+    SSAOScenes::AddPlane(ren, 100.0);
+    const double a = angle * M_PI / 180.0;
+    // the plane fills the view: a narrow view angle keeps its horizon (5 degrees above the
+    // view direction at 85 degrees) out of the perspective view; far enough for no part of it
+    // to lie behind the parallel camera
+    ren->GetActiveCamera()->SetFocalPoint(0, 0, 0);
+    ren->GetActiveCamera()->SetPosition(0, -50.0 * std::sin(a), 50.0 * std::cos(a));
+    ren->GetActiveCamera()->SetViewUp(0, 0, 1);
+    ren->GetActiveCamera()->SetViewAngle(6.0);
+    ren->GetActiveCamera()->SetParallelScale(3.0);
+    ren->GetActiveCamera()->SetParallelProjection(parallel);
+    ren->ResetCameraClippingRange();
+    SSAOReference::Tracer tracer(ren);
+    const SSAOReference::Image hf = tracer.RenderHeightField(w, h, options);
+    long covered = 0;
+    double lowest = 1.0;
+    for (std::size_t i = 0; i < hf.AO.size(); ++i)
+    {
+      covered += hf.Covered[i];
+      lowest = std::min(lowest, static_cast<double>(hf.AO[i]));
+    }
+    std::snprintf(what, sizeof(what), "height field, %s, plane at %.0f degrees: %ld pixels, min",
+      camera, angle, covered);
+    Check(covered == w * h && lowest == 1.0, what, lowest, 1.0);
+  }
+  {
+    vtkNew<vtkRenderer> ren;
+    SSAOScenes::AddCorner(ren, 100.0);
+    ren->GetActiveCamera()->SetFocalPoint(1.0, 0.0, 0.5);
+    ren->GetActiveCamera()->SetPosition(5.0, -1.0, 3.0);
+    ren->GetActiveCamera()->SetViewUp(0, 0, 1);
+    ren->GetActiveCamera()->SetParallelScale(2.5);
+    ren->GetActiveCamera()->SetParallelProjection(parallel);
+    ren->ResetCameraClippingRange();
+    SSAOReference::Tracer tracer(ren);
+    const SSAOReference::Image ref = tracer.Render(w, h, options);
+    const SSAOReference::Image hf = tracer.RenderHeightField(w, h, options);
+    // floor pixels (not on the wall) in the middle half of the image: with the radius about
+    // 10 pixels there, every ray's projection stays on screen
+    const Difference d = Compare(hf, ref, [&](std::size_t i) {
+      const int x = static_cast<int>(i % w);
+      const int y = static_cast<int>(i / w);
+      return x >= w / 4 && x < 3 * w / 4 && y >= h / 4 && y < 3 * h / 4;
+    });
+    std::snprintf(what, sizeof(what),
+      "height field, %s, corner: %ld pixels, mean |HF - ray-traced|", camera, d.Pixels);
+    Check(d.Pixels > 200 && d.MeanAbs <= 0.01, what, d.MeanAbs, 0.0);
+    std::snprintf(what, sizeof(what), "height field, %s, corner: largest difference, sigmas",
+      camera);
+    Check(d.MaxSigmas <= 5.0, what, d.MaxSigmas, 0.0);
+  }
+  {
+    vtkNew<vtkRenderer> ren;
+    SSAOScenes::AddPlane(ren, 100.0);
+    vtkNew<vtkCubeSource> pole; // 0.2 R thick (3 pixels), 1.5 R tall
+    pole->SetBounds(-0.1, 0.1, -0.1, 0.1, 0.0, 1.5);
+    vtkNew<vtkPolyDataMapper> mapper;
+    mapper->SetInputConnection(pole->GetOutputPort());
+    vtkNew<vtkActor> actor;
+    actor->SetMapper(mapper);
+    ren->AddActor(actor);
+    ren->GetActiveCamera()->SetFocalPoint(0, 0, 0.3);
+    ren->GetActiveCamera()->SetPosition(0, -4.0, 3.0);
+    ren->GetActiveCamera()->SetViewUp(0, 0, 1);
+    ren->GetActiveCamera()->SetParallelScale(1.5);
+    ren->GetActiveCamera()->SetParallelProjection(parallel);
+    ren->ResetCameraClippingRange();
+    SSAOReference::Tracer tracer(ren);
+    const SSAOReference::Image ref = tracer.Render(w, h, options);
+    const SSAOReference::Image hf = tracer.RenderHeightField(w, h, options);
+    const Difference d = Compare(hf, ref, [](std::size_t) { return true; });
+    std::snprintf(what, sizeof(what),
+      "height field, %s, thin pole: %ld pixels, mean HF - ray-traced <= -0.02", camera,
+      d.Pixels);
+    Check(d.Pixels == w * h && d.MeanSigned <= -0.02, what, d.MeanSigned, -0.02);
+  }
+}
 }
 
 int main()
@@ -132,6 +268,8 @@ int main()
     std::snprintf(what, sizeof(what), "under a ceiling at h/R = %.1f", h);
     Check(std::fabs(ao - h * h) <= tolerance, what, ao, h * h);
   }
+  CheckHeightField(false);
+  CheckHeightField(true);
   std::printf("%d passed, %d failed\n", passed, failed);
   return failed == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }

@@ -53,6 +53,11 @@ std::string ImageDir;
 // with --half-resolution / --horizon, every case runs with HalfResolution / the horizon method
 bool HalfResolution = false;
 bool HorizonMethod = false;
+// with --horizon-preset SxN / --thin-occluder-compensation c: the horizon method's slices x
+// steps and thickness heuristic (the pass's defaults otherwise)
+int HorizonSlices = 0;
+int HorizonSteps = 0;
+double ThinOccluderCompensation = -1.0;
 
 // One window for all cases (one X connection, one context), each case's renderer in turn.
 vtkRenderWindow* Window()
@@ -76,6 +81,15 @@ SSAOTest::FloatImage RenderAlone(vtkRenderer* ren, vtkSSAORenderPass* pass)
   if (HorizonMethod)
   {
     pass->SetMethodToHorizon();
+    if (HorizonSlices > 0)
+    {
+      pass->SetHorizonSlices(HorizonSlices);
+      pass->SetHorizonSteps(HorizonSteps);
+    }
+    if (ThinOccluderCompensation >= 0.0)
+    {
+      pass->SetThinOccluderCompensation(ThinOccluderCompensation);
+    }
   }
   window->GetRenderers()->RemoveAllItems();
   window->AddRenderer(ren);
@@ -377,14 +391,36 @@ int main(int argc, char* argv[])
     {
       HorizonMethod = true;
     }
+    else if (std::string(argv[i]) == "--horizon-preset" && i + 1 < argc &&
+      std::sscanf(argv[i + 1], "%dx%d", &HorizonSlices, &HorizonSteps) == 2)
+    {
+      ++i;
+    }
+    else if (std::string(argv[i]) == "--thin-occluder-compensation" && i + 1 < argc)
+    {
+      ThinOccluderCompensation = std::atof(argv[++i]);
+    }
     else
     {
-      std::fprintf(stderr, "usage: %s [--images DIR] [--half-resolution] [--horizon]\n", argv[0]);
+      std::fprintf(stderr,
+        "usage: %s [--images DIR] [--half-resolution] [--horizon] [--horizon-preset SxN] "
+        "[--thin-occluder-compensation c]\n",
+        argv[0]);
       return EXIT_FAILURE;
     }
   }
-  std::printf("settings: %s, %s resolution\n",
+  vtkNew<vtkSSAORenderPass> defaults;
+  std::printf("settings: %s, %s resolution",
     HorizonMethod ? "horizon method" : "hemisphere kernel", HalfResolution ? "half" : "full");
+  if (HorizonMethod)
+  {
+    std::printf(" %dx%d, thin-occluder compensation %g",
+      HorizonSlices > 0 ? HorizonSlices : defaults->GetHorizonSlices(),
+      HorizonSlices > 0 ? HorizonSteps : defaults->GetHorizonSteps(),
+      ThinOccluderCompensation >= 0.0 ? ThinOccluderCompensation
+                                      : defaults->GetThinOccluderCompensation());
+  }
+  std::printf("\n");
 
   // 1. Invariance. AO is invariant under similarity transforms and does not depend on the
   // clipping range, so in every variant the error may exceed the same scene's error at unit

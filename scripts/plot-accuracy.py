@@ -1,10 +1,11 @@
 """Plots the speed-against-error results of SSAOAccuracyBenchmark: one PNG per scene (RMSE
 against median ms/frame, one line per family, kernel sizes labelled), accuracy-all.png with
 every scene, and progressive.png (RMSE against the number of still frames accumulated by
-progressive refinement, one panel per scene).
+progressive refinement, one panel per scene). The RMSE of the height-field AO
+(heightfield.csv: the height-field assumption's own error) is a dotted black line.
 
-usage: /usr/bin/python3 scripts/plot-accuracy.py DIR   (reads DIR/accuracy.csv and
-DIR/progressive.csv)
+usage: /usr/bin/python3 scripts/plot-accuracy.py DIR   (reads DIR/accuracy.csv,
+DIR/progressive.csv and DIR/heightfield.csv)
 """
 import csv
 import os
@@ -22,7 +23,13 @@ STYLE = {"vtkSSAOPass": ("tab:red", "s"), "vtkSSAORenderPass": ("tab:blue", "o")
          "vtkSSAORenderPass horizon half": ("tab:olive", "^"), "plain": ("gray", "x")}
 
 
-def draw(ax, rows, title):
+def draw_height_field(ax, height_field, scene):
+    if scene in height_field:
+        ax.axhline(height_field[scene], color="black", linestyle=":", linewidth=1.2,
+                   label="height-field AO")
+
+
+def draw(ax, rows, title, height_field):
     for family in STYLE:
         color, marker = STYLE[family]
         for blur in (0, 1):
@@ -37,6 +44,7 @@ def draw(ax, rows, title):
                 for ms, rmse, k in pts:
                     ax.annotate(k, (ms, rmse), textcoords="offset points", xytext=(3, 3),
                                 fontsize=7, color=color)
+    draw_height_field(ax, height_field, title)
     ax.set_title(title)
     ax.set_xlabel("median ms/frame")
     ax.set_ylabel("RMSE against ray-traced AO")
@@ -47,9 +55,14 @@ def main(folder):
     with open(os.path.join(folder, "accuracy.csv")) as f:
         rows = list(csv.DictReader(f))
     scenes = list(dict.fromkeys(r["scene"] for r in rows))
+    height_field = {}
+    height_field_path = os.path.join(folder, "heightfield.csv")
+    if os.path.exists(height_field_path):
+        with open(height_field_path) as f:
+            height_field = {r["scene"]: float(r["rmse"]) for r in csv.DictReader(f)}
     for scene in scenes:
         fig, ax = plt.subplots(figsize=(6, 4))
-        draw(ax, [r for r in rows if r["scene"] == scene], scene)
+        draw(ax, [r for r in rows if r["scene"] == scene], scene, height_field)
         ax.legend(fontsize=7)
         fig.tight_layout()
         fig.savefig(os.path.join(folder, f"{scene}-plot.png"), dpi=100)
@@ -59,7 +72,7 @@ def main(folder):
                              figsize=(5 * cols, 3.6 * ((len(scenes) + cols - 1) // cols)),
                              squeeze=False)
     for ax, scene in zip(axes.flat, scenes):
-        draw(ax, [r for r in rows if r["scene"] == scene], scene)
+        draw(ax, [r for r in rows if r["scene"] == scene], scene, height_field)
     for ax in list(axes.flat)[len(scenes):]:
         ax.axis("off")
     axes.flat[0].legend(fontsize=7)
@@ -79,6 +92,7 @@ def main(folder):
                        if r["configuration"] == name]
                 ax.plot([p[0] for p in pts], [p[1] for p in pts], marker="o",
                         label=name.replace("vtkSSAORenderPass ", ""))
+            draw_height_field(ax, height_field, scene)
             ax.set_xscale("log", base=2)
             ax.set_title(scene)
             ax.set_xlabel("still frames accumulated")

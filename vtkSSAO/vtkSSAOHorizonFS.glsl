@@ -24,7 +24,7 @@
 // below it, h <- mix(h, s, c), instead of keeping its maximum: the occlusion of an object is
 // forgotten once the search has passed behind it. c = 0 is the plain maximum.
 //
-// Cost per step: one texel fetch, a division (the slope-scaled push-back) and an inverse
+// Cost per step: one texel fetch, a division (carrying z to the sample) and an inverse
 // square root; the view position of a sample is affine in its distance along the slice for a
 // given z, so it is formed from per-slice constants; the bounds check is one comparison with
 // the distance at which the slice leaves the viewport. Per slice: two arc cosines (a
@@ -72,9 +72,16 @@ float ssaoExitDistance(vec2 c, vec2 dir)
 
 // One side of a slice's horizon search. For a given z, a sample's view position is
 // (z * (alpha + t dAlpha) + beta + t dBeta, z) at distance t (pixels) from P along the slice
-// (ssaoViewPosition is affine in the pixel coordinates for a fixed z).
+// (ssaoViewPosition is affine in the pixel coordinates for a fixed z). The stored z belongs
+// to the centre of the texel the sample falls in, up to half a pixel away (offset e); it is
+// carried to the sample's exact position with the slope of P's tangent plane (`gradient`, see
+// main): exact for P's own plane, which then never occludes itself, and elsewhere an error
+// of at most half a texel of the difference of the two slopes, of either sign, but never
+// nearer to the eye by more than the bias. (A one-sided push-back by half a texel of P's
+// slope, used before, lowered every occluder and biased the AO bright.)
 float ssaoHorizonSide(vec2 c, vec2 dir, float exitDistance, vec2 alpha, vec2 beta, vec2 dAlpha,
-  vec2 dBeta, vec3 pb, vec3 v, vec2 push, float low, float screenRadius, float stepJitter)
+  vec2 dBeta, vec3 pb, vec3 v, vec2 gradient, vec2 kind, float low, float screenRadius,
+  float stepJitter)
 {
   // binary visibility within R, softened between 0.975 R and 1.025 R (on the squared
   // distance), so that on average it cuts at R; background is infinitely far
@@ -87,18 +94,22 @@ float ssaoHorizonSide(vec2 c, vec2 dir, float exitDistance, vec2 alpha, vec2 bet
     // distances from 1 pixel to R, denser near P (squared distribution)
     float u = (float(step) + stepJitter) / float(SSAO_STEPS);
     float t = 1.0 + u * u * (screenRadius - 1.0);
-    // the texel's z, pushed back by half a texel of P's slope (ssaoPushBack), at the sample's
-    // exact position
-    float z = ssaoSceneZ(clamp(ivec2(c + t * dir), ivec2(0), maxPix));
-    float den = 1.0 + push.x * z;
-    z = (z - push.y) / den;
+    // the texel's z, carried from its centre to the sample: 1/z (perspective) or z (parallel)
+    // changes by gradient . e on a plane, so z' = (z - push.y) / (1 + push.x z); never more
+    // than the bias towards the eye (a larger z is closer), so that where P's plane is seen
+    // nearly edge-on (a silhouette) the steep slope cannot pull a farther surface in front
+    vec2 s = c + t * dir;
+    vec2 push = kind * dot(gradient, fract(s) - 0.5);
+    float texelZ = ssaoSceneZ(clamp(ivec2(s), ivec2(0), maxPix));
+    float den = 1.0 + push.x * texelZ;
+    float z = min((texelZ - push.y) / den, texelZ + bias);
     vec3 delta = vec3(z * (alpha + t * dAlpha) + beta + t * dBeta, z) - pb;
     float d2 = dot(delta, delta);
     float weight = clamp((hi - d2) * invRange, 0.0, 1.0);
     float cosine = dot(delta, v) * inversesqrt(max(d2, 1e-30));
     bool valid = t < exitDistance && den > 0.0 && weight > 0.0;
-    float s = valid ? max(mix(low, cosine, weight), low) : low;
-    horizon = s >= horizon ? s : mix(horizon, s, valid ? thinOccluderCompensation : 0.0);
+    float h = valid ? max(mix(low, cosine, weight), low) : low;
+    horizon = h >= horizon ? h : mix(horizon, h, valid ? thinOccluderCompensation : 0.0);
   }
   return horizon;
 }
@@ -116,7 +127,6 @@ void main()
     return;
   }
   vec3 v = ssaoViewDirection(p);
-  vec2 push = ssaoPushBack(ssaoHalfTexelSlope(n, p));
   // samples are lowered by the bias along n, so that P's own surface (rounding puts its
   // samples a hair above or below the tangent plane) does not occlude it
   vec3 pb = p + bias * n;
@@ -137,6 +147,22 @@ void main()
   vec2 alpha = (ndc * projMatrix[2][3] - vec2(projMatrix[2][0], projMatrix[2][1])) / diag;
   vec2 beta = (ndc * projMatrix[3][3] - vec2(projMatrix[3][0], projMatrix[3][1])) / diag;
   vec2 gradient = 2.0 / (vec2(size) * diag); // d ndc / d pixel, divided by the diagonal
+
+  // P's tangent plane n . X = n . p in screen space: with X = (z alpha(s) + beta(s), z),
+  // z A(s) = B(s), A = n.xy . alpha + n.z and B = n . p - n.xy . beta, both affine in the
+  // pixel coordinates s. Perspective (beta constant): 1/z = A / B is affine, of gradient
+  // n.xy gAlpha / B; parallel (alpha constant): z = B / A, of gradient -n.xy gBeta / A. Edge-on
+  // (B or A = 0) the gradient is unbounded (capped; den <= 0 then drops the sample).
+  vec2 gAlpha = gradient * projMatrix[2][3];
+  vec2 gBeta = gradient * projMatrix[3][3];
+  bool parallel = ssaoParallel();
+  float planeA = dot(n.xy, alpha) + n.z;
+  float planeB = dot(n, p) - dot(n.xy, beta);
+  float planeDen = parallel ? planeA : planeB;
+  planeDen = planeDen >= 0.0 ? max(planeDen, 1e-30) : min(planeDen, -1e-30);
+  vec2 planeGradient = clamp((parallel ? -n.xy * gBeta : n.xy * gAlpha) / planeDen, -1e30, 1e30);
+  // perspective: push = (g . e, 0), 1/z' = 1/z + g . e; parallel: push = (0, -g . e)
+  vec2 kind = parallel ? vec2(0.0, -1.0) : vec2(1.0, 0.0);
 
   // per-pixel rotation of the slices and jitter of the steps, from the noise tile's angle,
   // shifted every frame by frameJitter (zero unless the view is still)
@@ -167,9 +193,9 @@ void main()
     vec2 dAlpha = gradient * projMatrix[2][3] * dir;
     vec2 dBeta = gradient * projMatrix[3][3] * dir;
     float cos1 = ssaoHorizonSide(c, dir, ssaoExitDistance(c, dir), alpha, beta, dAlpha, dBeta,
-      pb, v, push, -sinGamma, screenRadius, stepJitter);
+      pb, v, planeGradient, kind, -sinGamma, screenRadius, stepJitter);
     float cos0 = ssaoHorizonSide(c, -dir, ssaoExitDistance(c, -dir), alpha, beta, -dAlpha,
-      -dBeta, pb, v, push, sinGamma, screenRadius, stepJitter);
+      -dBeta, pb, v, planeGradient, kind, sinGamma, screenRadius, stepJitter);
     // starting at the tangent plane and taking maxima keeps gamma - pi/2 <= h0 <= 0 <= h1 <=
     // gamma + pi/2; the thickness heuristic relaxes only towards samples above the plane
     float h1 = ssaoFastAcos(cos1);

@@ -73,8 +73,11 @@
  * scene's size, so the result does not change when the scene is scaled (tested from 1e-6 to
  * 1e6) or moved far from the origin (1e7). The scene depth a sample is compared with is that
  * of the centre of the texel it falls in; at grazing angles it differs from the depth at the
- * sample by up to half a texel of the surface's slope, so it is pushed back by that amount
- * (a slope-scaled bias, exact for planes, computed in 1/z for perspective projections). A
+ * sample by up to half a texel of the surface's slope. The hemisphere kernel pushes it back
+ * by that amount (a slope-scaled bias, exact for planes, computed in 1/z for perspective
+ * projections); the horizon method, whose maximum over samples would turn that one-sided
+ * shift into a bright bias, carries it to the sample with the slope of the shaded point's
+ * tangent plane (exact on that plane, never nearer to the eye by more than the bias). A
  * radius larger than the diagonal of the visible props' bounds is reduced to it, which does
  * not change the AO (no occluder is farther away) but keeps the samples inside the scene.
  *

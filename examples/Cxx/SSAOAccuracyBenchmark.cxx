@@ -239,6 +239,8 @@ int main(int argc, char* argv[])
   csv << "scene,configuration,family,kernel,blur,median_ms,rmse,bias,p95,pixels,band_rmse\n";
   std::ofstream progressiveCsv(out + "/progressive.csv");
   progressiveCsv << "scene,configuration,frames,rmse,bias\n";
+  std::ofstream heightFieldCsv(out + "/heightfield.csv");
+  heightFieldCsv << "scene,rmse,bias\n";
   std::ostringstream md;
   md << "# Speed against error: vtkSSAORenderPass and VTK's vtkSSAOPass\n\n"
      << width << "x" << height << ", median of " << frames << " frames after " << warmup
@@ -248,7 +250,11 @@ int main(int argc, char* argv[])
         "scene's bounding diagonal, over pixels covered in both and not on a silhouette. The "
         "silhouette-band RMSE is taken over the covered pixels within 3 pixels of a depth "
         "discontinuity or the coverage's edge (where a blur bleeds). vtkSSAORenderPass "
-        "configurations use the bilateral denoiser unless marked \"box filter\".\n";
+        "configurations use the bilateral denoiser unless marked \"box filter\". The "
+        "height-field AO is the same ray-traced AO for the height field of the visible "
+        "surface (a ray is occluded where it passes behind a visible point within R): what an "
+        "estimator that reads one depth layer as a height field would compute without "
+        "sampling error, so its error is that of the height-field assumption.\n";
 
   for (const Scene& scene : scenes)
   {
@@ -340,6 +346,15 @@ int main(int argc, char* argv[])
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::printf("  reference: %zu triangles, %lld rays, %.1f s\n", tracer.GetNumberOfTriangles(),
       static_cast<long long>(ref.Rays), traceSeconds);
+    // Height-field AO: the same AO for the height field of the visible surface, the
+    // assumption of the horizon method, without sampling error. Standard error 0.01 per pixel
+    // (the marching costs more than a ray cast); its noise is taken out of its RMSE below.
+    SSAOReference::Options heightFieldOptions = options;
+    heightFieldOptions.TargetStdError = 0.01;
+    const auto t1 = std::chrono::steady_clock::now();
+    const SSAOReference::Image heightField = tracer.RenderHeightField(width, height, heightFieldOptions);
+    std::printf("  height-field AO: %lld rays, %.1f s\n", static_cast<long long>(heightField.Rays),
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count());
 
     // pixels to compare: covered in the reference, not within one pixel of a silhouette
     const size_t n = ref.AO.size();
@@ -387,6 +402,32 @@ int main(int argc, char* argv[])
           }
         }
       }
+    }
+
+    // RMSE and bias of the height-field AO over the compared pixels. Its per-pixel noise
+    // (standard error s_i, independent of its error) adds s_i^2 to the expected squared error,
+    // so the mean of s_i^2 is subtracted: the RMSE of the noise-free height-field AO.
+    double heightFieldRmse = 0.0;
+    double heightFieldBias = 0.0;
+    {
+      double sum = 0.0;
+      double sum2 = 0.0;
+      double noise2 = 0.0;
+      long count = 0;
+      for (size_t i = 0; i < n; ++i)
+      {
+        if (interior[i] && heightField.Covered[i])
+        {
+          const double e = heightField.AO[i] - ref.AO[i];
+          sum += e;
+          sum2 += e * e;
+          noise2 += static_cast<double>(heightField.StdError[i]) * heightField.StdError[i];
+          ++count;
+        }
+      }
+      heightFieldRmse = count ? std::sqrt(std::max(0.0, (sum2 - noise2) / count)) : 0.0;
+      heightFieldBias = count ? sum / count : 0.0;
+      heightFieldCsv << scene.Name << "," << heightFieldRmse << "," << heightFieldBias << "\n";
     }
 
     const Run& vtk32 = runs[3]; // vtkSSAOPass kernel 32, blur off (its default)
@@ -491,6 +532,23 @@ int main(int argc, char* argv[])
         bestVtk, bestVtkName.c_str(), budget, winners.empty() ? "none" : winners.c_str(),
         bestOurs < 1e30 ? bestOurs : 0.0, bestOursName.c_str(),
         bestOurs < 1e30 ? bestOurs / rmses[3] : 0.0, rmses[3]);
+      md << "\n" << line;
+      std::printf("  %s", line);
+
+      // the height-field assumption's own error, beside our most accurate horizon setting
+      double bestHorizon = 1e30;
+      for (size_t c = 0; c < configs.size(); ++c)
+      {
+        if (configs[c].Family.rfind("vtkSSAORenderPass horizon", 0) == 0)
+        {
+          bestHorizon = std::min(bestHorizon, rmses[c]);
+        }
+      }
+      std::snprintf(line, sizeof(line),
+        "Height-field AO (ray-traced for the height field of the visible surface, no sampling "
+        "error): RMSE %.4f, bias %+.4f; half of vtkSSAOPass's default RMSE is %.4f; our most "
+        "accurate horizon configuration %.4f.\n",
+        heightFieldRmse, heightFieldBias, 0.5 * rmses[3], bestHorizon);
       md << "\n" << line;
       std::printf("  %s", line);
     }
@@ -634,6 +692,8 @@ int main(int argc, char* argv[])
     append->AddInputData(GrayImage(ours.AO, ours.Covered, width, height, false));
     append->AddInputData(GrayImage(vtk32.AO, vtk32.Covered, width, height, false));
     append->AddInputData(GrayImage(ref.AO, refCovered, width, height, false));
+    std::vector<bool> heightFieldCovered(heightField.Covered.begin(), heightField.Covered.end());
+    append->AddInputData(GrayImage(heightField.AO, heightFieldCovered, width, height, false));
     append->AddInputData(GrayImage(error, refCovered, width, height, true));
     vtkNew<vtkPNGWriter> writer;
     writer->SetFileName((out + "/" + scene.Name + ".png").c_str());
@@ -641,11 +701,11 @@ int main(int argc, char* argv[])
     writer->Write();
     md << "\n![" << scene.Name << "](" << scene.Name
        << ".png)\n\nvtkSSAORenderPass kernel 16 | vtkSSAOPass kernel 32 | reference | "
-          "|ours - reference| (white >= 0.5)\n";
+          "height-field AO | |ours - reference| (white >= 0.5)\n";
   }
   std::ofstream(out + "/accuracy.md") << md.str();
-  std::printf("wrote %s/accuracy.csv, %s/progressive.csv, %s/accuracy.md and the side-by-side "
-              "images\n",
-    out.c_str(), out.c_str(), out.c_str());
+  std::printf("wrote %s/accuracy.csv, %s/progressive.csv, %s/heightfield.csv, %s/accuracy.md and the "
+              "side-by-side images\n",
+    out.c_str(), out.c_str(), out.c_str(), out.c_str());
   return EXIT_SUCCESS;
 }
