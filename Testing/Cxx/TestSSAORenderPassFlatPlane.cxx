@@ -2,18 +2,26 @@
 // mode, for a plane seen 60 and 75 degrees away from its normal, with perspective and parallel
 // projection, and for a smaller plane seen head-on with its edges against the background; for
 // both methods (the horizon method also at 85 and 87 degrees, and 89 in parallel projection),
-// and both at half resolution. Tolerance: every plane pixel >= 0.99 (the hemisphere above a plane is empty, so
+// and both at half resolution. Likewise, for the horizon method, a convex sphere 4 radii (of
+// AO) in front of a plane, its silhouette ring seen edge-on: nothing occludes either (there
+// the depth carry, steep at grazing normals, must not pull the plane behind in front). The
+// hemisphere kernel is not held to it: its soft range check, smoothstep(R / |dz|), lets the
+// sphere darken the plane around its silhouette by up to 0.017 (a halo, measured here). Tolerance: every plane pixel >= 0.99 (the hemisphere above a plane is empty, so
 // the only admissible deviation is depth-reconstruction noise, which the relative bias of
 // 2.5 % of the radius absorbs); parallel and perspective means agree within 0.005.
 #include "SSAOScenes.h"
 #include "vtkSSAORenderPass.h"
 #include "vtkSSAOTestUtilities.h"
 
+#include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkRenderWindow.h"
+#include "vtkPolyDataMapper.h"
 #include "vtkRenderer.h"
+#include "vtkSphereSource.h"
+#include "vtkTransform.h"
 
 #include <algorithm>
 #include <cmath>
@@ -139,6 +147,40 @@ int TestSSAORenderPassFlatPlane(int, char*[])
     double mean = 0.0;
     ok = MeasurePlane(window, renderer, ssao, 89.0, true, mean) && ok;
   }
+
+  // a convex sphere 2 in front of a plane (radius 0.5), both projections: the same bounds as
+  // a plane for the horizon method; the hemisphere kernel's halo printed
+  vtkNew<vtkRenderer> lone;
+  lone->SetBackground(1.0, 0.0, 1.0);
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetRadius(2.0);
+  sphere->SetThetaResolution(96);
+  sphere->SetPhiResolution(64);
+  vtkNew<vtkPolyDataMapper> sphereMapper;
+  sphereMapper->SetInputConnection(sphere->GetOutputPort());
+  vtkNew<vtkActor> sphereActor;
+  sphereActor->SetMapper(sphereMapper);
+  lone->AddActor(sphereActor);
+  vtkNew<vtkTransform> behind;
+  behind->Translate(0.0, 0.0, -4.0);
+  SSAOScenes::AddPlane(lone, 20.0)->SetUserTransform(behind);
+  window->RemoveRenderer(renderer);
+  window->AddRenderer(lone);
+  for (int method : { vtkSSAORenderPass::Hemisphere, vtkSSAORenderPass::Horizon })
+  {
+    const bool horizon = method == vtkSSAORenderPass::Horizon;
+    std::printf("a sphere in front of a plane, %s method%s:\n",
+      horizon ? "horizon" : "hemisphere", horizon ? "" : " (not asserted)");
+    ssao->SetMethod(method);
+    for (bool parallel : { false, true })
+    {
+      double mean = 0.0;
+      const bool measured = MeasurePlane(window, lone, ssao, 0.0, parallel, mean);
+      ok = (measured || !horizon) && ok;
+    }
+  }
+  window->RemoveRenderer(lone);
+  window->AddRenderer(renderer);
 
   // half resolution, both methods: the same bound on every pixel (the upsampling weights
   // pixels of one plane by their distance from its tangent plane, which is zero)
