@@ -33,7 +33,7 @@ MUTATIONS=(
   "horizon: no radius cut-off|$S/vtkSSAOHorizonFS.glsl|s/float weight = clamp((hi - d2) \\* invRange, 0.0, 1.0);/float weight = 1.0;/"
   "horizon: one side only|$S/vtkSSAOHorizonFS.glsl|s/float cos0 = ssaoHorizonSide(/float cos0 = sinGamma + 0.0 * ssaoHorizonSide(/"
   "horizon: thickness heuristic inverted|$S/vtkSSAOHorizonFS.glsl|s/mix(horizon, h, valid ? thinOccluderCompensation : 0.0)/mix(horizon, h, valid ? 1.0 - thinOccluderCompensation : 0.0)/"
-  "horizon: depth carried the wrong way|$S/vtkSSAOHorizonFS.glsl|s/vec2 push = kind \* dot(gradient, fract(s) - 0.5);/vec2 push = -kind * dot(gradient, fract(s) - 0.5);/"
+  "horizon: depth carried the wrong way|$S/vtkSSAOHorizonFS.glsl|s/vec2 push = ssaoPushBack(dot(gradient, fract(s) - 0.5));/vec2 push = ssaoPushBack(-dot(gradient, fract(s) - 0.5));/"
   "horizon: depth carry not limited to the bias|$S/vtkSSAOHorizonFS.glsl|s/float z = min((texelZ - push.y) \/ den, texelZ + bias);/float z = (texelZ - push.y) \/ den;/"
   "half resolution: upsampling ignores depth|$S/vtkSSAOCompositeFS.glsl|s/float w = max(0.0, 1.0 - distance \* denoiseInvTolerance) \* normalWeight;/float w = normalWeight;/"
   "half resolution: upsampling ignores normals|$S/vtkSSAOCompositeFS.glsl|s/hasNormal \&\& ssaoHasNormal(eq)/false/"

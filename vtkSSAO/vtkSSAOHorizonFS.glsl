@@ -74,14 +74,13 @@ float ssaoExitDistance(vec2 c, vec2 dir)
 // (z * (alpha + t dAlpha) + beta + t dBeta, z) at distance t (pixels) from P along the slice
 // (ssaoViewPosition is affine in the pixel coordinates for a fixed z). The stored z belongs
 // to the centre of the texel the sample falls in, up to half a pixel away (offset e); it is
-// carried to the sample's exact position with the slope of P's tangent plane (`gradient`, see
-// main): exact for P's own plane, which then never occludes itself, and elsewhere an error
+// carried to the sample's exact position with the slope of P's tangent plane (`gradient`,
+// ssaoPlaneGradient): exact for P's own plane, which then never occludes itself, and elsewhere an error
 // of at most half a texel of the difference of the two slopes, of either sign, but never
 // nearer to the eye by more than the bias. (A one-sided push-back by half a texel of P's
 // slope, used before, lowered every occluder and biased the AO bright.)
 float ssaoHorizonSide(vec2 c, vec2 dir, float exitDistance, vec2 alpha, vec2 beta, vec2 dAlpha,
-  vec2 dBeta, vec3 pb, vec3 v, vec2 gradient, vec2 kind, float low, float screenRadius,
-  float stepJitter)
+  vec2 dBeta, vec3 pb, vec3 v, vec2 gradient, float low, float screenRadius, float stepJitter)
 {
   // binary visibility within R, softened between 0.975 R and 1.025 R (on the squared
   // distance), so that on average it cuts at R; background is infinitely far
@@ -95,11 +94,12 @@ float ssaoHorizonSide(vec2 c, vec2 dir, float exitDistance, vec2 alpha, vec2 bet
     float u = (float(step) + stepJitter) / float(SSAO_STEPS);
     float t = 1.0 + u * u * (screenRadius - 1.0);
     // the texel's z, carried from its centre to the sample: 1/z (perspective) or z (parallel)
-    // changes by gradient . e on a plane, so z' = (z - push.y) / (1 + push.x z); never more
+    // changes by gradient . e on a plane (ssaoPushBack's z' = (z - push.y) / (1 + push.x z)
+    // for a shift gradient . e, of either sign); never more
     // than the bias towards the eye (a larger z is closer), so that where P's plane is seen
     // nearly edge-on (a silhouette) the steep slope cannot pull a farther surface in front
     vec2 s = c + t * dir;
-    vec2 push = kind * dot(gradient, fract(s) - 0.5);
+    vec2 push = ssaoPushBack(dot(gradient, fract(s) - 0.5));
     float texelZ = ssaoSceneZ(clamp(ivec2(s), ivec2(0), maxPix));
     float den = 1.0 + push.x * texelZ;
     float z = min((texelZ - push.y) / den, texelZ + bias);
@@ -148,22 +148,8 @@ void main()
   vec2 beta = (ndc * projMatrix[3][3] - vec2(projMatrix[3][0], projMatrix[3][1])) / diag;
   vec2 gradient = 2.0 / (vec2(size) * diag); // d ndc / d pixel, divided by the diagonal
 
-  // P's tangent plane n . X = n . p in screen space: with X = (z alpha(s) + beta(s), z),
-  // z A(s) = B(s), A = n.xy . alpha + n.z and B = n . p - n.xy . beta, both affine in the
-  // pixel coordinates s. Perspective (beta constant): 1/z = A / B is affine, of gradient
-  // n.xy gAlpha / B; parallel (alpha constant): z = B / A, of gradient -n.xy gBeta / A. Edge-on
-  // (B or A = 0) the gradient is unbounded (capped; den <= 0 then drops the sample).
-  vec2 gAlpha = gradient * projMatrix[2][3];
-  vec2 gBeta = gradient * projMatrix[3][3];
-  bool parallel = ssaoParallel();
-  float planeA = dot(n.xy, alpha) + n.z;
-  float planeB = dot(n, p) - dot(n.xy, beta);
-  float planeDen = parallel ? planeA : planeB;
-  planeDen = planeDen >= 0.0 ? max(planeDen, 1e-30) : min(planeDen, -1e-30);
-  vec2 planeGradient = clamp((parallel ? -n.xy * gBeta : n.xy * gAlpha) / planeDen, -1e30, 1e30);
-  // perspective: push = (g . e, 0), 1/z' = 1/z + g . e; parallel: push = (0, -g . e)
-  vec2 kind = parallel ? vec2(0.0, -1.0) : vec2(1.0, 0.0);
-
+  // P's tangent plane in screen space (edge-on, den <= 0 drops the samples)
+  vec2 planeGradient = ssaoPlaneGradient(n, p);
   // per-pixel rotation of the slices and jitter of the steps, from the noise tile's angle,
   // shifted every frame by frameJitter (zero unless the view is still)
   vec2 rot = texelFetch(noiseTex, aoPix & (SSAO_NOISE_SIZE - 1), 0).rg;
@@ -193,9 +179,9 @@ void main()
     vec2 dAlpha = gradient * projMatrix[2][3] * dir;
     vec2 dBeta = gradient * projMatrix[3][3] * dir;
     float cos1 = ssaoHorizonSide(c, dir, ssaoExitDistance(c, dir), alpha, beta, dAlpha, dBeta,
-      pb, v, planeGradient, kind, -sinGamma, screenRadius, stepJitter);
+      pb, v, planeGradient, -sinGamma, screenRadius, stepJitter);
     float cos0 = ssaoHorizonSide(c, -dir, ssaoExitDistance(c, -dir), alpha, beta, -dAlpha,
-      -dBeta, pb, v, planeGradient, kind, sinGamma, screenRadius, stepJitter);
+      -dBeta, pb, v, planeGradient, sinGamma, screenRadius, stepJitter);
     // starting at the tangent plane and taking maxima keeps gamma - pi/2 <= h0 <= 0 <= h1 <=
     // gamma + pi/2; the thickness heuristic relaxes only towards samples above the plane
     float h1 = ssaoFastAcos(cos1);

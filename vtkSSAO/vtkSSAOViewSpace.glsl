@@ -53,20 +53,31 @@ bool ssaoParallel()
   return projMatrix[3][3] > 0.5;
 }
 
-// Half-texel change of P's tangent plane (normal n) in screen space, a slope-scaled bias: the
-// scene z at a texel centre is compared with a sample up to half a texel away. With
-// K = |n.x| / (W P00) + |n.y| / (H P11): K / |n . p| in -1/z for a perspective projection
-// (there z = n.p / (n.x a + n.y b + n.z), a and b affine in the pixel), and K / |D| in z for a
-// parallel one, D = n.z - n.x P02 / P00 - n.y P12 / P11. Infinite when the plane is seen
-// edge-on: nothing behind its pixels is then known.
-float ssaoHalfTexelSlope(vec3 n, vec3 p)
+// Screen-space gradient of P's tangent plane (normal n), per pixel, in the units of
+// ssaoPushBack: of 1/z for a perspective projection, of -z for a parallel one. With
+// X = (z alpha(s) + beta(s), z) (ssaoViewPosition, alpha and beta affine in the pixel s), the
+// plane n . X = n . p reads z A(s) = B(s), A = n.xy . alpha + n.z, B = n . p - n.xy . beta.
+// Perspective (beta constant, P32 = -1): 1/z = A / B, gradient n.xy 2 P32 / (size diag B);
+// parallel (alpha constant, P33 = 1): z = B / A, -z of gradient n.xy 2 P33 / (size diag A).
+// Unbounded (capped) when the plane is seen edge-on: nothing behind its pixels is known then.
+vec2 ssaoPlaneGradient(vec3 n, vec3 p)
 {
-  float k = abs(n.x) / (float(size.x) * projMatrix[0][0]) +
-    abs(n.y) / (float(size.y) * projMatrix[1][1]);
+  vec2 diag = vec2(projMatrix[0][0], projMatrix[1][1]);
   float d = ssaoParallel()
     ? n.z - n.x * projMatrix[2][0] / projMatrix[0][0] - n.y * projMatrix[2][1] / projMatrix[1][1]
     : dot(n, p);
-  return k / max(abs(d), 1e-30);
+  d = d >= 0.0 ? max(d, 1e-30) : min(d, -1e-30);
+  vec2 g = n.xy * (2.0 * (projMatrix[2][3] + projMatrix[3][3])) / (vec2(size) * diag * d);
+  return clamp(g, -1e30, 1e30);
+}
+
+// Half-texel change of P's tangent plane in screen space, a slope-scaled bias: the scene z at
+// a texel centre is compared with a sample up to half a texel away, so by at most half the
+// gradient's components. Infinite when the plane is seen edge-on.
+float ssaoHalfTexelSlope(vec3 n, vec3 p)
+{
+  vec2 g = ssaoPlaneGradient(n, p);
+  return 0.5 * (abs(g.x) + abs(g.y));
 }
 
 // The push-back of a scene z by the half-texel slope s, as the linear-fractional map

@@ -6,9 +6,10 @@
 // AO) in front of a plane, its silhouette ring seen edge-on: nothing occludes either (there
 // the depth carry, steep at grazing normals, must not pull the plane behind in front). The
 // hemisphere kernel is not held to it: its soft range check, smoothstep(R / |dz|), lets the
-// sphere darken the plane around its silhouette by up to 0.017 (a halo, measured here). Tolerance: every plane pixel >= 0.99 (the hemisphere above a plane is empty, so
-// the only admissible deviation is depth-reconstruction noise, which the relative bias of
-// 2.5 % of the radius absorbs); parallel and perspective means agree within 0.005.
+// sphere darken the plane around its silhouette by up to 0.017 (a halo, measured here).
+// Tolerance: every plane pixel >= 0.99 (the hemisphere above a plane is empty, so the only
+// admissible deviation is depth-reconstruction noise, which the relative bias of 2.5 % of the
+// radius absorbs); parallel and perspective means agree within 0.005.
 #include "SSAOScenes.h"
 #include "vtkSSAORenderPass.h"
 #include "vtkSSAOTestUtilities.h"

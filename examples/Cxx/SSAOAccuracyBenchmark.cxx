@@ -78,6 +78,45 @@ struct Run
   std::vector<bool> Covered;  // not the magenta background
 };
 
+// RMSE and mean signed error of `ao` against the reference `ref` over the pixels where `mask`
+// and `covered` hold. With per-pixel standard errors `noise` (an estimate's own noise,
+// independent of its error, adds its square to the expected squared error), the mean squared
+// standard error is subtracted: the RMSE of the noise-free estimate.
+struct Errors
+{
+  double RMSE = 0.0;
+  double Bias = 0.0;
+};
+
+template <class Covered>
+Errors MeasureErrors(const std::vector<float>& ao, const Covered& covered,
+  const std::vector<float>& ref, const std::vector<bool>& mask,
+  const std::vector<float>* noise = nullptr)
+{
+  double sum = 0.0;
+  double sum2 = 0.0;
+  double noise2 = 0.0;
+  long count = 0;
+  for (size_t i = 0; i < ref.size(); ++i)
+  {
+    if (mask[i] && covered[i])
+    {
+      const double e = ao[i] - ref[i];
+      sum += e;
+      sum2 += e * e;
+      noise2 += noise ? static_cast<double>((*noise)[i]) * (*noise)[i] : 0.0;
+      ++count;
+    }
+  }
+  Errors errors;
+  if (count)
+  {
+    errors.RMSE = std::sqrt(std::max(0.0, (sum2 - noise2) / count));
+    errors.Bias = sum / count;
+  }
+  return errors;
+}
+
 double Median(std::vector<double> v)
 {
   std::sort(v.begin(), v.end());
@@ -352,8 +391,10 @@ int main(int argc, char* argv[])
     SSAOReference::Options heightFieldOptions = options;
     heightFieldOptions.TargetStdError = 0.01;
     const auto t1 = std::chrono::steady_clock::now();
-    const SSAOReference::Image heightField = tracer.RenderHeightField(width, height, heightFieldOptions);
-    std::printf("  height-field AO: %lld rays, %.1f s\n", static_cast<long long>(heightField.Rays),
+    const SSAOReference::Image heightField =
+      tracer.RenderHeightField(width, height, heightFieldOptions);
+    std::printf("  height-field AO: %lld rays, %.1f s\n",
+      static_cast<long long>(heightField.Rays),
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count());
 
     // pixels to compare: covered in the reference, not within one pixel of a silhouette
@@ -404,31 +445,11 @@ int main(int argc, char* argv[])
       }
     }
 
-    // RMSE and bias of the height-field AO over the compared pixels. Its per-pixel noise
-    // (standard error s_i, independent of its error) adds s_i^2 to the expected squared error,
-    // so the mean of s_i^2 is subtracted: the RMSE of the noise-free height-field AO.
-    double heightFieldRmse = 0.0;
-    double heightFieldBias = 0.0;
-    {
-      double sum = 0.0;
-      double sum2 = 0.0;
-      double noise2 = 0.0;
-      long count = 0;
-      for (size_t i = 0; i < n; ++i)
-      {
-        if (interior[i] && heightField.Covered[i])
-        {
-          const double e = heightField.AO[i] - ref.AO[i];
-          sum += e;
-          sum2 += e * e;
-          noise2 += static_cast<double>(heightField.StdError[i]) * heightField.StdError[i];
-          ++count;
-        }
-      }
-      heightFieldRmse = count ? std::sqrt(std::max(0.0, (sum2 - noise2) / count)) : 0.0;
-      heightFieldBias = count ? sum / count : 0.0;
-      heightFieldCsv << scene.Name << "," << heightFieldRmse << "," << heightFieldBias << "\n";
-    }
+    // the height-field AO over the compared pixels, its own noise taken out
+    const Errors heightFieldErrors =
+      MeasureErrors(heightField.AO, heightField.Covered, ref.AO, interior, &heightField.StdError);
+    heightFieldCsv << scene.Name << "," << heightFieldErrors.RMSE << "," << heightFieldErrors.Bias
+                   << "\n";
 
     const Run& vtk32 = runs[3]; // vtkSSAOPass kernel 32, blur off (its default)
     md << "\n## " << scene.Name << (scene.Parallel ? " (parallel projection)" : "")
@@ -548,7 +569,7 @@ int main(int argc, char* argv[])
         "Height-field AO (ray-traced for the height field of the visible surface, no sampling "
         "error): RMSE %.4f, bias %+.4f; half of vtkSSAOPass's default RMSE is %.4f; our most "
         "accurate horizon configuration %.4f.\n",
-        heightFieldRmse, heightFieldBias, 0.5 * rmses[3], bestHorizon);
+        heightFieldErrors.RMSE, heightFieldErrors.Bias, 0.5 * rmses[3], bestHorizon);
       md << "\n" << line;
       std::printf("  %s", line);
     }
@@ -643,27 +664,15 @@ int main(int argc, char* argv[])
         }
         Grab(run);
         ++rendered;
-        double sum2 = 0.0;
-        double sum = 0.0;
-        long count = 0;
-        for (size_t i = 0; i < n; ++i)
-        {
-          if (interior[i] && run.Covered[i])
-          {
-            const double e = run.AO[i] - ref.AO[i];
-            sum += e;
-            sum2 += e * e;
-            ++count;
-          }
-        }
-        const double rmse = count ? std::sqrt(sum2 / count) : 0.0;
+        const Errors errors = MeasureErrors(run.AO, run.Covered, ref.AO, interior);
+        const double rmse = errors.RMSE;
         first = k == 1 ? rmse : first;
         at16 = k == 16 ? rmse : at16;
         char cell[64];
         std::snprintf(cell, sizeof(cell), " | %.4f", rmse);
         md << cell;
         progressiveCsv << scene.Name << ",\"" << name << "\"," << pass->GetRefinementFrame() << ","
-                       << rmse << "," << (count ? sum / count : 0.0) << "\n";
+                       << rmse << "," << errors.Bias << "\n";
       }
       char ratio[64];
       std::snprintf(ratio, sizeof(ratio), " | %.2f |\n", first > 0.0 ? at16 / first : 0.0);
@@ -704,8 +713,8 @@ int main(int argc, char* argv[])
           "height-field AO | |ours - reference| (white >= 0.5)\n";
   }
   std::ofstream(out + "/accuracy.md") << md.str();
-  std::printf("wrote %s/accuracy.csv, %s/progressive.csv, %s/heightfield.csv, %s/accuracy.md and the "
-              "side-by-side images\n",
+  std::printf("wrote %s/accuracy.csv, %s/progressive.csv, %s/heightfield.csv, %s/accuracy.md "
+              "and the side-by-side images\n",
     out.c_str(), out.c_str(), out.c_str(), out.c_str());
   return EXIT_SUCCESS;
 }
