@@ -58,6 +58,9 @@ bool HorizonMethod = false;
 int HorizonSlices = 0;
 int HorizonSteps = 0;
 double ThinOccluderCompensation = -1.0;
+// with --bitmask T: the visibility bitmask with occluder thickness T (fraction of the radius)
+// instead of the horizon method, same slices and steps
+double OccluderThickness = -1.0;
 
 // One window for all cases (one X connection, one context), each case's renderer in turn.
 vtkRenderWindow* Window()
@@ -81,6 +84,11 @@ SSAOTest::FloatImage RenderAlone(vtkRenderer* ren, vtkSSAORenderPass* pass)
   if (HorizonMethod)
   {
     pass->SetMethodToHorizon();
+    if (OccluderThickness > 0.0)
+    {
+      pass->SetMethodToVisibilityBitmask();
+      pass->SetOccluderThickness(OccluderThickness);
+    }
     if (HorizonSlices > 0)
     {
       pass->SetHorizonSlices(HorizonSlices);
@@ -400,11 +408,16 @@ int main(int argc, char* argv[])
     {
       ThinOccluderCompensation = std::atof(argv[++i]);
     }
+    else if (std::string(argv[i]) == "--bitmask" && i + 1 < argc && std::atof(argv[i + 1]) > 0.0)
+    {
+      HorizonMethod = true;
+      OccluderThickness = std::atof(argv[++i]);
+    }
     else
     {
       std::fprintf(stderr,
         "usage: %s [--images DIR] [--half-resolution] [--horizon] [--horizon-preset SxN] "
-        "[--thin-occluder-compensation c]\n",
+        "[--thin-occluder-compensation c] [--bitmask T]\n",
         argv[0]);
       return EXIT_FAILURE;
     }
@@ -412,6 +425,10 @@ int main(int argc, char* argv[])
   vtkNew<vtkSSAORenderPass> defaults;
   std::printf("settings: %s, %s resolution",
     HorizonMethod ? "horizon method" : "hemisphere kernel", HalfResolution ? "half" : "full");
+  if (OccluderThickness > 0.0)
+  {
+    std::printf(" visibility bitmask, thickness %g", OccluderThickness);
+  }
   if (HorizonMethod)
   {
     std::printf(" %dx%d, thin-occluder compensation %g",
@@ -518,6 +535,36 @@ int main(int argc, char* argv[])
     const Measure m = RunVariant("thin walls", SSAOScenes::AddThinWalled, v);
     Check(m.Compared() && m.Bias >= -0.02 && m.RMSE < m.NoAORMSE,
       "thin walls: valid, signed bias >= -0.02, RMSE below that of no AO");
+  }
+
+  // 4b. The same thin walls with the visibility bitmask (thickness 0.5 of the radius) and the
+  // horizon method, both 4 slices x 16 steps (the bitmask's documented minimum is 8 steps: with
+  // fewer, its samples are too sparse to cover surfaces): the bitmask lets light through the
+  // fins, so its error must be lower, and its bias must stay within the same bound (>= -0.02:
+  // it must not darken the gaps beyond the reference either).
+  {
+    const bool horizonMethod = HorizonMethod;
+    const double thickness = OccluderThickness;
+    const int slices = HorizonSlices;
+    const int steps = HorizonSteps;
+    HorizonSlices = 4;
+    HorizonSteps = 16;
+    Variant v;
+    v.Name = "unit scale, horizon method";
+    HorizonMethod = true;
+    OccluderThickness = -1.0;
+    const Measure horizon = RunVariant("thin walls", SSAOScenes::AddThinWalled, v);
+    v.Name = "unit scale, visibility bitmask";
+    OccluderThickness = 0.5;
+    const Measure bitmask = RunVariant("thin walls", SSAOScenes::AddThinWalled, v);
+    HorizonMethod = horizonMethod;
+    OccluderThickness = thickness;
+    HorizonSlices = slices;
+    HorizonSteps = steps;
+    Check(horizon.Compared() && bitmask.Compared() && bitmask.RMSE < horizon.RMSE &&
+        bitmask.Bias >= -0.02,
+      "thin walls: the visibility bitmask's RMSE below the horizon method's, signed bias >= "
+      "-0.02");
   }
 
   // 5. Features narrower than a pixel (0.4 pixel wide pins): valid frame, no NaN from

@@ -20,7 +20,8 @@ STYLE = {"vtkSSAOPass": ("tab:red", "s"), "vtkSSAORenderPass": ("tab:blue", "o")
          "vtkSSAORenderPass horizon": ("tab:green", "^"),
          "vtkSSAORenderPass box": ("tab:purple", "v"),
          "vtkSSAORenderPass half": ("tab:cyan", "o"),
-         "vtkSSAORenderPass horizon half": ("tab:olive", "^"), "plain": ("gray", "x")}
+         "vtkSSAORenderPass horizon half": ("tab:olive", "^"),
+         "vtkSSAORenderPass bitmask half": ("tab:red", "D"), "plain": ("gray", "x")}
 
 
 def draw_height_field(ax, height_field, scene):

@@ -49,6 +49,7 @@ uniform float radius;          // R, view (= world) units
 uniform float bias;            // view units: how far occluders must rise above the tangent plane
 uniform float maxScreenRadius; // cap of R's projection, pixels: cost bound for close-ups
 uniform float thinOccluderCompensation; // c of the thickness heuristic, [0, 1]
+uniform float thickness;       // visibility bitmask: occluder thickness T, view units
 uniform vec2 frameJitter;      // per-frame offsets of the slice angle and step positions
 
 const float ssaoPi = 3.14159265358979;
@@ -70,15 +71,39 @@ float ssaoExitDistance(vec2 c, vec2 dir)
   return min(d.x > 1e-6 ? room.x / d.x : 1e30, d.y > 1e-6 ? room.y / d.y : 1e30);
 }
 
-// One side of a slice's horizon search. For a given z, a sample's view position is
-// (z * (alpha + t dAlpha) + beta + t dBeta, z) at distance t (pixels) from P along the slice
-// (ssaoViewPosition is affine in the pixel coordinates for a fixed z). The stored z belongs
-// to the centre of the texel the sample falls in, up to half a pixel away (offset e); it is
-// carried to the sample's exact position with the slope of P's tangent plane (`gradient`,
-// ssaoPlaneGradient): exact for P's own plane, which then never occludes itself, and elsewhere an error
-// of at most half a texel of the difference of the two slopes, of either sign, but never
-// nearer to the eye by more than the bias. (A one-sided push-back by half a texel of P's
-// slope, used before, lowered every occluder and biased the AO bright.)
+// The step-th sample of one side of a slice: its view position q. For a given z, a sample's
+// view position is (z * (alpha + t dAlpha) + beta + t dBeta, z) at distance t (pixels) from P
+// along the slice (ssaoViewPosition is affine in the pixel coordinates for a fixed z). The
+// stored z belongs to the centre of the texel the sample falls in, up to half a pixel away
+// (offset e); it is carried to the sample's exact position with the slope of P's tangent plane
+// (`gradient`, ssaoPlaneGradient): exact for P's own plane, which then never occludes itself,
+// and elsewhere an error of at most half a texel of the difference of the two slopes, of
+// either sign, but never nearer to the eye by more than the bias. (A one-sided push-back by
+// half a texel of P's slope, used before, lowered every occluder and biased the AO bright.)
+// False when the sample is off screen or its carried z is beyond infinity.
+bool ssaoSliceSample(int step, vec2 c, vec2 dir, float exitDistance, vec2 alpha, vec2 beta,
+  vec2 dAlpha, vec2 dBeta, vec2 gradient, float screenRadius, float stepJitter, out vec3 q)
+{
+  // distances from 1 pixel to R, denser near P (squared distribution)
+  float u = (float(step) + stepJitter) / float(SSAO_STEPS);
+  float t = 1.0 + u * u * (screenRadius - 1.0);
+  // the texel's z, carried from its centre to the sample: 1/z (perspective) or z (parallel)
+  // changes by gradient . e on a plane (ssaoPushBack's z' = (z - push.y) / (1 + push.x z)
+  // for a shift gradient . e, of either sign); never more than the bias towards the eye (a
+  // larger z is closer), so that where P's plane is seen nearly edge-on (a silhouette) the
+  // steep slope cannot pull a farther surface in front
+  vec2 s = c + t * dir;
+  vec2 push = ssaoPushBack(dot(gradient, fract(s) - 0.5));
+  float texelZ = ssaoSceneZ(clamp(ivec2(s), ivec2(0), size - ivec2(1)));
+  float den = 1.0 + push.x * texelZ;
+  float z = min((texelZ - push.y) / den, texelZ + bias);
+  q = vec3(z * (alpha + t * dAlpha) + beta + t * dBeta, z);
+  return t < exitDistance && den > 0.0;
+}
+
+#ifndef SSAO_BITMASK
+// One side of a slice's horizon search: the cosine of the highest horizon angle (from v)
+// within R, starting at `low`, the tangent plane's.
 float ssaoHorizonSide(vec2 c, vec2 dir, float exitDistance, vec2 alpha, vec2 beta, vec2 dAlpha,
   vec2 dBeta, vec3 pb, vec3 v, vec2 gradient, float low, float screenRadius, float stepJitter)
 {
@@ -86,33 +111,126 @@ float ssaoHorizonSide(vec2 c, vec2 dir, float exitDistance, vec2 alpha, vec2 bet
   // distance), so that on average it cuts at R; background is infinitely far
   float hi = 1.050625 * radius * radius;
   float invRange = 1.0 / (0.1 * radius * radius);
-  ivec2 maxPix = size - ivec2(1);
   float horizon = low;
   for (int step = 0; step < SSAO_STEPS; ++step)
   {
-    // distances from 1 pixel to R, denser near P (squared distribution)
-    float u = (float(step) + stepJitter) / float(SSAO_STEPS);
-    float t = 1.0 + u * u * (screenRadius - 1.0);
-    // the texel's z, carried from its centre to the sample: 1/z (perspective) or z (parallel)
-    // changes by gradient . e on a plane (ssaoPushBack's z' = (z - push.y) / (1 + push.x z)
-    // for a shift gradient . e, of either sign); never more
-    // than the bias towards the eye (a larger z is closer), so that where P's plane is seen
-    // nearly edge-on (a silhouette) the steep slope cannot pull a farther surface in front
-    vec2 s = c + t * dir;
-    vec2 push = ssaoPushBack(dot(gradient, fract(s) - 0.5));
-    float texelZ = ssaoSceneZ(clamp(ivec2(s), ivec2(0), maxPix));
-    float den = 1.0 + push.x * texelZ;
-    float z = min((texelZ - push.y) / den, texelZ + bias);
-    vec3 delta = vec3(z * (alpha + t * dAlpha) + beta + t * dBeta, z) - pb;
+    vec3 q;
+    bool valid = ssaoSliceSample(step, c, dir, exitDistance, alpha, beta, dAlpha, dBeta,
+      gradient, screenRadius, stepJitter, q);
+    vec3 delta = q - pb;
     float d2 = dot(delta, delta);
     float weight = clamp((hi - d2) * invRange, 0.0, 1.0);
     float cosine = dot(delta, v) * inversesqrt(max(d2, 1e-30));
-    bool valid = t < exitDistance && den > 0.0 && weight > 0.0;
+    valid = valid && weight > 0.0;
     float h = valid ? max(mix(low, cosine, weight), low) : low;
     horizon = h >= horizon ? h : mix(horizon, h, valid ? thinOccluderCompensation : 0.0);
   }
   return horizon;
 }
+#else
+// Visibility bitmask (O. Therrien, Y. Levesque, G. Gilet, "Screen Space Indirect Lighting
+// with Visibility Bitmask", The Visual Computer 39, 2023): each sample is a surface of
+// thickness T along its eye ray, which hides the directions between its front point q and its
+// back point q + T e (e pointing away from the eye) and no others, so an occluder does not
+// extend infinitely far behind itself. One side of a slice, the angles a from v in
+// [0, pi/2 + g] (g = +-gamma, the normal's angle towards this side), is divided into 32
+// sectors of equal cosine-weighted measure (not of equal angle, as in the paper): the sector
+// of a is the cumulative measure
+//   A(a) = integral_0^a sin(x) cos(x - g) dx = (cos g + 2 a sin g - cos(2 a - g)) / 4
+// (eq. 10 of the GTAO paper) over the side's total A(pi/2 + g) = (2 cos g + (pi + 2 g) sin g)
+// / 4. The side's visibility is its total times the fraction of sectors no sample hid; with
+// T infinite it is the horizon method's arc (to within a sector).
+
+// Consecutive samples belong to one surface when their depth difference is below the
+// thickness or below this many times their lateral distance (a surface seen up to 85 degrees
+// from face-on); the surface between them hides the directions between their fronts. Larger
+// depth steps are edges in front of farther surfaces, where only the thickness hides. (On the
+// hard cases' spheres and thin walls at 4 x 16, ray-traced RMSE: 6 gave 0.030 / 0.051, 12
+// gives 0.024 / 0.054, and a test on the depth difference alone 0.041 / 0.042.)
+const float ssaoSurfaceSlope = 12.0;
+
+// A(a) for a = arccos(x), a clamped to the tangent plane pi/2 + g (cos = -sin g), beyond
+// which A would fall again.
+float ssaoSideMeasure(float x, float cosG, float sinG, float g)
+{
+  x = max(x, -sinG);
+  float s = sqrt(max(1.0 - x * x, 0.0));
+  float cos2 = (2.0 * x * x - 1.0) * cosG + 2.0 * s * x * sinG; // cos(2 a - g)
+  return (cosG + 2.0 * ssaoFastAcos(x) * sinG - cos2) / 4.0;
+}
+
+// Bits [i0, i1) of a 32-bit mask, 0 <= i0, i1 <= 32 (empty if i1 <= i0).
+uint ssaoSectorBits(int i0, int i1)
+{
+  uint below1 = i1 >= 32 ? 0xFFFFFFFFu : (1u << uint(i1)) - 1u;
+  uint below0 = i0 >= 32 ? 0xFFFFFFFFu : (1u << uint(i0)) - 1u;
+  return below1 & ~below0;
+}
+
+// Number of set bits (GLSL 1.50 has no bitCount).
+int ssaoBitCount(uint m)
+{
+  m = m - ((m >> 1u) & 0x55555555u);
+  m = (m & 0x33333333u) + ((m >> 2u) & 0x33333333u);
+  m = (m + (m >> 4u)) & 0x0F0F0F0Fu;
+  return int((m * 0x01010101u) >> 24u);
+}
+
+// One side of a slice: its cosine-weighted visible measure, in [0, A(pi/2 + g)].
+float ssaoBitmaskSide(vec2 c, vec2 dir, float exitDistance, vec2 alpha, vec2 beta, vec2 dAlpha,
+  vec2 dBeta, vec3 pb, vec3 v, vec2 gradient, float g, float screenRadius, float stepJitter)
+{
+  float cosG = cos(g);
+  float sinG = sin(g);
+  float total = (2.0 * cosG + (ssaoPi + 2.0 * g) * sinG) / 4.0;
+  float toSector = 32.0 / max(total, 1e-30);
+  float r2 = radius * radius;
+  uint hidden = 0u;
+  // the previous sample's front sector and position, when within R (else one no sample can
+  // connect to)
+  float previousSector = 0.0;
+  vec3 previousQ = vec3(0.0, 0.0, 1e30);
+  for (int step = 0; step < SSAO_STEPS; ++step)
+  {
+    vec3 q;
+    bool valid = ssaoSliceSample(step, c, dir, exitDistance, alpha, beta, dAlpha, dBeta,
+      gradient, screenRadius, stepJitter, q);
+    vec3 front = q - pb;
+    float d2 = dot(front, front);
+    // binary visibility within R (of the front point); background is infinitely far
+    if (valid && d2 < r2)
+    {
+      // away from the eye along q's eye ray: q / |q| (perspective, eye at the origin) or -z
+      vec3 e = ssaoParallel() ? vec3(0.0, 0.0, -1.0) : q * inversesqrt(dot(q, q));
+      vec3 back = front + thickness * e;
+      float cosFront = dot(front, v) * inversesqrt(max(d2, 1e-30));
+      float cosBack = dot(back, v) * inversesqrt(max(dot(back, back), 1e-30));
+      // sectors rounded to the nearest boundary at both ends: partly hidden sectors count
+      // half on average
+      float s0 = clamp(ssaoSideMeasure(cosFront, cosG, sinG, g) * toSector, 0.0, 32.0);
+      float s1 = clamp(ssaoSideMeasure(cosBack, cosG, sinG, g) * toSector, 0.0, 32.0);
+      hidden |= ssaoSectorBits(int(s0 + 0.5), int(s1 + 0.5));
+      // the surface between this sample and the previous one, when they are one surface
+      // (ssaoSurfaceSlope), hides the directions between their fronts too: without it,
+      // samples spread wider than the thickness would leave gaps in a continuous surface
+      vec3 step3 = q - previousQ;
+      float dz2 = step3.z * step3.z;
+      float lateral2 = max(dot(step3, step3) - dz2, 0.0);
+      if (dz2 < thickness * thickness + ssaoSurfaceSlope * ssaoSurfaceSlope * lateral2)
+      {
+        hidden |= ssaoSectorBits(int(min(s0, previousSector) + 0.5), int(max(s0, previousSector) + 0.5));
+      }
+      previousSector = s0;
+      previousQ = q;
+    }
+    else
+    {
+      previousQ = vec3(0.0, 0.0, 1e30);
+    }
+  }
+  return total * float(32 - ssaoBitCount(hidden)) / 32.0;
+}
+#endif
 
 void main()
 {
@@ -174,10 +292,17 @@ void main()
     float gamma = side * ssaoFastAcos(cosGamma);
     float sinGamma = side * sqrt(1.0 - cosGamma * cosGamma);
 
-    // horizons start at the tangent plane: h = gamma + pi/2 on the +dir side (cos h =
-    // -sin gamma), gamma - pi/2 on the other (cos h = sin gamma)
     vec2 dAlpha = gradient * projMatrix[2][3] * dir;
     vec2 dBeta = gradient * projMatrix[3][3] * dir;
+#ifdef SSAO_BITMASK
+    visibility += projectedLength *
+      (ssaoBitmaskSide(c, dir, ssaoExitDistance(c, dir), alpha, beta, dAlpha, dBeta, pb, v,
+         planeGradient, gamma, screenRadius, stepJitter) +
+        ssaoBitmaskSide(c, -dir, ssaoExitDistance(c, -dir), alpha, beta, -dAlpha, -dBeta, pb, v,
+          planeGradient, -gamma, screenRadius, stepJitter));
+#else
+    // horizons start at the tangent plane: h = gamma + pi/2 on the +dir side (cos h =
+    // -sin gamma), gamma - pi/2 on the other (cos h = sin gamma)
     float cos1 = ssaoHorizonSide(c, dir, ssaoExitDistance(c, dir), alpha, beta, dAlpha, dBeta,
       pb, v, planeGradient, -sinGamma, screenRadius, stepJitter);
     float cos0 = ssaoHorizonSide(c, -dir, ssaoExitDistance(c, -dir), alpha, beta, -dAlpha,
@@ -196,6 +321,7 @@ void main()
     float arc0 = (cosGamma + 2.0 * h0 * sinGamma - c0) / 4.0;
     float arc1 = (cosGamma + 2.0 * h1 * sinGamma - c1) / 4.0;
     visibility += projectedLength * (arc0 + arc1);
+#endif
   }
 
   // Not clamped to 1 here: with few slices a pixel's estimate scatters around the true value

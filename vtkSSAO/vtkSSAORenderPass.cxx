@@ -66,6 +66,8 @@ constexpr double MaxRadiusFraction = 1.0;
 constexpr double MinRadius = 1e-30;
 constexpr double MaxRadius = 1e30;
 constexpr double MaxBias = 0.5;
+constexpr double MinOccluderThickness = 0.01;
+constexpr double MaxOccluderThickness = 100.0;
 constexpr int MaxKernelSize = 256;
 constexpr int MaxHorizonSlices = 16;
 constexpr int MaxHorizonSteps = 32;
@@ -468,7 +470,10 @@ void vtkSSAORenderPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Radius: " << this->Radius << "\n";
   os << indent << "EffectiveRadius: " << this->EffectiveRadius << "\n";
   os << indent << "Bias: " << this->Bias << "\n";
-  os << indent << "Method: " << (this->Method == Horizon ? "Horizon" : "Hemisphere") << "\n";
+  os << indent << "Method: "
+     << (this->Method == VisibilityBitmask ? "VisibilityBitmask"
+                                           : (this->Method == Horizon ? "Horizon" : "Hemisphere"))
+     << "\n";
   os << indent << "HorizonSlices: " << this->HorizonSlices << "\n";
   os << indent << "HorizonSteps: " << this->HorizonSteps << "\n";
   os << indent << "KernelSize: " << this->KernelSize << "\n";
@@ -482,6 +487,7 @@ void vtkSSAORenderPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "AOColor: (" << this->AOColor[0] << ", " << this->AOColor[1] << ", "
      << this->AOColor[2] << ")\n";
   os << indent << "ThinOccluderCompensation: " << this->ThinOccluderCompensation << "\n";
+  os << indent << "OccluderThickness: " << this->OccluderThickness << "\n";
   os << indent << "ProgressiveRefinement: " << (this->ProgressiveRefinement ? "On" : "Off")
      << "\n";
   os << indent << "RefinementFrames: " << this->RefinementFrames << "\n";
@@ -529,7 +535,8 @@ bool CheckedValue(vtkObject* self, const char* name, T value, T lo, T hi, T& res
 vtkSSAOCheckedSetMacro(RadiusFraction, double, MinRadiusFraction, MaxRadiusFraction);
 vtkSSAOCheckedSetMacro(Bias, double, 0.0, MaxBias);
 vtkSSAOCheckedSetMacro(KernelSize, int, 1, MaxKernelSize);
-vtkSSAOCheckedSetMacro(Method, int, static_cast<int>(Hemisphere), static_cast<int>(Horizon));
+vtkSSAOCheckedSetMacro(
+  Method, int, static_cast<int>(Hemisphere), static_cast<int>(VisibilityBitmask));
 vtkSSAOCheckedSetMacro(HorizonSlices, int, 1, MaxHorizonSlices);
 vtkSSAOCheckedSetMacro(HorizonSteps, int, 1, MaxHorizonSteps);
 vtkSSAOCheckedSetMacro(Intensity, double, 0.0, MaxIntensity);
@@ -538,6 +545,7 @@ vtkSSAOCheckedSetMacro(OutputMode, int, static_cast<int>(Composite),
 vtkSSAOCheckedSetMacro(Denoiser, int, static_cast<int>(BoxDenoiser),
   static_cast<int>(BilateralDenoiser));
 vtkSSAOCheckedSetMacro(ThinOccluderCompensation, double, 0.0, 1.0);
+vtkSSAOCheckedSetMacro(OccluderThickness, double, MinOccluderThickness, MaxOccluderThickness);
 vtkSSAOCheckedSetMacro(RefinementFrames, int, 1, MaxRefinementFrames);
 
 void vtkSSAORenderPass::SetCompositeMode(int value)
@@ -874,7 +882,7 @@ bool vtkSSAORenderPass::UpdateRefinement(const vtkRenderState* s, int w, int h)
     { static_cast<double>(w), static_cast<double>(h), this->EffectiveRadius, this->Bias,
       static_cast<double>(this->Method), static_cast<double>(this->KernelSize),
       static_cast<double>(this->HorizonSlices), static_cast<double>(this->HorizonSteps),
-      this->ThinOccluderCompensation, static_cast<double>(in.AOScale) });
+      this->ThinOccluderCompensation, this->OccluderThickness, static_cast<double>(in.AOScale) });
   std::vector<std::uintptr_t> props;
   for (int i = 0; i < s->GetPropArrayCount(); ++i)
   {
@@ -1207,11 +1215,12 @@ void vtkSSAORenderPass::RenderOcclusion(vtkOpenGLRenderWindow* renWin, int w, in
   vtkOpenGLState* ostate = renWin->GetState();
 
   // compile-time settings of the chosen estimator; the program is rebuilt when they change
-  const bool horizon = this->Method == Horizon;
+  const bool horizon = this->Method == Horizon || this->Method == VisibilityBitmask;
   const std::string settings = Define("SSAO_NOISE_SIZE", NoiseSize) +
     Define("SSAO_SCALE", in.AOScale) +
     (horizon ? Define("SSAO_SLICES", this->HorizonSlices) + Define("SSAO_STEPS", this->HorizonSteps)
-             : Define("SSAO_KERNEL_SIZE", this->KernelSize));
+             : Define("SSAO_KERNEL_SIZE", this->KernelSize)) +
+    (this->Method == VisibilityBitmask ? Define("SSAO_BITMASK", 1) : std::string());
   const bool rebuild = in.OcclusionSettings != settings;
   const bool ready = in.ReadyQuad(renWin, in.OcclusionQuad, rebuild,
     horizon ? vtkSSAOHorizonFS : vtkSSAOOcclusionFS, settings, this->ShaderBuildCount);
@@ -1280,8 +1289,16 @@ void vtkSSAORenderPass::RenderOcclusion(vtkOpenGLRenderWindow* renWin, int w, in
   else
   {
     program->SetUniformf("maxScreenRadius", static_cast<float>(std::max(w, h)));
-    program->SetUniformf(
-      "thinOccluderCompensation", static_cast<float>(this->ThinOccluderCompensation));
+    if (this->Method == VisibilityBitmask)
+    {
+      program->SetUniformf(
+        "thickness", static_cast<float>(this->OccluderThickness * this->EffectiveRadius));
+    }
+    else
+    {
+      program->SetUniformf(
+        "thinOccluderCompensation", static_cast<float>(this->ThinOccluderCompensation));
+    }
     const float jitter[2] = { static_cast<float>(Fract(frame * R2A1)),
       static_cast<float>(Fract(frame * R2A2)) };
     program->SetUniform2f("frameJitter", jitter);

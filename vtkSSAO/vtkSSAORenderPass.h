@@ -23,6 +23,13 @@
  * and the analytic cosine-weighted visibility of each slice: the quantity the ray-traced
  * reference computes (binary visibility within R), for perspective and parallel cameras.
  *
+ * The third (SetMethodToVisibilityBitmask) keeps the horizon method's slices and samples but
+ * not its height-field assumption: O. Therrien, Y. Levesque, G. Gilet, "Screen Space Indirect
+ * Lighting with Visibility Bitmask", The Visual Computer 39 (2023). Each sample is a surface
+ * OccluderThickness deep and hides only the directions it covers, recorded as 32 sectors of
+ * equal cosine-weighted measure per side of a slice, so thin walls and the space behind
+ * objects let light through.
+ *
  * G-buffer (what AO needs, nothing more). View-space position is not stored: only its z, linear
  * and in float, from which x and y follow with the projection, for perspective and parallel
  * cameras alike. The depth buffer alone would not do: near 1 it resolves z only to
@@ -141,7 +148,13 @@ public:
      * Horizon-based ground-truth AO (GTAO, Jimenez et al. 2016): per-pixel slices, a horizon
      * search on both sides of each, the analytic cosine-weighted inner integral.
      */
-    Horizon = 1
+    Horizon = 1,
+    /**
+     * Visibility bitmask (Therrien et al. 2023): the horizon method's slices and samples,
+     * but each sample hides only the directions behind it down to OccluderThickness, so that
+     * thin occluders and the space behind objects do not over-occlude.
+     */
+    VisibilityBitmask = 2
   };
 
   /**
@@ -246,11 +259,12 @@ public:
   vtkGetMacro(Method, int);
   void SetMethodToHemisphere() { this->SetMethod(Hemisphere); }
   void SetMethodToHorizon() { this->SetMethod(Horizon); }
+  void SetMethodToVisibilityBitmask() { this->SetMethod(VisibilityBitmask); }
   ///@}
 
   ///@{
   /**
-   * Horizon method: slice directions per pixel and horizon-search steps on each side of a
+   * Horizon and VisibilityBitmask methods: slice directions per pixel and steps on each side of a
    * slice, so 2 x HorizonSlices x HorizonSteps depth samples per pixel whatever the radius
    * (the steps spread over the radius's projection, capped at the viewport). Compile-time
    * switches. Defaults 3 and 4, ranges [1, 16] and [1, 32]. Presets: 2 x 3 (fast), 3 x 4
@@ -356,6 +370,20 @@ public:
 
   ///@{
   /**
+   * VisibilityBitmask method: the thickness assumed for every surface seen in the depth
+   * buffer, as a fraction of the effective radius (so it follows the scene's size with the
+   * automatic radius). A sample hides the directions between its front and its back, the
+   * front pushed this far along its eye ray; large values approach the horizon method (a
+   * height field), small ones let light through thin walls and behind objects. A uniform.
+   * Default 0.5, range [0.01, 100]. The bitmask needs samples dense enough to cover surfaces:
+   * use HorizonSteps >= 8 (16 recommended); with the default 4 it reads too bright.
+   */
+  virtual void SetOccluderThickness(double thickness);
+  vtkGetMacro(OccluderThickness, double);
+  ///@}
+
+  ///@{
+  /**
    * Progressive refinement while the view is still: each render of an unchanged view (same
    * camera, props, viewport and AO settings) adds a frame with new sample rotations to the
    * running mean, up to RefinementFrames frames. Default off.
@@ -455,6 +483,7 @@ protected:
   int CompositeMode = MultiplyColor;
   double AOColor[3] = { 0.0, 0.0, 0.0 };
   double ThinOccluderCompensation = 0.0;
+  double OccluderThickness = 0.5;
   bool ProgressiveRefinement = false;
   int RefinementFrames = 16;
   int RefinementFrame = 0;

@@ -4,6 +4,7 @@
 # pixels instead.
 vtk_add_test_cxx(vtkSSAOCxxTests tests
   TestSSAORenderPassAOOnly.cxx
+  TestSSAORenderPassBitmask.cxx
   TestSSAORenderPassComposite.cxx
   TestSSAORenderPassDenoise.cxx
   TestSSAORenderPassHalfResolution.cxx

@@ -142,6 +142,14 @@ int TestSSAORenderPassCorner(int, char*[])
   ssao->SetHorizonSteps(32);
   const bool horizonPerspective = CheckCorner(window, renderer, ssao, false);
   const bool horizonParallel = CheckCorner(window, renderer, ssao, true);
+  // the visibility bitmask, the same samples: the walls are solid (their depth behind the
+  // visible face exceeds the thickness only where the rays have already crossed that face),
+  // so the thickness must not let light through
+  std::printf("visibility bitmask, thickness 0.5:\n");
+  ssao->SetMethodToVisibilityBitmask();
+  const bool bitmaskPerspective = CheckCorner(window, renderer, ssao, false);
+  const bool bitmaskParallel = CheckCorner(window, renderer, ssao, true);
+  ssao->SetMethodToHorizon();
   // the same profiles at half resolution (the 3x3 means straddle lattice and interpolated
   // pixels)
   std::printf("half resolution, horizon method:\n");
@@ -152,8 +160,8 @@ int TestSSAORenderPassCorner(int, char*[])
   ssao->SetMethodToHemisphere();
   const bool halfHemispherePerspective = CheckCorner(window, renderer, ssao, false);
   const bool halfHemisphereParallel = CheckCorner(window, renderer, ssao, true);
-  return perspective && parallel && horizonPerspective && horizonParallel &&
-      halfHorizonPerspective && halfHorizonParallel && halfHemispherePerspective &&
+  return perspective && parallel && horizonPerspective && horizonParallel && bitmaskPerspective &&
+      bitmaskParallel && halfHorizonPerspective && halfHorizonParallel && halfHemispherePerspective &&
       halfHemisphereParallel
     ? EXIT_SUCCESS
     : EXIT_FAILURE;

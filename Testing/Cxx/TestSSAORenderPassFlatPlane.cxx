@@ -1,8 +1,9 @@
 // Numeric test: the AO factor of an unoccluded flat plane is 1. Read back exactly in AO-only
 // mode, for a plane seen 60 and 75 degrees away from its normal, with perspective and parallel
 // projection, and for a smaller plane seen head-on with its edges against the background; for
-// both methods (the horizon method also at 85 and 87 degrees, and 89 in parallel projection),
-// and both at half resolution. Likewise, for the horizon method, a convex sphere 4 radii (of
+// the three methods (the horizon method and the visibility bitmask also at 85 and 87 degrees,
+// and 89 in parallel projection), and at half resolution. Likewise, for the horizon method
+// and the visibility bitmask, a convex sphere 4 radii (of
 // AO) in front of a plane, its silhouette ring seen edge-on: nothing occludes either (there
 // the depth carry, steep at grazing normals, must not pull the plane behind in front). The
 // hemisphere kernel is not held to it: its soft range check, smoothstep(R / |dz|), lets the
@@ -74,9 +75,9 @@ bool MeasurePlane(vtkRenderWindow* window, vtkRenderer* renderer, vtkSSAORenderP
   std::printf("%s, %g degrees from the normal: %ld plane pixels, mean AO %.5f, min %.5f, "
               "1st percentile %.5f\n",
     parallel ? "parallel" : "perspective", angleFromNormal, count, mean, minimum, p1);
-  if (ssao->GetMethod() == vtkSSAORenderPass::Horizon)
+  if (ssao->GetMethod() != vtkSSAORenderPass::Hemisphere)
   {
-    // The horizon estimator with 3 slices scatters around 1 per pixel on a tilted plane (the
+    // The horizon estimator (and the bitmask, on its slices) with 3 slices scatters around 1 per pixel on a tilted plane (the
     // slice through the normal alone gives up to 1.4 at 60 degrees); the 4x4 blur averages 48
     // slice directions where its tile is whole, not at the plane's edges and the horizon
     // line. So: the mean and the 1st percentile, not every pixel.
@@ -126,27 +127,34 @@ int TestSSAORenderPassFlatPlane(int, char*[])
     ok = MeasurePlane(window, small, ssao, 0.0, parallel, mean) && ok;
   }
 
-  // the horizon method, the same planes
-  std::printf("horizon method:\n");
-  ssao->SetMethodToHorizon();
-  for (bool parallel : { false, true })
+  // the horizon method and the visibility bitmask (the same samples, each hiding less), the
+  // same planes
+  for (int method : { vtkSSAORenderPass::Horizon, vtkSSAORenderPass::VisibilityBitmask })
   {
-    double mean = 0.0;
-    ok = MeasurePlane(window, small, ssao, 0.0, parallel, mean) && ok;
-  }
-  window->RemoveRenderer(small);
-  window->AddRenderer(renderer);
-  for (double angle : { 60.0, 75.0, 85.0, 87.0 })
-  {
-    double mean = 0.0;
-    ok = MeasurePlane(window, renderer, ssao, angle, false, mean) && ok;
-    ok = MeasurePlane(window, renderer, ssao, angle, true, mean) && ok;
-  }
-  // 89 degrees in parallel projection (in perspective the 1st percentile is 0.97, along the
-  // horizon line, where the plane's far edge breaks the denoiser's tiles: left for later)
-  {
-    double mean = 0.0;
-    ok = MeasurePlane(window, renderer, ssao, 89.0, true, mean) && ok;
+    std::printf("%s method:\n",
+      method == vtkSSAORenderPass::Horizon ? "horizon" : "visibility bitmask");
+    ssao->SetMethod(method);
+    window->RemoveRenderer(renderer);
+    window->AddRenderer(small);
+    for (bool parallel : { false, true })
+    {
+      double mean = 0.0;
+      ok = MeasurePlane(window, small, ssao, 0.0, parallel, mean) && ok;
+    }
+    window->RemoveRenderer(small);
+    window->AddRenderer(renderer);
+    for (double angle : { 60.0, 75.0, 85.0, 87.0 })
+    {
+      double mean = 0.0;
+      ok = MeasurePlane(window, renderer, ssao, angle, false, mean) && ok;
+      ok = MeasurePlane(window, renderer, ssao, angle, true, mean) && ok;
+    }
+    // 89 degrees in parallel projection (in perspective the 1st percentile is 0.97, along the
+    // horizon line, where the plane's far edge breaks the denoiser's tiles: left for later)
+    {
+      double mean = 0.0;
+      ok = MeasurePlane(window, renderer, ssao, 89.0, true, mean) && ok;
+    }
   }
 
   // a convex sphere 2 in front of a plane (radius 0.5), both projections: the same bounds as
@@ -167,11 +175,15 @@ int TestSSAORenderPassFlatPlane(int, char*[])
   SSAOScenes::AddPlane(lone, 20.0)->SetUserTransform(behind);
   window->RemoveRenderer(renderer);
   window->AddRenderer(lone);
-  for (int method : { vtkSSAORenderPass::Hemisphere, vtkSSAORenderPass::Horizon })
+  for (int method : { vtkSSAORenderPass::Hemisphere, vtkSSAORenderPass::Horizon,
+         vtkSSAORenderPass::VisibilityBitmask })
   {
-    const bool horizon = method == vtkSSAORenderPass::Horizon;
+    const bool horizon = method != vtkSSAORenderPass::Hemisphere;
     std::printf("a sphere in front of a plane, %s method%s:\n",
-      horizon ? "horizon" : "hemisphere", horizon ? "" : " (not asserted)");
+      method == vtkSSAORenderPass::Hemisphere
+        ? "hemisphere"
+        : (method == vtkSSAORenderPass::Horizon ? "horizon" : "visibility bitmask"),
+      horizon ? "" : " (not asserted)");
     ssao->SetMethod(method);
     for (bool parallel : { false, true })
     {
@@ -186,10 +198,10 @@ int TestSSAORenderPassFlatPlane(int, char*[])
   // half resolution, both methods: the same bound on every pixel (the upsampling weights
   // pixels of one plane by their distance from its tangent plane, which is zero)
   ssao->HalfResolutionOn();
-  for (int method : { vtkSSAORenderPass::Hemisphere, vtkSSAORenderPass::Horizon })
+  for (int method : { vtkSSAORenderPass::Hemisphere, vtkSSAORenderPass::Horizon,
+         vtkSSAORenderPass::VisibilityBitmask })
   {
-    std::printf("half resolution, %s method:\n",
-      method == vtkSSAORenderPass::Horizon ? "horizon" : "hemisphere");
+    std::printf("half resolution, method %d:\n", method);
     ssao->SetMethod(method);
     for (double angle : { 60.0, 75.0 })
     {

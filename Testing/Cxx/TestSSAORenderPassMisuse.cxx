@@ -229,6 +229,8 @@ int TestSSAORenderPassMisuse(int, char*[])
       { "kernel size 1e9", [&] { pass->SetKernelSize(1000000000); } },
       { "output mode 7", [&] { pass->SetOutputMode(7); } },
       { "method -1", [&] { pass->SetMethod(-1); } },
+      { "method 3", [&] { pass->SetMethod(3); } },
+      { "occluder thickness -1", [&] { pass->SetOccluderThickness(-1.0); } },
       { "horizon slices 0", [&] { pass->SetHorizonSlices(0); } },
       { "horizon steps 1000", [&] { pass->SetHorizonSteps(1000); } } };
     for (const Bad& b : bad)
@@ -253,7 +255,7 @@ int TestSSAORenderPassMisuse(int, char*[])
     {
       pass->SetKernelSize(1 + (i * 7) % 64);
       pass->SetOutputMode(i % 2);
-      pass->SetMethod((i / 2) % 2);
+      pass->SetMethod((i / 2) % 3);
       pass->SetHorizonSteps(1 + i % 8);
       window->Render();
       ok = ok && NoGLError(window, "switching") && Mean(window) > 0.2;

@@ -59,6 +59,7 @@ int TestSSAORenderPassParameters(int, char*[])
   Check(ssao->GetCompositeMode() == vtkSSAORenderPass::MultiplyColor,
     "CompositeMode defaults to MultiplyColor");
   Check(ssao->GetThinOccluderCompensation() == 0.0, "ThinOccluderCompensation defaults to 0");
+  Check(ssao->GetOccluderThickness() == 0.5, "OccluderThickness defaults to 0.5");
   Check(!ssao->GetHalfResolution(), "HalfResolution defaults to off");
   Check(!ssao->GetProgressiveRefinement() && ssao->GetRefinementFrames() == 16,
     "ProgressiveRefinement defaults to off, RefinementFrames to 16");
@@ -109,6 +110,12 @@ int TestSSAORenderPassParameters(int, char*[])
       [&] { return ssao->GetAOColor()[0] == 1.0; } },
     { "ThinOccluderCompensation 3 -> 1", [&] { ssao->SetThinOccluderCompensation(3); },
       [&] { return ssao->GetThinOccluderCompensation() == 1.0; } },
+    { "OccluderThickness 0 -> 0.01", [&] { ssao->SetOccluderThickness(0); },
+      [&] { return ssao->GetOccluderThickness() == 0.01; } },
+    { "OccluderThickness 1e9 -> 100", [&] { ssao->SetOccluderThickness(1e9); },
+      [&] { return ssao->GetOccluderThickness() == 100.0; } },
+    { "OccluderThickness NaN unchanged", [&] { ssao->SetOccluderThickness(nan); },
+      [&] { return ssao->GetOccluderThickness() == 100.0; } },
     { "RefinementFrames 0 -> 1", [&] { ssao->SetRefinementFrames(0); },
       [&] { return ssao->GetRefinementFrames() == 1; } },
   };
@@ -131,6 +138,7 @@ int TestSSAORenderPassParameters(int, char*[])
   ssao->SetOutputModeToComposite();
   ssao->SetAOColor(0, 0, 0);
   ssao->SetThinOccluderCompensation(0);
+  ssao->SetOccluderThickness(0.5);
   ssao->SetRefinementFrames(16);
   ssao->SetRadius(0.7);
   Check(!observer->GetWarning() && ssao->GetRadius() == 0.7 && !ssao->GetAutomaticRadius(),

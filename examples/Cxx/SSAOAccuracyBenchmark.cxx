@@ -61,6 +61,7 @@ struct Config
   int Steps = 0;      // horizon method: steps per side of a slice
   bool Box = false;   // vtkSSAORenderPass: box filter instead of the bilateral denoiser
   bool Half = false;  // vtkSSAORenderPass: HalfResolution
+  bool Bitmask = false; // horizon family: the VisibilityBitmask method
   std::string Label() const
   {
     return this->Steps ? std::to_string(this->Kernel) + "x" + std::to_string(this->Steps)
@@ -179,6 +180,19 @@ vtkSmartPointer<vtkImageData> GrayImage(const std::vector<float>& values,
   }
   return image;
 }
+
+// The parts of a comma-separated list.
+std::vector<std::string> SplitList(const std::string& list)
+{
+  std::vector<std::string> parts;
+  std::stringstream stream(list);
+  std::string part;
+  while (std::getline(stream, part, ','))
+  {
+    parts.push_back(part);
+  }
+  return parts;
+}
 }
 
 int main(int argc, char* argv[])
@@ -189,6 +203,7 @@ int main(int argc, char* argv[])
   int warmup = 3;
   std::string out = "accuracy";
   std::string only;
+  std::string onlyConfigs;
   for (int i = 1; i < argc; ++i)
   {
     if (!std::strcmp(argv[i], "--size") && i + 1 < argc &&
@@ -212,10 +227,15 @@ int main(int argc, char* argv[])
     {
       only = std::string(",") + argv[++i] + ",";
     }
+    else if (!std::strcmp(argv[i], "--configs") && i + 1 < argc)
+    {
+      onlyConfigs = argv[++i];
+    }
     else
     {
       std::fprintf(stderr,
-        "usage: %s [--size WxH] [--frames N] [--warmup N] [--out DIR] [--scenes a,b,...]\n",
+        "usage: %s [--size WxH] [--frames N] [--warmup N] [--out DIR] [--scenes a,b,...]"
+        " [--configs a,b,...]\n",
         argv[0]);
       return EXIT_FAILURE;
     }
@@ -272,6 +292,35 @@ int main(int argc, char* argv[])
       c.Half = half;
       configs.push_back(c);
     }
+  }
+  // the visibility bitmask (horizon slices, thickness-limited occluders), at half resolution
+  for (int steps : { 8, 16, 32 })
+  {
+    Config c{ "vtkSSAORenderPass bitmask 4x" + std::to_string(steps) + ", blur, half resolution",
+      "vtkSSAORenderPass bitmask half", 4, true };
+    c.Steps = steps;
+    c.Half = true;
+    c.Bitmask = true;
+    configs.push_back(c);
+  }
+  if (!onlyConfigs.empty())
+  {
+    // keep plain VTK (the read-out check), vtkSSAOPass (the criteria) and the configurations
+    // whose names contain one of the parts
+    std::vector<Config> kept;
+    for (const Config& c : configs)
+    {
+      bool keep = c.Family == "plain" || c.Family == "vtkSSAOPass";
+      for (const std::string& part : SplitList(onlyConfigs))
+      {
+        keep = keep || c.Name.find(part) != std::string::npos;
+      }
+      if (keep)
+      {
+        kept.push_back(c);
+      }
+    }
+    configs = kept;
   }
 
   std::ofstream csv(out + "/accuracy.csv");
@@ -331,7 +380,8 @@ int main(int argc, char* argv[])
         pass->SetRadius(radius);
         if (config.Steps)
         {
-          pass->SetMethodToHorizon();
+          pass->SetMethod(config.Bitmask ? vtkSSAORenderPass::VisibilityBitmask
+                                         : vtkSSAORenderPass::Horizon);
           pass->SetHorizonSlices(config.Kernel);
           pass->SetHorizonSteps(config.Steps);
         }

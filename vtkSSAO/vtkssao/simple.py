@@ -28,7 +28,8 @@ from vtkmodules.vtkRenderingCore import (vtkActor, vtkColorTransferFunction, vtk
 from .vtkSSAO import vtkSSAORenderPass
 
 # Ambient-occlusion estimators the pass offers (SetOutputMode aside).
-METHODS = ("hemisphere", "horizon")  # vtkSSAORenderPass.Hemisphere, .Horizon
+# vtkSSAORenderPass.Hemisphere, .Horizon, .VisibilityBitmask
+METHODS = ("hemisphere", "horizon", "bitmask")
 DENOISERS = ("box", "bilateral")  # vtkSSAORenderPass.BoxDenoiser, .BilateralDenoiser
 
 # Control points (position in [0, 1], r, g, b) of the colour maps offered by name.
@@ -247,7 +248,8 @@ def ambient_occlusion(enabled=True, radius=None, radius_fraction=None, kernel_si
                       denoiser=None, refine=None, half_resolution=None):
     """Turns ambient occlusion on or off and sets its parameters (None: leave as is). `radius`
     in world units turns the automatic radius off; `radius_fraction` (of the scene's bounding
-    diagonal) turns it on; `method` is "hemisphere" or "horizon" (GTAO); `denoiser` is
+    diagonal) turns it on; `method` is "hemisphere", "horizon" (GTAO) or "bitmask" (visibility
+    bitmask, thickness-limited occluders); `denoiser` is
     "bilateral" (default) or "box"; `refine` = N > 0 turns progressive refinement on with N
     frames (capture() and screenshot() then render until it has converged), 0 turns it off;
     `half_resolution` computes the AO for one pixel in 2x2 and upsamples it (faster).
