@@ -132,9 +132,9 @@ int main(int argc, char* argv[])
     pass->ProgressiveRefinementOn();
     return vtkSmartPointer<vtkRenderPass>(pass);
   };
-  auto horizonPass = [](int slices, int steps, bool half = false) {
+  auto horizonPass = [](int slices, int steps, bool half = false, bool bitmask = false) {
     auto pass = vtkSmartPointer<vtkSSAORenderPass>::New();
-    pass->SetMethodToHorizon();
+    pass->SetMethod(bitmask ? vtkSSAORenderPass::VisibilityBitmask : vtkSSAORenderPass::Horizon);
     pass->SetHorizonSlices(slices);
     pass->SetHorizonSteps(steps);
     pass->SetHalfResolution(half);
@@ -171,6 +171,10 @@ int main(int argc, char* argv[])
     { "vtkSSAORenderPass horizon 4x8, half resolution", horizonPass(4, 8, true), nullptr, {} },
     { "vtkSSAORenderPass horizon 4x16, half resolution", horizonPass(4, 16, true), nullptr, {} },
     { "vtkSSAORenderPass horizon 4x32, half resolution", horizonPass(4, 32, true), nullptr, {} },
+    { "vtkSSAORenderPass bitmask 4x8, half resolution", horizonPass(4, 8, true, true), nullptr,
+      {} },
+    { "vtkSSAORenderPass bitmask 4x16, half resolution", horizonPass(4, 16, true, true), nullptr,
+      {} },
   };
   const std::vector<double> sweepScales = { 0.5, 1.0, 2.0, 4.0 };
   for (double scale : sweepScales)
