@@ -24,7 +24,11 @@
 // below it, h <- mix(h, s, c), instead of keeping its maximum: the occlusion of an object is
 // forgotten once the search has passed behind it. c = 0 is the plain maximum.
 //
-// Cost per step: one texel fetch, a division (carrying z to the sample) and an inverse
+// Visibility bitmask (SSAO_BITMASK, ssaoBitmaskSide): the same slices and samples, but each
+// sample hides only the directions it covers as a surface of finite thickness, recorded in 32
+// sectors per side of a slice instead of one horizon angle.
+//
+// Cost per step (horizon): one texel fetch, a division (carrying z to the sample) and an inverse
 // square root; the view position of a sample is affine in its distance along the slice for a
 // given z, so it is formed from per-slice constants; the bounds check is one comparison with
 // the distance at which the slice leaves the viewport. Per slice: two arc cosines (a
@@ -218,7 +222,8 @@ float ssaoBitmaskSide(vec2 c, vec2 dir, float exitDistance, vec2 alpha, vec2 bet
       float lateral2 = max(dot(step3, step3) - dz2, 0.0);
       if (dz2 < thickness * thickness + ssaoSurfaceSlope * ssaoSurfaceSlope * lateral2)
       {
-        hidden |= ssaoSectorBits(int(min(s0, previousSector) + 0.5), int(max(s0, previousSector) + 0.5));
+        hidden |= ssaoSectorBits(
+          int(min(s0, previousSector) + 0.5), int(max(s0, previousSector) + 0.5));
       }
       previousSector = s0;
       previousQ = q;
