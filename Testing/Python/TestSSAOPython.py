@@ -93,6 +93,22 @@ def check_simple_refinement():
         if not 0.0 < diff < 8.0:
             failures.append(f"simple: half resolution differs by {diff:.3f} levels on average")
     simple.ambient_occlusion(half_resolution=False)
+    # the visibility bitmask with a thin occluder thickness lets more light through than the
+    # horizon method on the same samples (never less: it hides a subset of the directions)
+    simple.ambient_occlusion(method="horizon")
+    horizon = simple.capture((120, 90))
+    simple.ambient_occlusion(method="bitmask", thickness=0.1)
+    bitmask = simple.capture((120, 90))
+    if (ssao.GetMethod() != vtkssao.vtkSSAORenderPass.VisibilityBitmask
+            or ssao.GetOccluderThickness() != 0.1 or horizon is None or bitmask is None):
+        failures.append("simple: method='bitmask', thickness=0.1 not applied")
+    else:
+        a = vtk_to_numpy(horizon.GetPointData().GetScalars()).astype(float).mean()
+        b = vtk_to_numpy(bitmask.GetPointData().GetScalars()).astype(float).mean()
+        print(f"simple: mean level horizon {a:.2f}, bitmask with thickness 0.1 {b:.2f}")
+        if not b > a:
+            failures.append(f"simple: the bitmask ({b:.2f}) is not brighter than horizon ({a:.2f})")
+    simple.ambient_occlusion(method="hemisphere", thickness=0.5)
     for bad in ({"denoiser": "median"}, {"refine": -1}, {"refine": 2.5}):
         try:
             simple.ambient_occlusion(**bad)

@@ -79,7 +79,8 @@ def make_parser():
     p.add_argument("-o", "--output", required=True, help="PNG file to write")
     p.add_argument("--size", type=_size, default=(1280, 720), help="WIDTHxHEIGHT (1280x720)")
     p.add_argument("--method", choices=simple.METHODS, default="hemisphere",
-                   help="AO estimator: hemisphere kernel or horizon-based GTAO (hemisphere)")
+                   help="AO estimator: hemisphere kernel, horizon-based GTAO or visibility "
+                   "bitmask (hemisphere)")
     g = p.add_mutually_exclusive_group()
     g.add_argument("--radius", type=_positive, help="AO radius in world units")
     g.add_argument("--radius-fraction", type=_in_range(1e-4, 1.0),

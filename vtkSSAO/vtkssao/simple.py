@@ -245,14 +245,15 @@ def show(data=None, color=(0.85, 0.85, 0.85), color_by=None, colormap="viridis",
 
 def ambient_occlusion(enabled=True, radius=None, radius_fraction=None, kernel_size=None,
                       bias=None, intensity=None, blur=None, ao_only=None, method=None,
-                      denoiser=None, refine=None, half_resolution=None):
+                      denoiser=None, refine=None, half_resolution=None, thickness=None):
     """Turns ambient occlusion on or off and sets its parameters (None: leave as is). `radius`
     in world units turns the automatic radius off; `radius_fraction` (of the scene's bounding
     diagonal) turns it on; `method` is "hemisphere", "horizon" (GTAO) or "bitmask" (visibility
     bitmask, thickness-limited occluders); `denoiser` is
     "bilateral" (default) or "box"; `refine` = N > 0 turns progressive refinement on with N
     frames (capture() and screenshot() then render until it has converged), 0 turns it off;
-    `half_resolution` computes the AO for one pixel in 2x2 and upsamples it (faster).
+    `half_resolution` computes the AO for one pixel in 2x2 and upsamples it (faster);
+    `thickness` is the bitmask's occluder thickness as a fraction of the radius (0.5).
     Returns the vtkSSAORenderPass."""
     if method is not None and method not in METHODS:
         raise ValueError(f"unknown AO method '{method}': choose from " + ", ".join(METHODS))
@@ -285,6 +286,8 @@ def ambient_occlusion(enabled=True, radius=None, radius_fraction=None, kernel_si
         ssao.SetDenoiser(DENOISERS.index(denoiser))
     if half_resolution is not None:
         ssao.SetHalfResolution(bool(half_resolution))
+    if thickness is not None:
+        ssao.SetOccluderThickness(thickness)
     if refine is not None:
         ssao.SetProgressiveRefinement(refine > 0)
         if refine > 0:
