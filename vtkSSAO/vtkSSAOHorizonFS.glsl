@@ -180,12 +180,12 @@ int ssaoBitCount(uint m)
   return int((m * 0x01010101u) >> 24u);
 }
 
-// One side of a slice: its cosine-weighted visible measure, in [0, A(pi/2 + g)].
+// One side of a slice: its cosine-weighted visible measure, in [0, A(pi/2 + g)]; cosG and
+// sinG are g's cosine and sine.
 float ssaoBitmaskSide(vec2 c, vec2 dir, float exitDistance, vec2 alpha, vec2 beta, vec2 dAlpha,
-  vec2 dBeta, vec3 pb, vec3 v, vec2 gradient, float g, float screenRadius, float stepJitter)
+  vec2 dBeta, vec3 pb, vec3 v, vec2 gradient, float g, float cosG, float sinG, float screenRadius,
+  float stepJitter)
 {
-  float cosG = cos(g);
-  float sinG = sin(g);
   float total = (2.0 * cosG + (ssaoPi + 2.0 * g) * sinG) / 4.0;
   float toSector = 32.0 / max(total, 1e-30);
   float r2 = radius * radius;
@@ -302,9 +302,9 @@ void main()
 #ifdef SSAO_BITMASK
     visibility += projectedLength *
       (ssaoBitmaskSide(c, dir, ssaoExitDistance(c, dir), alpha, beta, dAlpha, dBeta, pb, v,
-         planeGradient, gamma, screenRadius, stepJitter) +
+         planeGradient, gamma, cosGamma, sinGamma, screenRadius, stepJitter) +
         ssaoBitmaskSide(c, -dir, ssaoExitDistance(c, -dir), alpha, beta, -dAlpha, -dBeta, pb, v,
-          planeGradient, -gamma, screenRadius, stepJitter));
+          planeGradient, -gamma, cosGamma, -sinGamma, screenRadius, stepJitter));
 #else
     // horizons start at the tangent plane: h = gamma + pi/2 on the +dir side (cos h =
     // -sin gamma), gamma - pi/2 on the other (cos h = sin gamma)
