@@ -26,7 +26,7 @@
  * The third (SetMethodToVisibilityBitmask) keeps the horizon method's slices and samples but
  * not its height-field assumption: O. Therrien, Y. Levesque, G. Gilet, "Screen Space Indirect
  * Lighting with Visibility Bitmask", The Visual Computer 39 (2023). Each sample is a surface
- * OccluderThickness deep and hides only the directions it covers, recorded as 32 sectors of
+ * OccluderThickness x the radius deep and hides only the directions it covers, in 32 sectors of
  * equal cosine-weighted measure per side of a slice, so thin walls and the space behind
  * objects let light through.
  *
@@ -151,8 +151,8 @@ public:
     Horizon = 1,
     /**
      * Visibility bitmask (Therrien et al. 2023): the horizon method's slices and samples,
-     * but each sample hides only the directions behind it down to OccluderThickness, so that
-     * thin occluders and the space behind objects do not over-occlude.
+     * but each sample hides only the directions behind it down to OccluderThickness x the
+     * radius, so that thin occluders and the space behind objects do not over-occlude.
      */
     VisibilityBitmask = 2
   };
@@ -264,8 +264,8 @@ public:
 
   ///@{
   /**
-   * Horizon and VisibilityBitmask methods: slice directions per pixel and steps on each side of a
-   * slice, so 2 x HorizonSlices x HorizonSteps depth samples per pixel whatever the radius
+   * Horizon and VisibilityBitmask methods: slice directions per pixel and steps on each side
+   * of a slice, so 2 x HorizonSlices x HorizonSteps depth samples per pixel whatever the radius
    * (the steps spread over the radius's projection, capped at the viewport). Compile-time
    * switches. Defaults 3 and 4, ranges [1, 16] and [1, 32]. Presets: 2 x 3 (fast), 3 x 4
    * (default), 4 x 8 (high).
