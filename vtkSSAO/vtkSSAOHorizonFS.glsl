@@ -75,10 +75,6 @@ float ssaoExitDistance(vec2 c, vec2 dir)
   return min(d.x > 1e-6 ? room.x / d.x : 1e30, d.y > 1e-6 ? room.y / d.y : 1e30);
 }
 
-#ifndef SSAO_NARROW
-#define SSAO_NARROW 2.0
-#endif
-
 // The step-th sample of one side of a slice: its view position q. For a given z, a sample's
 // view position is (z * (alpha + t dAlpha) + beta + t dBeta, z) at distance t (pixels) from P
 // along the slice (ssaoViewPosition is affine in the pixel coordinates for a fixed z). The
@@ -102,22 +98,11 @@ bool ssaoSliceSample(int step, vec2 c, vec2 dir, float exitDistance, vec2 alpha,
   // steep slope cannot pull a farther surface in front
   vec2 s = c + t * dir;
   vec2 push = ssaoPushBack(dot(gradient, fract(s) - 0.5));
-  ivec2 maxPix = size - ivec2(1);
-  float texelZ = ssaoSceneZ(clamp(ivec2(s), ivec2(0), maxPix));
+  float texelZ = ssaoSceneZ(clamp(ivec2(s), ivec2(0), size - ivec2(1)));
   float den = 1.0 + push.x * texelZ;
   float z = min((texelZ - push.y) / den, texelZ + bias);
   q = vec3(z * (alpha + t * dAlpha) + beta + t * dBeta, z);
-  // A texel nearer than both its neighbours across the slice by more than SSAO_NARROW pixel
-  // widths (at its depth) is a feature at most a pixel wide, a pin or a wire, that the slice
-  // happens to run along: as a height field it would hide the slice like a wall, while its
-  // true share of the hemisphere is its tiny angular width. It is left out.
-  vec2 across = vec2(-dir.y, dir.x);
-  float nearest = max(ssaoSceneZ(clamp(ivec2(s + across), ivec2(0), maxPix)),
-    ssaoSceneZ(clamp(ivec2(s - across), ivec2(0), maxPix)));
-  float pixel = 2.0 * abs(projMatrix[2][3] * texelZ + projMatrix[3][3]) /
-    (float(size.x) * projMatrix[0][0]);
-  bool narrow = texelZ - nearest > SSAO_NARROW * pixel;
-  return t < exitDistance && den > 0.0 && !narrow;
+  return t < exitDistance && den > 0.0;
 }
 
 #ifndef SSAO_BITMASK
