@@ -35,6 +35,8 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include <glm/glm.hpp>
+
 namespace
 {
 int passed = 0;
@@ -135,6 +137,20 @@ Difference Compare(const SSAOReference::Image& a, const SSAOReference::Image& b,
   return d;
 }
 
+// Points the renderer's camera from `position` at `focal`, z up, with the parallel scale
+// used when `parallel`, and fits the clipping range.
+void Aim(vtkRenderer* ren, const glm::dvec3& focal, const glm::dvec3& position, double scale,
+  bool parallel)
+{
+  vtkCamera* camera = ren->GetActiveCamera();
+  camera->SetFocalPoint(focal.x, focal.y, focal.z);
+  camera->SetPosition(position.x, position.y, position.z);
+  camera->SetViewUp(0, 0, 1);
+  camera->SetParallelScale(scale);
+  camera->SetParallelProjection(parallel);
+  ren->ResetCameraClippingRange();
+}
+
 void CheckHeightField(bool parallel)
 {
   const char* camera = parallel ? "parallel" : "perspective";
@@ -152,13 +168,9 @@ void CheckHeightField(bool parallel)
     // the plane fills the view: a narrow view angle keeps its horizon (5 degrees above the
     // view direction at 85 degrees) out of the perspective view; far enough for no part of it
     // to lie behind the parallel camera
-    ren->GetActiveCamera()->SetFocalPoint(0, 0, 0);
-    ren->GetActiveCamera()->SetPosition(0, -50.0 * std::sin(a), 50.0 * std::cos(a));
-    ren->GetActiveCamera()->SetViewUp(0, 0, 1);
     ren->GetActiveCamera()->SetViewAngle(6.0);
-    ren->GetActiveCamera()->SetParallelScale(3.0);
-    ren->GetActiveCamera()->SetParallelProjection(parallel);
-    ren->ResetCameraClippingRange();
+    Aim(ren, glm::dvec3(0.0), glm::dvec3(0.0, -50.0 * std::sin(a), 50.0 * std::cos(a)), 3.0,
+      parallel);
     SSAOReference::Tracer tracer(ren);
     const SSAOReference::Image hf = tracer.RenderHeightField(w, h, options);
     long covered = 0;
@@ -175,12 +187,7 @@ void CheckHeightField(bool parallel)
   {
     vtkNew<vtkRenderer> ren;
     SSAOScenes::AddCorner(ren, 100.0);
-    ren->GetActiveCamera()->SetFocalPoint(1.0, 0.0, 0.5);
-    ren->GetActiveCamera()->SetPosition(5.0, -1.0, 3.0);
-    ren->GetActiveCamera()->SetViewUp(0, 0, 1);
-    ren->GetActiveCamera()->SetParallelScale(2.5);
-    ren->GetActiveCamera()->SetParallelProjection(parallel);
-    ren->ResetCameraClippingRange();
+    Aim(ren, glm::dvec3(1.0, 0.0, 0.5), glm::dvec3(5.0, -1.0, 3.0), 2.5, parallel);
     SSAOReference::Tracer tracer(ren);
     const SSAOReference::Image ref = tracer.Render(w, h, options);
     const SSAOReference::Image hf = tracer.RenderHeightField(w, h, options);
@@ -208,12 +215,7 @@ void CheckHeightField(bool parallel)
     vtkNew<vtkActor> actor;
     actor->SetMapper(mapper);
     ren->AddActor(actor);
-    ren->GetActiveCamera()->SetFocalPoint(0, 0, 0.3);
-    ren->GetActiveCamera()->SetPosition(0, -4.0, 3.0);
-    ren->GetActiveCamera()->SetViewUp(0, 0, 1);
-    ren->GetActiveCamera()->SetParallelScale(1.5);
-    ren->GetActiveCamera()->SetParallelProjection(parallel);
-    ren->ResetCameraClippingRange();
+    Aim(ren, glm::dvec3(0.0, 0.0, 0.3), glm::dvec3(0.0, -4.0, 3.0), 1.5, parallel);
     SSAOReference::Tracer tracer(ren);
     const SSAOReference::Image ref = tracer.Render(w, h, options);
     const SSAOReference::Image hf = tracer.RenderHeightField(w, h, options);

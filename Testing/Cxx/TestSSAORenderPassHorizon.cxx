@@ -130,14 +130,7 @@ int TestSSAORenderPassHorizon(int argc, char* argv[])
       darker == 0;
   }
 
-  left->SetViewport(0.0, 0.0, 0.5, 1.0);
-  right->SetViewport(0.5, 0.0, 1.0, 1.0);
-  left->SetPass(leftPass);
-  right->SetPass(rightPass);
-  window->SetSize(600, 300);
-  window->AddRenderer(left);
-  window->AddRenderer(right);
-  window->Render();
-  const int result = SSAOTest::CompareWithBaseline(argc, argv, window);
+  const int result =
+    SSAOTest::CompareSideBySide(argc, argv, window, left, leftPass, right, rightPass);
   return ok ? result : EXIT_FAILURE;
 }

@@ -141,6 +141,20 @@ int RenderAndCompare(
   return CompareWithBaseline(argc, argv, window);
 }
 
+int CompareSideBySide(int argc, char* argv[], vtkRenderWindow* window, vtkRenderer* left,
+  vtkRenderPass* leftPass, vtkRenderer* right, vtkRenderPass* rightPass, int width, int height)
+{
+  left->SetViewport(0.0, 0.0, 0.5, 1.0);
+  right->SetViewport(0.5, 0.0, 1.0, 1.0);
+  left->SetPass(leftPass);
+  right->SetPass(rightPass);
+  window->SetSize(width, height);
+  window->AddRenderer(left);
+  window->AddRenderer(right);
+  window->Render();
+  return CompareWithBaseline(argc, argv, window);
+}
+
 FloatImage RenderFloat(vtkRenderWindow* window, vtkRenderer* renderer, vtkRenderPass* pass)
 {
   vtkSmartPointer<vtkRenderPass> previous = renderer->GetPass();

@@ -39,6 +39,13 @@ int CompareWithBaseline(
 int RenderAndCompare(int argc, char* argv[], vtkRenderer* renderer, vtkRenderPass* pass,
   int width = 400, int height = 300);
 
+/// Renders `left` in the left half and `right` in the right half of `window` (width x
+/// height), each with its pass, and compares with the test's baseline (CompareWithBaseline):
+/// the image of tests that show a perspective and a parallel view side by side.
+int CompareSideBySide(int argc, char* argv[], vtkRenderWindow* window, vtkRenderer* left,
+  vtkRenderPass* leftPass, vtkRenderer* right, vtkRenderPass* rightPass, int width = 600,
+  int height = 300);
+
 /// Output of one frame read back as floats (RGBA, rows bottom to top).
 struct FloatImage
 {
