@@ -88,9 +88,19 @@ float ssaoExitDistance(vec2 c, vec2 dir)
 bool ssaoSliceSample(int step, vec2 c, vec2 dir, float exitDistance, vec2 alpha, vec2 beta,
   vec2 dAlpha, vec2 dBeta, vec2 gradient, float screenRadius, float stepJitter, out vec3 q)
 {
-  // distances from 1 pixel to R, denser near P (squared distribution)
+  // distances from 1 pixel to R. The horizon search spaces them evenly: the reference counts
+  // an occluder anywhere within R, and a horizon peak between two samples is missed (its
+  // estimate is too bright by the samples' spacing; on the accuracy benchmark at 4 x 8 and
+  // half resolution, squared spacing, denser near P, gave RMSE 0.055 / 0.089 / 0.139 on the
+  // terrain / molecule / isosurface, even spacing 0.048 / 0.085 / 0.130). The bitmask keeps
+  // the squared spacing: its thin occluders are found near P, and with even spacing a fin as
+  // thin as the hard cases' reads too dark (bias -0.027 against -0.017 with squared spacing,
+  // TestSSAORenderPassHardCases).
   float u = (float(step) + stepJitter) / float(SSAO_STEPS);
-  float t = 1.0 + u * u * (screenRadius - 1.0);
+#ifdef SSAO_BITMASK
+  u *= u;
+#endif
+  float t = 1.0 + u * (screenRadius - 1.0);
   // the texel's z, carried from its centre to the sample: 1/z (perspective) or z (parallel)
   // changes by gradient . e on a plane (ssaoPushBack's z' = (z - push.y) / (1 + push.x z)
   // for a shift gradient . e, of either sign); never more than the bias towards the eye (a
