@@ -1,7 +1,8 @@
 """Plots the speed-against-error results of SSAOAccuracyBenchmark: one PNG per scene (RMSE
-against median ms/frame, one line per family, kernel sizes labelled), accuracy-all.png with
-every scene, and progressive.png (RMSE against the number of still frames accumulated by
-progressive refinement, one panel per scene). The RMSE of the height-field AO
+against median ms/frame, a marker per setting, labelled, and a line per family through the
+settings no faster setting beats), accuracy-all.png with every scene, and progressive.png
+(RMSE against the number of still frames accumulated by progressive refinement, one panel per
+scene). The RMSE of the height-field AO
 (heightfield.csv: the height-field assumption's own error) is a dotted black line.
 
 usage: /usr/bin/python3 scripts/plot-accuracy.py DIR   (reads DIR/accuracy.csv,
@@ -39,8 +40,13 @@ def draw(ax, rows, title, height_field):
             if not pts:
                 continue
             label = family if family == "plain" else f"{family}{' + blur' if blur else ''}"
+            # every setting is a marker; the line joins the family's frontier (the settings
+            # more accurate than every faster one), since timings do not follow the presets
+            frontier = [p for i, p in enumerate(pts) if all(p[1] < q[1] for q in pts[:i])]
             ax.plot([p[0] for p in pts], [p[1] for p in pts], marker=marker, color=color,
-                    linestyle="-" if blur else "--", label=label)
+                    linestyle="none")
+            ax.plot([p[0] for p in frontier], [p[1] for p in frontier], marker=marker,
+                    color=color, linestyle="-" if blur else "--", label=label)
             if family != "plain":
                 for ms, rmse, k in pts:
                     ax.annotate(k, (ms, rmse), textcoords="offset points", xytext=(3, 3),

@@ -70,7 +70,7 @@ constexpr double MinOccluderThickness = 0.01;
 constexpr double MaxOccluderThickness = 100.0;
 constexpr int MaxKernelSize = 256;
 constexpr int MaxHorizonSlices = 16;
-constexpr int MaxHorizonSteps = 32;
+constexpr int MaxHorizonSteps = 128;
 constexpr double MaxIntensity = 10.0;
 constexpr int MaxRefinementFrames = 4096;
 

@@ -267,8 +267,11 @@ public:
    * Horizon and VisibilityBitmask methods: slice directions per pixel and steps on each side
    * of a slice, so 2 x HorizonSlices x HorizonSteps depth samples per pixel whatever the radius
    * (the steps spread over the radius's projection, capped at the viewport). Compile-time
-   * switches. Defaults 3 and 4, ranges [1, 16] and [1, 32]. Presets: 2 x 3 (fast), 3 x 4
-   * (default), 4 x 8 (high).
+   * switches. Defaults 3 and 4, ranges [1, 16] and [1, 128]. Presets at full resolution:
+   * 2 x 3 (fast), 3 x 4 (default), 4 x 8 (high); at half resolution 2 x 16 and 2 x 32. The
+   * error against ray-traced AO falls with the steps far more than with the slices (the
+   * denoiser averages the slices' rotations; a horizon between two steps is missed), so more
+   * steps on fewer slices are the better buy: see docs/accuracy/accuracy.md.
    */
   virtual void SetHorizonSlices(int slices);
   vtkGetMacro(HorizonSlices, int);

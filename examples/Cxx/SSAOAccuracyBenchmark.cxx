@@ -277,7 +277,8 @@ int main(int argc, char* argv[])
   for (bool half : { false, true })
   {
     const std::vector<Preset> presets = half
-      ? std::vector<Preset>{ { 32, 0 }, { 3, 4 }, { 4, 8 }, { 4, 16 }, { 4, 32 } }
+      ? std::vector<Preset>{ { 32, 0 }, { 3, 4 }, { 4, 8 }, { 4, 16 }, { 4, 32 }, { 2, 16 },
+          { 2, 32 }, { 2, 64 } }
       : std::vector<Preset>{ { 2, 3 }, { 3, 4 }, { 4, 8 } };
     for (const Preset& preset : presets)
     {
@@ -667,27 +668,39 @@ int main(int argc, char* argv[])
     md << "\nProgressive refinement (still view, RMSE after k frames):\n\n"
        << "| configuration | 1 | 2 | 4 | 8 | 16 | 32 | 64 | 16 / 1 |\n"
        << "|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
-    for (const auto& preset : { std::make_pair(0, 16), std::make_pair(2, 3),
-           std::make_pair(3, 4), std::make_pair(4, 8) })
+    // (slices, steps) of the horizon method, or (0, kernel size) of the hemisphere kernel,
+    // with the denoiser and without it: accumulated frames are an alternative to the spatial
+    // filter, which trades noise for blur
+    struct RefinedPreset
+    {
+      int Slices;
+      int Samples;
+      bool Blur;
+    };
+    for (const RefinedPreset& preset : { RefinedPreset{ 0, 16, true }, RefinedPreset{ 2, 3, true },
+           RefinedPreset{ 3, 4, true }, RefinedPreset{ 4, 8, true }, RefinedPreset{ 0, 16, false },
+           RefinedPreset{ 3, 4, false } })
     {
       Run run;
       run.Renderer = MakeSceneRenderer(scene);
       vtkNew<vtkSSAORenderPass> pass;
       pass->SetRadius(radius);
+      pass->SetBlur(preset.Blur);
       std::string name;
-      if (preset.first == 0)
+      if (preset.Slices == 0)
       {
-        pass->SetKernelSize(preset.second);
-        name = "vtkSSAORenderPass kernel " + std::to_string(preset.second) + ", blur";
+        pass->SetKernelSize(preset.Samples);
+        name = "vtkSSAORenderPass kernel " + std::to_string(preset.Samples);
       }
       else
       {
         pass->SetMethodToHorizon();
-        pass->SetHorizonSlices(preset.first);
-        pass->SetHorizonSteps(preset.second);
-        name = "vtkSSAORenderPass horizon " + std::to_string(preset.first) + "x" +
-          std::to_string(preset.second) + ", blur";
+        pass->SetHorizonSlices(preset.Slices);
+        pass->SetHorizonSteps(preset.Samples);
+        name = "vtkSSAORenderPass horizon " + std::to_string(preset.Slices) + "x" +
+          std::to_string(preset.Samples);
       }
+      name += preset.Blur ? ", blur" : ", no blur";
       pass->SetOutputModeToAmbientOcclusion();
       pass->ProgressiveRefinementOn();
       pass->SetRefinementFrames(64);
