@@ -802,23 +802,52 @@ bool vtkSSAORenderPass::UpdateOptionalTargets(vtkOpenGLRenderWindow* renWin, int
       return false;
     }
   }
-  // the previous frames' mean AO, for progressive refinement
-  if (this->ProgressiveRefinement && !in.AOHistory)
+  // the previous frames' mean AO, for progressive refinement. While refining, the AO target
+  // and the history, which swap every frame, hold 32-bit floats: a running mean
+  // A_k = A_{k-1} + (a_k - A_{k-1}) / k kept in 16-bit floats loses each update below half a
+  // unit in the last place (2^-12 near 1), so that it drifts by up to that much per frame with a
+  // conversion that rounds towards zero (llvmpipe's: the terrain's mean signed error at 8x128
+  // went from +0.0129 after 1 frame to +0.0075 after 64, and stays at +0.0131 in 32 bits) and
+  // stops moving once k is in the thousands with any rounding.
+  if (this->ProgressiveRefinement != (in.AOHistory != nullptr))
   {
-    in.AOHistory = NewColorTexture(renWin, GL_R16F, GL_RED, 1, VTK_FLOAT, aw, ah);
-    if (!in.AOHistory)
+    const bool refining = this->ProgressiveRefinement;
+    vtkSmartPointer<vtkTextureObject> ao =
+      NewColorTexture(renWin, refining ? GL_R32F : GL_R16F, GL_RED, 1, VTK_FLOAT, aw, ah);
+    vtkSmartPointer<vtkTextureObject> history =
+      refining ? NewColorTexture(renWin, GL_R32F, GL_RED, 1, VTK_FLOAT, aw, ah) : nullptr;
+    if (!ao || (refining && !history))
     {
-      vtkWarningMacro(<< "Could not allocate the refinement target; refining is off.");
+      for (vtkTextureObject* t : { ao.GetPointer(), history.GetPointer() })
+      {
+        if (t)
+        {
+          t->ReleaseGraphicsResources(renWin);
+        }
+      }
+      if (refining)
+      {
+        vtkWarningMacro(<< "Could not allocate the refinement targets; refining is off.");
+      }
+      // (not refining, the 32-bit targets stay: the history is left unused)
     }
     else
     {
-      ++this->GraphicsResourceCreationCount;
+      vtkOpenGLState* ostate = renWin->GetState();
+      ostate->PushFramebufferBindings();
+      in.AOFBO->Bind();
+      in.AOFBO->AddColorAttachment(0, ao);
+      ostate->PopFramebufferBindings();
+      in.AO->ReleaseGraphicsResources(renWin);
+      in.AO = ao;
+      if (in.AOHistory)
+      {
+        in.AOHistory->ReleaseGraphicsResources(renWin);
+      }
+      in.AOHistory = history;
+      in.AOValid = false;
+      this->GraphicsResourceCreationCount += refining ? 2 : 1;
     }
-  }
-  else if (!this->ProgressiveRefinement && in.AOHistory)
-  {
-    in.AOHistory->ReleaseGraphicsResources(renWin);
-    in.AOHistory = nullptr;
   }
   // the denoised AO at half resolution, which the composite upsamples
   if (this->HalfResolution && !in.ColumnFBO)

@@ -48,8 +48,9 @@
  *
  * VTK's vtkSSAOPass holds colour RGBA32F (16) + position RGBA16F (8) + normal RGBA16F (8) +
  * AO R8 (1) + depth 32F (4) = 37 bytes per pixel, so this pass needs 70 % of its memory.
- * Two targets exist only when a setting needs them: the previous frames' mean AO (R16F,
- * 2 bytes) with ProgressiveRefinement, the specular light (RGBA8, 4 bytes) with
+ * Two targets exist only when a setting needs them: the previous frames' mean AO with
+ * ProgressiveRefinement (R32F, and the raw AO becomes R32F too, so that the running mean keeps
+ * every frame's update: 6 bytes more), the specular light (RGBA8, 4 bytes) with
  * CompositeMode AmbientDiffuseOnly. With HalfResolution the AO targets (raw, denoiser sums,
  * history) have a quarter of the pixels, and a denoised half-resolution AO (R16F) is added:
  * 16 + (2 + 8 + 2) / 4 = 19 bytes per pixel.
