@@ -29,11 +29,18 @@ namespace
 {
 using SSAOTest::Check;
 
-// RMSE of the gray level between two AO-only images over the pixels that are foreground in
-// both.
-double RMSE(const SSAOTest::FloatImage& a, const SSAOTest::FloatImage& b)
+// Root mean square and mean of the gray level's difference a - b between two AO-only images,
+// over the pixels that are foreground in both.
+struct Difference
+{
+  double RMSE = 0.0;
+  double Mean = 0.0;
+};
+
+Difference Compare(const SSAOTest::FloatImage& a, const SSAOTest::FloatImage& b)
 {
   double sum = 0.0;
+  double sum2 = 0.0;
   long n = 0;
   for (int y = 0; y < a.Height; ++y)
   {
@@ -46,32 +53,23 @@ double RMSE(const SSAOTest::FloatImage& a, const SSAOTest::FloatImage& b)
         continue;
       }
       const double d = pa[0] - pb[0];
-      sum += d * d;
+      sum += d;
+      sum2 += d * d;
       ++n;
     }
   }
-  return n ? std::sqrt(sum / n) : 0.0;
+  Difference result;
+  if (n)
+  {
+    result.RMSE = std::sqrt(sum2 / n);
+    result.Mean = sum / n;
+  }
+  return result;
 }
 
-// Mean of a - b over the pixels that are foreground in both.
-double MeanDifference(const SSAOTest::FloatImage& a, const SSAOTest::FloatImage& b)
+double RMSE(const SSAOTest::FloatImage& a, const SSAOTest::FloatImage& b)
 {
-  double sum = 0.0;
-  long n = 0;
-  for (int y = 0; y < a.Height; ++y)
-  {
-    for (int x = 0; x < a.Width; ++x)
-    {
-      const float* pa = a.At(x, y);
-      const float* pb = b.At(x, y);
-      if (!SSAOTest::IsMagentaBackground(pa) && !SSAOTest::IsMagentaBackground(pb))
-      {
-        sum += pa[0] - pb[0];
-        ++n;
-      }
-    }
-  }
-  return n ? sum / n : 0.0;
+  return Compare(a, b).RMSE;
 }
 
 bool Identical(const SSAOTest::FloatImage& a, const SSAOTest::FloatImage& b)
@@ -123,7 +121,7 @@ void CheckConvergence(vtkRenderWindow* window, vtkRenderer* renderer, vtkSSAORen
   Check(e16 <= 0.6 * e1, "16 frames: at most 60 % of the single frame's error");
   // Frames 17-128 have the same expectation as frames 1-16, so the image's mean must not move
   // (by 1e-4 here); a running mean kept in 16-bit floats drifted darker by 0.010-0.014.
-  const double drift = MeanDifference(limit, frames[16]);
+  const double drift = Compare(limit, frames[16]).Mean;
   std::printf("%s: mean AO after 128 frames - after 16: %+.5f\n", name, drift);
   Check(std::fabs(drift) <= 1.0, "the running mean does not drift with the frame count");
   Check(SSAOTest::AllFiniteInUnitRange(limit), "the converged AO is finite and in [0, 1]");
