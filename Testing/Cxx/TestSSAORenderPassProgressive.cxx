@@ -123,7 +123,7 @@ void CheckConvergence(vtkRenderWindow* window, vtkRenderer* renderer, vtkSSAORen
   // (by 1e-4 here); a running mean kept in 16-bit floats drifted darker by 0.010-0.014.
   const double drift = Compare(limit, frames[16]).Mean;
   std::printf("%s: mean AO after 128 frames - after 16: %+.5f\n", name, drift);
-  Check(std::fabs(drift) <= 1.0, "the running mean does not drift with the frame count");
+  Check(std::fabs(drift) <= 1e-3, "the running mean does not drift with the frame count");
   Check(SSAOTest::AllFiniteInUnitRange(limit), "the converged AO is finite and in [0, 1]");
 }
 }
