@@ -661,7 +661,7 @@ bool vtkSSAORenderPass::UpdateGraphicsResources(vtkOpenGLRenderWindow* renWin, i
     in.Color = NewColorTexture(renWin, GL_RGBA8, GL_RGBA, 4, VTK_UNSIGNED_CHAR, w, h);
     in.Normal = NewColorTexture(renWin, GL_RG16F, GL_RG, 2, VTK_FLOAT, w, h);
     in.ViewZ = NewColorTexture(renWin, GL_R32F, GL_RED, 1, VTK_FLOAT, w, h);
-    in.AO = NewColorTexture(renWin, GL_R16F, GL_RED, 1, VTK_FLOAT, w, h);
+    in.AO = NewColorTexture(renWin, this->AOFormat(), GL_RED, 1, VTK_FLOAT, w, h);
     in.BlurSums = NewColorTexture(renWin, GL_RGBA16F, GL_RGBA, 4, VTK_FLOAT, w, h);
     in.Depth = NewTexture(renWin);
     const bool depthOk = in.Depth->AllocateDepth(w, h, vtkTextureObject::Float32);
@@ -766,6 +766,19 @@ bool vtkSSAORenderPass::UpdateGraphicsResources(vtkOpenGLRenderWindow* renWin, i
 }
 
 //------------------------------------------------------------------------------
+// While refining, the AO target and the history, which swap every frame, hold 32-bit floats:
+// a running mean A_k = A_{k-1} + (a_k - A_{k-1}) / k kept in 16-bit floats loses each update
+// below half a unit in the last place (2^-12 near 1), so that it drifts by up to that much per
+// frame with a conversion that rounds towards zero (llvmpipe's: the terrain's mean signed error
+// at 8x128 went from +0.0129 after 1 frame to +0.0075 after 64, and stays at +0.0131 in 32
+// bits) and stops moving once k is in the thousands with any rounding. A single frame's
+// factor needs no more than 16 bits.
+unsigned int vtkSSAORenderPass::AOFormat() const
+{
+  return this->ProgressiveRefinement ? GL_R32F : GL_R16F;
+}
+
+//------------------------------------------------------------------------------
 bool vtkSSAORenderPass::UpdateOptionalTargets(vtkOpenGLRenderWindow* renWin, int aw, int ah)
 {
   vtkInternals& in = *this->Internals;
@@ -802,36 +815,15 @@ bool vtkSSAORenderPass::UpdateOptionalTargets(vtkOpenGLRenderWindow* renWin, int
       return false;
     }
   }
-  // the previous frames' mean AO, for progressive refinement. While refining, the AO target
-  // and the history, which swap every frame, hold 32-bit floats: a running mean
-  // A_k = A_{k-1} + (a_k - A_{k-1}) / k kept in 16-bit floats loses each update below half a
-  // unit in the last place (2^-12 near 1), so that it drifts by up to that much per frame with a
-  // conversion that rounds towards zero (llvmpipe's: the terrain's mean signed error at 8x128
-  // went from +0.0129 after 1 frame to +0.0075 after 64, and stays at +0.0131 in 32 bits) and
-  // stops moving once k is in the thousands with any rounding.
-  if (this->ProgressiveRefinement != (in.AOHistory != nullptr))
+  // progressive refinement: the previous frames' mean AO, and both in 32 bits (AOFormat)
+  const bool refining = this->ProgressiveRefinement;
+  if (in.AO->GetInternalFormat(VTK_FLOAT, 1, false) != this->AOFormat())
   {
-    const bool refining = this->ProgressiveRefinement;
+    // refinement switched on or off since the targets were made: the raw AO target in the
+    // other format (if it cannot be made, the old one stays: it works in either case)
     vtkSmartPointer<vtkTextureObject> ao =
-      NewColorTexture(renWin, refining ? GL_R32F : GL_R16F, GL_RED, 1, VTK_FLOAT, aw, ah);
-    vtkSmartPointer<vtkTextureObject> history =
-      refining ? NewColorTexture(renWin, GL_R32F, GL_RED, 1, VTK_FLOAT, aw, ah) : nullptr;
-    if (!ao || (refining && !history))
-    {
-      for (vtkTextureObject* t : { ao.GetPointer(), history.GetPointer() })
-      {
-        if (t)
-        {
-          t->ReleaseGraphicsResources(renWin);
-        }
-      }
-      if (refining)
-      {
-        vtkWarningMacro(<< "Could not allocate the refinement targets; refining is off.");
-      }
-      // (not refining, the 32-bit targets stay: the history is left unused)
-    }
-    else
+      NewColorTexture(renWin, this->AOFormat(), GL_RED, 1, VTK_FLOAT, aw, ah);
+    if (ao)
     {
       vtkOpenGLState* ostate = renWin->GetState();
       ostate->PushFramebufferBindings();
@@ -840,14 +832,31 @@ bool vtkSSAORenderPass::UpdateOptionalTargets(vtkOpenGLRenderWindow* renWin, int
       ostate->PopFramebufferBindings();
       in.AO->ReleaseGraphicsResources(renWin);
       in.AO = ao;
+      in.AOValid = false;
+      ++this->GraphicsResourceCreationCount;
+    }
+  }
+  if (refining && !in.AOHistory)
+  {
+    in.AOHistory = NewColorTexture(renWin, GL_R32F, GL_RED, 1, VTK_FLOAT, aw, ah);
+    if (!in.AOHistory || in.AO->GetInternalFormat(VTK_FLOAT, 1, false) != GL_R32F)
+    {
+      vtkWarningMacro(<< "Could not allocate the refinement targets; refining is off.");
       if (in.AOHistory)
       {
         in.AOHistory->ReleaseGraphicsResources(renWin);
+        in.AOHistory = nullptr;
       }
-      in.AOHistory = history;
-      in.AOValid = false;
-      this->GraphicsResourceCreationCount += refining ? 2 : 1;
     }
+    else
+    {
+      ++this->GraphicsResourceCreationCount;
+    }
+  }
+  else if (!refining && in.AOHistory)
+  {
+    in.AOHistory->ReleaseGraphicsResources(renWin);
+    in.AOHistory = nullptr;
   }
   // the denoised AO at half resolution, which the composite upsamples
   if (this->HalfResolution && !in.ColumnFBO)

@@ -505,6 +505,8 @@ private:
   double ComputeRadius(vtkRenderer* ren);
   bool UpdateGraphicsResources(vtkOpenGLRenderWindow* renWin, int width, int height);
   bool UpdateOptionalTargets(vtkOpenGLRenderWindow* renWin, int aoWidth, int aoHeight);
+  // internal format of the raw AO target: R32F while refining, else R16F
+  unsigned int AOFormat() const;
   bool UpdateRefinement(const vtkRenderState* s, int width, int height);
   void RenderGBuffer(const vtkRenderState* s, int width, int height);
   bool NeedsViewZResolve(const vtkRenderState* s);
