@@ -61,6 +61,8 @@ double ThinOccluderCompensation = -1.0;
 // with --bitmask T: the visibility bitmask with occluder thickness T (fraction of the radius)
 // instead of the horizon method, same slices and steps
 double OccluderThickness = -1.0;
+// with --horizon-thickness T: the horizon method's solid slabs, T (fraction of the radius)
+double HorizonThickness = -1.0;
 
 // One window for all cases (one X connection, one context), each case's renderer in turn.
 vtkRenderWindow* Window()
@@ -97,6 +99,10 @@ SSAOTest::FloatImage RenderAlone(vtkRenderer* ren, vtkSSAORenderPass* pass)
     if (ThinOccluderCompensation >= 0.0)
     {
       pass->SetThinOccluderCompensation(ThinOccluderCompensation);
+    }
+    if (HorizonThickness >= 0.0)
+    {
+      pass->SetHorizonThickness(HorizonThickness);
     }
   }
   window->GetRenderers()->RemoveAllItems();
@@ -408,6 +414,11 @@ int main(int argc, char* argv[])
     {
       ThinOccluderCompensation = std::atof(argv[++i]);
     }
+    else if (std::string(argv[i]) == "--horizon-thickness" && i + 1 < argc)
+    {
+      HorizonMethod = true;
+      HorizonThickness = std::atof(argv[++i]);
+    }
     else if (std::string(argv[i]) == "--bitmask" && i + 1 < argc && std::atof(argv[i + 1]) > 0.0)
     {
       HorizonMethod = true;
@@ -417,7 +428,7 @@ int main(int argc, char* argv[])
     {
       std::fprintf(stderr,
         "usage: %s [--images DIR] [--half-resolution] [--horizon] [--horizon-preset SxN] "
-        "[--thin-occluder-compensation c] [--bitmask T]\n",
+        "[--thin-occluder-compensation c] [--horizon-thickness T] [--bitmask T]\n",
         argv[0]);
       return EXIT_FAILURE;
     }
@@ -436,6 +447,8 @@ int main(int argc, char* argv[])
       HorizonSlices > 0 ? HorizonSteps : defaults->GetHorizonSteps(),
       ThinOccluderCompensation >= 0.0 ? ThinOccluderCompensation
                                       : defaults->GetThinOccluderCompensation());
+    std::printf(", horizon thickness %g",
+      HorizonThickness >= 0.0 ? HorizonThickness : defaults->GetHorizonThickness());
   }
   std::printf("\n");
 

@@ -22,7 +22,9 @@ STYLE = {"vtkSSAOPass": ("tab:red", "s"), "vtkSSAORenderPass": ("tab:blue", "o")
          "vtkSSAORenderPass box": ("tab:purple", "v"),
          "vtkSSAORenderPass half": ("tab:cyan", "o"),
          "vtkSSAORenderPass horizon half": ("tab:olive", "^"),
-         "vtkSSAORenderPass bitmask half": ("tab:brown", "D"), "plain": ("gray", "x")}
+         "vtkSSAORenderPass bitmask half": ("tab:brown", "D"),
+         "vtkSSAORenderPass slabs": ("tab:pink", "P"),
+         "vtkSSAORenderPass slabs half": ("tab:orange", "P"), "plain": ("gray", "x")}
 
 
 def draw_height_field(ax, height_field, scene):

@@ -24,6 +24,16 @@
 // below it, h <- mix(h, s, c), instead of keeping its maximum: the occlusion of an object is
 // forgotten once the search has passed behind it. c = 0 is the plain maximum.
 //
+// Solid slabs (thickness T > 0): the opposite failure. A sample whose front is farther than R
+// from P (an object standing in front of P, seen in front of it) is dropped by the falloff,
+// yet the solid behind that front may come within R of P, as the hidden half of a sphere
+// resting on a floor does. Each sample is taken as the segment from its front q to q + T e
+// (e along the eye ray, away from the eye); where the front lies beyond R, the point at which
+// the segment enters the sphere of radius R about P stands for it, and counts fully: the rest
+// of the slab within R lies farther along the eye ray, lower as seen from P (unless the ray
+// passes over P). T = 0 turns the slabs off; they are not the default because a thin shell
+// standing in front of P would then occlude it as if it were solid.
+//
 // Visibility bitmask (SSAO_BITMASK, ssaoBitmaskSide): the same slices and samples, but each
 // sample hides only the directions it covers as a surface of finite thickness, recorded in 32
 // sectors per side of a slice instead of one horizon angle.
@@ -53,7 +63,7 @@ uniform float radius;          // R, view (= world) units
 uniform float bias;            // view units: how far occluders must rise above the tangent plane
 uniform float maxScreenRadius; // cap of R's projection, pixels: cost bound for close-ups
 uniform float thinOccluderCompensation; // c of the thickness heuristic, [0, 1]
-uniform float thickness;       // visibility bitmask: occluder thickness T, view units
+uniform float thickness;       // occluder thickness T, view units (horizon: 0 is off)
 uniform vec2 frameJitter;      // per-frame offsets of the slice angle and step positions
 
 const float ssaoPi = 3.14159265358979;
@@ -125,6 +135,9 @@ float ssaoHorizonSide(vec2 c, vec2 dir, float exitDistance, vec2 alpha, vec2 bet
   // distance), so that on average it cuts at R; background is infinitely far
   float hi = 1.050625 * radius * radius;
   float invRange = 1.0 / (0.1 * radius * radius);
+  // solid slabs: the sphere where the falloff starts, (0.975 R)^2, and its inverse radius
+  float lo = 0.950625 * radius * radius;
+  float invLo = 1.0 / (0.975 * radius);
   float horizon = low;
   for (int step = 0; step < SSAO_STEPS; ++step)
   {
@@ -135,8 +148,21 @@ float ssaoHorizonSide(vec2 c, vec2 dir, float exitDistance, vec2 alpha, vec2 bet
     float d2 = dot(delta, delta);
     float weight = clamp((hi - d2) * invRange, 0.0, 1.0);
     float cosine = dot(delta, v) * inversesqrt(max(d2, 1e-30));
-    valid = valid && weight > 0.0;
-    float h = valid ? max(mix(low, cosine, weight), low) : low;
+    float h = valid && weight > 0.0 ? max(mix(low, cosine, weight), low) : low;
+    if (valid && weight < 1.0 && thickness > 0.0)
+    {
+      // |delta + s e|^2 = (0.975 R)^2: s = -b -+ sqrt(b^2 - d2 + lo), b = delta . e; the first
+      // root, when it lies on the slab (0 <= s <= T), is its entry into the sphere
+      vec3 e = ssaoParallel() ? vec3(0.0, 0.0, -1.0) : q * inversesqrt(dot(q, q));
+      float b = dot(delta, e);
+      float disc = b * b - d2 + lo;
+      float s0 = -b - sqrt(max(disc, 0.0));
+      if (disc >= 0.0 && s0 >= 0.0 && s0 <= thickness)
+      {
+        h = max(h, dot(delta + s0 * e, v) * invLo);
+      }
+    }
+    valid = valid && (weight > 0.0 || h > low);
     horizon = h >= horizon ? h : mix(horizon, h, valid ? thinOccluderCompensation : 0.0);
   }
   return horizon;

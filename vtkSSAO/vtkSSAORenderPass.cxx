@@ -488,6 +488,7 @@ void vtkSSAORenderPass::PrintSelf(ostream& os, vtkIndent indent)
      << this->AOColor[2] << ")\n";
   os << indent << "ThinOccluderCompensation: " << this->ThinOccluderCompensation << "\n";
   os << indent << "OccluderThickness: " << this->OccluderThickness << "\n";
+  os << indent << "HorizonThickness: " << this->HorizonThickness << "\n";
   os << indent << "ProgressiveRefinement: " << (this->ProgressiveRefinement ? "On" : "Off")
      << "\n";
   os << indent << "RefinementFrames: " << this->RefinementFrames << "\n";
@@ -546,6 +547,7 @@ vtkSSAOCheckedSetMacro(Denoiser, int, static_cast<int>(BoxDenoiser),
   static_cast<int>(BilateralDenoiser));
 vtkSSAOCheckedSetMacro(ThinOccluderCompensation, double, 0.0, 1.0);
 vtkSSAOCheckedSetMacro(OccluderThickness, double, MinOccluderThickness, MaxOccluderThickness);
+vtkSSAOCheckedSetMacro(HorizonThickness, double, 0.0, MaxOccluderThickness);
 vtkSSAOCheckedSetMacro(RefinementFrames, int, 1, MaxRefinementFrames);
 
 void vtkSSAORenderPass::SetCompositeMode(int value)
@@ -920,7 +922,8 @@ bool vtkSSAORenderPass::UpdateRefinement(const vtkRenderState* s, int w, int h)
     { static_cast<double>(w), static_cast<double>(h), this->EffectiveRadius, this->Bias,
       static_cast<double>(this->Method), static_cast<double>(this->KernelSize),
       static_cast<double>(this->HorizonSlices), static_cast<double>(this->HorizonSteps),
-      this->ThinOccluderCompensation, this->OccluderThickness, static_cast<double>(in.AOScale) });
+      this->ThinOccluderCompensation, this->OccluderThickness, this->HorizonThickness,
+      static_cast<double>(in.AOScale) });
   std::vector<std::uintptr_t> props;
   for (int i = 0; i < s->GetPropArrayCount(); ++i)
   {
@@ -1334,6 +1337,8 @@ void vtkSSAORenderPass::RenderOcclusion(vtkOpenGLRenderWindow* renWin, int w, in
     }
     else
     {
+      program->SetUniformf(
+        "thickness", static_cast<float>(this->HorizonThickness * this->EffectiveRadius));
       program->SetUniformf(
         "thinOccluderCompensation", static_cast<float>(this->ThinOccluderCompensation));
     }

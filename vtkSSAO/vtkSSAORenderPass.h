@@ -374,6 +374,23 @@ public:
 
   ///@{
   /**
+   * Horizon method: the depth of solid assumed behind every surface seen in the depth
+   * buffer, as a fraction of the effective radius. A sample whose front lies farther than the
+   * radius from the shaded point (an object standing well in front of it) still occludes
+   * where this slab behind its front comes within the radius, as the hidden side of a solid
+   * does; fronts within the radius count as before. 0 (default) counts fronts only. For
+   * scenes of closed solids (molecules, isosurfaces, porous media) 0.5 lowers the error
+   * against ray-traced AO by a third (accuracy benchmark, horizon 3 x 4: molecule 0.097 ->
+   * 0.060, isosurface 0.155 -> 0.104, porous solid 0.091 -> 0.058); on thin shells it
+   * over-occludes the space behind them (thin-walled scene 0.054 -> 0.163), so it is not the
+   * default. A uniform. Range [0, 100].
+   */
+  virtual void SetHorizonThickness(double thickness);
+  vtkGetMacro(HorizonThickness, double);
+  ///@}
+
+  ///@{
+  /**
    * VisibilityBitmask method: the thickness assumed for every surface seen in the depth
    * buffer, as a fraction of the effective radius (so it follows the scene's size with the
    * automatic radius). A sample hides the directions between its front and its back, the
@@ -488,6 +505,7 @@ protected:
   double AOColor[3] = { 0.0, 0.0, 0.0 };
   double ThinOccluderCompensation = 0.0;
   double OccluderThickness = 0.5;
+  double HorizonThickness = 0.0;
   bool ProgressiveRefinement = false;
   int RefinementFrames = 16;
   int RefinementFrame = 0;

@@ -150,6 +150,14 @@ int TestSSAORenderPassCorner(int, char*[])
   const bool bitmaskPerspective = CheckCorner(window, renderer, ssao, false);
   const bool bitmaskParallel = CheckCorner(window, renderer, ssao, true);
   ssao->SetMethodToHorizon();
+  // the horizon method's solid slabs: the walls really are solid, so the slab behind a wall
+  // point beyond R enters R only where the rays towards it have already crossed the wall
+  // within R; the closed form must still hold (the slab adds nothing the wall does not hide)
+  std::printf("horizon method, solid slabs 0.5:\n");
+  ssao->SetHorizonThickness(0.5);
+  const bool slabPerspective = CheckCorner(window, renderer, ssao, false);
+  const bool slabParallel = CheckCorner(window, renderer, ssao, true);
+  ssao->SetHorizonThickness(0.0);
   // the same profiles at half resolution (the 3x3 means straddle lattice and interpolated
   // pixels)
   std::printf("half resolution, horizon method:\n");
@@ -161,7 +169,7 @@ int TestSSAORenderPassCorner(int, char*[])
   const bool halfHemispherePerspective = CheckCorner(window, renderer, ssao, false);
   const bool halfHemisphereParallel = CheckCorner(window, renderer, ssao, true);
   return perspective && parallel && horizonPerspective && horizonParallel && bitmaskPerspective &&
-      bitmaskParallel && halfHorizonPerspective && halfHorizonParallel && halfHemispherePerspective &&
+      bitmaskParallel && slabPerspective && slabParallel && halfHorizonPerspective && halfHorizonParallel && halfHemispherePerspective &&
       halfHemisphereParallel
     ? EXIT_SUCCESS
     : EXIT_FAILURE;

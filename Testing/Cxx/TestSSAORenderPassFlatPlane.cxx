@@ -2,8 +2,9 @@
 // mode, for a plane seen 60 and 75 degrees away from its normal, with perspective and parallel
 // projection, and for a smaller plane seen head-on with its edges against the background; for
 // the three methods (the horizon method and the visibility bitmask also at 85 and 87 degrees,
-// and 89 in parallel projection), and at half resolution. Likewise, for the horizon method
-// and the visibility bitmask, a convex sphere 4 radii (of
+// and 89 in parallel projection; the horizon method also with solid slabs), and at half
+// resolution. Likewise, for the horizon method (with and without slabs) and the visibility
+// bitmask, a convex sphere 4 radii (of
 // AO) in front of a plane, its silhouette ring seen edge-on: nothing occludes either (there
 // the depth carry, steep at grazing normals, must not pull the plane behind in front). The
 // hemisphere kernel is not held to it: its soft range check, smoothstep(R / |dz|), lets the
@@ -127,13 +128,17 @@ int TestSSAORenderPassFlatPlane(int, char*[])
     ok = MeasurePlane(window, small, ssao, 0.0, parallel, mean) && ok;
   }
 
-  // the horizon method and the visibility bitmask (the same samples, each hiding less), the
-  // same planes
-  for (int method : { vtkSSAORenderPass::Horizon, vtkSSAORenderPass::VisibilityBitmask })
+  // the horizon method, with and without solid slabs (those of the plane's own samples lie
+  // behind it, below every horizon), and the visibility bitmask (the same samples, each
+  // hiding less), the same planes
+  for (double slabs : { 0.0, 0.5, -1.0 })
   {
-    std::printf("%s method:\n",
-      method == vtkSSAORenderPass::Horizon ? "horizon" : "visibility bitmask");
+    const int method = slabs < 0.0 ? vtkSSAORenderPass::VisibilityBitmask : vtkSSAORenderPass::Horizon;
+    std::printf("%s method%s:\n",
+      method == vtkSSAORenderPass::Horizon ? "horizon" : "visibility bitmask",
+      slabs > 0.0 ? ", solid slabs 0.5" : "");
     ssao->SetMethod(method);
+    ssao->SetHorizonThickness(std::max(slabs, 0.0));
     window->RemoveRenderer(renderer);
     window->AddRenderer(small);
     for (bool parallel : { false, true })
@@ -156,6 +161,7 @@ int TestSSAORenderPassFlatPlane(int, char*[])
       ok = MeasurePlane(window, renderer, ssao, 89.0, true, mean) && ok;
     }
   }
+  ssao->SetHorizonThickness(0.0);
 
   // a convex sphere 2 in front of a plane (radius 0.5), both projections: the same bounds as
   // a plane for the horizon method; the hemisphere kernel's halo printed
@@ -192,6 +198,17 @@ int TestSSAORenderPassFlatPlane(int, char*[])
       ok = (measured || !horizon) && ok;
     }
   }
+  // the horizon method's solid slabs (0.5 R deep) from the sphere's silhouette, 8 R in front
+  // of the plane, stay 7.5 R away from it: the same bounds
+  std::printf("a sphere in front of a plane, horizon method, solid slabs 0.5:\n");
+  ssao->SetMethodToHorizon();
+  ssao->SetHorizonThickness(0.5);
+  for (bool parallel : { false, true })
+  {
+    double mean = 0.0;
+    ok = MeasurePlane(window, lone, ssao, 0.0, parallel, mean) && ok;
+  }
+  ssao->SetHorizonThickness(0.0);
   window->RemoveRenderer(lone);
   window->AddRenderer(renderer);
 

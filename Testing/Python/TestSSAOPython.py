@@ -108,8 +108,21 @@ def check_simple_refinement():
         print(f"simple: mean level horizon {a:.2f}, bitmask with thickness 0.1 {b:.2f}")
         if not b > a:
             failures.append(f"simple: the bitmask ({b:.2f}) is not brighter than horizon ({a:.2f})")
-    simple.ambient_occlusion(method="hemisphere", thickness=0.5)
-    for bad in ({"denoiser": "median"}, {"refine": -1}, {"refine": 2.5}):
+    simple.ambient_occlusion(method="bitmask", thickness=0.5)
+    # the horizon method's solid slabs only add occluders: darker on a scene of solids
+    simple.ambient_occlusion(method="horizon", thickness=0.5)
+    slabs = simple.capture((120, 90))
+    if ssao.GetHorizonThickness() != 0.5 or ssao.GetOccluderThickness() != 0.5 or slabs is None:
+        failures.append("simple: method='horizon', thickness=0.5 not applied")
+    elif horizon is not None:
+        a = vtk_to_numpy(horizon.GetPointData().GetScalars()).astype(float).mean()
+        b = vtk_to_numpy(slabs.GetPointData().GetScalars()).astype(float).mean()
+        print(f"simple: mean level horizon {a:.2f}, with solid slabs 0.5 {b:.2f}")
+        if not b < a:
+            failures.append(f"simple: the slabs ({b:.2f}) are not darker than without ({a:.2f})")
+    simple.ambient_occlusion(thickness=0.0)
+    simple.ambient_occlusion(method="hemisphere")
+    for bad in ({"denoiser": "median"}, {"refine": -1}, {"refine": 2.5}, {"thickness": 0.5}):
         try:
             simple.ambient_occlusion(**bad)
             failures.append(f"simple: {bad} was accepted")

@@ -62,6 +62,7 @@ struct Config
   bool Box = false;   // vtkSSAORenderPass: box filter instead of the bilateral denoiser
   bool Half = false;  // vtkSSAORenderPass: HalfResolution
   bool Bitmask = false; // horizon family: the VisibilityBitmask method
+  double Slabs = 0.0;   // horizon method: HorizonThickness (solid slabs), 0 = off
   std::string Label() const
   {
     return this->Steps ? std::to_string(this->Kernel) + "x" + std::to_string(this->Steps)
@@ -304,6 +305,28 @@ int main(int argc, char* argv[])
     c.Bitmask = true;
     configs.push_back(c);
   }
+  // the horizon method with solid slabs T R deep behind every sample (HorizonThickness): not
+  // a height field, and for scenes of closed solids
+  struct SlabPreset
+  {
+    int Slices, Steps;
+    bool Half;
+    double Thickness;
+  };
+  for (const SlabPreset& preset : std::vector<SlabPreset>{ { 3, 4, false, 1.0 },
+         { 3, 4, true, 0.5 }, { 3, 4, true, 1.0 }, { 2, 16, true, 0.5 }, { 2, 32, true, 0.5 } })
+  {
+    const bool half = preset.Half;
+    char slabs[32];
+    std::snprintf(slabs, sizeof(slabs), ", slabs %g", preset.Thickness);
+    Config c{ "vtkSSAORenderPass horizon " + std::to_string(preset.Slices) + "x" +
+        std::to_string(preset.Steps) + slabs + ", blur" + (half ? ", half resolution" : ""),
+      std::string("vtkSSAORenderPass slabs") + (half ? " half" : ""), preset.Slices, true };
+    c.Steps = preset.Steps;
+    c.Half = half;
+    c.Slabs = preset.Thickness;
+    configs.push_back(c);
+  }
   if (!onlyConfigs.empty())
   {
     // keep plain VTK (the read-out check), vtkSSAOPass (the criteria) and the configurations
@@ -385,6 +408,7 @@ int main(int argc, char* argv[])
                                          : vtkSSAORenderPass::Horizon);
           pass->SetHorizonSlices(config.Kernel);
           pass->SetHorizonSteps(config.Steps);
+          pass->SetHorizonThickness(config.Slabs);
         }
         else
         {

@@ -140,6 +140,11 @@ int main(int argc, char* argv[])
     pass->SetHalfResolution(half);
     return vtkSmartPointer<vtkRenderPass>(pass);
   };
+  auto slabPass = [&horizonPass](int slices, int steps, bool half) {
+    auto pass = horizonPass(slices, steps, half);
+    vtkSSAORenderPass::SafeDownCast(pass)->SetHorizonThickness(0.5);
+    return pass;
+  };
   auto halfPass = [](int kernel) {
     auto pass = vtkSmartPointer<vtkSSAORenderPass>::New();
     pass->SetKernelSize(kernel);
@@ -174,6 +179,11 @@ int main(int argc, char* argv[])
     { "vtkSSAORenderPass horizon 2x16, half resolution", horizonPass(2, 16, true), nullptr, {} },
     { "vtkSSAORenderPass horizon 2x32, half resolution", horizonPass(2, 32, true), nullptr, {} },
     { "vtkSSAORenderPass horizon 2x64, half resolution", horizonPass(2, 64, true), nullptr, {} },
+    { "vtkSSAORenderPass horizon 3x4, solid slabs 0.5", slabPass(3, 4, false), nullptr, {} },
+    { "vtkSSAORenderPass horizon 2x16, solid slabs 0.5, half resolution", slabPass(2, 16, true),
+      nullptr, {} },
+    { "vtkSSAORenderPass horizon 2x32, solid slabs 0.5, half resolution", slabPass(2, 32, true),
+      nullptr, {} },
     { "vtkSSAORenderPass bitmask 4x8, half resolution", horizonPass(4, 8, true, true), nullptr,
       {} },
     { "vtkSSAORenderPass bitmask 4x16, half resolution", horizonPass(4, 16, true, true), nullptr,

@@ -253,7 +253,9 @@ def ambient_occlusion(enabled=True, radius=None, radius_fraction=None, kernel_si
     "bilateral" (default) or "box"; `refine` = N > 0 turns progressive refinement on with N
     frames (capture() and screenshot() then render until it has converged), 0 turns it off;
     `half_resolution` computes the AO for one pixel in 2x2 and upsamples it (faster);
-    `thickness` is the bitmask's occluder thickness as a fraction of the radius (0.5).
+    `thickness`, a fraction of the radius, is the occluder thickness of the method in use:
+    the bitmask's (default 0.5) or the horizon method's solid slabs (default 0, off; 0.5 suits
+    closed solids); it is refused for the hemisphere method.
     Returns the vtkSSAORenderPass."""
     if method is not None and method not in METHODS:
         raise ValueError(f"unknown AO method '{method}': choose from " + ", ".join(METHODS))
@@ -263,6 +265,8 @@ def ambient_occlusion(enabled=True, radius=None, radius_fraction=None, kernel_si
         raise ValueError(f"refine wants a number of frames >= 0, not {refine!r}")
     view = get_view()
     ssao = view.ssao
+    if thickness is not None and (method or METHODS[ssao.GetMethod()]) == "hemisphere":
+        raise ValueError("thickness applies to the 'horizon' and 'bitmask' methods")
     view.renderer.SetPass(ssao if enabled else None)
     if method is not None:
         ssao.SetMethod(METHODS.index(method))
@@ -287,7 +291,10 @@ def ambient_occlusion(enabled=True, radius=None, radius_fraction=None, kernel_si
     if half_resolution is not None:
         ssao.SetHalfResolution(bool(half_resolution))
     if thickness is not None:
-        ssao.SetOccluderThickness(thickness)
+        if ssao.GetMethod() == vtkSSAORenderPass.VisibilityBitmask:
+            ssao.SetOccluderThickness(thickness)
+        else:
+            ssao.SetHorizonThickness(thickness)
     if refine is not None:
         ssao.SetProgressiveRefinement(refine > 0)
         if refine > 0:
