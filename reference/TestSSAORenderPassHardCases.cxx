@@ -580,6 +580,51 @@ int main(int argc, char* argv[])
       "-0.02");
   }
 
+  // 4c. Closed solids (the benchmark's molecule cluster), horizon method 3x4: the solid slabs
+  // (HorizonThickness 0.5) add the occlusion of the atoms' hidden sides, which the search
+  // drops where their visible fronts lie beyond the radius. Measured at 640x360 on the
+  // benchmark: 0.097 -> 0.060; here the slabs must cut the error by at least a fifth and
+  // bring the (bright) bias closer to zero, and stay invariant at 1e-6 scale (unit RMSE +
+  // 0.01, as in 1.).
+  {
+    const bool horizonMethod = HorizonMethod;
+    const double thickness = OccluderThickness;
+    const double slabs = HorizonThickness;
+    const int slices = HorizonSlices;
+    const int steps = HorizonSteps;
+    HorizonMethod = true;
+    OccluderThickness = -1.0;
+    HorizonSlices = 3;
+    HorizonSteps = 4;
+    Variant v;
+    v.Name = "unit scale, horizon method";
+    HorizonThickness = 0.0;
+    const Measure plainHorizon = RunVariant("molecule", SSAOScenes::AddMolecule, v);
+    v.Name = "unit scale, horizon method, solid slabs 0.5";
+    HorizonThickness = 0.5;
+    const Measure withSlabs = RunVariant("molecule", SSAOScenes::AddMolecule, v);
+    v.Name = "scaled by 1e-6, horizon method, solid slabs 0.5";
+    v.Scale = 1e-6;
+    const Measure scaled = RunVariant("molecule", SSAOScenes::AddMolecule, v);
+    HorizonMethod = horizonMethod;
+    OccluderThickness = thickness;
+    HorizonThickness = slabs;
+    HorizonSlices = slices;
+    HorizonSteps = steps;
+    char what[256];
+    std::snprintf(what, sizeof(what),
+      "molecule: solid slabs RMSE %.4f <= 0.8 x without (%.4f), |bias| %.4f < %.4f",
+      withSlabs.RMSE, plainHorizon.RMSE, std::fabs(withSlabs.Bias), std::fabs(plainHorizon.Bias));
+    Check(plainHorizon.Compared() && withSlabs.Compared() &&
+        withSlabs.RMSE <= 0.8 * plainHorizon.RMSE &&
+        std::fabs(withSlabs.Bias) < std::fabs(plainHorizon.Bias),
+      what);
+    std::snprintf(what, sizeof(what),
+      "molecule, solid slabs, scaled by 1e-6: RMSE %.4f <= unit-scale RMSE %.4f + 0.01",
+      scaled.RMSE, withSlabs.RMSE);
+    Check(scaled.Compared() && scaled.RMSE <= withSlabs.RMSE + 0.01, what);
+  }
+
   // 5. Features narrower than a pixel (0.4 pixel wide pins): valid frame, no NaN from
   // normals rebuilt on isolated pixels, error below that of no AO. And a scene shrunk to
   // a few pixels by a parallel scale 20 x the scene, and a view 1e-3 of the scene wide: valid,

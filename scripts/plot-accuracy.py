@@ -10,6 +10,7 @@ DIR/progressive.csv and DIR/heightfield.csv)
 """
 import csv
 import os
+import re
 import sys
 
 import matplotlib
@@ -33,11 +34,17 @@ def draw_height_field(ax, height_field, scene):
                    label="height-field AO")
 
 
+def label_of(row):
+    """A marker's label: the preset, and the slab thickness where there is one (3x4 T1)."""
+    match = re.search(r"slabs ([0-9.]+)", row["configuration"])
+    return row["kernel"] + (f" T{match.group(1)}" if match else "")
+
+
 def draw(ax, rows, title, height_field):
     for family in STYLE:
         color, marker = STYLE[family]
         for blur in (0, 1):
-            pts = sorted((float(r["median_ms"]), float(r["rmse"]), r["kernel"])
+            pts = sorted((float(r["median_ms"]), float(r["rmse"]), label_of(r))
                          for r in rows if r["family"] == family and int(r["blur"]) == blur)
             if not pts:
                 continue

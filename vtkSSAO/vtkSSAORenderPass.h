@@ -22,6 +22,8 @@
  * direction, a horizon search of HorizonSteps depth samples on each side within the radius,
  * and the analytic cosine-weighted visibility of each slice: the quantity the ray-traced
  * reference computes (binary visibility within R), for perspective and parallel cameras.
+ * With HorizonThickness > 0 every visible surface is taken as a solid slab that deep, so an
+ * object standing more than R in front of a point still occludes it through its hidden side.
  *
  * The third (SetMethodToVisibilityBitmask) keeps the horizon method's slices and samples but
  * not its height-field assumption: O. Therrien, Y. Levesque, G. Gilet, "Screen Space Indirect
