@@ -63,6 +63,8 @@ double ThinOccluderCompensation = -1.0;
 double OccluderThickness = -1.0;
 // with --horizon-thickness T: the horizon method's solid slabs, T (fraction of the radius)
 double HorizonThickness = -1.0;
+// with --depth-peeled: DepthPeeledThickness (the slabs end at the second depth layer)
+bool DepthPeeled = false;
 
 // One window for all cases (one X connection, one context), each case's renderer in turn.
 vtkRenderWindow* Window()
@@ -104,6 +106,7 @@ SSAOTest::FloatImage RenderAlone(vtkRenderer* ren, vtkSSAORenderPass* pass)
     {
       pass->SetHorizonThickness(HorizonThickness);
     }
+    pass->SetDepthPeeledThickness(DepthPeeled);
   }
   window->GetRenderers()->RemoveAllItems();
   window->AddRenderer(ren);
@@ -419,6 +422,11 @@ int main(int argc, char* argv[])
       HorizonMethod = true;
       HorizonThickness = std::atof(argv[++i]);
     }
+    else if (std::string(argv[i]) == "--depth-peeled")
+    {
+      HorizonMethod = true;
+      DepthPeeled = true;
+    }
     else if (std::string(argv[i]) == "--bitmask" && i + 1 < argc && std::atof(argv[i + 1]) > 0.0)
     {
       HorizonMethod = true;
@@ -428,7 +436,8 @@ int main(int argc, char* argv[])
     {
       std::fprintf(stderr,
         "usage: %s [--images DIR] [--half-resolution] [--horizon] [--horizon-preset SxN] "
-        "[--thin-occluder-compensation c] [--horizon-thickness T] [--bitmask T]\n",
+        "[--thin-occluder-compensation c] [--horizon-thickness T] [--depth-peeled] "
+        "[--bitmask T]\n",
         argv[0]);
       return EXIT_FAILURE;
     }
@@ -447,8 +456,9 @@ int main(int argc, char* argv[])
       HorizonSlices > 0 ? HorizonSteps : defaults->GetHorizonSteps(),
       ThinOccluderCompensation >= 0.0 ? ThinOccluderCompensation
                                       : defaults->GetThinOccluderCompensation());
-    std::printf(", horizon thickness %g",
-      HorizonThickness >= 0.0 ? HorizonThickness : defaults->GetHorizonThickness());
+    std::printf(", horizon thickness %g%s",
+      HorizonThickness >= 0.0 ? HorizonThickness : defaults->GetHorizonThickness(),
+      DepthPeeled ? ", depth-peeled" : "");
   }
   std::printf("\n");
 
@@ -623,6 +633,62 @@ int main(int argc, char* argv[])
       "molecule, solid slabs, scaled by 1e-6: RMSE %.4f <= unit-scale RMSE %.4f + 0.01",
       scaled.RMSE, withSlabs.RMSE);
     Check(scaled.Compared() && scaled.RMSE <= withSlabs.RMSE + 0.01, what);
+  }
+
+  // 4d. The slabs with the second depth layer (DepthPeeledThickness), horizon 3x4, slabs
+  // capped at 2 R. On the thin walls they end at each wall's back face, so they must darken
+  // the gaps less than constant slabs 4 times shallower (0.5 R): |bias| at most 0.7 x theirs
+  // (measured -0.062 against -0.115). They cannot meet the walls' bias bound: slabs only add
+  // occluders, and the horizon search already takes every front within R as infinitely deep
+  // (bias -0.011 without slabs); light through thin walls is the visibility bitmask's job. On
+  // the molecule they end at each atom's back and must keep the error at most 0.8 x that of
+  // the horizon method without slabs, as 4c.
+  {
+    const bool horizonMethod = HorizonMethod;
+    const double thickness = OccluderThickness;
+    const double slabs = HorizonThickness;
+    const bool peeled = DepthPeeled;
+    const int slices = HorizonSlices;
+    const int steps = HorizonSteps;
+    HorizonMethod = true;
+    OccluderThickness = -1.0;
+    HorizonSlices = 3;
+    HorizonSteps = 4;
+    Variant v;
+    v.Name = "unit scale, horizon method";
+    HorizonThickness = 0.0;
+    DepthPeeled = false;
+    const Measure plainWalls = RunVariant("thin walls", SSAOScenes::AddThinWalled, v);
+    const Measure plainMolecule = RunVariant("molecule", SSAOScenes::AddMolecule, v);
+    v.Name = "unit scale, horizon method, slabs 0.5";
+    HorizonThickness = 0.5;
+    const Measure constantWalls = RunVariant("thin walls", SSAOScenes::AddThinWalled, v);
+    v.Name = "unit scale, horizon method, depth-peeled slabs 2";
+    HorizonThickness = 2.0;
+    DepthPeeled = true;
+    const Measure walls = RunVariant("thin walls", SSAOScenes::AddThinWalled, v);
+    const Measure molecule = RunVariant("molecule", SSAOScenes::AddMolecule, v);
+    HorizonMethod = horizonMethod;
+    OccluderThickness = thickness;
+    HorizonThickness = slabs;
+    DepthPeeled = peeled;
+    HorizonSlices = slices;
+    HorizonSteps = steps;
+    char what[256];
+    std::snprintf(what, sizeof(what),
+      "thin walls, depth-peeled slabs 2: |bias| %.4f <= 0.7 x that of constant slabs 0.5 "
+      "(%.4f); RMSE %.4f below that of no AO",
+      std::fabs(walls.Bias), std::fabs(constantWalls.Bias), walls.RMSE);
+    Check(plainWalls.Compared() && constantWalls.Compared() && walls.Compared() &&
+        std::fabs(walls.Bias) <= 0.7 * std::fabs(constantWalls.Bias) &&
+        walls.RMSE < walls.NoAORMSE,
+      what);
+    std::snprintf(what, sizeof(what),
+      "molecule, depth-peeled slabs: RMSE %.4f <= 0.8 x without slabs (%.4f)", molecule.RMSE,
+      plainMolecule.RMSE);
+    Check(plainMolecule.Compared() && molecule.Compared() &&
+        molecule.RMSE <= 0.8 * plainMolecule.RMSE,
+      what);
   }
 
   // 5. Features narrower than a pixel (0.4 pixel wide pins): valid frame, no NaN from

@@ -25,7 +25,8 @@ STYLE = {"vtkSSAOPass": ("tab:red", "s"), "vtkSSAORenderPass": ("tab:blue", "o")
          "vtkSSAORenderPass horizon half": ("tab:olive", "^"),
          "vtkSSAORenderPass bitmask half": ("tab:brown", "D"),
          "vtkSSAORenderPass slabs": ("tab:pink", "P"),
-         "vtkSSAORenderPass slabs half": ("tab:orange", "P"), "plain": ("gray", "x")}
+         "vtkSSAORenderPass slabs half": ("tab:orange", "P"),
+         "vtkSSAORenderPass peeled half": ("black", "*"), "plain": ("gray", "x")}
 
 
 def draw_height_field(ax, height_field, scene):

@@ -10,8 +10,27 @@
 
 //VTK::SSAO::Common
 
+#ifdef SSAO_PEEL
+// DepthPeeledThickness: in the second depth layer's draw (ssaoPeel 1) only fragments behind
+// the G-buffer's view z at their pixel pass, by more than 1e-5 of |z| (a surface and its own
+// second draw differ by rounding at most; float resolves 6e-8 of |z|), and the depth test
+// keeps the nearest of them: the surface behind the visible one, where its solid ends.
+uniform int ssaoPeel;
+uniform sampler2D ssaoFrontViewZ;
+#endif
+
 void ssaoWriteGBuffer(vec3 normalVC, float viewZ)
 {
+#ifdef SSAO_PEEL
+  if (ssaoPeel != 0)
+  {
+    float front = texelFetch(ssaoFrontViewZ, ivec2(gl_FragCoord.xy), 0).r;
+    if (!(viewZ < front - 1e-5 * abs(front)))
+    {
+      discard;
+    }
+  }
+#endif
   gl_FragData[1] = vec4(ssaoEncodeNormal(normalVC), 0.0, 1.0);
   gl_FragData[2] = vec4(viewZ, 0.0, 0.0, 1.0);
 }

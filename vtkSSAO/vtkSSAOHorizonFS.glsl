@@ -32,7 +32,9 @@
 // the segment enters the sphere of radius R about P stands for it, and counts fully: the rest
 // of the slab within R lies farther along the eye ray, lower as seen from P (unless the ray
 // passes over P). T = 0 turns the slabs off; they are not the default because a thin shell
-// standing in front of P would then occlude it as if it were solid.
+// standing in front of P would then occlude it as if it were solid. With SSAO_BACK_LAYER
+// (DepthPeeledThickness) a slab ends at the nearest surface behind its front, from a second
+// depth layer, so T only caps it: a solid's slab is its own depth, a wall's its thickness.
 //
 // Visibility bitmask (SSAO_BITMASK, ssaoBitmaskSide): the same slices and samples, but each
 // sample hides only the directions it covers as a surface of finite thickness, recorded in 32
@@ -65,6 +67,11 @@ uniform float maxScreenRadius; // cap of R's projection, pixels: cost bound for 
 uniform float thinOccluderCompensation; // c of the thickness heuristic, [0, 1]
 uniform float thickness;       // occluder thickness T, view units (horizon: 0 is off)
 uniform vec2 frameJitter;      // per-frame offsets of the slice angle and step positions
+#ifdef SSAO_BACK_LAYER
+// DepthPeeledThickness: view z of the nearest surface behind the visible one, 3e38 where there
+// is none (a slab then has no depth)
+uniform sampler2D backZTex;
+#endif
 
 const float ssaoPi = 3.14159265358979;
 
@@ -96,7 +103,8 @@ float ssaoExitDistance(vec2 c, vec2 dir)
 // half a texel of P's slope, used before, lowered every occluder and biased the AO bright.)
 // False when the sample is off screen or its carried z is beyond infinity.
 bool ssaoSliceSample(int step, vec2 c, vec2 dir, float exitDistance, vec2 alpha, vec2 beta,
-  vec2 dAlpha, vec2 dBeta, vec2 gradient, float screenRadius, float stepJitter, out vec3 q)
+  vec2 dAlpha, vec2 dBeta, vec2 gradient, float screenRadius, float stepJitter, out vec3 q,
+  out ivec2 texel)
 {
   // distances from 1 pixel to R. The horizon search spaces them evenly: the reference counts
   // an occluder anywhere within R, and a horizon peak between two samples is missed (its
@@ -118,7 +126,8 @@ bool ssaoSliceSample(int step, vec2 c, vec2 dir, float exitDistance, vec2 alpha,
   // steep slope cannot pull a farther surface in front
   vec2 s = c + t * dir;
   vec2 push = ssaoPushBack(dot(gradient, fract(s) - 0.5));
-  float texelZ = ssaoSceneZ(clamp(ivec2(s), ivec2(0), size - ivec2(1)));
+  texel = clamp(ivec2(s), ivec2(0), size - ivec2(1));
+  float texelZ = ssaoSceneZ(texel);
   float den = 1.0 + push.x * texelZ;
   float z = min((texelZ - push.y) / den, texelZ + bias);
   q = vec3(z * (alpha + t * dAlpha) + beta + t * dBeta, z);
@@ -142,8 +151,9 @@ float ssaoHorizonSide(vec2 c, vec2 dir, float exitDistance, vec2 alpha, vec2 bet
   for (int step = 0; step < SSAO_STEPS; ++step)
   {
     vec3 q;
+    ivec2 texel;
     bool valid = ssaoSliceSample(step, c, dir, exitDistance, alpha, beta, dAlpha, dBeta,
-      gradient, screenRadius, stepJitter, q);
+      gradient, screenRadius, stepJitter, q, texel);
     vec3 delta = q - pb;
     float d2 = dot(delta, delta);
     float weight = clamp((hi - d2) * invRange, 0.0, 1.0);
@@ -157,7 +167,13 @@ float ssaoHorizonSide(vec2 c, vec2 dir, float exitDistance, vec2 alpha, vec2 bet
       float b = dot(delta, e);
       float disc = b * b - d2 + lo;
       float s0 = -b - sqrt(max(disc, 0.0));
-      if (disc >= 0.0 && s0 >= 0.0 && s0 <= thickness)
+      float slab = thickness;
+#ifdef SSAO_BACK_LAYER
+      // the slab ends at the surface behind: its view-z depth, along the eye ray (e.z < 0)
+      float depth = max(ssaoSceneZ(texel) - texelFetch(backZTex, texel, 0).r, 0.0);
+      slab = min(slab, depth / max(-e.z, 1e-6));
+#endif
+      if (disc >= 0.0 && s0 >= 0.0 && s0 <= slab)
       {
         h = max(h, dot(delta + s0 * e, v) * invLo);
       }
@@ -233,8 +249,9 @@ float ssaoBitmaskSide(vec2 c, vec2 dir, float exitDistance, vec2 alpha, vec2 bet
   for (int step = 0; step < SSAO_STEPS; ++step)
   {
     vec3 q;
+    ivec2 texel;
     bool valid = ssaoSliceSample(step, c, dir, exitDistance, alpha, beta, dAlpha, dBeta,
-      gradient, screenRadius, stepJitter, q);
+      gradient, screenRadius, stepJitter, q, texel);
     vec3 front = q - pb;
     float d2 = dot(front, front);
     // binary visibility within R (of the front point); background is infinitely far

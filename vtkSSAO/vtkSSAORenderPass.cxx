@@ -21,6 +21,7 @@
 #include "vtkRenderState.h"
 #include "vtkRenderStepsPass.h"
 #include "vtkRenderer.h"
+#include "vtkOpaquePass.h"
 #include "vtkSequencePass.h"
 #include "vtkShaderProgram.h"
 #include "vtkSmartPointer.h"
@@ -322,11 +323,14 @@ public:
   vtkSmartPointer<vtkTextureObject> BlurSums;  // (weighted sum, weight) of the horizontal blur
   vtkSmartPointer<vtkTextureObject> Noise;
   vtkSmartPointer<vtkTextureObject> AODenoised; // HalfResolution: denoised AO to upsample
+  vtkSmartPointer<vtkTextureObject> BackZ;      // DepthPeeledThickness: second layer's view z
+  vtkSmartPointer<vtkTextureObject> BackDepth;  // and its depth buffer
   vtkSmartPointer<vtkOpenGLFramebufferObject> GBufferFBO;
   vtkSmartPointer<vtkOpenGLFramebufferObject> ResolveFBO; // view z only
   vtkSmartPointer<vtkOpenGLFramebufferObject> AOFBO;
   vtkSmartPointer<vtkOpenGLFramebufferObject> BlurFBO;
   vtkSmartPointer<vtkOpenGLFramebufferObject> ColumnFBO; // HalfResolution: AODenoised
+  vtkSmartPointer<vtkOpenGLFramebufferObject> BackFBO;   // DepthPeeledThickness
 
   std::unique_ptr<vtkOpenGLQuadHelper> ResolveQuad;
   std::unique_ptr<vtkOpenGLQuadHelper> OcclusionQuad;
@@ -352,8 +356,10 @@ public:
   glm::dmat4 ProjectionD = glm::dmat4(1.0); // this frame's view -> clip (ProjectionMatrix)
   glm::mat4 Projection = glm::mat4(1.f);     // the same, for the shaders
 
-  // true while the delegate fills the G-buffer
+  // true while the delegate fills the G-buffer, and while the opaque props fill the second
+  // depth layer
   bool RenderingGBuffer = false;
+  bool RenderingBackLayer = false;
   // this frame's coefficients of ssaoFragCoordToViewZ (vtkSSAOGBufferViewZFS.glsl)
   glm::vec4 FragCoordToViewZ = glm::vec4(0.f);
 
@@ -362,6 +368,7 @@ public:
   vtkNew<vtkCameraPass> SelectionCamera; // camera, then the selector's own prop rendering
   vtkNew<vtkSequencePass> OpaqueSequence;
   vtkNew<vtkSequencePass> AfterSequence;
+  vtkNew<vtkOpaquePass> BackLayerOpaque; // the second depth layer's draw of the opaque props
 
   vtkInternals()
   {
@@ -387,7 +394,8 @@ public:
     this->RefinementKey.clear();
     this->AOValid = false;
     for (auto* fbo :
-      { &this->GBufferFBO, &this->ResolveFBO, &this->AOFBO, &this->BlurFBO, &this->ColumnFBO })
+      { &this->GBufferFBO, &this->ResolveFBO, &this->AOFBO, &this->BlurFBO, &this->ColumnFBO,
+        &this->BackFBO })
     {
       if (*fbo)
       {
@@ -397,7 +405,8 @@ public:
     }
     for (auto* tex :
       { &this->Color, &this->Normal, &this->ViewZ, &this->Depth, &this->AO, &this->AOHistory,
-        &this->Specular, &this->BlurSums, &this->Noise, &this->AODenoised })
+        &this->Specular, &this->BlurSums, &this->Noise, &this->AODenoised, &this->BackZ,
+        &this->BackDepth })
     {
       if (*tex)
       {
@@ -424,6 +433,23 @@ public:
     {
       this->AODenoised->ReleaseGraphicsResources(w);
       this->AODenoised = nullptr;
+    }
+  }
+
+  void ReleaseBackLayer(vtkWindow* w)
+  {
+    if (this->BackFBO)
+    {
+      this->BackFBO->ReleaseGraphicsResources(w);
+      this->BackFBO = nullptr;
+    }
+    for (auto* tex : { &this->BackZ, &this->BackDepth })
+    {
+      if (*tex)
+      {
+        (*tex)->ReleaseGraphicsResources(w);
+        *tex = nullptr;
+      }
     }
   }
 
@@ -489,6 +515,7 @@ void vtkSSAORenderPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ThinOccluderCompensation: " << this->ThinOccluderCompensation << "\n";
   os << indent << "OccluderThickness: " << this->OccluderThickness << "\n";
   os << indent << "HorizonThickness: " << this->HorizonThickness << "\n";
+  os << indent << "DepthPeeledThickness: " << (this->DepthPeeledThickness ? "On" : "Off") << "\n";
   os << indent << "ProgressiveRefinement: " << (this->ProgressiveRefinement ? "On" : "Off")
      << "\n";
   os << indent << "RefinementFrames: " << this->RefinementFrames << "\n";
@@ -559,6 +586,17 @@ void vtkSSAORenderPass::SetCompositeMode(int value)
   {
     this->CompositeMode = checked;
     // the mappers write one more (or one less) G-buffer target: their shaders change
+    this->Internals->ShaderStageTime.Modified();
+    this->Modified();
+  }
+}
+
+void vtkSSAORenderPass::SetDepthPeeledThickness(bool peel)
+{
+  if (peel != this->DepthPeeledThickness)
+  {
+    this->DepthPeeledThickness = peel;
+    // the mappers' G-buffer shaders gain (or lose) the peeling test
     this->Internals->ShaderStageTime.Modified();
     this->Modified();
   }
@@ -743,6 +781,13 @@ bool vtkSSAORenderPass::UpdateGraphicsResources(vtkOpenGLRenderWindow* renWin, i
     {
       in.AOHistory->Resize(aw, ah); // not attached: the AO target swaps with it
     }
+    if (in.BackFBO)
+    {
+      in.BackFBO->Bind();
+      in.BackFBO->Resize(w, h);
+      complete =
+        complete && vtkOpenGLFramebufferObject::GetFrameBufferStatus(GL_FRAMEBUFFER, desc);
+    }
     if (in.ColumnFBO)
     {
       in.ColumnFBO->Bind();
@@ -897,7 +942,47 @@ bool vtkSSAORenderPass::UpdateOptionalTargets(vtkOpenGLRenderWindow* renWin, int
   {
     in.ReleaseColumn(renWin);
   }
+  // the second depth layer (DepthPeeledThickness); without it the slabs keep their constant
+  // depth, so a failure only warns
+  if (this->NeedsBackLayer() && !in.BackFBO)
+  {
+    in.BackZ = NewColorTexture(renWin, GL_R32F, GL_RED, 1, VTK_FLOAT, w, h);
+    in.BackDepth = NewTexture(renWin);
+    bool complete = in.BackZ && in.BackDepth->AllocateDepth(w, h, vtkTextureObject::Float32);
+    const char* desc = nullptr;
+    if (complete)
+    {
+      vtkOpenGLState* ostate = renWin->GetState();
+      ostate->PushFramebufferBindings();
+      in.BackFBO = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
+      in.BackFBO->SetContext(renWin);
+      in.BackFBO->Bind();
+      in.BackFBO->AddColorAttachment(0, in.BackZ);
+      in.BackFBO->AddDepthAttachment(in.BackDepth);
+      in.BackFBO->ActivateDrawBuffers(1);
+      complete = vtkOpenGLFramebufferObject::GetFrameBufferStatus(GL_FRAMEBUFFER, desc);
+      ostate->PopFramebufferBindings();
+      this->GraphicsResourceCreationCount += 3;
+    }
+    if (!complete)
+    {
+      vtkWarningMacro(<< "Could not allocate the second depth layer (" << w << "x" << h << ", "
+                      << (desc ? desc : "no texture")
+                      << "); the solid slabs keep their constant depth.");
+      in.ReleaseBackLayer(renWin);
+    }
+  }
+  else if (!this->NeedsBackLayer() && in.BackFBO)
+  {
+    in.ReleaseBackLayer(renWin);
+  }
   return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkSSAORenderPass::NeedsBackLayer() const
+{
+  return this->DepthPeeledThickness && this->Method == Horizon;
 }
 
 //------------------------------------------------------------------------------
@@ -923,7 +1008,7 @@ bool vtkSSAORenderPass::UpdateRefinement(const vtkRenderState* s, int w, int h)
       static_cast<double>(this->Method), static_cast<double>(this->KernelSize),
       static_cast<double>(this->HorizonSlices), static_cast<double>(this->HorizonSteps),
       this->ThinOccluderCompensation, this->OccluderThickness, this->HorizonThickness,
-      static_cast<double>(in.AOScale) });
+      static_cast<double>(in.BackFBO != nullptr), static_cast<double>(in.AOScale) });
   std::vector<std::uintptr_t> props;
   for (int i = 0; i < s->GetPropArrayCount(); ++i)
   {
@@ -1047,6 +1132,10 @@ void vtkSSAORenderPass::Render(const vtkRenderState* s)
     {
       this->RenderViewZResolve(renWin, ren, w, h);
     }
+    if (computeOcclusion && this->Internals->BackFBO)
+    {
+      this->RenderBackLayer(s, w, h);
+    }
     if (computeOcclusion)
     {
       this->RenderOcclusion(renWin, w, h);
@@ -1133,6 +1222,12 @@ void vtkSSAORenderPass::RenderGBuffer(const vtkRenderState* s, int w, int h)
 
   this->PreRender(&gbufferState);
   in.RenderingGBuffer = true;
+  // the peeling test's sampler needs a texture on a unit even where it is off
+  const bool peelSampler = this->DepthPeeledThickness && in.Noise;
+  if (peelSampler)
+  {
+    in.Noise->Activate();
+  }
   if (cameraPass)
   {
     // Only the lights and the opaque geometry go into the G-buffer.
@@ -1159,6 +1254,10 @@ void vtkSSAORenderPass::RenderGBuffer(const vtkRenderState* s, int w, int h)
     this->NumberOfRenderedProps += this->DelegatePass->GetNumberOfRenderedProps();
   }
   in.RenderingGBuffer = false;
+  if (peelSampler)
+  {
+    in.Noise->Deactivate();
+  }
   this->PostRender(&gbufferState);
   // blending of draw buffers 1 and 2 back in line with the state VTK tracks for GL_BLEND
   if (ostate->GetEnumState(GL_BLEND))
@@ -1171,6 +1270,42 @@ void vtkSSAORenderPass::RenderGBuffer(const vtkRenderState* s, int w, int h)
     }
   }
 
+  ostate->PopFramebufferBindings();
+}
+
+//------------------------------------------------------------------------------
+// DepthPeeledThickness: the opaque props drawn again, with the same mapper shaders, into the
+// second depth layer, where ssaoWriteGBuffer discards every fragment that is not behind the
+// G-buffer's view z (vtkSSAOGBufferFS.glsl): the depth test keeps the nearest of the rest.
+// The camera and lights are still those the delegate set up for the G-buffer.
+void vtkSSAORenderPass::RenderBackLayer(const vtkRenderState* s, int w, int h)
+{
+  vtkInternals& in = *this->Internals;
+  vtkOpenGLState* ostate = in.Context->GetState();
+  ostate->PushFramebufferBindings();
+  in.BackFBO->Bind();
+  ostate->vtkglViewport(0, 0, w, h);
+  ostate->vtkglScissor(0, 0, w, h);
+  ostate->vtkglEnable(GL_SCISSOR_TEST);
+  ostate->vtkglEnable(GL_DEPTH_TEST);
+  ostate->vtkglDepthFunc(GL_LEQUAL);
+  ostate->vtkglDepthMask(GL_TRUE);
+  ostate->vtkglClearDepth(1.0);
+  ostate->vtkglClear(GL_DEPTH_BUFFER_BIT);
+  // nothing behind: a view z in front of the eye, which the AO shader reads as no depth
+  const float nothingBehind[4] = { 3.0e38f, 0.f, 0.f, 0.f };
+  glClearBufferfv(GL_COLOR, 0, nothingBehind);
+
+  vtkRenderState backState(s->GetRenderer());
+  backState.SetPropArrayAndCount(s->GetPropArray(), s->GetPropArrayCount());
+  backState.SetFrameBuffer(in.BackFBO);
+  in.ViewZ->Activate();
+  this->PreRender(&backState);
+  in.RenderingBackLayer = true;
+  in.BackLayerOpaque->Render(&backState);
+  in.RenderingBackLayer = false;
+  this->PostRender(&backState);
+  in.ViewZ->Deactivate();
   ostate->PopFramebufferBindings();
 }
 
@@ -1261,7 +1396,8 @@ void vtkSSAORenderPass::RenderOcclusion(vtkOpenGLRenderWindow* renWin, int w, in
     Define("SSAO_SCALE", in.AOScale) +
     (horizon ? Define("SSAO_SLICES", this->HorizonSlices) + Define("SSAO_STEPS", this->HorizonSteps)
              : Define("SSAO_KERNEL_SIZE", this->KernelSize)) +
-    (this->Method == VisibilityBitmask ? Define("SSAO_BITMASK", 1) : std::string());
+    (this->Method == VisibilityBitmask ? Define("SSAO_BITMASK", 1) : std::string()) +
+    (horizon && in.BackFBO ? Define("SSAO_BACK_LAYER", 1) : std::string());
   const bool rebuild = in.OcclusionSettings != settings;
   const bool ready = in.ReadyQuad(renWin, in.OcclusionQuad, rebuild,
     horizon ? vtkSSAOHorizonFS : vtkSSAOOcclusionFS, settings, this->ShaderBuildCount);
@@ -1308,6 +1444,11 @@ void vtkSSAORenderPass::RenderOcclusion(vtkOpenGLRenderWindow* renWin, int w, in
   {
     in.AOHistory->Activate();
   }
+  if (horizon && in.BackFBO)
+  {
+    in.BackZ->Activate();
+    program->SetUniformi("backZTex", in.BackZ->GetTextureUnit());
+  }
   program->SetUniformi("depthTex", in.Depth->GetTextureUnit());
   program->SetUniformi("viewZTex", in.ViewZ->GetTextureUnit());
   program->SetUniformi("normalTex", in.Normal->GetTextureUnit());
@@ -1353,6 +1494,10 @@ void vtkSSAORenderPass::RenderOcclusion(vtkOpenGLRenderWindow* renWin, int w, in
 
   in.OcclusionQuad->Render();
 
+  if (horizon && in.BackFBO)
+  {
+    in.BackZ->Deactivate();
+  }
   if (accumulate)
   {
     in.AOHistory->Deactivate();
@@ -1590,6 +1735,10 @@ bool vtkSSAORenderPass::PostReplaceShaderValues(std::string&, std::string&,
   }
   std::string gbuffer = vtkSSAOGBufferFS;
   vtkShaderProgram::Substitute(gbuffer, "//VTK::SSAO::Common", vtkSSAOCommon);
+  if (this->DepthPeeledThickness)
+  {
+    gbuffer = "#define SSAO_PEEL\n" + gbuffer;
+  }
   // View z: the view-space position where the shader has one (impostors update it to the
   // true surface point before lighting), else from the window coordinates.
   const bool hasPosition = DeclaresVec4(fragmentShader, "vertexVC");
@@ -1620,6 +1769,31 @@ bool vtkSSAORenderPass::SetShaderParameters(
   vtkShaderProgram* program, vtkAbstractMapper* mapper, vtkProp*, vtkOpenGLVertexArrayObject*)
 {
   vtkInternals& in = *this->Internals;
+  const bool polyData = vtkOpenGLPolyDataMapper::SafeDownCast(mapper) != nullptr;
+  if (in.RenderingBackLayer)
+  {
+    // only the view z (output 2) into the second layer's one target; other mappers, which
+    // write no view z, draw nothing there
+    const GLenum buffers[3] = { GL_NONE, GL_NONE, GL_COLOR_ATTACHMENT0 };
+    glDrawBuffers(polyData ? 3 : 1, buffers);
+    if (polyData)
+    {
+      glDisablei(GL_BLEND, 2);
+    }
+  }
+  if (polyData && program && program->IsUniformUsed("ssaoPeel"))
+  {
+    // the peeling test reads the G-buffer's view z in the second layer's draw; in the
+    // G-buffer's own it is off, its sampler on the noise tile (never read, and not a target)
+    program->SetUniformi("ssaoPeel", in.RenderingBackLayer ? 1 : 0);
+    vtkTextureObject* front = in.RenderingBackLayer ? in.ViewZ : in.Noise;
+    program->SetUniformi("ssaoFrontViewZ", front ? front->GetTextureUnit() : 0);
+  }
+  if (in.RenderingBackLayer && polyData && program &&
+    program->IsUniformUsed("ssaoFragCoordToViewZ"))
+  {
+    program->SetUniform4f("ssaoFragCoordToViewZ", glm::value_ptr(in.FragCoordToViewZ));
+  }
   if (in.RenderingGBuffer && in.GBufferFBO)
   {
     // polydata mappers write the normal and view-z targets; other mappers only colour

@@ -53,7 +53,8 @@
  * Two targets exist only when a setting needs them: the previous frames' mean AO with
  * ProgressiveRefinement (R32F, and the raw AO becomes R32F too, so that the running mean keeps
  * every frame's update: 6 bytes more), the specular light (RGBA8, 4 bytes) with
- * CompositeMode AmbientDiffuseOnly. With HalfResolution the AO targets (raw, denoiser sums,
+ * CompositeMode AmbientDiffuseOnly, and the second depth layer with DepthPeeledThickness (view z
+ * R32F and its depth buffer, 8 bytes). With HalfResolution the AO targets (raw, denoiser sums,
  * history) have a quarter of the pixels, and a denoised half-resolution AO (R16F) is added:
  * 16 + (2 + 8 + 2) / 4 = 19 bytes per pixel.
  *
@@ -393,6 +394,21 @@ public:
 
   ///@{
   /**
+   * Horizon method with solid slabs (HorizonThickness > 0): measure each sample's depth of
+   * solid instead of assuming it. The opaque geometry is drawn a second time into a second
+   * depth layer, which keeps at every pixel the nearest surface behind the visible one (one
+   * step of depth peeling); a slab then ends there, and HorizonThickness only caps it. A
+   * closed solid's slab is its true depth along the eye ray, a thin wall's its thickness, an
+   * open surface with nothing behind it has none. Costs one more draw of the opaque props and
+   * 8 bytes per pixel. Compile-time (the mappers' and the AO shaders change). Default off.
+   */
+  virtual void SetDepthPeeledThickness(bool peel);
+  vtkGetMacro(DepthPeeledThickness, bool);
+  vtkBooleanMacro(DepthPeeledThickness, bool);
+  ///@}
+
+  ///@{
+  /**
    * VisibilityBitmask method: the thickness assumed for every surface seen in the depth
    * buffer, as a fraction of the effective radius (so it follows the scene's size with the
    * automatic radius). A sample hides the directions between its front and its back, the
@@ -508,6 +524,7 @@ protected:
   double ThinOccluderCompensation = 0.0;
   double OccluderThickness = 0.5;
   double HorizonThickness = 0.0;
+  bool DepthPeeledThickness = false;
   bool ProgressiveRefinement = false;
   int RefinementFrames = 16;
   int RefinementFrame = 0;
@@ -529,6 +546,9 @@ private:
   unsigned int AOFormat() const;
   bool UpdateRefinement(const vtkRenderState* s, int width, int height);
   void RenderGBuffer(const vtkRenderState* s, int width, int height);
+  // DepthPeeledThickness: the second depth layer, behind the G-buffer's view z
+  bool NeedsBackLayer() const;
+  void RenderBackLayer(const vtkRenderState* s, int width, int height);
   bool NeedsViewZResolve(const vtkRenderState* s);
   void RenderViewZResolve(vtkOpenGLRenderWindow* renWin, vtkRenderer* ren, int width, int height);
   void RenderOcclusion(vtkOpenGLRenderWindow* renWin, int width, int height);

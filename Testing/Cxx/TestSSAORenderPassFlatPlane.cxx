@@ -208,6 +208,32 @@ int TestSSAORenderPassFlatPlane(int, char*[])
     double mean = 0.0;
     ok = MeasurePlane(window, lone, ssao, 0.0, parallel, mean) && ok;
   }
+  // Slabs 100 R deep, the same sphere: without a second depth layer the silhouette's slabs
+  // reach the plane 8 R behind and darken it (asserted, so that this view can see it); with
+  // DepthPeeledThickness they end at the sphere's back, 4 R in front of the plane: the same
+  // bounds as without slabs. The second layer's 3 resources (view z, depth, framebuffer) are
+  // made once.
+  std::printf("a sphere in front of a plane, horizon method, slabs 100 deep:\n");
+  ssao->SetHorizonThickness(100.0);
+  {
+    double mean = 0.0;
+    const bool unharmed = MeasurePlane(window, lone, ssao, 0.0, false, mean);
+    std::printf("%s\n", unharmed ? "not darkened: the check cannot see the slabs"
+                                  : "darkened, as expected without the second layer");
+    ok = !unharmed && ok;
+  }
+  std::printf("the same with DepthPeeledThickness:\n");
+  const int resources = ssao->GetGraphicsResourceCreationCount();
+  ssao->DepthPeeledThicknessOn();
+  for (bool parallel : { false, true })
+  {
+    double mean = 0.0;
+    ok = MeasurePlane(window, lone, ssao, 0.0, parallel, mean) && ok;
+  }
+  const int peelResources = ssao->GetGraphicsResourceCreationCount() - resources;
+  std::printf("second depth layer: %d resources made (expected 3)\n", peelResources);
+  ok = peelResources == 3 && ok;
+  ssao->DepthPeeledThicknessOff();
   ssao->SetHorizonThickness(0.0);
   window->RemoveRenderer(lone);
   window->AddRenderer(renderer);

@@ -63,6 +63,7 @@ struct Config
   bool Half = false;  // vtkSSAORenderPass: HalfResolution
   bool Bitmask = false; // horizon family: the VisibilityBitmask method
   double Slabs = 0.0;   // horizon method: HorizonThickness (solid slabs), 0 = off
+  bool Peeled = false;  // horizon method: DepthPeeledThickness (slabs end at the layer behind)
   std::string Label() const
   {
     return this->Steps ? std::to_string(this->Kernel) + "x" + std::to_string(this->Steps)
@@ -312,19 +313,27 @@ int main(int argc, char* argv[])
     int Slices, Steps;
     bool Half;
     double Thickness;
+    bool Peeled;
   };
-  for (const SlabPreset& preset : std::vector<SlabPreset>{ { 3, 4, false, 1.0 },
-         { 3, 4, true, 0.5 }, { 3, 4, true, 1.0 }, { 2, 16, true, 0.5 }, { 2, 32, true, 0.5 } })
+  // (with the second depth layer the thickness only caps the measured depth)
+  for (const SlabPreset& preset : std::vector<SlabPreset>{ { 3, 4, false, 1.0, false },
+         { 3, 4, true, 0.5, false }, { 3, 4, true, 1.0, false }, { 2, 16, true, 0.5, false },
+         { 2, 32, true, 0.5, false }, { 3, 4, true, 1.0, true }, { 2, 16, true, 2.0, true },
+         { 2, 32, true, 2.0, true } })
   {
     const bool half = preset.Half;
-    char slabs[32];
-    std::snprintf(slabs, sizeof(slabs), ", slabs %g", preset.Thickness);
+    char slabs[48];
+    std::snprintf(slabs, sizeof(slabs), ", slabs %g%s", preset.Thickness,
+      preset.Peeled ? " peeled" : "");
     Config c{ "vtkSSAORenderPass horizon " + std::to_string(preset.Slices) + "x" +
         std::to_string(preset.Steps) + slabs + ", blur" + (half ? ", half resolution" : ""),
-      std::string("vtkSSAORenderPass slabs") + (half ? " half" : ""), preset.Slices, true };
+      std::string("vtkSSAORenderPass ") + (preset.Peeled ? "peeled" : "slabs") +
+        (half ? " half" : ""),
+      preset.Slices, true };
     c.Steps = preset.Steps;
     c.Half = half;
     c.Slabs = preset.Thickness;
+    c.Peeled = preset.Peeled;
     configs.push_back(c);
   }
   if (!onlyConfigs.empty())
@@ -409,6 +418,7 @@ int main(int argc, char* argv[])
           pass->SetHorizonSlices(config.Kernel);
           pass->SetHorizonSteps(config.Steps);
           pass->SetHorizonThickness(config.Slabs);
+          pass->SetDepthPeeledThickness(config.Peeled);
         }
         else
         {
