@@ -66,6 +66,27 @@ double HorizonThickness = -1.0;
 // with --depth-peeled: DepthPeeledThickness (the slabs end at the second depth layer)
 bool DepthPeeled = false;
 
+// The command line's method settings, saved on construction and restored on destruction:
+// for the checks below that set their own.
+struct ScopedMethodSettings
+{
+  const bool SavedHorizonMethod = HorizonMethod;
+  const double SavedOccluderThickness = OccluderThickness;
+  const double SavedHorizonThickness = HorizonThickness;
+  const bool SavedDepthPeeled = DepthPeeled;
+  const int SavedHorizonSlices = HorizonSlices;
+  const int SavedHorizonSteps = HorizonSteps;
+  ~ScopedMethodSettings()
+  {
+    HorizonMethod = this->SavedHorizonMethod;
+    OccluderThickness = this->SavedOccluderThickness;
+    HorizonThickness = this->SavedHorizonThickness;
+    DepthPeeled = this->SavedDepthPeeled;
+    HorizonSlices = this->SavedHorizonSlices;
+    HorizonSteps = this->SavedHorizonSteps;
+  }
+};
+
 // One window for all cases (one X connection, one context), each case's renderer in turn.
 vtkRenderWindow* Window()
 {
@@ -566,24 +587,20 @@ int main(int argc, char* argv[])
   // fins, so its error must be lower, and its bias must stay within the same bound (>= -0.02:
   // it must not darken the gaps beyond the reference either).
   {
-    const bool horizonMethod = HorizonMethod;
-    const double thickness = OccluderThickness;
-    const int slices = HorizonSlices;
-    const int steps = HorizonSteps;
-    HorizonSlices = 4;
-    HorizonSteps = 16;
-    Variant v;
-    v.Name = "unit scale, horizon method";
-    HorizonMethod = true;
-    OccluderThickness = -1.0;
-    const Measure horizon = RunVariant("thin walls", SSAOScenes::AddThinWalled, v);
-    v.Name = "unit scale, visibility bitmask";
-    OccluderThickness = 0.5;
-    const Measure bitmask = RunVariant("thin walls", SSAOScenes::AddThinWalled, v);
-    HorizonMethod = horizonMethod;
-    OccluderThickness = thickness;
-    HorizonSlices = slices;
-    HorizonSteps = steps;
+    Measure horizon, bitmask;
+    {
+      ScopedMethodSettings saved;
+      HorizonSlices = 4;
+      HorizonSteps = 16;
+      Variant v;
+      v.Name = "unit scale, horizon method";
+      HorizonMethod = true;
+      OccluderThickness = -1.0;
+      horizon = RunVariant("thin walls", SSAOScenes::AddThinWalled, v);
+      v.Name = "unit scale, visibility bitmask";
+      OccluderThickness = 0.5;
+      bitmask = RunVariant("thin walls", SSAOScenes::AddThinWalled, v);
+    }
     Check(horizon.Compared() && bitmask.Compared() && bitmask.RMSE < horizon.RMSE &&
         bitmask.Bias >= -0.02,
       "thin walls: the visibility bitmask's RMSE below the horizon method's, signed bias >= "
@@ -597,30 +614,25 @@ int main(int argc, char* argv[])
   // bring the (bright) bias closer to zero, and stay invariant at 1e-6 scale (unit RMSE +
   // 0.01, as in 1.).
   {
-    const bool horizonMethod = HorizonMethod;
-    const double thickness = OccluderThickness;
-    const double slabs = HorizonThickness;
-    const int slices = HorizonSlices;
-    const int steps = HorizonSteps;
-    HorizonMethod = true;
-    OccluderThickness = -1.0;
-    HorizonSlices = 3;
-    HorizonSteps = 4;
-    Variant v;
-    v.Name = "unit scale, horizon method";
-    HorizonThickness = 0.0;
-    const Measure plainHorizon = RunVariant("molecule", SSAOScenes::AddMolecule, v);
-    v.Name = "unit scale, horizon method, solid slabs 0.5";
-    HorizonThickness = 0.5;
-    const Measure withSlabs = RunVariant("molecule", SSAOScenes::AddMolecule, v);
-    v.Name = "scaled by 1e-6, horizon method, solid slabs 0.5";
-    v.Scale = 1e-6;
-    const Measure scaled = RunVariant("molecule", SSAOScenes::AddMolecule, v);
-    HorizonMethod = horizonMethod;
-    OccluderThickness = thickness;
-    HorizonThickness = slabs;
-    HorizonSlices = slices;
-    HorizonSteps = steps;
+    Measure plainHorizon, withSlabs, scaled;
+    {
+      ScopedMethodSettings saved;
+      HorizonMethod = true;
+      OccluderThickness = -1.0;
+      DepthPeeled = false;
+      HorizonSlices = 3;
+      HorizonSteps = 4;
+      Variant v;
+      v.Name = "unit scale, horizon method";
+      HorizonThickness = 0.0;
+      plainHorizon = RunVariant("molecule", SSAOScenes::AddMolecule, v);
+      v.Name = "unit scale, horizon method, solid slabs 0.5";
+      HorizonThickness = 0.5;
+      withSlabs = RunVariant("molecule", SSAOScenes::AddMolecule, v);
+      v.Name = "scaled by 1e-6, horizon method, solid slabs 0.5";
+      v.Scale = 1e-6;
+      scaled = RunVariant("molecule", SSAOScenes::AddMolecule, v);
+    }
     char what[256];
     std::snprintf(what, sizeof(what),
       "molecule: solid slabs RMSE %.4f <= 0.8 x without (%.4f), |bias| %.4f < %.4f",
@@ -644,42 +656,33 @@ int main(int argc, char* argv[])
   // the molecule they end at each atom's back and must keep the error at most 0.8 x that of
   // the horizon method without slabs, as 4c.
   {
-    const bool horizonMethod = HorizonMethod;
-    const double thickness = OccluderThickness;
-    const double slabs = HorizonThickness;
-    const bool peeled = DepthPeeled;
-    const int slices = HorizonSlices;
-    const int steps = HorizonSteps;
-    HorizonMethod = true;
-    OccluderThickness = -1.0;
-    HorizonSlices = 3;
-    HorizonSteps = 4;
-    Variant v;
-    v.Name = "unit scale, horizon method";
-    HorizonThickness = 0.0;
-    DepthPeeled = false;
-    const Measure plainWalls = RunVariant("thin walls", SSAOScenes::AddThinWalled, v);
-    const Measure plainMolecule = RunVariant("molecule", SSAOScenes::AddMolecule, v);
-    v.Name = "unit scale, horizon method, slabs 0.5";
-    HorizonThickness = 0.5;
-    const Measure constantWalls = RunVariant("thin walls", SSAOScenes::AddThinWalled, v);
-    v.Name = "unit scale, horizon method, depth-peeled slabs 2";
-    HorizonThickness = 2.0;
-    DepthPeeled = true;
-    const Measure walls = RunVariant("thin walls", SSAOScenes::AddThinWalled, v);
-    const Measure molecule = RunVariant("molecule", SSAOScenes::AddMolecule, v);
-    HorizonMethod = horizonMethod;
-    OccluderThickness = thickness;
-    HorizonThickness = slabs;
-    DepthPeeled = peeled;
-    HorizonSlices = slices;
-    HorizonSteps = steps;
+    Measure plainMolecule, constantWalls, walls, molecule;
+    {
+      ScopedMethodSettings saved;
+      HorizonMethod = true;
+      OccluderThickness = -1.0;
+      HorizonSlices = 3;
+      HorizonSteps = 4;
+      Variant v;
+      v.Name = "unit scale, horizon method";
+      HorizonThickness = 0.0;
+      DepthPeeled = false;
+      plainMolecule = RunVariant("molecule", SSAOScenes::AddMolecule, v);
+      v.Name = "unit scale, horizon method, slabs 0.5";
+      HorizonThickness = 0.5;
+      constantWalls = RunVariant("thin walls", SSAOScenes::AddThinWalled, v);
+      v.Name = "unit scale, horizon method, depth-peeled slabs 2";
+      HorizonThickness = 2.0;
+      DepthPeeled = true;
+      walls = RunVariant("thin walls", SSAOScenes::AddThinWalled, v);
+      molecule = RunVariant("molecule", SSAOScenes::AddMolecule, v);
+    }
     char what[256];
     std::snprintf(what, sizeof(what),
       "thin walls, depth-peeled slabs 2: |bias| %.4f <= 0.7 x that of constant slabs 0.5 "
       "(%.4f); RMSE %.4f below that of no AO",
       std::fabs(walls.Bias), std::fabs(constantWalls.Bias), walls.RMSE);
-    Check(plainWalls.Compared() && constantWalls.Compared() && walls.Compared() &&
+    Check(constantWalls.Compared() && walls.Compared() &&
         std::fabs(walls.Bias) <= 0.7 * std::fabs(constantWalls.Bias) &&
         walls.RMSE < walls.NoAORMSE,
       what);

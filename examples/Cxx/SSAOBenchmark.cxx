@@ -145,6 +145,12 @@ int main(int argc, char* argv[])
     vtkSSAORenderPass::SafeDownCast(pass)->SetHorizonThickness(0.5);
     return pass;
   };
+  auto peeledPass = [&horizonPass](int slices, int steps) {
+    auto pass = horizonPass(slices, steps, true);
+    vtkSSAORenderPass::SafeDownCast(pass)->SetHorizonThickness(2.0);
+    vtkSSAORenderPass::SafeDownCast(pass)->DepthPeeledThicknessOn();
+    return pass;
+  };
   auto halfPass = [](int kernel) {
     auto pass = vtkSmartPointer<vtkSSAORenderPass>::New();
     pass->SetKernelSize(kernel);
@@ -184,6 +190,10 @@ int main(int argc, char* argv[])
       nullptr, {} },
     { "vtkSSAORenderPass horizon 2x32, solid slabs 0.5, half resolution", slabPass(2, 32, true),
       nullptr, {} },
+    { "vtkSSAORenderPass horizon 2x16, depth-peeled slabs 2, half resolution",
+      peeledPass(2, 16), nullptr, {} },
+    { "vtkSSAORenderPass horizon 2x32, depth-peeled slabs 2, half resolution",
+      peeledPass(2, 32), nullptr, {} },
     { "vtkSSAORenderPass bitmask 4x8, half resolution", horizonPass(4, 8, true, true), nullptr,
       {} },
     { "vtkSSAORenderPass bitmask 4x16, half resolution", horizonPass(4, 16, true, true), nullptr,
