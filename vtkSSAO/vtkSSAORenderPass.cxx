@@ -1306,6 +1306,11 @@ void vtkSSAORenderPass::RenderBackLayer(const vtkRenderState* s, int w, int h)
   in.RenderingBackLayer = false;
   this->PostRender(&backState);
   in.ViewZ->Deactivate();
+  // blending of draw buffer 2 back in line with the state VTK tracks for GL_BLEND
+  if (ostate->GetEnumState(GL_BLEND))
+  {
+    glEnablei(GL_BLEND, 2);
+  }
   ostate->PopFramebufferBindings();
 }
 
