@@ -60,6 +60,8 @@ int TestSSAORenderPassParameters(int, char*[])
     "CompositeMode defaults to MultiplyColor");
   Check(ssao->GetThinOccluderCompensation() == 0.0, "ThinOccluderCompensation defaults to 0");
   Check(ssao->GetOccluderThickness() == 0.5, "OccluderThickness defaults to 0.5");
+  Check(ssao->GetHorizonThickness() == 0.0, "HorizonThickness defaults to 0 (no slabs)");
+  Check(!ssao->GetDepthPeeledThickness(), "DepthPeeledThickness defaults to off");
   Check(!ssao->GetHalfResolution(), "HalfResolution defaults to off");
   Check(!ssao->GetProgressiveRefinement() && ssao->GetRefinementFrames() == 16,
     "ProgressiveRefinement defaults to off, RefinementFrames to 16");
@@ -116,6 +118,12 @@ int TestSSAORenderPassParameters(int, char*[])
       [&] { return ssao->GetOccluderThickness() == 100.0; } },
     { "OccluderThickness NaN unchanged", [&] { ssao->SetOccluderThickness(nan); },
       [&] { return ssao->GetOccluderThickness() == 100.0; } },
+    { "HorizonThickness -1 -> 0", [&] { ssao->SetHorizonThickness(-1); },
+      [&] { return ssao->GetHorizonThickness() == 0.0; } },
+    { "HorizonThickness 1e9 -> 100", [&] { ssao->SetHorizonThickness(1e9); },
+      [&] { return ssao->GetHorizonThickness() == 100.0; } },
+    { "HorizonThickness NaN unchanged", [&] { ssao->SetHorizonThickness(nan); },
+      [&] { return ssao->GetHorizonThickness() == 100.0; } },
     { "RefinementFrames 0 -> 1", [&] { ssao->SetRefinementFrames(0); },
       [&] { return ssao->GetRefinementFrames() == 1; } },
   };
@@ -139,6 +147,7 @@ int TestSSAORenderPassParameters(int, char*[])
   ssao->SetAOColor(0, 0, 0);
   ssao->SetThinOccluderCompensation(0);
   ssao->SetOccluderThickness(0.5);
+  ssao->SetHorizonThickness(0);
   ssao->SetRefinementFrames(16);
   ssao->SetRadius(0.7);
   Check(!observer->GetWarning() && ssao->GetRadius() == 0.7 && !ssao->GetAutomaticRadius(),
