@@ -383,10 +383,11 @@ public:
    * where this slab behind its front comes within the radius, as the hidden side of a solid
    * does; fronts within the radius count as before. 0 (default) counts fronts only. For
    * scenes of closed solids (molecules, isosurfaces, porous media) 0.5 lowers the error
-   * against ray-traced AO by a third (accuracy benchmark, horizon 3 x 4: molecule 0.097 ->
-   * 0.060, isosurface 0.155 -> 0.104, porous solid 0.091 -> 0.058); on thin shells it
-   * over-occludes the space behind them (thin-walled scene 0.054 -> 0.163), so it is not the
-   * default. A uniform. Range [0, 100].
+   * against ray-traced AO by a third (accuracy benchmark, horizon 3 x 4 at half resolution:
+   * molecule 0.100 -> 0.064, isosurface 0.156 -> 0.103, porous solid 0.091 -> 0.058); on thin
+   * shells it over-occludes the space behind them (thin-walled scene 0.055 -> 0.163), so it is
+   * not the default. With DepthPeeledThickness the slabs end at the surface behind and this
+   * value only caps them. A uniform. Range [0, 100].
    */
   virtual void SetHorizonThickness(double thickness);
   vtkGetMacro(HorizonThickness, double);
