@@ -104,7 +104,7 @@ float ssaoExitDistance(vec2 c, vec2 dir)
 // False when the sample is off screen or its carried z is beyond infinity.
 bool ssaoSliceSample(int step, vec2 c, vec2 dir, float exitDistance, vec2 alpha, vec2 beta,
   vec2 dAlpha, vec2 dBeta, vec2 gradient, float screenRadius, float stepJitter, out vec3 q,
-  out ivec2 texel)
+  out ivec2 texel, out float texelZ)
 {
   // distances from 1 pixel to R. The horizon search spaces them evenly: the reference counts
   // an occluder anywhere within R, and a horizon peak between two samples is missed (its
@@ -127,7 +127,7 @@ bool ssaoSliceSample(int step, vec2 c, vec2 dir, float exitDistance, vec2 alpha,
   vec2 s = c + t * dir;
   vec2 push = ssaoPushBack(dot(gradient, fract(s) - 0.5));
   texel = clamp(ivec2(s), ivec2(0), size - ivec2(1));
-  float texelZ = ssaoSceneZ(texel);
+  texelZ = ssaoSceneZ(texel);
   float den = 1.0 + push.x * texelZ;
   float z = min((texelZ - push.y) / den, texelZ + bias);
   q = vec3(z * (alpha + t * dAlpha) + beta + t * dBeta, z);
@@ -152,8 +152,9 @@ float ssaoHorizonSide(vec2 c, vec2 dir, float exitDistance, vec2 alpha, vec2 bet
   {
     vec3 q;
     ivec2 texel;
+    float texelZ;
     bool valid = ssaoSliceSample(step, c, dir, exitDistance, alpha, beta, dAlpha, dBeta,
-      gradient, screenRadius, stepJitter, q, texel);
+      gradient, screenRadius, stepJitter, q, texel, texelZ);
     vec3 delta = q - pb;
     float d2 = dot(delta, delta);
     float weight = clamp((hi - d2) * invRange, 0.0, 1.0);
@@ -170,7 +171,7 @@ float ssaoHorizonSide(vec2 c, vec2 dir, float exitDistance, vec2 alpha, vec2 bet
       float slab = thickness;
 #ifdef SSAO_BACK_LAYER
       // the slab ends at the surface behind: its view-z depth, along the eye ray (e.z < 0)
-      float depth = max(ssaoSceneZ(texel) - texelFetch(backZTex, texel, 0).r, 0.0);
+      float depth = max(texelZ - texelFetch(backZTex, texel, 0).r, 0.0);
       slab = min(slab, depth / max(-e.z, 1e-6));
 #endif
       if (disc >= 0.0 && s0 >= 0.0 && s0 <= slab)
@@ -250,8 +251,9 @@ float ssaoBitmaskSide(vec2 c, vec2 dir, float exitDistance, vec2 alpha, vec2 bet
   {
     vec3 q;
     ivec2 texel;
+    float texelZ;
     bool valid = ssaoSliceSample(step, c, dir, exitDistance, alpha, beta, dAlpha, dBeta,
-      gradient, screenRadius, stepJitter, q, texel);
+      gradient, screenRadius, stepJitter, q, texel, texelZ);
     vec3 front = q - pb;
     float d2 = dot(front, front);
     // binary visibility within R (of the front point); background is infinitely far

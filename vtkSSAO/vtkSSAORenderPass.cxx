@@ -50,6 +50,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdint>
+#include <initializer_list>
 #include <sstream>
 #include <vector>
 
@@ -303,6 +304,54 @@ vtkStandardNewMacro(vtkSSAOSelectionPass);
 }
 
 //------------------------------------------------------------------------------
+namespace
+{
+// Releases the framebuffers' and textures' graphics resources and drops them.
+void ReleaseObjects(vtkWindow* w,
+  std::initializer_list<vtkSmartPointer<vtkOpenGLFramebufferObject>*> fbos,
+  std::initializer_list<vtkSmartPointer<vtkTextureObject>*> textures)
+{
+  for (auto* fbo : fbos)
+  {
+    if (*fbo)
+    {
+      (*fbo)->ReleaseGraphicsResources(w);
+      *fbo = nullptr;
+    }
+  }
+  for (auto* tex : textures)
+  {
+    if (*tex)
+    {
+      (*tex)->ReleaseGraphicsResources(w);
+      *tex = nullptr;
+    }
+  }
+}
+
+// A framebuffer drawing into `color` (and `depth` if not null); `complete` and `desc` tell
+// whether GL accepts it. The caller's framebuffer bindings are kept.
+vtkSmartPointer<vtkOpenGLFramebufferObject> NewFramebuffer(vtkOpenGLRenderWindow* renWin,
+  vtkTextureObject* color, vtkTextureObject* depth, bool& complete, const char*& desc)
+{
+  vtkOpenGLState* ostate = renWin->GetState();
+  ostate->PushFramebufferBindings();
+  auto fbo = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
+  fbo->SetContext(renWin);
+  fbo->Bind();
+  fbo->AddColorAttachment(0, color);
+  if (depth)
+  {
+    fbo->AddDepthAttachment(depth);
+  }
+  fbo->ActivateDrawBuffers(1);
+  complete = vtkOpenGLFramebufferObject::GetFrameBufferStatus(GL_FRAMEBUFFER, desc);
+  ostate->PopFramebufferBindings();
+  return fbo;
+}
+}
+
+//------------------------------------------------------------------------------
 class vtkSSAORenderPass::vtkInternals
 {
 public:
@@ -393,27 +442,12 @@ public:
     this->CompositeSettings.clear();
     this->RefinementKey.clear();
     this->AOValid = false;
-    for (auto* fbo :
+    ReleaseObjects(w,
       { &this->GBufferFBO, &this->ResolveFBO, &this->AOFBO, &this->BlurFBO, &this->ColumnFBO,
-        &this->BackFBO })
-    {
-      if (*fbo)
-      {
-        (*fbo)->ReleaseGraphicsResources(w);
-        *fbo = nullptr;
-      }
-    }
-    for (auto* tex :
+        &this->BackFBO },
       { &this->Color, &this->Normal, &this->ViewZ, &this->Depth, &this->AO, &this->AOHistory,
         &this->Specular, &this->BlurSums, &this->Noise, &this->AODenoised, &this->BackZ,
-        &this->BackDepth })
-    {
-      if (*tex)
-      {
-        (*tex)->ReleaseGraphicsResources(w);
-        *tex = nullptr;
-      }
-    }
+        &this->BackDepth });
     this->Width = 0;
     this->Height = 0;
     this->AOScale = 1;
@@ -424,33 +458,12 @@ public:
   {
     this->ColumnQuad.reset();
     this->ColumnSettings.clear();
-    if (this->ColumnFBO)
-    {
-      this->ColumnFBO->ReleaseGraphicsResources(w);
-      this->ColumnFBO = nullptr;
-    }
-    if (this->AODenoised)
-    {
-      this->AODenoised->ReleaseGraphicsResources(w);
-      this->AODenoised = nullptr;
-    }
+    ReleaseObjects(w, { &this->ColumnFBO }, { &this->AODenoised });
   }
 
   void ReleaseBackLayer(vtkWindow* w)
   {
-    if (this->BackFBO)
-    {
-      this->BackFBO->ReleaseGraphicsResources(w);
-      this->BackFBO = nullptr;
-    }
-    for (auto* tex : { &this->BackZ, &this->BackDepth })
-    {
-      if (*tex)
-      {
-        (*tex)->ReleaseGraphicsResources(w);
-        *tex = nullptr;
-      }
-    }
+    ReleaseObjects(w, { &this->BackFBO }, { &this->BackZ, &this->BackDepth });
   }
 
   // Build (when its settings changed) or bind a full-screen program; false when unusable.
@@ -911,17 +924,9 @@ bool vtkSSAORenderPass::UpdateOptionalTargets(vtkOpenGLRenderWindow* renWin, int
     in.AODenoised = NewColorTexture(renWin, GL_R16F, GL_RED, 1, VTK_FLOAT, aw, ah);
     if (in.AODenoised)
     {
-      vtkOpenGLState* ostate = renWin->GetState();
-      ostate->PushFramebufferBindings();
-      in.ColumnFBO = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
-      in.ColumnFBO->SetContext(renWin);
-      in.ColumnFBO->Bind();
-      in.ColumnFBO->AddColorAttachment(0, in.AODenoised);
-      in.ColumnFBO->ActivateDrawBuffers(1);
+      bool complete = false;
       const char* desc = nullptr;
-      const bool complete =
-        vtkOpenGLFramebufferObject::GetFrameBufferStatus(GL_FRAMEBUFFER, desc);
-      ostate->PopFramebufferBindings();
+      in.ColumnFBO = NewFramebuffer(renWin, in.AODenoised, nullptr, complete, desc);
       this->GraphicsResourceCreationCount += 2;
       if (!complete)
       {
@@ -952,16 +957,7 @@ bool vtkSSAORenderPass::UpdateOptionalTargets(vtkOpenGLRenderWindow* renWin, int
     const char* desc = nullptr;
     if (complete)
     {
-      vtkOpenGLState* ostate = renWin->GetState();
-      ostate->PushFramebufferBindings();
-      in.BackFBO = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
-      in.BackFBO->SetContext(renWin);
-      in.BackFBO->Bind();
-      in.BackFBO->AddColorAttachment(0, in.BackZ);
-      in.BackFBO->AddDepthAttachment(in.BackDepth);
-      in.BackFBO->ActivateDrawBuffers(1);
-      complete = vtkOpenGLFramebufferObject::GetFrameBufferStatus(GL_FRAMEBUFFER, desc);
-      ostate->PopFramebufferBindings();
+      in.BackFBO = NewFramebuffer(renWin, in.BackZ, in.BackDepth, complete, desc);
       this->GraphicsResourceCreationCount += 3;
     }
     if (!complete)
@@ -1132,7 +1128,8 @@ void vtkSSAORenderPass::Render(const vtkRenderState* s)
     {
       this->RenderViewZResolve(renWin, ren, w, h);
     }
-    if (computeOcclusion && this->Internals->BackFBO)
+    // (without slabs, HorizonThickness 0, the AO shader reads nothing of it)
+    if (computeOcclusion && this->Internals->BackFBO && this->HorizonThickness > 0.0)
     {
       this->RenderBackLayer(s, w, h);
     }
@@ -1794,7 +1791,7 @@ bool vtkSSAORenderPass::SetShaderParameters(
     vtkTextureObject* front = in.RenderingBackLayer ? in.ViewZ : in.Noise;
     program->SetUniformi("ssaoFrontViewZ", front ? front->GetTextureUnit() : 0);
   }
-  if (in.RenderingBackLayer && polyData && program &&
+  if ((in.RenderingGBuffer || in.RenderingBackLayer) && polyData && program &&
     program->IsUniformUsed("ssaoFragCoordToViewZ"))
   {
     program->SetUniform4f("ssaoFragCoordToViewZ", glm::value_ptr(in.FragCoordToViewZ));
@@ -1815,10 +1812,6 @@ bool vtkSSAORenderPass::SetShaderParameters(
       if (specular)
       {
         glDisablei(GL_BLEND, 3);
-      }
-      if (program && program->IsUniformUsed("ssaoFragCoordToViewZ"))
-      {
-        program->SetUniform4f("ssaoFragCoordToViewZ", glm::value_ptr(in.FragCoordToViewZ));
       }
     }
   }
