@@ -400,8 +400,11 @@ public:
    * depth layer, which keeps at every pixel the nearest surface behind the visible one (one
    * step of depth peeling); a slab then ends there, and HorizonThickness only caps it. A
    * closed solid's slab is its true depth along the eye ray, a thin wall's its thickness, an
-   * open surface with nothing behind it has none. Costs one more draw of the opaque props and
-   * 8 bytes per pixel. Compile-time (the mappers' and the AO shaders change). Default off.
+   * open surface with nothing behind it has none. (The visibility bitmask does not read the
+   * layer: with its occluders ended there, thin-walled 0.052 -> 0.074 at 4x16.) Costs one
+   * more draw of the opaque props (on the porous benchmark solid about as much as a plain
+   * render) and 8 bytes per pixel. Compile-time (the mappers' and the AO shaders change).
+   * Default off.
    */
   virtual void SetDepthPeeledThickness(bool peel);
   vtkGetMacro(DepthPeeledThickness, bool);

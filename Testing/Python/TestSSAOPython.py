@@ -62,6 +62,11 @@ def grab(window):
     return vtk_to_numpy(image.GetPointData().GetScalars()).reshape(h, w, 3).astype(int), image
 
 
+def mean_level(image):
+    """Mean colour level of a captured image."""
+    return vtk_to_numpy(image.GetPointData().GetScalars()).astype(float).mean()
+
+
 def check_simple_refinement():
     """vtkssao.simple: the denoiser and progressive refinement options; a capture renders
     until the AO has converged; bad values are refused."""
@@ -103,8 +108,8 @@ def check_simple_refinement():
             or ssao.GetOccluderThickness() != 0.1 or horizon is None or bitmask is None):
         failures.append("simple: method='bitmask', thickness=0.1 not applied")
     else:
-        a = vtk_to_numpy(horizon.GetPointData().GetScalars()).astype(float).mean()
-        b = vtk_to_numpy(bitmask.GetPointData().GetScalars()).astype(float).mean()
+        a = mean_level(horizon)
+        b = mean_level(bitmask)
         print(f"simple: mean level horizon {a:.2f}, bitmask with thickness 0.1 {b:.2f}")
         if not b > a:
             failures.append(f"simple: the bitmask ({b:.2f}) is not brighter than horizon ({a:.2f})")
@@ -115,14 +120,30 @@ def check_simple_refinement():
     if ssao.GetHorizonThickness() != 0.5 or ssao.GetOccluderThickness() != 0.5 or slabs is None:
         failures.append("simple: method='horizon', thickness=0.5 not applied")
     elif horizon is not None:
-        a = vtk_to_numpy(horizon.GetPointData().GetScalars()).astype(float).mean()
-        b = vtk_to_numpy(slabs.GetPointData().GetScalars()).astype(float).mean()
+        a = mean_level(horizon)
+        b = mean_level(slabs)
         print(f"simple: mean level horizon {a:.2f}, with solid slabs 0.5 {b:.2f}")
         if not b < a:
             failures.append(f"simple: the slabs ({b:.2f}) are not darker than without ({a:.2f})")
-    simple.ambient_occlusion(thickness=0.0)
+    # deep slabs fill the gyroid's channels behind its walls; ended at the next surface (the
+    # second depth layer) they only fill the walls: brighter
+    simple.ambient_occlusion(thickness=3.0)
+    deep = simple.capture((120, 90))
+    simple.ambient_occlusion(depth_peeled=True)
+    peeled = simple.capture((120, 90))
+    if not ssao.GetDepthPeeledThickness() or deep is None or peeled is None:
+        failures.append("simple: depth_peeled=True not applied")
+    else:
+        a = mean_level(deep)
+        b = mean_level(peeled)
+        print(f"simple: mean level slabs 3, constant {a:.2f}, depth-peeled {b:.2f}")
+        if not b > a:
+            failures.append(f"simple: depth-peeled slabs ({b:.2f}) are not brighter than "
+                            f"constant ones ({a:.2f})")
+    simple.ambient_occlusion(thickness=0.0, depth_peeled=False)
     simple.ambient_occlusion(method="hemisphere")
-    for bad in ({"denoiser": "median"}, {"refine": -1}, {"refine": 2.5}, {"thickness": 0.5}):
+    for bad in ({"denoiser": "median"}, {"refine": -1}, {"refine": 2.5}, {"thickness": 0.5},
+                {"depth_peeled": True}):
         try:
             simple.ambient_occlusion(**bad)
             failures.append(f"simple: {bad} was accepted")

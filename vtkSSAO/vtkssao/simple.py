@@ -245,7 +245,8 @@ def show(data=None, color=(0.85, 0.85, 0.85), color_by=None, colormap="viridis",
 
 def ambient_occlusion(enabled=True, radius=None, radius_fraction=None, kernel_size=None,
                       bias=None, intensity=None, blur=None, ao_only=None, method=None,
-                      denoiser=None, refine=None, half_resolution=None, thickness=None):
+                      denoiser=None, refine=None, half_resolution=None, thickness=None,
+                      depth_peeled=None):
     """Turns ambient occlusion on or off and sets its parameters (None: leave as is). `radius`
     in world units turns the automatic radius off; `radius_fraction` (of the scene's bounding
     diagonal) turns it on; `method` is "hemisphere", "horizon" (GTAO) or "bitmask" (visibility
@@ -255,7 +256,9 @@ def ambient_occlusion(enabled=True, radius=None, radius_fraction=None, kernel_si
     `half_resolution` computes the AO for one pixel in 2x2 and upsamples it (faster);
     `thickness`, a fraction of the radius, is the occluder thickness of the method in use:
     the bitmask's (default 0.5) or the horizon method's solid slabs (default 0, off; 0.5 suits
-    closed solids); it is refused for the hemisphere method.
+    closed solids); it is refused for the hemisphere method. `depth_peeled` (horizon method)
+    ends every slab at the nearest surface behind the visible one, found by drawing the opaque
+    props a second time (about the cost of one more plain render); `thickness` then caps it.
     Returns the vtkSSAORenderPass."""
     if method is not None and method not in METHODS:
         raise ValueError(f"unknown AO method '{method}': choose from " + ", ".join(METHODS))
@@ -267,6 +270,8 @@ def ambient_occlusion(enabled=True, radius=None, radius_fraction=None, kernel_si
     ssao = view.ssao
     if thickness is not None and (method or METHODS[ssao.GetMethod()]) == "hemisphere":
         raise ValueError("thickness applies to the 'horizon' and 'bitmask' methods")
+    if depth_peeled and (method or METHODS[ssao.GetMethod()]) != "horizon":
+        raise ValueError("depth_peeled applies to the 'horizon' method")
     view.renderer.SetPass(ssao if enabled else None)
     if method is not None:
         ssao.SetMethod(METHODS.index(method))
@@ -295,6 +300,8 @@ def ambient_occlusion(enabled=True, radius=None, radius_fraction=None, kernel_si
             ssao.SetOccluderThickness(thickness)
         else:
             ssao.SetHorizonThickness(thickness)
+    if depth_peeled is not None:
+        ssao.SetDepthPeeledThickness(bool(depth_peeled))
     if refine is not None:
         ssao.SetProgressiveRefinement(refine > 0)
         if refine > 0:
