@@ -140,6 +140,12 @@ def check_simple_refinement():
         if not b > a:
             failures.append(f"simple: depth-peeled slabs ({b:.2f}) are not brighter than "
                             f"constant ones ({a:.2f})")
+    # without slabs the layer would not be read: depth_peeled turns them on, capped at 2
+    simple.ambient_occlusion(thickness=0.0, depth_peeled=False)
+    simple.ambient_occlusion(depth_peeled=True)
+    if not ssao.GetDepthPeeledThickness() or ssao.GetHorizonThickness() != 2.0:
+        failures.append(f"simple: depth_peeled=True without slabs left thickness "
+                        f"{ssao.GetHorizonThickness()}")
     simple.ambient_occlusion(thickness=0.0, depth_peeled=False)
     simple.ambient_occlusion(method="hemisphere")
     for bad in ({"denoiser": "median"}, {"refine": -1}, {"refine": 2.5}, {"thickness": 0.5},

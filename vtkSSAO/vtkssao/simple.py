@@ -258,7 +258,8 @@ def ambient_occlusion(enabled=True, radius=None, radius_fraction=None, kernel_si
     the bitmask's (default 0.5) or the horizon method's solid slabs (default 0, off; 0.5 suits
     closed solids); it is refused for the hemisphere method. `depth_peeled` (horizon method)
     ends every slab at the nearest surface behind the visible one, found by drawing the opaque
-    props a second time (about the cost of one more plain render); `thickness` then caps it.
+    props a second time (about the cost of one more plain render); `thickness` then caps it,
+    and where no slabs are set it turns them on with a cap of 2 (the benchmark's best).
     Returns the vtkSSAORenderPass."""
     if method is not None and method not in METHODS:
         raise ValueError(f"unknown AO method '{method}': choose from " + ", ".join(METHODS))
@@ -302,6 +303,8 @@ def ambient_occlusion(enabled=True, radius=None, radius_fraction=None, kernel_si
             ssao.SetHorizonThickness(thickness)
     if depth_peeled is not None:
         ssao.SetDepthPeeledThickness(bool(depth_peeled))
+        if depth_peeled and ssao.GetHorizonThickness() == 0.0:
+            ssao.SetHorizonThickness(2.0)  # without slabs the layer would not be read
     if refine is not None:
         ssao.SetProgressiveRefinement(refine > 0)
         if refine > 0:
