@@ -1799,10 +1799,9 @@ bool vtkSSAORenderPass::SetShaderParameters(
   if (in.RenderingGBuffer && in.GBufferFBO)
   {
     // polydata mappers write the normal and view-z targets; other mappers only colour
-    const bool gbuffer = vtkOpenGLPolyDataMapper::SafeDownCast(mapper) != nullptr;
     const bool specular = this->CompositeMode == AmbientDiffuseOnly && in.Specular;
-    in.GBufferFBO->ActivateDrawBuffers(gbuffer ? (specular ? 4 : 3) : 1);
-    if (gbuffer)
+    in.GBufferFBO->ActivateDrawBuffers(polyData ? (specular ? 4 : 3) : 1);
+    if (polyData)
     {
       // Normals and z are written, never blended: with VTK's usual blending on, the targets
       // would be mixed with what lies under them (dst * (1 - alpha) is NaN when that is not a

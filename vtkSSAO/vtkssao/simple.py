@@ -269,9 +269,10 @@ def ambient_occlusion(enabled=True, radius=None, radius_fraction=None, kernel_si
         raise ValueError(f"refine wants a number of frames >= 0, not {refine!r}")
     view = get_view()
     ssao = view.ssao
-    if thickness is not None and (method or METHODS[ssao.GetMethod()]) == "hemisphere":
+    chosen = method or METHODS[ssao.GetMethod()]
+    if thickness is not None and chosen == "hemisphere":
         raise ValueError("thickness applies to the 'horizon' and 'bitmask' methods")
-    if depth_peeled and (method or METHODS[ssao.GetMethod()]) != "horizon":
+    if depth_peeled and chosen != "horizon":
         raise ValueError("depth_peeled applies to the 'horizon' method")
     view.renderer.SetPass(ssao if enabled else None)
     if method is not None:
