@@ -62,20 +62,6 @@ namespace
 // the shaders wrap pixel coordinates into the tile with a bit mask.
 constexpr int NoiseSize = 4;
 
-// Ranges of the parameters, stated in the header.
-constexpr double MinRadiusFraction = 1e-4;
-constexpr double MaxRadiusFraction = 1.0;
-constexpr double MinRadius = 1e-30;
-constexpr double MaxRadius = 1e30;
-constexpr double MaxBias = 0.5;
-constexpr double MinOccluderThickness = 0.01;
-constexpr double MaxOccluderThickness = 100.0;
-constexpr int MaxKernelSize = 256;
-constexpr int MaxHorizonSlices = 16;
-constexpr int MaxHorizonSteps = 128;
-constexpr double MaxIntensity = 10.0;
-constexpr int MaxRefinementFrames = 4096;
-
 // Tangent-plane distance, as a fraction of R, at which the bilateral denoiser's weight
 // reaches zero (vtkSSAODenoise.glsl).
 constexpr double DenoiseTolerance = 0.1;
@@ -562,39 +548,40 @@ bool CheckedValue(vtkObject* self, const char* name, T value, T lo, T hi, T& res
 }
 }
 
-#define vtkSSAOCheckedSetMacro(name, type, lo, hi)                                                 \
+// The setters of the clamped settings; their ranges are the Get<Name>MinValue/MaxValue of the
+// header.
+#define vtkSSAOCheckedSetMacro(name, type)                                                         \
   void vtkSSAORenderPass::Set##name(type value)                                                    \
   {                                                                                                \
     type checked;                                                                                  \
-    if (CheckedValue<type>(this, #name, value, lo, hi, checked) && checked != this->name)          \
+    if (CheckedValue<type>(this, #name, value, this->Get##name##MinValue(),                        \
+          this->Get##name##MaxValue(), checked) &&                                                 \
+      checked != this->name)                                                                       \
     {                                                                                              \
       this->name = checked;                                                                        \
       this->Modified();                                                                            \
     }                                                                                              \
   }
 
-vtkSSAOCheckedSetMacro(RadiusFraction, double, MinRadiusFraction, MaxRadiusFraction);
-vtkSSAOCheckedSetMacro(Bias, double, 0.0, MaxBias);
-vtkSSAOCheckedSetMacro(KernelSize, int, 1, MaxKernelSize);
-vtkSSAOCheckedSetMacro(
-  Method, int, static_cast<int>(Hemisphere), static_cast<int>(VisibilityBitmask));
-vtkSSAOCheckedSetMacro(HorizonSlices, int, 1, MaxHorizonSlices);
-vtkSSAOCheckedSetMacro(HorizonSteps, int, 1, MaxHorizonSteps);
-vtkSSAOCheckedSetMacro(Intensity, double, 0.0, MaxIntensity);
-vtkSSAOCheckedSetMacro(OutputMode, int, static_cast<int>(Composite),
-  static_cast<int>(AmbientOcclusion));
-vtkSSAOCheckedSetMacro(Denoiser, int, static_cast<int>(BoxDenoiser),
-  static_cast<int>(BilateralDenoiser));
-vtkSSAOCheckedSetMacro(ThinOccluderCompensation, double, 0.0, 1.0);
-vtkSSAOCheckedSetMacro(OccluderThickness, double, MinOccluderThickness, MaxOccluderThickness);
-vtkSSAOCheckedSetMacro(HorizonThickness, double, 0.0, MaxOccluderThickness);
-vtkSSAOCheckedSetMacro(RefinementFrames, int, 1, MaxRefinementFrames);
+vtkSSAOCheckedSetMacro(RadiusFraction, double);
+vtkSSAOCheckedSetMacro(Bias, double);
+vtkSSAOCheckedSetMacro(KernelSize, int);
+vtkSSAOCheckedSetMacro(Method, int);
+vtkSSAOCheckedSetMacro(HorizonSlices, int);
+vtkSSAOCheckedSetMacro(HorizonSteps, int);
+vtkSSAOCheckedSetMacro(Intensity, double);
+vtkSSAOCheckedSetMacro(OutputMode, int);
+vtkSSAOCheckedSetMacro(Denoiser, int);
+vtkSSAOCheckedSetMacro(ThinOccluderCompensation, double);
+vtkSSAOCheckedSetMacro(OccluderThickness, double);
+vtkSSAOCheckedSetMacro(HorizonThickness, double);
+vtkSSAOCheckedSetMacro(RefinementFrames, int);
 
 void vtkSSAORenderPass::SetCompositeMode(int value)
 {
   int checked;
-  if (CheckedValue<int>(this, "CompositeMode", value, static_cast<int>(MultiplyColor),
-        static_cast<int>(AmbientDiffuseOnly), checked) &&
+  if (CheckedValue<int>(this, "CompositeMode", value, this->GetCompositeModeMinValue(),
+        this->GetCompositeModeMaxValue(), checked) &&
     checked != this->CompositeMode)
   {
     this->CompositeMode = checked;
@@ -621,7 +608,8 @@ void vtkSSAORenderPass::SetAOColor(double r, double g, double b)
   double checked[3];
   for (int i = 0; i < 3; ++i)
   {
-    if (!CheckedValue<double>(this, "AOColor", rgb[i], 0.0, 1.0, checked[i]))
+    if (!CheckedValue<double>(
+          this, "AOColor", rgb[i], this->GetAOColorMinValue(), this->GetAOColorMaxValue(), checked[i]))
     {
       return;
     }
@@ -647,7 +635,8 @@ vtkMTimeType vtkSSAORenderPass::GetShaderStageMTime()
 void vtkSSAORenderPass::SetRadius(double value)
 {
   double checked;
-  if (CheckedValue<double>(this, "Radius", value, MinRadius, MaxRadius, checked) &&
+  if (CheckedValue<double>(
+        this, "Radius", value, this->GetRadiusMinValue(), this->GetRadiusMaxValue(), checked) &&
     (checked != this->Radius || this->AutomaticRadius))
   {
     this->Radius = checked;
@@ -673,7 +662,7 @@ double vtkSSAORenderPass::ComputeRadius(vtkRenderer* ren)
   if (this->AutomaticRadius)
   {
     radius = this->RadiusFraction * diagonal;
-    if (!(radius >= MinRadius) || !(radius <= MaxRadius))
+    if (!(radius >= this->GetRadiusMinValue()) || !(radius <= this->GetRadiusMaxValue()))
     {
       vtkWarningMacro(<< "Automatic radius " << radius << " from bounds diagonal " << diagonal
                       << " is unusable; using Radius " << this->Radius << " instead.");
@@ -683,7 +672,7 @@ double vtkSSAORenderPass::ComputeRadius(vtkRenderer* ren)
   // No two points of the scene are farther apart than the diagonal of its bounds, so a
   // radius beyond it sees exactly the same occluders (binary visibility within R): the
   // larger value would only spread the samples outside the scene.
-  if (radius > diagonal && diagonal >= MinRadius)
+  if (radius > diagonal && diagonal >= this->GetRadiusMinValue())
   {
     radius = diagonal;
   }

@@ -225,6 +225,8 @@ public:
    */
   virtual void SetRadiusFraction(double fraction);
   vtkGetMacro(RadiusFraction, double);
+  virtual double GetRadiusFractionMinValue() { return 1e-4; }
+  virtual double GetRadiusFractionMaxValue() { return 1.0; }
   ///@}
 
   ///@{
@@ -235,6 +237,8 @@ public:
    */
   virtual void SetRadius(double radius);
   vtkGetMacro(Radius, double);
+  virtual double GetRadiusMinValue() { return 1e-30; }
+  virtual double GetRadiusMaxValue() { return 1e30; }
   ///@}
 
   /**
@@ -252,6 +256,8 @@ public:
    */
   virtual void SetBias(double bias);
   vtkGetMacro(Bias, double);
+  virtual double GetBiasMinValue() { return 0.0; }
+  virtual double GetBiasMaxValue() { return 0.5; }
   ///@}
 
   ///@{
@@ -261,6 +267,8 @@ public:
    */
   virtual void SetMethod(int method);
   vtkGetMacro(Method, int);
+  virtual int GetMethodMinValue() { return Hemisphere; }
+  virtual int GetMethodMaxValue() { return VisibilityBitmask; }
   void SetMethodToHemisphere() { this->SetMethod(Hemisphere); }
   void SetMethodToHorizon() { this->SetMethod(Horizon); }
   void SetMethodToVisibilityBitmask() { this->SetMethod(VisibilityBitmask); }
@@ -279,8 +287,12 @@ public:
    */
   virtual void SetHorizonSlices(int slices);
   vtkGetMacro(HorizonSlices, int);
+  virtual int GetHorizonSlicesMinValue() { return 1; }
+  virtual int GetHorizonSlicesMaxValue() { return 16; }
   virtual void SetHorizonSteps(int steps);
   vtkGetMacro(HorizonSteps, int);
+  virtual int GetHorizonStepsMinValue() { return 1; }
+  virtual int GetHorizonStepsMaxValue() { return 128; }
   ///@}
 
   ///@{
@@ -290,6 +302,8 @@ public:
    */
   virtual void SetKernelSize(int size);
   vtkGetMacro(KernelSize, int);
+  virtual int GetKernelSizeMinValue() { return 1; }
+  virtual int GetKernelSizeMaxValue() { return 256; }
   ///@}
 
   ///@{
@@ -299,6 +313,8 @@ public:
    */
   virtual void SetIntensity(double intensity);
   vtkGetMacro(Intensity, double);
+  virtual double GetIntensityMinValue() { return 0.0; }
+  virtual double GetIntensityMaxValue() { return 10.0; }
   ///@}
 
   ///@{
@@ -319,6 +335,8 @@ public:
    */
   virtual void SetDenoiser(int denoiser);
   vtkGetMacro(Denoiser, int);
+  virtual int GetDenoiserMinValue() { return BoxDenoiser; }
+  virtual int GetDenoiserMaxValue() { return BilateralDenoiser; }
   void SetDenoiserToBox() { this->SetDenoiser(BoxDenoiser); }
   void SetDenoiserToBilateral() { this->SetDenoiser(BilateralDenoiser); }
   ///@}
@@ -347,6 +365,8 @@ public:
    */
   virtual void SetCompositeMode(int mode);
   vtkGetMacro(CompositeMode, int);
+  virtual int GetCompositeModeMinValue() { return MultiplyColor; }
+  virtual int GetCompositeModeMaxValue() { return AmbientDiffuseOnly; }
   void SetCompositeModeToMultiplyColor() { this->SetCompositeMode(MultiplyColor); }
   void SetCompositeModeToAmbientDiffuseOnly() { this->SetCompositeMode(AmbientDiffuseOnly); }
   ///@}
@@ -360,6 +380,8 @@ public:
   virtual void SetAOColor(double r, double g, double b);
   virtual void SetAOColor(const double rgb[3]) { this->SetAOColor(rgb[0], rgb[1], rgb[2]); }
   vtkGetVector3Macro(AOColor, double);
+  virtual double GetAOColorMinValue() { return 0.0; }
+  virtual double GetAOColorMaxValue() { return 1.0; }
   ///@}
 
   ///@{
@@ -373,6 +395,8 @@ public:
    */
   virtual void SetThinOccluderCompensation(double c);
   vtkGetMacro(ThinOccluderCompensation, double);
+  virtual double GetThinOccluderCompensationMinValue() { return 0.0; }
+  virtual double GetThinOccluderCompensationMaxValue() { return 1.0; }
   ///@}
 
   ///@{
@@ -391,6 +415,8 @@ public:
    */
   virtual void SetHorizonThickness(double thickness);
   vtkGetMacro(HorizonThickness, double);
+  virtual double GetHorizonThicknessMinValue() { return 0.0; }
+  virtual double GetHorizonThicknessMaxValue() { return 100.0; }
   ///@}
 
   ///@{
@@ -423,6 +449,8 @@ public:
    */
   virtual void SetOccluderThickness(double thickness);
   vtkGetMacro(OccluderThickness, double);
+  virtual double GetOccluderThicknessMinValue() { return 0.01; }
+  virtual double GetOccluderThicknessMaxValue() { return 100.0; }
   ///@}
 
   ///@{
@@ -444,6 +472,8 @@ public:
    */
   virtual void SetRefinementFrames(int frames);
   vtkGetMacro(RefinementFrames, int);
+  virtual int GetRefinementFramesMinValue() { return 1; }
+  virtual int GetRefinementFramesMaxValue() { return 4096; }
   ///@}
 
   /**
@@ -474,6 +504,8 @@ public:
    */
   virtual void SetOutputMode(int mode);
   vtkGetMacro(OutputMode, int);
+  virtual int GetOutputModeMinValue() { return Composite; }
+  virtual int GetOutputModeMaxValue() { return AmbientOcclusion; }
   void SetOutputModeToComposite() { this->SetOutputMode(Composite); }
   void SetOutputModeToAmbientOcclusion() { this->SetOutputMode(AmbientOcclusion); }
   ///@}
