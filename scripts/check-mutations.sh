@@ -5,30 +5,30 @@
 # Writes docs/mutation-check.md. Needs a configured build (run scripts/run-tests.sh first).
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 cd "${VTKSSAO_ROOT}"
-S=vtkSSAO
+S=vtkSSAO/glsl
 
 # label | file | sed expression (must change the file)
 # (Tried and dropped as equivalent: clamping the background's view z to -1e30 instead of
 # -3e38; it is still farther than every sample, so no test can tell.)
 MUTATIONS=(
-  "radius doubled|$S/vtkSSAOOcclusionFS.glsl|s/mat3 tangentToView = radius \* tbn;/mat3 tangentToView = 2.0 * radius * tbn;/"
-  "radius halved|$S/vtkSSAOOcclusionFS.glsl|s/mat3 tangentToView = radius \* tbn;/mat3 tangentToView = 0.5 * radius * tbn;/"
+  "radius doubled|$S/vtkSSAOHemisphereFS.glsl|s/mat3 tangentToView = radius \* tbn;/mat3 tangentToView = 2.0 * radius * tbn;/"
+  "radius halved|$S/vtkSSAOHemisphereFS.glsl|s/mat3 tangentToView = radius \* tbn;/mat3 tangentToView = 0.5 * radius * tbn;/"
   "blur removed|$S/vtkSSAOCompositeFS.glsl|s/if (blur != 0 \&\& ao >= 0.0)/if (false)/"
-  "bias removed|$S/vtkSSAOOcclusionFS.glsl|s/(sampleZ + bias) \\* den/sampleZ * den/"
-  "range check removed|$S/vtkSSAOOcclusionFS.glsl|s/? range : 0.0;/? 1.0 : 0.0;/"
+  "bias removed|$S/vtkSSAOHemisphereFS.glsl|s/(sampleZ + bias) \\* den/sampleZ * den/"
+  "range check removed|$S/vtkSSAOHemisphereFS.glsl|s/? range : 0.0;/? 1.0 : 0.0;/"
   "intensity doubled|$S/vtkSSAOCompositeFS.glsl|s/f = intensity != 1.0 ? pow(f, intensity) : f;/f = pow(f, 2.0 * intensity);/"
   "composite does not multiply|$S/vtkSSAOCompositeFS.glsl|s/vec4(color.rgb \* attenuation, color.a)/vec4(color.rgb, color.a)/"
-  "normals always from depth|$S/vtkSSAOViewSpace.glsl|s/if (ssaoHasNormal(enc))/if (false)/"
-  "no per-pixel rotation|$S/vtkSSAOOcclusionFS.glsl|s/aoPix \& (SSAO_NOISE_SIZE - 1)/ivec2(0)/"
-  "half the samples|$S/vtkSSAOOcclusionFS.glsl|s/for (int i = 0; i < SSAO_KERNEL_SIZE; ++i)/for (int i = 0; i < SSAO_KERNEL_SIZE; i += 2)/"
-  "samples off screen count|$S/vtkSSAOOcclusionFS.glsl|s/bool valid = clip.w > 0.0 \&\& all/bool valid = clip.w > 0.0 || all/"
-  "box filter leaves background in|$S/vtkSSAODenoise.glsl|s/return ao >= 0.0 ? 1.0 : 0.0;/return 1.0;/"
-  "denoiser ignores depth|$S/vtkSSAODenoise.glsl|s/float depthWeight = max(0.0, 1.0 - abs(planeDistance) \* denoiseInvTolerance);/float depthWeight = 1.0;/"
-  "denoiser ignores normals|$S/vtkSSAODenoise.glsl|s/c.hasNormal \&\& ssaoHasNormal(e) ?/false ?/"
-  "refinement does not accumulate|$S/vtkSSAOOutput.glsl|s/ao = mix(ao, texelFetch(historyTex, pix, 0).r, historyWeight);/ao = ao;/"
+  "normals always from depth|$S/vtkSSAOViewSpaceLib.glsl|s/if (ssaoHasNormal(enc))/if (false)/"
+  "no per-pixel rotation|$S/vtkSSAOHemisphereFS.glsl|s/aoPix \& (SSAO_NOISE_SIZE - 1)/ivec2(0)/"
+  "half the samples|$S/vtkSSAOHemisphereFS.glsl|s/for (int i = 0; i < SSAO_KERNEL_SIZE; ++i)/for (int i = 0; i < SSAO_KERNEL_SIZE; i += 2)/"
+  "samples off screen count|$S/vtkSSAOHemisphereFS.glsl|s/bool valid = clip.w > 0.0 \&\& all/bool valid = clip.w > 0.0 || all/"
+  "box filter leaves background in|$S/vtkSSAODenoiseLib.glsl|s/return ao >= 0.0 ? 1.0 : 0.0;/return 1.0;/"
+  "denoiser ignores depth|$S/vtkSSAODenoiseLib.glsl|s/ssaoEdgeWeight(planeDistance, c.hasNormal,/ssaoEdgeWeight(0.0, c.hasNormal,/"
+  "denoiser ignores normals|$S/vtkSSAODenoiseLib.glsl|s/ssaoEdgeWeight(planeDistance, c.hasNormal,/ssaoEdgeWeight(planeDistance, false,/"
+  "refinement does not accumulate|$S/vtkSSAOOutputLib.glsl|s/ao = mix(ao, texelFetch(historyTex, pix, 0).r, historyWeight);/ao = ao;/"
   "ambient+diffuse mode attenuates specular too|$S/vtkSSAOCompositeFS.glsl|s/vec4((color.rgb - specular) \* attenuation + specular, color.a)/vec4(color.rgb * attenuation, color.a)/"
   "AO colour ignored|$S/vtkSSAOCompositeFS.glsl|s/vec3 attenuation = mix(aoColor, vec3(1.0), f);/vec3 attenuation = vec3(f);/"
-  "no slope-scaled push-back|$S/vtkSSAOOcclusionFS.glsl|s/vec2 push = ssaoPushBack(ssaoHalfTexelSlope(n, p));/vec2 push = vec2(0.0);/"
+  "no slope-scaled push-back|$S/vtkSSAOHemisphereFS.glsl|s/vec2 push = ssaoPushBack(ssaoHalfTexelSlope(n, p));/vec2 push = vec2(0.0);/"
   "horizon: inner integral without the projected length|$S/vtkSSAOHorizonFS.glsl|s/visibility += projectedLength \\* (arc0 + arc1);/visibility += arc0 + arc1;/"
   "horizon: no radius cut-off|$S/vtkSSAOHorizonFS.glsl|s/float weight = clamp((hi - d2) \\* invRange, 0.0, 1.0);/float weight = 1.0;/"
   "horizon: one side only|$S/vtkSSAOHorizonFS.glsl|s/float cos0 = ssaoHorizonSide(/float cos0 = sinGamma + 0.0 * ssaoHorizonSide(/"
@@ -40,10 +40,10 @@ MUTATIONS=(
   "bitmask: thickness ignored|$S/vtkSSAOHorizonFS.glsl|s/vec3 back = front + thickness \* e;/vec3 back = front + 1e-6 * e;/"
   "bitmask: consecutive samples never joined|$S/vtkSSAOHorizonFS.glsl|s/if (dz2 < thickness \* thickness/if (false \&\& dz2 < thickness * thickness/"
   "bitmask: back point not clamped to the tangent plane|$S/vtkSSAOHorizonFS.glsl|s/  x = max(x, -sinG);//"
-  "half resolution: upsampling ignores depth|$S/vtkSSAOCompositeFS.glsl|s/float w = max(0.0, 1.0 - distance \* denoiseInvTolerance) \* normalWeight;/float w = normalWeight;/"
-  "half resolution: upsampling ignores normals|$S/vtkSSAOCompositeFS.glsl|s/hasNormal \&\& ssaoHasNormal(eq)/false/"
+  "half resolution: upsampling ignores depth|$S/vtkSSAOCompositeFS.glsl|s/ssaoEdgeWeight(distance, hasNormal,/ssaoEdgeWeight(0.0, hasNormal,/"
+  "half resolution: upsampling ignores normals|$S/vtkSSAOCompositeFS.glsl|s/ssaoEdgeWeight(distance, hasNormal,/ssaoEdgeWeight(distance, false,/"
   "half resolution: upsampling footprint shifted|$S/vtkSSAOCompositeFS.glsl|s/ivec2 base = pix \/ SSAO_SCALE;/ivec2 base = (pix + 1) \/ SSAO_SCALE;/"
-  "half resolution: shading point off its block|$S/vtkSSAOViewSpace.glsl|s/return min(a \* SSAO_SCALE, size - ivec2(1));/return min(a * SSAO_SCALE + (SSAO_SCALE - 1), size - ivec2(1));/"
+  "half resolution: shading point off its block|$S/vtkSSAOViewSpaceLib.glsl|s/return min(a \* SSAO_SCALE, size - ivec2(1));/return min(a * SSAO_SCALE + (SSAO_SCALE - 1), size - ivec2(1));/"
   "half resolution: column pass does not denoise|$S/vtkSSAODenoiseColumnFS.glsl|s/ao >= 0.0 ? ssaoDenoiseColumn(a, ao) : ao/ao/"
   "half resolution: no fallback to the closest point|$S/vtkSSAOCompositeFS.glsl|s/acc.y > 0.0 ? acc.x \/ acc.y : nearest/acc.y > 0.0 ? acc.x \/ acc.y : 1.0/"
 )

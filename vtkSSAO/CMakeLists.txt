@@ -1,36 +1,59 @@
+# The vtkSSAO module: one public class, vtkSSAORenderPass, whose implementation is split by
+# kind of GL work (see vtkSSAORenderPassInternals.h), and its shaders.
 set(classes
   vtkSSAORenderPass)
 
-# Shaders live in .glsl files and are encoded into C++ strings at build time.
+set(private_sources
+  vtkSSAORenderPassGBuffer.cxx
+  vtkSSAORenderPassResources.cxx
+  vtkSSAORenderPassStages.cxx)
+
+set(private_headers
+  vtkSSAORenderPassInternals.h
+  vtkSSAOSharedConstants.h)
+
+# Shaders live in glsl/ and are encoded into C++ strings at build time. Names:
+# - vtkSSAO<Stage>FS.glsl: a whole fragment program of one of the pass's full-screen stages;
+# - vtkSSAO<Name>Lib.glsl: functions included into those programs, where the tag
+#   //VTK::SSAO::<Name> stands (vtkSSAOPrepareShader);
+# - vtkSSAOMapper<Name>.glsl: a snippet inserted into other mappers' fragment shaders.
 set(shaders
-  vtkSSAOBlurFS
-  vtkSSAOCommon
-  vtkSSAOCompositeFS
-  vtkSSAODenoise
-  vtkSSAODenoiseColumnFS
-  vtkSSAOGBufferFS
-  vtkSSAOGBufferViewZFS
-  vtkSSAOHorizonFS
-  vtkSSAOOcclusionFS
-  vtkSSAOOutput
+  vtkSSAOMapperGBuffer
+  vtkSSAOMapperViewZ
+  vtkSSAOCommonLib
+  vtkSSAOViewSpaceLib
+  vtkSSAOOutputLib
+  vtkSSAODenoiseLib
   vtkSSAOResolveFS
-  vtkSSAOViewSpace)
+  vtkSSAOHemisphereFS
+  vtkSSAOHorizonFS
+  vtkSSAODenoiseRowFS
+  vtkSSAODenoiseColumnFS
+  vtkSSAOCompositeFS)
 
 set(shader_sources)
 set(shader_headers)
 foreach (shader IN LISTS shaders)
   vtk_encode_string(
-    INPUT         "${shader}.glsl"
+    INPUT         "glsl/${shader}.glsl"
     HEADER_OUTPUT shader_header
     SOURCE_OUTPUT shader_source)
   list(APPEND shader_sources "${shader_source}")
   list(APPEND shader_headers "${shader_header}")
 endforeach ()
+# the constants C++ and the shaders share, as a shader string too
+vtk_encode_string(
+  INPUT         "vtkSSAOSharedConstants.h"
+  NAME          "vtkSSAOSharedConstantsGLSL"
+  HEADER_OUTPUT shader_header
+  SOURCE_OUTPUT shader_source)
+list(APPEND shader_sources "${shader_source}")
+list(APPEND shader_headers "${shader_header}")
 
 vtk_module_add_module(vtkSSAO::vtkSSAO
   CLASSES ${classes}
-  SOURCES ${shader_sources}
-  PRIVATE_HEADERS ${shader_headers})
+  SOURCES ${private_sources} ${shader_sources}
+  PRIVATE_HEADERS ${private_headers} ${shader_headers})
 
 vtk_module_link(vtkSSAO::vtkSSAO
   PRIVATE

@@ -126,12 +126,14 @@
 #include "vtkSSAOModule.h" // for export macro
 
 #include <memory> // for std::unique_ptr
+#include <string> // for std::string
 
 class vtkAbstractMapper;
 class vtkOpenGLRenderWindow;
 class vtkOpenGLVertexArrayObject;
 class vtkProp;
 class vtkRenderer;
+class vtkRenderState;
 class vtkShaderProgram;
 
 class VTKSSAO_EXPORT vtkSSAORenderPass : public vtkImageProcessingPass
@@ -575,24 +577,32 @@ private:
   class vtkInternals;
   std::unique_ptr<vtkInternals> Internals;
 
+  // vtkSSAORenderPass.cxx: the frame's constants and the refinement state
   double ComputeRadius(vtkRenderer* ren);
+  void ComputeFrame(const vtkRenderState* s);
+  bool UpdateRefinement(const vtkRenderState* s);
+  void ClearViewport(vtkOpenGLRenderWindow* renWin, vtkRenderer* ren);
+  // vtkSSAORenderPassResources.cxx: the targets
   bool UpdateGraphicsResources(vtkOpenGLRenderWindow* renWin, int width, int height);
-  bool UpdateOptionalTargets(vtkOpenGLRenderWindow* renWin, int aoWidth, int aoHeight);
-  // internal format of the raw AO target: R32F while refining, else R16F
-  unsigned int AOFormat() const;
-  bool UpdateRefinement(const vtkRenderState* s, int width, int height);
-  void RenderGBuffer(const vtkRenderState* s, int width, int height);
-  // DepthPeeledThickness: the second depth layer, behind the G-buffer's view z
-  bool NeedsBackLayer() const;
-  void RenderBackLayer(const vtkRenderState* s, int width, int height);
-  bool NeedsViewZResolve(const vtkRenderState* s);
-  void RenderViewZResolve(vtkOpenGLRenderWindow* renWin, vtkRenderer* ren, int width, int height);
-  void RenderOcclusion(vtkOpenGLRenderWindow* renWin, int width, int height);
-  void RenderBlur(vtkOpenGLRenderWindow* renWin, int width, int height);
-  bool RenderDenoiseColumn(vtkOpenGLRenderWindow* renWin, int width, int height);
-  void SetDenoiseUniforms(vtkShaderProgram* program, int width, int height);
-  void RenderComposite(vtkOpenGLRenderWindow* renWin, vtkRenderer* ren);
+  bool ResizeTargets(vtkOpenGLRenderWindow* renWin);
+  bool UpdateTargetGroup(vtkOpenGLRenderWindow* renWin, int group);
+  unsigned int AOFormat() const; // of the raw AO target: R32F while refining, else R16F
+  bool NeedsBackLayer() const;   // DepthPeeledThickness with the horizon method
+  // vtkSSAORenderPassGBuffer.cxx: inside the delegate's draws
+  void UpdateDelegateSplit();
+  void RenderGBuffer(const vtkRenderState* s);
+  void RenderBackLayer(const vtkRenderState* s);
+  bool NeedsViewZResolve(const vtkRenderState* s) const;
+  void RenderViewZResolve(vtkOpenGLRenderWindow* renWin);
   void RenderAfterComposite(const vtkRenderState* s);
+  // vtkSSAORenderPassStages.cxx: the full-screen stages
+  void RenderOcclusion(vtkOpenGLRenderWindow* renWin);
+  std::string DenoiserSettings() const;
+  bool RenderDenoiseRows(vtkOpenGLRenderWindow* renWin);
+  bool RenderDenoiseColumn(vtkOpenGLRenderWindow* renWin);
+  void SetDenoiseUniforms(vtkShaderProgram* program);
+  void RenderComposite(
+    vtkOpenGLRenderWindow* renWin, vtkRenderer* ren, bool rowsDenoised, bool columnDenoised);
 };
 
 #endif

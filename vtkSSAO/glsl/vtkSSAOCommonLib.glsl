@@ -1,6 +1,9 @@
 //=========================================================================
-// vtkSSAO: functions shared by the G-buffer writer and the AO shaders.
+// vtkSSAO: functions shared by the G-buffer writer and the AO shaders, and the constants
+// shared with the C++ side (vtkSSAOSharedConstants.h, substituted below).
 //=========================================================================
+
+//VTK::SSAO::SharedConstants
 
 // Octahedral unit-vector encoding: Cigolle, Donow, Evangelakos, Mara, McGuire, Meyer,
 // "A Survey of Efficient Representations for Independent Unit Vectors", JCGT 3(2), 2014,
@@ -15,7 +18,7 @@ const vec2 ssaoNoNormal = vec2(4.0, 4.0);
 // Marker the normal target is cleared to: no polydata mapper wrote this pixel (background,
 // or a prop drawn by another kind of mapper, whose view z the resolve pass takes from the
 // depth buffer). Also "no normal" for the AO shader.
-const vec2 ssaoNoGBuffer = vec2(8.0, 8.0);
+const vec2 ssaoNoGBuffer = vec2(SSAO_NO_GBUFFER);
 
 bool ssaoWrittenByPolyData(vec2 e)
 {
@@ -23,7 +26,7 @@ bool ssaoWrittenByPolyData(vec2 e)
 }
 
 // View z the view-z target is cleared to: infinitely far, so background never occludes.
-const float ssaoFarViewZ = -3.0e38;
+const float ssaoFarViewZ = SSAO_FAR_VIEW_Z;
 
 bool ssaoIsFar(float z)
 {

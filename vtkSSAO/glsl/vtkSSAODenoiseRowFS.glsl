@@ -5,7 +5,7 @@
 // SSAO_NOISE_SIZE/2-1), so that every output pixel averages each of the tile's rotations once
 // (Chapman 2011, "SSAO Tutorial"). Separable: this pass writes the weighted sum and the sum of
 // weights of its row segment, the composite combines the column of segments and divides.
-// The weights (vtkSSAODenoise.glsl) stop at silhouettes and creases (SSAO_DENOISER 1, the
+// The weights (vtkSSAODenoiseLib.glsl) stop at silhouettes and creases (SSAO_DENOISER 1, the
 // default) or are 1 (box filter, SSAO_DENOISER 0); background pixels (raw factor written as
 // -1) never count: they carry no occlusion and would brighten silhouettes. It runs on the AO
 // targets' grid (half the G-buffer's at SSAO_SCALE 2), guided by each AO pixel's G-buffer

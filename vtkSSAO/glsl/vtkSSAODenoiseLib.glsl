@@ -64,16 +64,25 @@ ssaoDenoiseCentre ssaoDenoiseCentreAt(ivec2 pix, vec2 axis)
   return c;
 }
 
+// The edge-stopping weight w(q) above of a neighbour at distance planeDistance from the
+// centre's tangent plane, with encoded normal e, for a centre with encoded normal ce (the
+// normals are compared only when both pixels have one). Shared by the denoiser and the
+// half-resolution upsampling of the composite.
+float ssaoEdgeWeight(float planeDistance, bool centreHasNormal, vec2 ce, vec2 e)
+{
+  float depthWeight = max(0.0, 1.0 - abs(planeDistance) * denoiseInvTolerance);
+  float normalWeight =
+    centreHasNormal && ssaoHasNormal(e) ? max(0.0, 1.0 - 2.0 * dot(abs(e - ce), vec2(1.0))) : 1.0;
+  return depthWeight * normalWeight;
+}
+
 // Weight of the neighbour at G-buffer pixel q, k pixels from the centre c along its axis,
 // with encoded normal e; `ao` is q's factor (negative on background, which gets no weight).
 float ssaoDenoiseWeight(ssaoDenoiseCentre c, ivec2 q, float k, vec2 e, float ao)
 {
 #if SSAO_DENOISER == 1
   float planeDistance = ssaoSceneZ(q) * (c.a.x + k * c.a.y) + c.b.x + k * c.b.y;
-  float depthWeight = max(0.0, 1.0 - abs(planeDistance) * denoiseInvTolerance);
-  float normalWeight =
-    c.hasNormal && ssaoHasNormal(e) ? max(0.0, 1.0 - 2.0 * dot(abs(e - c.e), vec2(1.0))) : 1.0;
-  float w = depthWeight * normalWeight;
+  float w = ssaoEdgeWeight(planeDistance, c.hasNormal, c.e, e);
   // (a background neighbour's z is -3e38, its plane distance possibly not a number: the
   // select drops it)
   return ao >= 0.0 && w > 0.0 ? w : 0.0;

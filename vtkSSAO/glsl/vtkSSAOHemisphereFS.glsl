@@ -17,7 +17,7 @@
 //
 // Progressive refinement: each still frame rotates the tile's rotations by frameRotation and
 // takes the next points of the kernel's Halton sequence (the CPU regenerates the kernel), so
-// the running mean (vtkSSAOOutput.glsl) averages ever more directions and distances.
+// the running mean (vtkSSAOOutputLib.glsl) averages ever more directions and distances.
 //=========================================================================
 
 // Compile-time switches (sample count), substituted by vtkSSAORenderPass.

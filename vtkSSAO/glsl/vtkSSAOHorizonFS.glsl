@@ -68,8 +68,8 @@ uniform float thinOccluderCompensation; // c of the thickness heuristic, [0, 1]
 uniform float thickness;       // occluder thickness T, view units (horizon: 0 is off)
 uniform vec2 frameJitter;      // per-frame offsets of the slice angle and step positions
 #ifdef SSAO_BACK_LAYER
-// DepthPeeledThickness: view z of the nearest surface behind the visible one, 3e38 where there
-// is none (a slab then has no depth)
+// DepthPeeledThickness: view z of the nearest surface behind the visible one,
+// SSAO_NOTHING_BEHIND where there is none (a slab then has no depth)
 uniform sampler2D backZTex;
 #endif
 

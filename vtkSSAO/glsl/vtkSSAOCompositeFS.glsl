@@ -8,7 +8,8 @@
 //   highlights (their own G-buffer target) are added back unchanged:
 //   (colour - specular) * mix(aoColor, 1, f) + specular. Ambient occlusion attenuates light
 //   arriving from the environment; a highlight is the reflection of one light's direct beam.
-// At half resolution (SSAO_SCALE 2) the factor is upsampled from the denoised AO instead.
+// At half resolution (SSAO_SCALE 2) the factor is upsampled from the half-resolution AO
+// instead (denoised by the column pass when Blur is on).
 // SSAO_OUTPUT_MODE 1 shows f in gray instead. Background pixels keep the background colour,
 // and the opaque scene's depth is restored, so translucent geometry, volumes and later passes
 // depth-test against it.
@@ -27,23 +28,25 @@ in vec2 texCoord;
 //VTK::SSAO::Denoise
 
 uniform sampler2D colorTex;
-uniform sampler2D aoTex;   // raw factor (R), -1 on background; denoised at SSAO_SCALE 2
+uniform sampler2D aoTex;   // the factor (R), -1 on background: raw at SSAO_SCALE 1; at
+                           // SSAO_SCALE 2 denoised by the column pass, raw when Blur is off
 uniform int blur;          // 1: finish the denoiser (vertical half), 0: raw factor
 uniform float intensity;   // exponent of the factor
 uniform vec3 aoColor;      // what fully occluded light turns into (black: none of it)
 #if SSAO_COMPOSITE_MODE == 1
 uniform sampler2D specularTex;
 #endif
-// 1 when the renderer does not erase: its background pixels are left as they are
+// 1 when the renderer does not erase, or is a transparent layer: its background pixels keep
+// what lies under them
 uniform int keepBackground;
 
 // Joint-bilateral upsampling (Kopf, Cohen, Lischinski, Uyttendaele, "Joint Bilateral
 // Upsampling", SIGGRAPH 2007) of AO computed at half resolution (SSAO_SCALE 2) to G-buffer
 // pixel pix (position p, encoded normal e): AO pixel a holds the occlusion of G-buffer pixel
 // 2a, so pix lies on that lattice (its own value), or halfway between two or four of its
-// points. Each of those counts with its bilinear weight times the denoiser's edge-stopping
-// weights (distance from pix's tangent plane, agreement of the normals), so that AO does not
-// cross silhouettes or creases. When none agrees (pix is on a thin feature that no lattice
+// points. Each of those counts with its bilinear weight (equal: they are equidistant from
+// pix) times the denoiser's edge-stopping weight (ssaoEdgeWeight: distance from pix's tangent
+// plane, agreement of the normals), so that AO does not cross silhouettes or creases. When none agrees (pix is on a thin feature that no lattice
 // point hit), the lattice point closest to pix's tangent plane is taken; with only background
 // around, pix is left unoccluded.
 float ssaoUpsample(ivec2 pix, vec3 p, vec2 e)
@@ -64,10 +67,7 @@ float ssaoUpsample(ivec2 pix, vec3 p, vec2 e)
       float ao = texelFetch(aoTex, a, 0).r;
       ivec2 g = ssaoGBufferPixel(a);
       float distance = abs(dot(n, ssaoViewPosition(vec2(g) + 0.5, ssaoSceneZ(g)) - p));
-      vec2 eq = texelFetch(normalTex, g, 0).rg;
-      float normalWeight = hasNormal && ssaoHasNormal(eq)
-        ? max(0.0, 1.0 - 2.0 * dot(abs(eq - e), vec2(1.0))) : 1.0;
-      float w = max(0.0, 1.0 - distance * denoiseInvTolerance) * normalWeight;
+      float w = ssaoEdgeWeight(distance, hasNormal, e, texelFetch(normalTex, g, 0).rg);
       // (background: ao < 0, its distance possibly not a number; both selects drop it)
       bool valid = ao >= 0.0;
       acc += valid && w > 0.0 ? vec2(w * ao, w) : vec2(0.0);

@@ -1,0 +1,462 @@
+// vtkSSAORenderPassGBuffer.cxx: the GL work of vtkSSAORenderPass that runs inside the
+// delegate's draws, where other mappers' state is in force: the shader-replacement hooks that
+// make every polydata mapper write the G-buffer, the G-buffer's and the second depth layer's
+// draws, the per-target blending around them, the view-z resolve for other mappers' props,
+// and the delegate's steps rendered after the composite.
+#include "vtkSSAORenderPass.h"
+#include "vtkSSAORenderPassInternals.h"
+#include "vtkSSAOSharedConstants.h"
+
+#include "vtkActor.h"
+#include "vtkActor2D.h"
+#include "vtkHardwareSelector.h"
+#include "vtkObjectFactory.h"
+#include "vtkOpenGLPolyDataMapper.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLState.h"
+#include "vtkRenderPassCollection.h"
+#include "vtkRenderState.h"
+#include "vtkRenderStepsPass.h"
+#include "vtkRenderer.h"
+#include "vtkVolume.h"
+#include "vtk_glew.h"
+
+#include "vtkSSAOCommonLib.h"
+#include "vtkSSAOMapperGBuffer.h"
+#include "vtkSSAOMapperViewZ.h"
+#include "vtkSSAOResolveFS.h"
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include <cctype>
+
+namespace
+{
+// Clears the G-buffer's normal and view-z targets to "no G-buffer data" and "infinitely far",
+// and the specular target (when there is one) to none, then leaves only the colour target
+// active: clears and background quads of the delegate do not write the others, and a shader
+// that does not write an active target leaves it undefined. The polydata mappers turn the
+// targets on for their own draws (SetShaderParameters).
+void ClearGBufferTargets(vtkOpenGLFramebufferObject* fbo, vtkOpenGLState* ostate)
+{
+  const int targets = fbo->GetNumberOfColorAttachments();
+  int size[2];
+  fbo->GetLastSize(size);
+  vtkOpenGLState::ScopedglScissor scissorSaver(ostate);
+  vtkOpenGLState::ScopedglEnableDisable scissorTestSaver(ostate, GL_SCISSOR_TEST);
+  ostate->vtkglScissor(0, 0, size[0], size[1]);
+  ostate->vtkglEnable(GL_SCISSOR_TEST);
+  fbo->ActivateDrawBuffers(targets);
+  const float noGBuffer[4] = { static_cast<float>(SSAO_NO_GBUFFER),
+    static_cast<float>(SSAO_NO_GBUFFER), 0.f, 0.f };
+  glClearBufferfv(GL_COLOR, 1, noGBuffer);
+  const float farViewZ[4] = { static_cast<float>(SSAO_FAR_VIEW_Z), 0.f, 0.f, 0.f };
+  glClearBufferfv(GL_COLOR, 2, farViewZ);
+  if (targets > 3)
+  {
+    const float noSpecular[4] = { 0.f, 0.f, 0.f, 0.f };
+    glClearBufferfv(GL_COLOR, 3, noSpecular);
+  }
+  fbo->ActivateDrawBuffers(1);
+}
+
+// True when `source` declares the identifier `name` as a vec4 (not merely a longer identifier
+// that starts with it).
+bool DeclaresVec4(const std::string& source, const std::string& name)
+{
+  const std::string decl = "vec4 " + name;
+  for (size_t pos = source.find(decl); pos != std::string::npos;
+       pos = source.find(decl, pos + 1))
+  {
+    const size_t end = pos + decl.size();
+    if (end >= source.size() ||
+      !(std::isalnum(static_cast<unsigned char>(source[end])) || source[end] == '_'))
+    {
+      return true;
+    }
+  }
+  return false;
+}
+}
+
+//------------------------------------------------------------------------------
+vtkStandardNewMacro(vtkSSAOGBufferClearPass);
+
+void vtkSSAOGBufferClearPass::Render(const vtkRenderState* s)
+{
+  auto* fbo = vtkOpenGLFramebufferObject::SafeDownCast(s->GetFrameBuffer());
+  auto* renWin = vtkOpenGLRenderWindow::SafeDownCast(s->GetRenderer()->GetRenderWindow());
+  if (fbo && renWin)
+  {
+    ClearGBufferTargets(fbo, renWin->GetState());
+  }
+}
+
+//------------------------------------------------------------------------------
+vtkStandardNewMacro(vtkSSAOSelectionPass);
+
+void vtkSSAOSelectionPass::Render(const vtkRenderState* s)
+{
+  vtkRenderer* ren = s->GetRenderer();
+  this->NumberOfRenderedProps = ren->GetSelector()
+    ? ren->GetSelector()->Render(ren, s->GetPropArray(), s->GetPropArrayCount())
+    : 0;
+}
+
+//------------------------------------------------------------------------------
+void vtkSSAOSetBlending(int first, int last, bool enable)
+{
+  for (int i = first; i <= last; ++i)
+  {
+    if (enable)
+    {
+      glEnablei(GL_BLEND, i);
+    }
+    else
+    {
+      glDisablei(GL_BLEND, i);
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
+// Compose the delegate's steps once, and again only when the delegate (or one of its steps)
+// changes: the user's passes are put into sequences of the pass's own, never re-pointed.
+void vtkSSAORenderPass::UpdateDelegateSplit()
+{
+  vtkSSAODelegateSplit& split = this->Internals->Split;
+  vtkRenderStepsPass* steps = vtkRenderStepsPass::SafeDownCast(this->DelegatePass);
+  vtkCameraPass* camera = steps ? steps->GetCameraPass() : nullptr;
+  const vtkMTimeType delegateTime = steps ? steps->GetMTime() : 0;
+  const vtkMTimeType cameraTime = camera ? camera->GetMTime() : 0;
+  if (split.Delegate == this->DelegatePass && split.DelegateTime == delegateTime &&
+    split.CameraTime == cameraTime)
+  {
+    return;
+  }
+  split.Delegate = this->DelegatePass;
+  split.DelegateTime = delegateTime;
+  split.CameraTime = cameraTime;
+  split.Steps = camera ? steps : nullptr;
+  vtkNew<vtkRenderPassCollection> opaque;
+  vtkNew<vtkRenderPassCollection> after;
+  split.PostProcess = nullptr;
+  if (split.Steps)
+  {
+    // Only the lights and the opaque geometry go into the G-buffer, after the targets' clear.
+    opaque->AddItem(split.ClearTargets);
+    for (vtkRenderPass* pass : { steps->GetLightsPass(), steps->GetOpaquePass() })
+    {
+      if (pass)
+      {
+        opaque->AddItem(pass);
+      }
+    }
+    for (vtkRenderPass* pass :
+      { steps->GetTranslucentPass(), steps->GetVolumetricPass(), steps->GetOverlayPass() })
+    {
+      if (pass)
+      {
+        after->AddItem(pass);
+      }
+    }
+    split.PostProcess = steps->GetPostProcessPass();
+    split.GBufferCamera->SetAspectRatioOverride(camera->GetAspectRatioOverride());
+  }
+  split.OpaqueSequence->SetPasses(opaque);
+  split.AfterSequence->SetPasses(after);
+  split.GBufferCamera->SetDelegatePass(split.OpaqueSequence);
+}
+
+//------------------------------------------------------------------------------
+void vtkSSAORenderPass::RenderGBuffer(const vtkRenderState* s)
+{
+  vtkInternals& in = *this->Internals;
+  const vtkSSAOFrame& frame = in.Frame;
+  vtkRenderer* ren = s->GetRenderer();
+  vtkOpenGLState* ostate = in.Context->GetState();
+
+  ostate->PushFramebufferBindings();
+  in.GBufferFBO->Bind();
+  ostate->vtkglViewport(0, 0, frame.Width, frame.Height);
+  ostate->vtkglScissor(0, 0, frame.Width, frame.Height);
+  ostate->vtkglEnable(GL_SCISSOR_TEST);
+  // normal and view-z targets to their markers (again inside a camera pass, after its clear)
+  ClearGBufferTargets(in.GBufferFBO, ostate);
+
+  vtkSSAODelegateSplit& split = in.Split;
+  vtkRenderWindow* window = ren->GetRenderWindow();
+  if (!split.Steps || !window->GetErase() || !ren->GetErase())
+  {
+    // The delegate will not clear (a renderer that does not erase, a delegate without a
+    // camera pass): start from a defined G-buffer, background colour and far depth.
+    const double* bg = ren->GetBackground();
+    ostate->vtkglClearColor(static_cast<float>(bg[0]), static_cast<float>(bg[1]),
+      static_cast<float>(bg[2]), static_cast<float>(ren->GetBackgroundAlpha()));
+    ostate->vtkglClearDepth(1.0);
+    ostate->vtkglDepthMask(GL_TRUE);
+    ostate->vtkglClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  }
+
+  vtkRenderState gbufferState(ren);
+  gbufferState.SetPropArrayAndCount(s->GetPropArray(), s->GetPropArrayCount());
+  gbufferState.SetFrameBuffer(in.GBufferFBO);
+
+  this->PreRender(&gbufferState);
+  in.RenderingGBuffer = true;
+  // the peeling test's sampler needs a texture on a unit even where it is off
+  if (this->DepthPeeledThickness)
+  {
+    in.Noise->Activate();
+  }
+  // only the lights and the opaque geometry of a split delegate, else all of it
+  vtkRenderPass* gbufferPass =
+    split.Steps ? static_cast<vtkRenderPass*>(split.GBufferCamera) : this->DelegatePass;
+  gbufferPass->Render(&gbufferState);
+  this->NumberOfRenderedProps += gbufferPass->GetNumberOfRenderedProps();
+  in.RenderingGBuffer = false;
+  if (this->DepthPeeledThickness)
+  {
+    in.Noise->Deactivate();
+  }
+  this->PostRender(&gbufferState);
+  // blending of draw buffers 1 and 2 (3) back in line with the state VTK tracks for GL_BLEND
+  if (ostate->GetEnumState(GL_BLEND))
+  {
+    vtkSSAOSetBlending(1, in.Specular ? 3 : 2, true);
+  }
+
+  ostate->PopFramebufferBindings();
+}
+
+//------------------------------------------------------------------------------
+// DepthPeeledThickness: the opaque props drawn again, with the same mapper shaders, into the
+// second depth layer, where ssaoWriteGBuffer discards every fragment that is not behind the
+// G-buffer's view z (vtkSSAOMapperGBuffer.glsl): the depth test keeps the nearest of the rest.
+// The camera and lights are still those the delegate set up for the G-buffer.
+void vtkSSAORenderPass::RenderBackLayer(const vtkRenderState* s)
+{
+  vtkInternals& in = *this->Internals;
+  vtkOpenGLState* ostate = in.Context->GetState();
+  ostate->PushFramebufferBindings();
+  in.BackFBO->Bind();
+  ostate->vtkglViewport(0, 0, in.Frame.Width, in.Frame.Height);
+  ostate->vtkglScissor(0, 0, in.Frame.Width, in.Frame.Height);
+  ostate->vtkglEnable(GL_SCISSOR_TEST);
+  ostate->vtkglEnable(GL_DEPTH_TEST);
+  ostate->vtkglDepthFunc(GL_LEQUAL);
+  ostate->vtkglDepthMask(GL_TRUE);
+  ostate->vtkglClearDepth(1.0);
+  ostate->vtkglClear(GL_DEPTH_BUFFER_BIT);
+  const float nothingBehind[4] = { static_cast<float>(SSAO_NOTHING_BEHIND), 0.f, 0.f, 0.f };
+  glClearBufferfv(GL_COLOR, 0, nothingBehind);
+
+  vtkRenderState backState(s->GetRenderer());
+  backState.SetPropArrayAndCount(s->GetPropArray(), s->GetPropArrayCount());
+  backState.SetFrameBuffer(in.BackFBO);
+  in.ViewZ->Activate();
+  this->PreRender(&backState);
+  in.RenderingBackLayer = true;
+  in.BackLayerOpaque->Render(&backState);
+  in.RenderingBackLayer = false;
+  this->PostRender(&backState);
+  in.ViewZ->Deactivate();
+  // blending of draw buffer 2 back in line with the state VTK tracks for GL_BLEND
+  if (ostate->GetEnumState(GL_BLEND))
+  {
+    vtkSSAOSetBlending(2, 2, true);
+  }
+  ostate->PopFramebufferBindings();
+}
+
+//------------------------------------------------------------------------------
+bool vtkSSAORenderPass::NeedsViewZResolve(const vtkRenderState* s) const
+{
+  if (!this->Internals->Split.Steps)
+  {
+    return true; // the whole delegate went into the G-buffer: anything may have
+  }
+  // Opaque props the G-buffer pass drew whose mapper is no polydata mapper wrote depth but
+  // no view z. Volumes and 2D props are drawn after the composite.
+  for (int i = 0; i < s->GetPropArrayCount(); ++i)
+  {
+    vtkProp* prop = s->GetPropArray()[i];
+    if (!prop->GetVisibility() || vtkVolume::SafeDownCast(prop) ||
+      vtkActor2D::SafeDownCast(prop))
+    {
+      continue;
+    }
+    vtkActor* actor = vtkActor::SafeDownCast(prop);
+    if ((!actor || !vtkOpenGLPolyDataMapper::SafeDownCast(actor->GetMapper())) &&
+      prop->HasOpaqueGeometry())
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+//------------------------------------------------------------------------------
+void vtkSSAORenderPass::RenderViewZResolve(vtkOpenGLRenderWindow* renWin)
+{
+  vtkInternals& in = *this->Internals;
+  const vtkSSAOFrame& frame = in.Frame;
+  vtkOpenGLState* ostate = renWin->GetState();
+  if (!in.ReadyStage(renWin, in.Resolve, vtkSSAOResolveFS, "", this->ShaderBuildCount))
+  {
+    vtkErrorMacro(<< "Could not build the view-z resolve shader; props not drawn by polydata "
+                     "mappers neither cast nor receive occlusion.");
+    return;
+  }
+  const int w = frame.Width;
+  const int h = frame.Height;
+  const glm::dmat4 invProjD = glm::inverse(frame.ProjectionD);
+  // View z as a ratio of two affine functions of pixel coordinates (x, y) and depth d:
+  // ndc = (2x/w - 1, 2y/h - 1, 2d - 1, 1), so row . ndc = (2 r0/w) x + (2 r1/h) y + 2 r2 d +
+  // (r3 - r0 - r1 - r2), for the z and w rows r of the inverse projection (double precision).
+  auto depthCoefficients = [&](int row) {
+    const double r0 = invProjD[0][row];
+    const double r1 = invProjD[1][row];
+    const double r2 = invProjD[2][row];
+    const double r3 = invProjD[3][row];
+    return glm::vec4(static_cast<float>(2.0 * r0 / w), static_cast<float>(2.0 * r1 / h),
+      static_cast<float>(2.0 * r2), static_cast<float>(r3 - r0 - r1 - r2));
+  };
+  const glm::vec4 viewZNumerator = depthCoefficients(2);
+  const glm::vec4 viewZDenominator = depthCoefficients(3);
+
+  ostate->PushFramebufferBindings();
+  in.ResolveFBO->Bind();
+  in.ResolveFBO->ActivateDrawBuffers(1);
+  ostate->vtkglViewport(0, 0, w, h);
+  ostate->vtkglScissor(0, 0, w, h);
+  vtkShaderProgram* program = in.Resolve.Quad->Program;
+  in.Depth->Activate();
+  in.Normal->Activate();
+  program->SetUniformi("depthTex", in.Depth->GetTextureUnit());
+  program->SetUniformi("normalTex", in.Normal->GetTextureUnit());
+  const int size[2] = { w, h };
+  program->SetUniform2i("size", size);
+  program->SetUniform4f("viewZNumerator", glm::value_ptr(viewZNumerator));
+  program->SetUniform4f("viewZDenominator", glm::value_ptr(viewZDenominator));
+  in.Resolve.Quad->Render();
+  in.Normal->Deactivate();
+  in.Depth->Deactivate();
+  ostate->PopFramebufferBindings();
+}
+
+//------------------------------------------------------------------------------
+void vtkSSAORenderPass::RenderAfterComposite(const vtkRenderState* s)
+{
+  vtkSSAODelegateSplit& split = this->Internals->Split;
+  if (!split.Steps)
+  {
+    return; // the whole delegate went into the G-buffer
+  }
+  split.AfterSequence->Render(s);
+  this->NumberOfRenderedProps += split.AfterSequence->GetNumberOfRenderedProps();
+  if (split.PostProcess)
+  {
+    split.PostProcess->Render(s);
+    this->NumberOfRenderedProps += split.PostProcess->GetNumberOfRenderedProps();
+  }
+}
+
+//------------------------------------------------------------------------------
+bool vtkSSAORenderPass::PreReplaceShaderValues(std::string&, std::string&,
+  std::string& fragmentShader, vtkAbstractMapper* mapper, vtkProp*)
+{
+  if (vtkOpenGLPolyDataMapper::SafeDownCast(mapper))
+  {
+    // mark the place after lighting, where the normal is final; filled in Post
+    vtkShaderProgram::Substitute(fragmentShader, "//VTK::Light::Impl",
+      "//VTK::Light::Impl\n  //VTK::SSAO::GBuffer::Impl\n", false);
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkSSAORenderPass::PostReplaceShaderValues(std::string&, std::string&,
+  std::string& fragmentShader, vtkAbstractMapper* mapper, vtkProp*)
+{
+  if (!vtkOpenGLPolyDataMapper::SafeDownCast(mapper) ||
+    fragmentShader.find("//VTK::SSAO::GBuffer::Impl") == std::string::npos)
+  {
+    return true;
+  }
+  std::string gbuffer = vtkSSAOPrepareShader(vtkSSAOMapperGBuffer, "");
+  if (this->DepthPeeledThickness)
+  {
+    gbuffer = "#define SSAO_PEEL\n" + gbuffer;
+  }
+  // View z: the view-space position where the shader has one (impostors update it to the
+  // true surface point before lighting), else from the window coordinates.
+  const bool hasPosition = DeclaresVec4(fragmentShader, "vertexVC");
+  if (!hasPosition)
+  {
+    gbuffer += vtkSSAOMapperViewZ;
+  }
+  vtkShaderProgram::Substitute(
+    fragmentShader, "//VTK::Output::Dec", "//VTK::Output::Dec\n" + gbuffer, false);
+  // mappers without normals (e.g. unlit lines and points) get theirs from depth
+  const bool hasNormal = fragmentShader.find("normalVCVSOutput") != std::string::npos;
+  std::string write = "ssaoWriteGBuffer(";
+  write += hasNormal ? "normalVCVSOutput, " : "vec3(0.0), ";
+  write += hasPosition ? "vertexVC.z);" : "ssaoFragmentViewZ());";
+  if (this->CompositeMode == AmbientDiffuseOnly)
+  {
+    // VTK's Phong lighting sums ambient, diffuse and specular light; other lighting has no
+    // separate specular term (all of it is then attenuated)
+    const bool phong = fragmentShader.find("ambientColor + diffuse + specular") != std::string::npos;
+    write += phong ? "\n  ssaoWriteSpecular(specular);" : "\n  ssaoWriteSpecular(vec3(0.0));";
+  }
+  vtkShaderProgram::Substitute(fragmentShader, "//VTK::SSAO::GBuffer::Impl", write, false);
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkSSAORenderPass::SetShaderParameters(
+  vtkShaderProgram* program, vtkAbstractMapper* mapper, vtkProp*, vtkOpenGLVertexArrayObject*)
+{
+  vtkInternals& in = *this->Internals;
+  const bool polyData = vtkOpenGLPolyDataMapper::SafeDownCast(mapper) != nullptr;
+  if (in.RenderingBackLayer)
+  {
+    // only the view z (output 2) into the second layer's one target; other mappers, which
+    // write no view z, draw nothing there
+    const GLenum buffers[3] = { GL_NONE, GL_NONE, GL_COLOR_ATTACHMENT0 };
+    glDrawBuffers(polyData ? 3 : 1, buffers);
+    if (polyData)
+    {
+      vtkSSAOSetBlending(2, 2, false);
+    }
+  }
+  if (polyData && program && program->IsUniformUsed("ssaoPeel"))
+  {
+    // the peeling test reads the G-buffer's view z in the second layer's draw; in the
+    // G-buffer's own it is off, its sampler on the noise tile (never read, and not a target)
+    program->SetUniformi("ssaoPeel", in.RenderingBackLayer ? 1 : 0);
+    vtkTextureObject* front = in.RenderingBackLayer ? in.ViewZ : in.Noise;
+    program->SetUniformi("ssaoFrontViewZ", front ? front->GetTextureUnit() : 0);
+  }
+  if ((in.RenderingGBuffer || in.RenderingBackLayer) && polyData && program &&
+    program->IsUniformUsed("ssaoFragCoordToViewZ"))
+  {
+    program->SetUniform4f("ssaoFragCoordToViewZ", glm::value_ptr(in.Frame.FragCoordToViewZ));
+  }
+  if (in.RenderingGBuffer && in.GBufferFBO)
+  {
+    // polydata mappers write the normal and view-z targets; other mappers only colour
+    const bool specular = this->CompositeMode == AmbientDiffuseOnly && in.Specular;
+    in.GBufferFBO->ActivateDrawBuffers(polyData ? (specular ? 4 : 3) : 1);
+    if (polyData)
+    {
+      // Normals and z are written, never blended: with VTK's usual blending on, the targets
+      // would be mixed with what lies under them (dst * (1 - alpha) is NaN when that is not a
+      // number, e.g. where a background quad left a target undefined).
+      vtkSSAOSetBlending(1, specular ? 3 : 2, false);
+    }
+  }
+  return true;
+}
+

@@ -1,0 +1,213 @@
+// vtkSSAORenderPassInternals.h (private, not installed): the state vtkSSAORenderPass keeps
+// between frames, shared by its source files:
+// - vtkSSAORenderPass.cxx: object, settings, the Render() sequence, radius, refinement;
+// - vtkSSAORenderPassResources.cxx: textures and framebuffers, walked through one table;
+// - vtkSSAORenderPassGBuffer.cxx: everything that runs inside the delegate's draws (shader
+//   hooks, G-buffer, second depth layer), the view-z resolve and the after-composite steps;
+// - vtkSSAORenderPassStages.cxx: the pass's own full-screen stages (occlusion, denoiser,
+//   composite) and their sample patterns.
+#ifndef vtkSSAORenderPassInternals_h
+#define vtkSSAORenderPassInternals_h
+
+#include "vtkSSAORenderPass.h"
+
+#include "vtkCameraPass.h"
+#include "vtkNew.h"
+#include "vtkOpaquePass.h"
+#include "vtkOpenGLFramebufferObject.h"
+#include "vtkOpenGLQuadHelper.h"
+#include "vtkRenderPass.h"
+#include "vtkSequencePass.h"
+#include "vtkShaderProgram.h"
+#include "vtkSmartPointer.h"
+#include "vtkTextureObject.h"
+#include "vtkTimeStamp.h"
+#include "vtkWeakPointer.h"
+
+#include <glm/glm.hpp>
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+class vtkOpenGLRenderWindow;
+class vtkOpenGLState;
+class vtkRenderStepsPass;
+
+/**
+ * First step of the G-buffer's camera pass, after the renderer's own clear (which reaches
+ * every active draw buffer): the normal and view-z targets to "no G-buffer data" and
+ * "infinitely far", then only the colour target active (vtkSSAORenderPassGBuffer.cxx).
+ */
+class vtkSSAOGBufferClearPass : public vtkRenderPass
+{
+public:
+  static vtkSSAOGBufferClearPass* New();
+  vtkTypeMacro(vtkSSAOGBufferClearPass, vtkRenderPass);
+  void Render(const vtkRenderState* s) override;
+
+protected:
+  vtkSSAOGBufferClearPass() = default;
+  ~vtkSSAOGBufferClearPass() override = default;
+
+private:
+  vtkSSAOGBufferClearPass(const vtkSSAOGBufferClearPass&) = delete;
+  void operator=(const vtkSSAOGBufferClearPass&) = delete;
+};
+
+/**
+ * Hardware selection through a render pass: the props are drawn by the selector, as
+ * vtkRenderer::UpdateGeometry does without passes (a vtkRenderStepsPass would draw them
+ * without announcing each prop to the selector, and the selection would come back empty).
+ */
+class vtkSSAOSelectionPass : public vtkRenderPass
+{
+public:
+  static vtkSSAOSelectionPass* New();
+  vtkTypeMacro(vtkSSAOSelectionPass, vtkRenderPass);
+  void Render(const vtkRenderState* s) override;
+
+protected:
+  vtkSSAOSelectionPass() = default;
+  ~vtkSSAOSelectionPass() override = default;
+
+private:
+  vtkSSAOSelectionPass(const vtkSSAOSelectionPass&) = delete;
+  void operator=(const vtkSSAOSelectionPass&) = delete;
+};
+
+/**
+ * The per-frame constants: computed once at the start of each frame (ComputeFrame), read by
+ * every stage.
+ */
+struct vtkSSAOFrame
+{
+  int Width = 0; // the G-buffer's (viewport's) size
+  int Height = 0;
+  int AOScale = 1; // G-buffer pixels per AO pixel along each axis (2: HalfResolution)
+  int AOWidth = 0; // the AO targets' size
+  int AOHeight = 0;
+  double Radius = 1.0;                      // the effective radius, world units
+  glm::dmat4 ProjectionD = glm::dmat4(1.0); // view -> clip, double precision
+  glm::mat4 Projection = glm::mat4(1.f);    // the same, for the shaders
+  // coefficients of ssaoFragCoordToViewZ (vtkSSAOMapperViewZ.glsl)
+  glm::vec4 FragCoordToViewZ = glm::vec4(0.f);
+  // progressive refinement: this frame's index j = k - 1 in the still view (0 otherwise),
+  // and whether it is averaged with the previous frames' mean
+  int RefinementIndex = 0;
+  bool Accumulate = false;
+  // false when refinement has converged on this view: the AO target already holds it
+  bool ComputeOcclusion = true;
+};
+
+/**
+ * How the delegate is rendered, decided once per delegate (and again when it changes): a
+ * vtkRenderStepsPass with a camera pass is split, its lights and opaque passes into the
+ * G-buffer through a camera pass of the pass's own, its translucent, volumetric, overlay and
+ * post-process passes after the composite; any other delegate goes whole into the G-buffer.
+ * The user's passes are composed, never re-pointed.
+ */
+struct vtkSSAODelegateSplit
+{
+  vtkWeakPointer<vtkRenderPass> Delegate; // what the split was built for
+  vtkMTimeType DelegateTime = 0;          // its MTime, and its camera pass's, then
+  vtkMTimeType CameraTime = 0;
+  vtkRenderStepsPass* Steps = nullptr; // the delegate, when split (it holds the delegate)
+  vtkNew<vtkSSAOGBufferClearPass> ClearTargets;
+  vtkNew<vtkCameraPass> GBufferCamera; // camera, then OpaqueSequence
+  vtkNew<vtkSequencePass> OpaqueSequence;
+  vtkNew<vtkSequencePass> AfterSequence; // translucent, volumetric, overlay
+  vtkRenderPass* PostProcess = nullptr;
+};
+
+/**
+ * The textures and framebuffers, and the size they have. vtkSSAORenderPassResources.cxx holds
+ * the table that says what each one is, when it is needed and where it is attached.
+ */
+struct vtkSSAOTargets
+{
+  vtkWeakPointer<vtkOpenGLRenderWindow> Context;
+  int Width = 0; // size the targets have now (0: not made yet)
+  int Height = 0;
+  int AOScale = 1;
+
+  vtkSmartPointer<vtkTextureObject> Color;
+  vtkSmartPointer<vtkTextureObject> Normal;
+  vtkSmartPointer<vtkTextureObject> ViewZ; // linear view-space z, R32F
+  vtkSmartPointer<vtkTextureObject> Depth;
+  vtkSmartPointer<vtkTextureObject> AO;
+  vtkSmartPointer<vtkTextureObject> BlurSums; // the denoiser's row sums
+  vtkSmartPointer<vtkTextureObject> Noise;
+  vtkSmartPointer<vtkTextureObject> Specular;   // AmbientDiffuseOnly: specular light
+  vtkSmartPointer<vtkTextureObject> AOHistory;  // progressive refinement: previous mean AO
+  vtkSmartPointer<vtkTextureObject> AODenoised; // HalfResolution: denoised AO to upsample
+  vtkSmartPointer<vtkTextureObject> BackZ;      // DepthPeeledThickness: second layer's view z
+  vtkSmartPointer<vtkTextureObject> BackDepth;  // and its depth buffer
+  vtkSmartPointer<vtkOpenGLFramebufferObject> GBufferFBO;
+  vtkSmartPointer<vtkOpenGLFramebufferObject> ResolveFBO; // view z only
+  vtkSmartPointer<vtkOpenGLFramebufferObject> AOFBO;
+  vtkSmartPointer<vtkOpenGLFramebufferObject> BlurFBO;
+  vtkSmartPointer<vtkOpenGLFramebufferObject> ColumnFBO; // HalfResolution: AODenoised
+  vtkSmartPointer<vtkOpenGLFramebufferObject> BackFBO;   // DepthPeeledThickness
+
+};
+
+class vtkSSAORenderPass::vtkInternals : public vtkSSAOTargets
+{
+public:
+  // the full-screen programs and the compile-time settings each was built with
+  struct Stage
+  {
+    std::unique_ptr<vtkOpenGLQuadHelper> Quad;
+    std::string Settings;
+    bool Ready() const { return this->Quad && this->Quad->Program && this->Quad->Program->GetCompiled(); }
+  };
+  Stage Resolve;
+  Stage Occlusion;
+  Stage DenoiseRows;
+  Stage DenoiseColumn;
+  Stage Composite;
+
+  vtkSSAOFrame Frame;
+  vtkSSAODelegateSplit Split;
+
+  // progressive refinement: what the accumulated AO was computed for, and whether the AO
+  // and denoiser targets still hold it
+  std::vector<double> RefinementKey;
+  std::vector<std::uintptr_t> RefinementProps;
+  bool AOValid = false;
+  // when the G-buffer layout the mappers write last changed (GetShaderStageMTime)
+  vtkTimeStamp ShaderStageTime;
+
+  std::vector<float> Kernel;
+  int KernelFrame = 0; // refinement frame the kernel was generated for
+
+  // true while the delegate fills the G-buffer, and while the opaque props fill the second
+  // depth layer
+  bool RenderingGBuffer = false;
+  bool RenderingBackLayer = false;
+
+  vtkNew<vtkCameraPass> SelectionCamera; // camera, then the selector's own prop rendering
+  vtkNew<vtkOpaquePass> BackLayerOpaque; // the second depth layer's draw of the opaque props
+
+  vtkInternals();
+  ~vtkInternals();
+
+  // vtkSSAORenderPassResources.cxx
+  void Release(vtkWindow* w);
+  // Build (when `settings` differ from the stage's) or bind a full-screen program; false
+  // when it is unusable.
+  bool ReadyStage(vtkOpenGLRenderWindow* renWin, Stage& stage, const char* source,
+    const std::string& settings, int& buildCount);
+};
+
+/// Enables or disables blending of draw buffers [first, last] of the bound framebuffer
+/// (VTK's state tracks GL_BLEND for all of them at once).
+void vtkSSAOSetBlending(int first, int last, bool enable);
+
+/// Fill the //VTK::SSAO:: tags of one of the pass's own shaders: the settings and the
+/// vtkSSAO*Lib.glsl includes.
+std::string vtkSSAOPrepareShader(const char* source, const std::string& settings);
+
+#endif

@@ -1,0 +1,557 @@
+// vtkSSAORenderPassResources.cxx: the textures and framebuffers of vtkSSAORenderPass. One
+// table says what each target is (format, grid, the setting that needs it) and one says which
+// framebuffer draws into which targets; allocation, resizing, release and the resource counter
+// all walk them.
+#include "vtkSSAORenderPass.h"
+#include "vtkSSAORenderPassInternals.h"
+#include "vtkSSAOSharedConstants.h"
+
+#include "vtkMath.h"
+#include "vtkOpenGLRenderUtilities.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLShaderCache.h"
+#include "vtkOpenGLState.h"
+#include "vtk_glew.h"
+
+#include <vector>
+
+namespace
+{
+using In = vtkSSAOTargets;
+using TextureMember = vtkSmartPointer<vtkTextureObject> In::*;
+using FramebufferMember = vtkSmartPointer<vtkOpenGLFramebufferObject> In::*;
+
+// What makes a target needed; the groups are made and released together.
+enum class Need
+{
+  Always,         // the G-buffer, the AO and denoiser targets, the noise tile
+  Specular,       // CompositeMode AmbientDiffuseOnly
+  Refinement,     // ProgressiveRefinement
+  HalfResolution, // HalfResolution: the denoised AO the composite upsamples
+  BackLayer       // DepthPeeledThickness with the horizon method: the second depth layer
+};
+constexpr Need Groups[] = { Need::Always, Need::Specular, Need::Refinement, Need::HalfResolution,
+  Need::BackLayer };
+
+enum class Grid
+{
+  GBuffer,  // the viewport's pixels
+  AO,       // the AO targets' pixels (a quarter of them with HalfResolution)
+  NoiseTile // SSAO_NOISE_SIZE^2, never resized
+};
+
+// Internal format 0: the raw AO's, vtkSSAORenderPass::AOFormat(); Format 0: a depth texture.
+struct TextureSpec
+{
+  TextureMember Member;
+  Need When;
+  Grid On;
+  unsigned int InternalFormat;
+  unsigned int Format;
+  int Components;
+  int Type;
+};
+// clang-format off
+const TextureSpec Textures[] = {
+  { &In::Color,      Need::Always,         Grid::GBuffer,   GL_RGBA8,   GL_RGBA, 4, VTK_UNSIGNED_CHAR },
+  { &In::Normal,     Need::Always,         Grid::GBuffer,   GL_RG16F,   GL_RG,   2, VTK_FLOAT },
+  { &In::ViewZ,      Need::Always,         Grid::GBuffer,   GL_R32F,    GL_RED,  1, VTK_FLOAT },
+  { &In::Depth,      Need::Always,         Grid::GBuffer,   0,          0,       1, VTK_FLOAT },
+  { &In::AO,         Need::Always,         Grid::AO,        0,          GL_RED,  1, VTK_FLOAT },
+  { &In::BlurSums,   Need::Always,         Grid::AO,        GL_RGBA16F, GL_RGBA, 4, VTK_FLOAT },
+  { &In::Noise,      Need::Always,         Grid::NoiseTile, GL_RG32F,   GL_RG,   2, VTK_FLOAT },
+  { &In::Specular,   Need::Specular,       Grid::GBuffer,   GL_RGBA8,   GL_RGBA, 4, VTK_UNSIGNED_CHAR },
+  { &In::AOHistory,  Need::Refinement,     Grid::AO,        GL_R32F,    GL_RED,  1, VTK_FLOAT },
+  { &In::AODenoised, Need::HalfResolution, Grid::AO,        GL_R16F,    GL_RED,  1, VTK_FLOAT },
+  { &In::BackZ,      Need::BackLayer,      Grid::GBuffer,   GL_R32F,    GL_RED,  1, VTK_FLOAT },
+  { &In::BackDepth,  Need::BackLayer,      Grid::GBuffer,   0,          0,       1, VTK_FLOAT },
+};
+// clang-format on
+
+// A framebuffer, its colour attachments by index (an empty slot or a target that does not
+// exist is left unattached) and its depth attachment; its size is that of its first target.
+struct FramebufferSpec
+{
+  FramebufferMember Member;
+  Need When;
+  Grid On;
+  TextureMember Colors[4];
+  TextureMember Depth;
+};
+const FramebufferSpec Framebuffers[] = {
+  { &In::GBufferFBO, Need::Always, Grid::GBuffer, { &In::Color, &In::Normal, &In::ViewZ,
+                                                    &In::Specular }, &In::Depth },
+  { &In::ResolveFBO, Need::Always, Grid::GBuffer, { &In::ViewZ }, nullptr },
+  { &In::AOFBO, Need::Always, Grid::AO, { &In::AO }, nullptr },
+  { &In::BlurFBO, Need::Always, Grid::AO, { &In::BlurSums }, nullptr },
+  { &In::ColumnFBO, Need::HalfResolution, Grid::AO, { &In::AODenoised }, nullptr },
+  { &In::BackFBO, Need::BackLayer, Grid::GBuffer, { &In::BackZ }, &In::BackDepth },
+};
+
+// Rotation vectors of the noise tile: SSAO_NOISE_SIZE^2 angles evenly spread over the circle,
+// laid out in the order of the 4x4 Bayer matrix so that neighbouring pixels get distant angles.
+std::vector<float> MakeNoise()
+{
+  static_assert(SSAO_NOISE_SIZE == 4, "the Bayer matrix below is 4x4");
+  static const int bayer[SSAO_NOISE_SIZE * SSAO_NOISE_SIZE] = { 0, 8, 2, 10, 12, 4, 14, 6, 3,
+    11, 1, 9, 15, 7, 13, 5 };
+  std::vector<float> noise(2 * SSAO_NOISE_SIZE * SSAO_NOISE_SIZE);
+  for (int i = 0; i < SSAO_NOISE_SIZE * SSAO_NOISE_SIZE; ++i)
+  {
+    const double angle =
+      2.0 * vtkMath::Pi() * (bayer[i] + 0.5) / (SSAO_NOISE_SIZE * SSAO_NOISE_SIZE);
+    noise[2 * i + 0] = static_cast<float>(std::cos(angle));
+    noise[2 * i + 1] = static_cast<float>(std::sin(angle));
+  }
+  return noise;
+}
+
+void GridSize(const In& in, Grid grid, int& w, int& h)
+{
+  switch (grid)
+  {
+    case Grid::GBuffer:
+      w = in.Width;
+      h = in.Height;
+      break;
+    case Grid::AO:
+      w = (in.Width + in.AOScale - 1) / in.AOScale;
+      h = (in.Height + in.AOScale - 1) / in.AOScale;
+      break;
+    case Grid::NoiseTile:
+      w = h = SSAO_NOISE_SIZE;
+      break;
+  }
+}
+
+// A new texture of the spec, nearest filtering, clamped; null when it cannot be allocated.
+vtkSmartPointer<vtkTextureObject> NewTexture(
+  vtkOpenGLRenderWindow* renWin, const In& in, const TextureSpec& spec, unsigned int aoFormat)
+{
+  auto tex = vtkSmartPointer<vtkTextureObject>::New();
+  tex->SetContext(renWin);
+  tex->SetMinificationFilter(vtkTextureObject::Nearest);
+  tex->SetMagnificationFilter(vtkTextureObject::Nearest);
+  tex->SetWrapS(vtkTextureObject::ClampToEdge);
+  tex->SetWrapT(vtkTextureObject::ClampToEdge);
+  int w = 0;
+  int h = 0;
+  GridSize(in, spec.On, w, h);
+  bool ok = false;
+  if (spec.On == Grid::NoiseTile)
+  {
+    std::vector<float> noise = MakeNoise();
+    ok = tex->Create2DFromRaw(w, h, spec.Components, spec.Type, noise.data());
+  }
+  else if (spec.Format == 0)
+  {
+    ok = tex->AllocateDepth(w, h, vtkTextureObject::Float32);
+  }
+  else
+  {
+    tex->SetInternalFormat(spec.InternalFormat ? spec.InternalFormat : aoFormat);
+    tex->SetFormat(spec.Format);
+    tex->SetDataType(spec.Type == VTK_FLOAT ? GL_FLOAT : GL_UNSIGNED_BYTE);
+    ok = tex->Allocate2D(w, h, spec.Components, spec.Type);
+  }
+  return ok ? tex : nullptr;
+}
+
+// Attaches to the bound framebuffer `fbo` the targets of its spec that exist and are not
+// attached yet, and detaches those that no longer exist.
+void SyncAttachments(In& in, vtkOpenGLFramebufferObject* fbo, const FramebufferSpec& spec)
+{
+  for (unsigned int i = 0; i < 4; ++i)
+  {
+    vtkTextureObject* tex = spec.Colors[i] ? (in.*spec.Colors[i]).GetPointer() : nullptr;
+    vtkTextureObject* attached =
+      static_cast<int>(i) < fbo->GetNumberOfColorAttachments() ? fbo->GetColorAttachmentAsTextureObject(i) : nullptr;
+    if (tex && tex != attached)
+    {
+      fbo->AddColorAttachment(i, tex);
+    }
+    else if (!tex && attached)
+    {
+      fbo->RemoveColorAttachment(i);
+    }
+  }
+  if (spec.Depth && in.*spec.Depth && fbo->GetDepthAttachmentAsTextureObject() != in.*spec.Depth)
+  {
+    fbo->AddDepthAttachment(in.*spec.Depth);
+  }
+}
+
+// Releases the framebuffers and textures of one group (of every group: null), the group's
+// targets first detached from the framebuffers of other groups, which stay.
+void ReleaseGroup(In& in, vtkWindow* w, const Need* group)
+{
+  auto* renWin = vtkOpenGLRenderWindow::SafeDownCast(w);
+  if (group && renWin)
+  {
+    vtkOpenGLState* ostate = renWin->GetState();
+    ostate->PushFramebufferBindings();
+    for (const FramebufferSpec& spec : Framebuffers)
+    {
+      vtkOpenGLFramebufferObject* fbo = in.*spec.Member;
+      for (unsigned int i = 0; fbo && spec.When != *group && i < 4; ++i)
+      {
+        vtkTextureObject* tex = spec.Colors[i] ? (in.*spec.Colors[i]).GetPointer() : nullptr;
+        for (const TextureSpec& tspec : Textures)
+        {
+          if (tex && tspec.When == *group && tspec.Member == spec.Colors[i] &&
+            static_cast<int>(i) < fbo->GetNumberOfColorAttachments() &&
+            fbo->GetColorAttachmentAsTextureObject(i) == tex)
+          {
+            fbo->Bind();
+            fbo->RemoveColorAttachment(i);
+            fbo->ActivateDrawBuffers(1);
+          }
+        }
+      }
+    }
+    ostate->PopFramebufferBindings();
+  }
+  for (const FramebufferSpec& spec : Framebuffers)
+  {
+    vtkSmartPointer<vtkOpenGLFramebufferObject>& fbo = in.*spec.Member;
+    if (fbo && (!group || spec.When == *group))
+    {
+      fbo->ReleaseGraphicsResources(w);
+      fbo = nullptr;
+    }
+  }
+  for (const TextureSpec& spec : Textures)
+  {
+    vtkSmartPointer<vtkTextureObject>& tex = in.*spec.Member;
+    if (tex && (!group || spec.When == *group))
+    {
+      tex->ReleaseGraphicsResources(w);
+      tex = nullptr;
+    }
+  }
+}
+}
+
+//------------------------------------------------------------------------------
+vtkSSAORenderPass::vtkInternals::vtkInternals()
+{
+  vtkNew<vtkSSAOSelectionPass> selection;
+  this->SelectionCamera->SetDelegatePass(selection);
+}
+
+vtkSSAORenderPass::vtkInternals::~vtkInternals() = default;
+
+//------------------------------------------------------------------------------
+void vtkSSAORenderPass::vtkInternals::Release(vtkWindow* w)
+{
+  for (Stage* stage :
+    { &this->Resolve, &this->Occlusion, &this->DenoiseRows, &this->DenoiseColumn, &this->Composite })
+  {
+    stage->Quad.reset();
+    stage->Settings.clear();
+  }
+  this->RefinementKey.clear();
+  this->AOValid = false;
+  ReleaseGroup(*this, w, nullptr);
+  this->Width = 0;
+  this->Height = 0;
+  this->AOScale = 1;
+  this->Context = nullptr;
+}
+
+//------------------------------------------------------------------------------
+bool vtkSSAORenderPass::vtkInternals::ReadyStage(vtkOpenGLRenderWindow* renWin, Stage& stage,
+  const char* source, const std::string& settings, int& buildCount)
+{
+  if (stage.Quad && stage.Settings != settings)
+  {
+    stage.Quad.reset();
+  }
+  if (!stage.Quad)
+  {
+    const std::string fs = vtkSSAOPrepareShader(source, settings);
+    stage.Quad.reset(new vtkOpenGLQuadHelper(renWin,
+      vtkOpenGLRenderUtilities::GetFullScreenQuadVertexShader().c_str(), fs.c_str(), ""));
+    stage.Settings = settings;
+    ++buildCount;
+  }
+  else
+  {
+    renWin->GetShaderCache()->ReadyShaderProgram(stage.Quad->Program);
+  }
+  return stage.Ready();
+}
+
+//------------------------------------------------------------------------------
+// While refining, the AO target and the history, which swap every frame, hold 32-bit floats:
+// a running mean A_k = A_{k-1} + (a_k - A_{k-1}) / k kept in 16-bit floats loses each update
+// below half a unit in the last place (2^-12 near 1), so that it drifts by up to that much per
+// frame with a conversion that rounds towards zero (llvmpipe's) and stops moving once k is in
+// the thousands with any rounding. A single frame's factor needs no more than 16 bits.
+unsigned int vtkSSAORenderPass::AOFormat() const
+{
+  return this->ProgressiveRefinement ? GL_R32F : GL_R16F;
+}
+
+//------------------------------------------------------------------------------
+bool vtkSSAORenderPass::NeedsBackLayer() const
+{
+  return this->DepthPeeledThickness && this->Method == Horizon;
+}
+
+//------------------------------------------------------------------------------
+bool vtkSSAORenderPass::UpdateGraphicsResources(vtkOpenGLRenderWindow* renWin, int w, int h)
+{
+  vtkInternals& in = *this->Internals;
+  if (in.Context && in.Context != renWin)
+  {
+    // the pass moved to another window: the old context's objects are of no use here
+    in.Release(in.Context);
+  }
+  in.Context = renWin;
+
+  const int maxSize = vtkTextureObject::GetMaximumTextureSize(renWin);
+  if (maxSize > 0 && (w > maxSize || h > maxSize))
+  {
+    vtkErrorMacro(<< "Viewport " << w << "x" << h << " exceeds the maximum texture size "
+                  << maxSize << "; rendering without ambient occlusion.");
+    return false;
+  }
+
+  const int scale = this->HalfResolution ? 2 : 1;
+  if (in.Width != w || in.Height != h || in.AOScale != scale)
+  {
+    in.Width = w;
+    in.Height = h;
+    in.AOScale = scale;
+    in.AOValid = false;
+    if (!this->ResizeTargets(renWin))
+    {
+      in.Release(renWin);
+      return false;
+    }
+  }
+  for (Need group : Groups)
+  {
+    if (!this->UpdateTargetGroup(renWin, static_cast<int>(group)))
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+// Resize through the framebuffers: they resize their attachments and keep their own size
+// (read by the delegate's camera pass) in step; targets in no framebuffer directly.
+bool vtkSSAORenderPass::ResizeTargets(vtkOpenGLRenderWindow* renWin)
+{
+  vtkInternals& in = *this->Internals;
+  for (const TextureSpec& spec : Textures)
+  {
+    vtkTextureObject* tex = in.*spec.Member;
+    bool attached = false;
+    for (const FramebufferSpec& fspec : Framebuffers)
+    {
+      for (TextureMember member : fspec.Colors)
+      {
+        attached = attached || (member == spec.Member && in.*fspec.Member);
+      }
+      attached = attached || (fspec.Depth == spec.Member && in.*fspec.Member);
+    }
+    if (tex && !attached && spec.On != Grid::NoiseTile)
+    {
+      int tw = 0;
+      int th = 0;
+      GridSize(in, spec.On, tw, th);
+      tex->Resize(tw, th);
+    }
+  }
+  vtkOpenGLState* ostate = renWin->GetState();
+  ostate->PushFramebufferBindings();
+  bool complete = true;
+  const char* desc = nullptr;
+  for (const FramebufferSpec& spec : Framebuffers)
+  {
+    vtkOpenGLFramebufferObject* fbo = in.*spec.Member;
+    if (fbo)
+    {
+      int fw = 0;
+      int fh = 0;
+      GridSize(in, spec.On, fw, fh);
+      fbo->Bind();
+      fbo->Resize(fw, fh);
+      fbo->ActivateDrawBuffers(1);
+      complete =
+        complete && vtkOpenGLFramebufferObject::GetFrameBufferStatus(GL_FRAMEBUFFER, desc);
+    }
+  }
+  ostate->PopFramebufferBindings();
+  if (!complete)
+  {
+    vtkErrorMacro(<< "Incomplete G-buffer framebuffer (" << (desc ? desc : "unknown")
+                  << "); rendering without ambient occlusion.");
+  }
+  return complete;
+}
+
+//------------------------------------------------------------------------------
+bool vtkSSAORenderPass::UpdateTargetGroup(vtkOpenGLRenderWindow* renWin, int groupIndex)
+{
+  vtkInternals& in = *this->Internals;
+  const Need group = static_cast<Need>(groupIndex);
+  bool needed = true;
+  switch (group)
+  {
+    case Need::Always:
+      break;
+    case Need::Specular:
+      needed = this->CompositeMode == AmbientDiffuseOnly;
+      break;
+    case Need::Refinement:
+      needed = this->ProgressiveRefinement;
+      break;
+    case Need::HalfResolution:
+      needed = this->HalfResolution;
+      break;
+    case Need::BackLayer:
+      needed = this->NeedsBackLayer();
+      break;
+  }
+
+  vtkOpenGLState* ostate = renWin->GetState();
+  if (group == Need::Refinement && in.AO &&
+    in.AO->GetInternalFormat(VTK_FLOAT, 1, false) != this->AOFormat())
+  {
+    // refinement switched on or off since the AO target was made: the raw AO target in the
+    // other format (if it cannot be made, the old one stays: it works in either case)
+    vtkSmartPointer<vtkTextureObject> ao = NewTexture(renWin, in, Textures[4], this->AOFormat());
+    if (ao)
+    {
+      ostate->PushFramebufferBindings();
+      in.AOFBO->Bind();
+      in.AOFBO->AddColorAttachment(0, ao);
+      ostate->PopFramebufferBindings();
+      in.AO->ReleaseGraphicsResources(renWin);
+      in.AO = ao;
+      in.AOValid = false;
+      ++this->GraphicsResourceCreationCount;
+    }
+  }
+
+  bool made = false;     // a target or framebuffer of the group was made now
+  bool allocated = true; // every target of the group exists
+  bool complete = true;
+  const char* desc = nullptr;
+  if (needed)
+  {
+    for (const TextureSpec& spec : Textures)
+    {
+      vtkSmartPointer<vtkTextureObject>& tex = in.*spec.Member;
+      if (spec.When == group && !tex && allocated)
+      {
+        tex = NewTexture(renWin, in, spec, this->AOFormat());
+        allocated = tex != nullptr;
+        made = true;
+        this->GraphicsResourceCreationCount += allocated ? 1 : 0;
+      }
+    }
+  }
+  // framebuffers: those of the group made, and every one's attachments in step with the
+  // targets that exist (the specular target joins the G-buffer's and leaves it)
+  ostate->PushFramebufferBindings();
+  for (const FramebufferSpec& spec : Framebuffers)
+  {
+    vtkSmartPointer<vtkOpenGLFramebufferObject>& fbo = in.*spec.Member;
+    if (spec.When == group && needed && allocated && !fbo)
+    {
+      fbo = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
+      fbo->SetContext(renWin);
+      ++this->GraphicsResourceCreationCount;
+      made = true;
+    }
+    else if (!fbo || (spec.When == group && !needed))
+    {
+      continue;
+    }
+    if (spec.When == group || made)
+    {
+      int fw = 0;
+      int fh = 0;
+      GridSize(in, spec.On, fw, fh);
+      fbo->Bind();
+      SyncAttachments(in, fbo, spec);
+      fbo->Resize(fw, fh);
+      fbo->ActivateDrawBuffers(1);
+      complete =
+        complete && vtkOpenGLFramebufferObject::GetFrameBufferStatus(GL_FRAMEBUFFER, desc);
+    }
+  }
+  ostate->PopFramebufferBindings();
+  if (!needed)
+  {
+    ReleaseGroup(in, renWin, &group);
+    return true;
+  }
+  if (!made)
+  {
+    return true;
+  }
+  // the refinement targets need the raw AO in 32 bits too (AOFormat)
+  if (group == Need::Refinement && allocated &&
+    in.AO->GetInternalFormat(VTK_FLOAT, 1, false) != GL_R32F)
+  {
+    allocated = false;
+  }
+  if (allocated && complete)
+  {
+    return true;
+  }
+  const bool aoGrid = group == Need::Refinement || group == Need::HalfResolution;
+  int w = 0;
+  int h = 0;
+  GridSize(in, aoGrid ? Grid::AO : Grid::GBuffer, w, h);
+  switch (group)
+  {
+    case Need::Always:
+      if (!allocated)
+      {
+        vtkErrorMacro(<< "Could not allocate the G-buffer textures (" << w << "x" << h
+                      << "); rendering without ambient occlusion.");
+      }
+      else
+      {
+        vtkErrorMacro(<< "Incomplete G-buffer framebuffer (" << (desc ? desc : "unknown")
+                      << "); rendering without ambient occlusion.");
+      }
+      in.Release(renWin);
+      return false;
+    case Need::Specular:
+      vtkErrorMacro(<< "Could not allocate the specular target (" << w << "x" << h
+                    << "); rendering without ambient occlusion.");
+      break;
+    case Need::Refinement:
+      vtkWarningMacro(<< "Could not allocate the refinement targets; refining is off.");
+      break;
+    case Need::HalfResolution:
+      if (!allocated)
+      {
+        vtkErrorMacro(<< "Could not allocate the half-resolution AO target (" << w << "x" << h
+                      << "); rendering without ambient occlusion.");
+      }
+      else
+      {
+        vtkErrorMacro(<< "Incomplete half-resolution AO framebuffer ("
+                      << (desc ? desc : "unknown") << "); rendering without ambient occlusion.");
+      }
+      break;
+    case Need::BackLayer:
+      // without it the slabs keep their constant depth, so a failure only warns
+      vtkWarningMacro(<< "Could not allocate the second depth layer (" << w << "x" << h << ", "
+                      << (desc && allocated ? desc : "no texture")
+                      << "); the solid slabs keep their constant depth.");
+      break;
+  }
+  ReleaseGroup(in, renWin, &group);
+  return group == Need::Refinement || group == Need::BackLayer;
+}

@@ -1,0 +1,406 @@
+// vtkSSAORenderPassStages.cxx: the full-screen stages of vtkSSAORenderPass, in pipeline
+// order: the occlusion estimators (hemisphere kernel, horizon search, visibility bitmask)
+// with their deterministic sample patterns, the two halves of the denoiser, and the composite
+// into the renderer's framebuffer.
+#include "vtkSSAORenderPass.h"
+#include "vtkSSAORenderPassInternals.h"
+#include "vtkSSAOSharedConstants.h"
+
+#include "vtkMath.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLState.h"
+#include "vtkRenderer.h"
+#include "vtk_glew.h"
+
+#include "vtkSSAOCommonLib.h"
+#include "vtkSSAOCompositeFS.h"
+#include "vtkSSAODenoiseColumnFS.h"
+#include "vtkSSAODenoiseLib.h"
+#include "vtkSSAODenoiseRowFS.h"
+#include "vtkSSAOHemisphereFS.h"
+#include "vtkSSAOHorizonFS.h"
+#include "vtkSSAOOutputLib.h"
+#include "vtkSSAOSharedConstantsGLSL.h"
+#include "vtkSSAOViewSpaceLib.h"
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <sstream>
+#include <vector>
+
+namespace
+{
+// Frame offsets of progressive refinement: the R2 sequence (M. Roberts, "The Unreasonable
+// Effectiveness of Quasirandom Sequences", 2018), frame j at fract(j / g), fract(j / g^2),
+// g the plastic number; and the golden-ratio sequence for one dimension.
+constexpr double R2A1 = 0.7548776662466927;
+constexpr double R2A2 = 0.5698402909980532;
+constexpr double GoldenA = 0.6180339887498949;
+
+double Fract(double x)
+{
+  return x - std::floor(x);
+}
+
+// Radical inverse of i in the given base: the i-th point of a van der Corput sequence.
+double RadicalInverse(unsigned int i, unsigned int base)
+{
+  double inv = 1.0 / base;
+  double f = inv;
+  double r = 0.0;
+  while (i > 0)
+  {
+    r += f * (i % base);
+    i /= base;
+    f *= inv;
+  }
+  return r;
+}
+
+// Hemisphere kernel in tangent space (+z along the normal). Directions are cosine-distributed
+// (Malley's method on the Halton (2,3) points); lengths follow the accelerating interpolation
+// 0.1 + 0.9 s^2 of the reference design, so that more samples lie close to the shaded point.
+// Refinement frame j takes the next n points of the sequence and shifts the length strata.
+std::vector<float> MakeKernel(int n, int frame)
+{
+  std::vector<float> kernel(3 * static_cast<size_t>(n));
+  const double shift = frame == 0 ? 0.5 : Fract(0.5 + frame * GoldenA);
+  for (int i = 0; i < n; ++i)
+  {
+    const auto index = static_cast<unsigned int>(i + 1 + static_cast<long long>(frame) * n);
+    const double u = RadicalInverse(index, 2);
+    const double v = RadicalInverse(index, 3);
+    const double r = std::sqrt(u);
+    const double phi = 2.0 * vtkMath::Pi() * v;
+    const double s = (i + shift) / n;
+    const double scale = 0.1 + 0.9 * s * s;
+    kernel[3 * i + 0] = static_cast<float>(scale * r * std::cos(phi));
+    kernel[3 * i + 1] = static_cast<float>(scale * r * std::sin(phi));
+    kernel[3 * i + 2] = static_cast<float>(scale * std::sqrt(1.0 - u));
+  }
+  return kernel;
+}
+
+std::string Define(const char* name, int value)
+{
+  std::ostringstream os;
+  os << "#define " << name << " " << value << "\n";
+  return os.str();
+}
+}
+
+//------------------------------------------------------------------------------
+std::string vtkSSAOPrepareShader(const char* source, const std::string& settings)
+{
+  std::string fs = source;
+  vtkShaderProgram::Substitute(fs, "//VTK::SSAO::Settings", settings);
+  vtkShaderProgram::Substitute(fs, "//VTK::SSAO::Common", vtkSSAOCommonLib);
+  vtkShaderProgram::Substitute(fs, "//VTK::SSAO::SharedConstants", vtkSSAOSharedConstantsGLSL);
+  vtkShaderProgram::Substitute(fs, "//VTK::SSAO::ViewSpace", vtkSSAOViewSpaceLib);
+  vtkShaderProgram::Substitute(fs, "//VTK::SSAO::Output", vtkSSAOOutputLib);
+  vtkShaderProgram::Substitute(fs, "//VTK::SSAO::Denoise", vtkSSAODenoiseLib);
+  return fs;
+}
+
+//------------------------------------------------------------------------------
+void vtkSSAORenderPass::RenderOcclusion(vtkOpenGLRenderWindow* renWin)
+{
+  vtkInternals& in = *this->Internals;
+  const vtkSSAOFrame& frame = in.Frame;
+  vtkOpenGLState* ostate = renWin->GetState();
+
+  // compile-time settings of the chosen estimator; the program is rebuilt when they change
+  const bool horizon = this->Method == Horizon || this->Method == VisibilityBitmask;
+  const std::string settings = Define("SSAO_SCALE", frame.AOScale) +
+    (horizon ? Define("SSAO_SLICES", this->HorizonSlices) + Define("SSAO_STEPS", this->HorizonSteps)
+             : Define("SSAO_KERNEL_SIZE", this->KernelSize)) +
+    (this->Method == VisibilityBitmask ? Define("SSAO_BITMASK", 1) : std::string()) +
+    (horizon && in.BackFBO ? Define("SSAO_BACK_LAYER", 1) : std::string());
+  const bool rebuild = in.Occlusion.Settings != settings;
+  const bool ready = in.ReadyStage(renWin, in.Occlusion,
+    horizon ? vtkSSAOHorizonFS : vtkSSAOHemisphereFS, settings, this->ShaderBuildCount);
+  const int index = frame.RefinementIndex;
+  const bool accumulate = frame.Accumulate;
+  if (!horizon &&
+    (rebuild || in.Kernel.size() != 3 * static_cast<size_t>(this->KernelSize) ||
+      in.KernelFrame != index))
+  {
+    in.Kernel = MakeKernel(this->KernelSize, index);
+    in.KernelFrame = index;
+  }
+
+  ostate->PushFramebufferBindings();
+  in.AOFBO->Bind();
+  if (accumulate)
+  {
+    // the last mean becomes the history, the other target receives the new mean
+    std::swap(in.AO, in.AOHistory);
+    in.AOFBO->AddColorAttachment(0, in.AO);
+  }
+  in.AOFBO->ActivateDrawBuffers(1);
+  ostate->vtkglViewport(0, 0, frame.AOWidth, frame.AOHeight);
+  ostate->vtkglScissor(0, 0, frame.AOWidth, frame.AOHeight);
+
+  if (!ready)
+  {
+    vtkErrorMacro(<< "Could not build the occlusion shader; rendering without occlusion.");
+    ostate->vtkglClearColor(1.f, 1.f, 1.f, 1.f);
+    ostate->vtkglClear(GL_COLOR_BUFFER_BIT);
+    ostate->PopFramebufferBindings();
+    in.AOValid = false;
+    return;
+  }
+
+  vtkShaderProgram* program = in.Occlusion.Quad->Program;
+  in.Depth->Activate();
+  in.ViewZ->Activate();
+  in.Normal->Activate();
+  in.Noise->Activate();
+  if (accumulate)
+  {
+    in.AOHistory->Activate();
+  }
+  if (horizon && in.BackFBO)
+  {
+    in.BackZ->Activate();
+    program->SetUniformi("backZTex", in.BackZ->GetTextureUnit());
+  }
+  program->SetUniformi("depthTex", in.Depth->GetTextureUnit());
+  program->SetUniformi("viewZTex", in.ViewZ->GetTextureUnit());
+  program->SetUniformi("normalTex", in.Normal->GetTextureUnit());
+  program->SetUniformi("noiseTex", in.Noise->GetTextureUnit());
+  // (without history the sampler points at the noise texture, which it never reads)
+  program->SetUniformi("historyTex",
+    accumulate ? in.AOHistory->GetTextureUnit() : in.Noise->GetTextureUnit());
+  program->SetUniformf(
+    "historyWeight", accumulate ? static_cast<float>(1.0 - 1.0 / this->RefinementFrame) : 0.f);
+  program->SetUniformf("bias", static_cast<float>(this->Bias * frame.Radius));
+  if (!horizon)
+  {
+    program->SetUniform3fv("kernel", this->KernelSize, in.Kernel.data());
+    // this frame's extra rotation: a fraction of the tile's angular step, golden-ratio spaced
+    const double angle =
+      2.0 * vtkMath::Pi() / (SSAO_NOISE_SIZE * SSAO_NOISE_SIZE) * Fract(index * GoldenA);
+    const float rotation[2] = { static_cast<float>(std::cos(angle)),
+      static_cast<float>(std::sin(angle)) };
+    program->SetUniform2f("frameRotation", rotation);
+  }
+  else
+  {
+    program->SetUniformf(
+      "maxScreenRadius", static_cast<float>(std::max(frame.Width, frame.Height)));
+    if (this->Method == VisibilityBitmask)
+    {
+      program->SetUniformf(
+        "thickness", static_cast<float>(this->OccluderThickness * frame.Radius));
+    }
+    else
+    {
+      program->SetUniformf(
+        "thickness", static_cast<float>(this->HorizonThickness * frame.Radius));
+      program->SetUniformf(
+        "thinOccluderCompensation", static_cast<float>(this->ThinOccluderCompensation));
+    }
+    const float jitter[2] = { static_cast<float>(Fract(index * R2A1)),
+      static_cast<float>(Fract(index * R2A2)) };
+    program->SetUniform2f("frameJitter", jitter);
+  }
+  program->SetUniformMatrix4x4("projMatrix", glm::value_ptr(in.Frame.Projection));
+  const int size[2] = { frame.Width, frame.Height };
+  program->SetUniform2i("size", size);
+  program->SetUniformf("radius", static_cast<float>(frame.Radius));
+
+  in.Occlusion.Quad->Render();
+
+  if (horizon && in.BackFBO)
+  {
+    in.BackZ->Deactivate();
+  }
+  if (accumulate)
+  {
+    in.AOHistory->Deactivate();
+  }
+  in.Noise->Deactivate();
+  in.Normal->Deactivate();
+  in.ViewZ->Deactivate();
+  in.Depth->Deactivate();
+  ostate->PopFramebufferBindings();
+  in.AOValid = true;
+}
+
+//------------------------------------------------------------------------------
+// Compile-time settings of the denoiser's halves and of the composite, which finishes it.
+std::string vtkSSAORenderPass::DenoiserSettings() const
+{
+  return Define("SSAO_DENOISER", this->Denoiser) + Define("SSAO_SCALE", this->Internals->Frame.AOScale);
+}
+
+//------------------------------------------------------------------------------
+// The denoiser's horizontal half: weighted sums of row segments. False when it did not run.
+bool vtkSSAORenderPass::RenderDenoiseRows(vtkOpenGLRenderWindow* renWin)
+{
+  vtkInternals& in = *this->Internals;
+  vtkOpenGLState* ostate = renWin->GetState();
+  if (!in.ReadyStage(
+        renWin, in.DenoiseRows, vtkSSAODenoiseRowFS, this->DenoiserSettings(), this->ShaderBuildCount))
+  {
+    vtkErrorMacro(<< "Could not build the blur shader; the occlusion is not blurred.");
+    return false;
+  }
+
+  ostate->PushFramebufferBindings();
+  in.BlurFBO->Bind();
+  in.BlurFBO->ActivateDrawBuffers(1);
+  ostate->vtkglViewport(0, 0, in.Frame.AOWidth, in.Frame.AOHeight);
+  ostate->vtkglScissor(0, 0, in.Frame.AOWidth, in.Frame.AOHeight);
+
+  vtkShaderProgram* program = in.DenoiseRows.Quad->Program;
+  in.AO->Activate();
+  in.ViewZ->Activate();
+  in.Normal->Activate();
+  program->SetUniformi("aoTex", in.AO->GetTextureUnit());
+  this->SetDenoiseUniforms(program);
+  in.DenoiseRows.Quad->Render();
+  in.Normal->Deactivate();
+  in.ViewZ->Deactivate();
+  in.AO->Deactivate();
+
+  ostate->PopFramebufferBindings();
+  return true;
+}
+
+//------------------------------------------------------------------------------
+// The denoiser's vertical half as a pass of its own (HalfResolution). False when it did not
+// run.
+bool vtkSSAORenderPass::RenderDenoiseColumn(vtkOpenGLRenderWindow* renWin)
+{
+  vtkInternals& in = *this->Internals;
+  vtkOpenGLState* ostate = renWin->GetState();
+  if (!in.ColumnFBO)
+  {
+    return false;
+  }
+  if (!in.ReadyStage(renWin, in.DenoiseColumn, vtkSSAODenoiseColumnFS, this->DenoiserSettings(),
+        this->ShaderBuildCount))
+  {
+    vtkErrorMacro(<< "Could not build the denoiser's column shader; the occlusion is not "
+                     "blurred.");
+    return false;
+  }
+
+  ostate->PushFramebufferBindings();
+  in.ColumnFBO->Bind();
+  in.ColumnFBO->ActivateDrawBuffers(1);
+  ostate->vtkglViewport(0, 0, in.Frame.AOWidth, in.Frame.AOHeight);
+  ostate->vtkglScissor(0, 0, in.Frame.AOWidth, in.Frame.AOHeight);
+  vtkShaderProgram* program = in.DenoiseColumn.Quad->Program;
+  in.AO->Activate();
+  in.BlurSums->Activate();
+  in.ViewZ->Activate();
+  in.Normal->Activate();
+  program->SetUniformi("aoTex", in.AO->GetTextureUnit());
+  program->SetUniformi("blurTex", in.BlurSums->GetTextureUnit());
+  this->SetDenoiseUniforms(program);
+  in.DenoiseColumn.Quad->Render();
+  in.Normal->Deactivate();
+  in.ViewZ->Deactivate();
+  in.BlurSums->Deactivate();
+  in.AO->Deactivate();
+  ostate->PopFramebufferBindings();
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkSSAORenderPass::SetDenoiseUniforms(vtkShaderProgram* program)
+{
+  vtkInternals& in = *this->Internals;
+  program->SetUniformi("viewZTex", in.ViewZ->GetTextureUnit());
+  program->SetUniformi("normalTex", in.Normal->GetTextureUnit());
+  program->SetUniformMatrix4x4("projMatrix", glm::value_ptr(in.Frame.Projection));
+  const int size[2] = { in.Frame.Width, in.Frame.Height };
+  program->SetUniform2i("size", size);
+  program->SetUniformf("denoiseInvTolerance",
+    static_cast<float>(1.0 / (SSAO_DENOISE_TOLERANCE * in.Frame.Radius)));
+}
+
+//------------------------------------------------------------------------------
+// rowsDenoised: the denoiser's horizontal half ran (the composite finishes it at full
+// resolution); columnDenoised: at half resolution, its vertical half ran too.
+void vtkSSAORenderPass::RenderComposite(
+  vtkOpenGLRenderWindow* renWin, vtkRenderer* ren, bool rowsDenoised, bool columnDenoised)
+{
+  vtkInternals& in = *this->Internals;
+  vtkOpenGLState* ostate = renWin->GetState();
+
+  const bool specular = this->CompositeMode == AmbientDiffuseOnly && in.Specular;
+  const std::string settings = Define("SSAO_OUTPUT_MODE", this->OutputMode) +
+    Define("SSAO_COMPOSITE_MODE", specular ? 1 : 0) + this->DenoiserSettings();
+  const bool ready =
+    in.ReadyStage(renWin, in.Composite, vtkSSAOCompositeFS, settings, this->ShaderBuildCount);
+
+  // a renderer that does not erase, or a transparent layer, keeps what lies under its
+  // background pixels (keepBackground of vtkSSAOCompositeFS.glsl)
+  const bool keepBackground =
+    !(renWin->GetErase() && ren->GetErase()) || ren->Transparent() != 0;
+
+  if (!ready)
+  {
+    vtkErrorMacro(<< "Could not build the composite shader; showing the scene without "
+                     "ambient occlusion.");
+    // copy colour and depth of the G-buffer as they are
+    ostate->PushReadFramebufferBinding();
+    in.GBufferFBO->Bind(GL_READ_FRAMEBUFFER);
+    std::array<int, 4> vp;
+    ostate->vtkglGetIntegerv(GL_VIEWPORT, vp.data());
+    glBlitFramebuffer(0, 0, in.Frame.Width, in.Frame.Height, vp[0], vp[1], vp[0] + vp[2], vp[1] + vp[3],
+      GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+    ostate->PopReadFramebufferBinding();
+    return;
+  }
+
+  ostate->vtkglEnable(GL_DEPTH_TEST);
+  ostate->vtkglDepthFunc(GL_ALWAYS);
+  ostate->vtkglDepthMask(GL_TRUE);
+
+  vtkShaderProgram* program = in.Composite.Quad->Program;
+  // the denoiser's vertical half runs here, unless the first half could not run; at half
+  // resolution it ran in its own pass, and the composite upsamples its result
+  vtkTextureObject* ao = columnDenoised ? in.AODenoised.GetPointer() : in.AO.GetPointer();
+  in.Color->Activate();
+  ao->Activate();
+  in.BlurSums->Activate();
+  in.Depth->Activate();
+  in.ViewZ->Activate();
+  in.Normal->Activate();
+  if (specular)
+  {
+    in.Specular->Activate();
+    program->SetUniformi("specularTex", in.Specular->GetTextureUnit());
+  }
+  program->SetUniformi("colorTex", in.Color->GetTextureUnit());
+  program->SetUniformi("aoTex", ao->GetTextureUnit());
+  program->SetUniformi("blurTex", in.BlurSums->GetTextureUnit());
+  program->SetUniformi("depthTex", in.Depth->GetTextureUnit());
+  program->SetUniformi("blur", rowsDenoised ? 1 : 0);
+  program->SetUniformi("keepBackground", keepBackground ? 1 : 0);
+  program->SetUniformf("intensity", static_cast<float>(this->Intensity));
+  const float aoColor[3] = { static_cast<float>(this->AOColor[0]),
+    static_cast<float>(this->AOColor[1]), static_cast<float>(this->AOColor[2]) };
+  program->SetUniform3f("aoColor", aoColor);
+  this->SetDenoiseUniforms(program);
+  in.Composite.Quad->Render();
+  if (specular)
+  {
+    in.Specular->Deactivate();
+  }
+  in.Normal->Deactivate();
+  in.ViewZ->Deactivate();
+  in.Depth->Deactivate();
+  in.BlurSums->Deactivate();
+  ao->Deactivate();
+  in.Color->Deactivate();
+}
+

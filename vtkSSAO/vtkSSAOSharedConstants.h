@@ -1,0 +1,27 @@
+// vtkSSAOSharedConstants.h: the constants that the pass's C++ code and its shaders both use,
+// defined once. Plain preprocessor definitions, valid C++ and GLSL: the C++ sources include
+// this file, and the build encodes it into the shader string vtkSSAOSharedConstantsGLSL that
+// vtkSSAOCommonLib.glsl (the //VTK::SSAO::Common tag) carries into every shader.
+#ifndef vtkSSAOSharedConstants_h
+#define vtkSSAOSharedConstants_h
+
+// Side of the square rotation-noise tile (pixels). The denoiser covers exactly one tile, and
+// the shaders wrap pixel coordinates into it with a bit mask: a power of two.
+#define SSAO_NOISE_SIZE 4
+
+// What the normal target is cleared to: no polydata mapper wrote the pixel. Both components;
+// outside [-1, 1]^2, so no encoded unit normal is ever equal to it.
+#define SSAO_NO_GBUFFER 8.0
+
+// What the view-z target is cleared to: infinitely far (background never occludes).
+#define SSAO_FAR_VIEW_Z -3.0e38
+
+// What the second depth layer's view z is cleared to where nothing lies behind the visible
+// surface: in front of the eye, which the AO shader reads as no depth of solid.
+#define SSAO_NOTHING_BEHIND 3.0e38
+
+// Tangent-plane distance, as a fraction of R, at which the bilateral denoiser's and the
+// upsampling's depth weight reaches zero (vtkSSAODenoiseLib.glsl, tau).
+#define SSAO_DENOISE_TOLERANCE 0.1
+
+#endif
