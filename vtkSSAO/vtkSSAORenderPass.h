@@ -1,120 +1,41 @@
 /**
  * @class   vtkSSAORenderPass
- * @brief   Screen-space ambient occlusion as a VTK render pass, with a compact G-buffer.
+ * @brief   Screen-space ambient occlusion as a VTK render pass, with a G-buffer of its own.
  *
- * vtkSSAORenderPass renders its delegate (by default a vtkRenderStepsPass) into a G-buffer
- * of its own, computes an ambient-occlusion factor per pixel from that G-buffer, removes the
- * per-pixel rotation noise with a blur sized to the noise tile, and multiplies the lit colour
- * by the result. Attach it with `renderer->SetPass(pass)`.
+ * Attach it with `renderer->SetPass(pass)`. Each frame it renders the opaque part of its
+ * delegate (by default a vtkRenderStepsPass) into a G-buffer of its own, filled through the
+ * shader-replacement hooks of the delegate's mappers (lit colour, depth, octahedral normal,
+ * linear view z), computes an ambient-occlusion factor per pixel, removes the per-pixel
+ * rotation noise with a denoiser, multiplies the light by the result, and renders the rest of
+ * the delegate (translucent geometry, volumes, overlays) on top, against the restored depth.
  *
- * The occlusion estimator is the normal-oriented hemisphere kernel of
- * J. Chapman, "SSAO Tutorial" (2011), itself derived from M. Mittring, "Finding next gen:
- * CryEngine 2", SIGGRAPH 2007 course notes: N sample offsets in tangent space (+z along the
- * surface normal), their lengths scaled with an accelerating (quadratic) interpolation so that
- * more samples lie close to the shaded point, rotated per pixel about the normal by a 4x4 tiled
- * rotation texture through a Gram-Schmidt tangent frame, compared against the depth buffer with a
- * depth bias and a range check. The sample directions are cosine-distributed and come from a
- * Halton (2,3) sequence, so the kernel is the same on every platform and baselines do not drift.
+ * Occlusion estimators (Method):
+ * - Hemisphere (default): the normal-oriented hemisphere kernel of J. Chapman, "SSAO
+ *   Tutorial" (2011), after M. Mittring, "Finding next gen: CryEngine 2", SIGGRAPH 2007, with
+ *   cosine-distributed Halton (2,3) directions and a slope-scaled depth bias.
+ * - Horizon: ground-truth AO, J. Jimenez, X.-C. Wu, A. Pesce, A. Jarabo, "Practical Realtime
+ *   Strategies for Accurate Indirect Occlusion", SIGGRAPH 2016 course: the cosine-weighted
+ *   visibility within the radius integrated analytically over horizon slices; optional solid
+ *   slabs behind every surface, measured with one step of depth peeling.
+ * - VisibilityBitmask: O. Therrien, Y. Levesque, G. Gilet, "Screen Space Indirect Lighting
+ *   with Visibility Bitmask", The Visual Computer 39 (2023): the horizon slices with
+ *   occluders of a finite thickness.
  *
- * The second estimator (SetMethodToHorizon) is horizon-based ground-truth AO: J. Jimenez,
- * X.-C. Wu, A. Pesce, A. Jarabo, "Practical Realtime Strategies for Accurate Indirect
- * Occlusion", SIGGRAPH 2016 course. Per pixel, HorizonSlices slices through the view
- * direction, a horizon search of HorizonSteps depth samples on each side within the radius,
- * and the analytic cosine-weighted visibility of each slice: the quantity the ray-traced
- * reference computes (binary visibility within R), for perspective and parallel cameras.
- * With HorizonThickness > 0 every visible surface is taken as a solid slab that deep, so an
- * object standing more than R in front of a point still occludes it through its hidden side.
+ * Denoising: a separable cross-bilateral filter over the 4x4 noise tile with the geometric
+ * edge-stopping weights of H. Dammertz et al., "Edge-Avoiding A-Trous Wavelet Transform for
+ * fast Global Illumination Filtering", HPG 2010; at half resolution, joint-bilateral
+ * upsampling (J. Kopf et al., SIGGRAPH 2007). Optional progressive refinement averages new
+ * sample patterns while the view is still.
  *
- * The third (SetMethodToVisibilityBitmask) keeps the horizon method's slices and samples but
- * not its height-field assumption: O. Therrien, Y. Levesque, G. Gilet, "Screen Space Indirect
- * Lighting with Visibility Bitmask", The Visual Computer 39 (2023). Each sample is a surface
- * OccluderThickness x the radius deep and hides only the directions it covers, in 32 sectors of
- * equal cosine-weighted measure per side of a slice, so thin walls and the space behind
- * objects let light through.
+ * Settings are compile-time switches of the shaders (method, sample counts, denoiser,
+ * resolution, composite and output modes: changing one rebuilds a shader once) or uniforms
+ * (radius, bias, intensity, colour, thicknesses: changing one never recompiles); each
+ * setter's documentation says which. The design (G-buffer layout and memory, numerical
+ * robustness, the render sequence) is described in docs/design.md; measured errors and
+ * times in docs/accuracy/accuracy.md and docs/benchmark.md, which the benchmarks regenerate.
  *
- * G-buffer (what AO needs, nothing more). View-space position is not stored: only its z, linear
- * and in float, from which x and y follow with the projection, for perspective and parallel
- * cameras alike. The depth buffer alone would not do: near 1 it resolves z only to
- * 2^-24 |z| / near, a few per cent of z for a near/far ratio of 1e-6. Props drawn by other
- * mappers than polydata mappers write no z; there it is taken from the depth buffer.
- *
- * | buffer        | format                         | bytes/pixel |
- * |---------------|--------------------------------|-------------|
- * | lit colour    | RGBA8                          | 4           |
- * | depth         | DEPTH_COMPONENT32F             | 4           |
- * | normal        | RG16F, octahedral encoding     | 4           |
- * | view z        | R32F                           | 4           |
- * | AO (raw)      | R16F                           | 2           |
- * | denoiser sums | RGBA16F (sums of a row, normal)| 8           |
- * | **total**     |                                | **26**      |
- *
- * VTK's vtkSSAOPass holds colour RGBA32F (16) + position RGBA16F (8) + normal RGBA16F (8) +
- * AO R8 (1) + depth 32F (4) = 37 bytes per pixel, so this pass needs 70 % of its memory.
- * Two targets exist only when a setting needs them: the previous frames' mean AO with
- * ProgressiveRefinement (R32F, and the raw AO becomes R32F too, so that the running mean keeps
- * every frame's update: 6 bytes more), the specular light (RGBA8, 4 bytes) with
- * CompositeMode AmbientDiffuseOnly, and the second depth layer with DepthPeeledThickness (view z
- * R32F and its depth buffer, 8 bytes). With HalfResolution the AO targets (raw, denoiser sums,
- * history) have a quarter of the pixels, and a denoised half-resolution AO (R16F) is added:
- * 16 + (2 + 8 + 2) / 4 = 19 bytes per pixel.
- *
- * Denoising: the noise of the per-pixel rotations is filtered over one 4x4 tile by a
- * separable cross-bilateral filter guided by the G-buffer (default): a neighbour counts by
- * its distance from the centre's tangent plane and the agreement of the normals, so AO does
- * not bleed across silhouettes and creases (Dammertz et al., "Edge-Avoiding A-Trous Wavelet
- * Transform for fast Global Illumination Filtering", HPG 2010). A plain box filter over the
- * tile is the alternative. A horizontal pass writes weighted sums of 4-pixel row segments,
- * the composite combines 4 of them vertically (8 taps instead of 16).
- *
- * Half resolution (HalfResolution, off by default): the occlusion and the denoiser run for
- * one pixel of each 2x2 block, and the composite brings the result back to every pixel by
- * joint-bilateral upsampling (J. Kopf, M. Cohen, D. Lischinski, M. Uyttendaele, "Joint
- * Bilateral Upsampling", SIGGRAPH 2007) guided by the full-resolution depth and normals, with
- * the denoiser's edge-stopping weights: about a quarter of the occlusion's cost, nearly the
- * same error against ray-traced AO on the benchmark scenes, less detail below two pixels.
- *
- * Progressive refinement (off by default): while camera, props, viewport and the AO
- * settings stay the same, each render uses new sample rotations (and, for the hemisphere
- * kernel, new kernel points; for the horizon method, new step offsets) and stores the running
- * mean of all frames since the last change, so the AO converges towards the estimator's
- * noise-free value. After RefinementFrames frames it is converged: later renders of the
- * same view reuse it and skip the AO and denoiser passes. Any change starts again.
- *
- * Numerical robustness: the bias is a fraction of the radius, and the radius a fraction of the
- * scene's size, so the result does not change when the scene is scaled (tested from 1e-6 to
- * 1e6) or moved far from the origin (1e7). The scene depth a sample is compared with is that
- * of the centre of the texel it falls in; at grazing angles it differs from the depth at the
- * sample by up to half a texel of the surface's slope. The hemisphere kernel pushes it back
- * by that amount (a slope-scaled bias, exact for planes, computed in 1/z for perspective
- * projections); the horizon method, whose maximum over samples would turn that one-sided
- * shift into a bright bias, carries it to the sample with the slope of the shaded point's
- * tangent plane (exact on that plane, never nearer to the eye by more than the bias). A
- * radius larger than the diagonal of the visible props' bounds is reduced to it, which does
- * not change the AO (no occluder is farther away) but keeps the samples inside the scene.
- *
- * Render sequence: clear GL errors; create or resize textures lazily; render the opaque part
- * of the delegate into the G-buffer (colour, normal, view z and depth through the
- * shader-replacement hooks PreReplaceShaderValues / PostReplaceShaderValues /
- * SetShaderParameters); when opaque props drawn by other mappers are present, take their view
- * z from depth (resolve step); run the AO, blur and composite full-screen passes; check GL
- * errors. Background pixels are detected from the depth buffer and take no AO samples; they
- * keep the background colour. During hardware selection the pass draws no AO: the selector
- * renders the props itself, as it does without passes, and selects the same cells.
- *
- * Translucent geometry, volumes and 2D overlays neither cast nor receive AO. When the delegate
- * is a vtkRenderStepsPass (the default), its lights and opaque passes fill the G-buffer and its
- * translucent, volumetric and overlay passes are rendered after the composite, into the
- * renderer's framebuffer, where the composite has restored the opaque scene's depth: they
- * depth-test correctly against the AO-shaded opaque surfaces. Any other delegate is rendered
- * entirely into the G-buffer.
- *
- * Settings and per-frame constants are split: the method, sample counts, denoiser, resolution,
- * composite and output modes are compile-time switches of the shaders, which are rebuilt
- * only when they change; the radius, bias, intensity, AO colour, thickness heuristic and
- * blur toggle are uniforms, so changing them never recompiles anything.
- *
- * The pass uses only the OpenGL context of the render window it renders into; it works the same
- * with X/GLX, OSMesa or EGL windows.
+ * The pass uses only the OpenGL context of the render window it renders into: X/GLX, OSMesa
+ * and EGL windows alike.
  *
  * @sa vtkSSAOPass vtkImageProcessingPass vtkRenderStepsPass
  */
@@ -144,7 +65,7 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   /**
-   * What the pass writes into the renderer's framebuffer.
+   * The occlusion estimator (SetMethod).
    */
   enum Methods
   {
@@ -192,6 +113,9 @@ public:
     AmbientDiffuseOnly = 1
   };
 
+  /**
+   * What the pass writes into the renderer's framebuffer (SetOutputMode).
+   */
   enum OutputModes
   {
     /** Lit colour multiplied by the (blurred) occlusion factor. */
@@ -214,6 +138,7 @@ public:
   /**
    * When on (default), the radius is RadiusFraction times the diagonal of the bounds of the
    * renderer's visible props, recomputed every frame. Calling SetRadius() turns it off.
+   * A uniform: changing it never recompiles.
    */
   vtkSetMacro(AutomaticRadius, bool);
   vtkGetMacro(AutomaticRadius, bool);
@@ -223,7 +148,8 @@ public:
   ///@{
   /**
    * Fraction of the visible props' bounding-box diagonal used as radius when AutomaticRadius is
-   * on. Default 0.1, range [1e-4, 1]; values outside are clamped with a warning.
+   * on (no unit). Default 0.1, range [1e-4, 1]; values outside are clamped with a warning,
+   * NaN is refused with a warning (as for every clamped setting below). A uniform.
    */
   virtual void SetRadiusFraction(double fraction);
   vtkGetMacro(RadiusFraction, double);
@@ -234,8 +160,7 @@ public:
   ///@{
   /**
    * Sampling radius in world units, used when AutomaticRadius is off. Setting it turns
-   * AutomaticRadius off. Default 1, range [1e-30, 1e30]; values outside are clamped with a
-   * warning, NaN is rejected with a warning.
+   * AutomaticRadius off. Default 1, range [1e-30, 1e30]. A uniform.
    */
   virtual void SetRadius(double radius);
   vtkGetMacro(Radius, double);
@@ -254,7 +179,7 @@ public:
   ///@{
   /**
    * Depth bias, as a fraction of the radius, that keeps a surface from occluding itself.
-   * Being relative, it holds at any scene scale. Default 0.025, range [0, 0.5].
+   * Being relative, it holds at any scene scale. Default 0.025, range [0, 0.5]. A uniform.
    */
   virtual void SetBias(double bias);
   vtkGetMacro(Bias, double);
@@ -264,8 +189,8 @@ public:
 
   ///@{
   /**
-   * Occlusion estimator, see Methods. A compile-time switch: changing it builds the other AO
-   * shader once. Default Hemisphere.
+   * Occlusion estimator, see Methods. Default Hemisphere, range [Hemisphere,
+   * VisibilityBitmask]. Compile-time: changing it builds the other AO shader once.
    */
   virtual void SetMethod(int method);
   vtkGetMacro(Method, int);
@@ -280,12 +205,11 @@ public:
   /**
    * Horizon and VisibilityBitmask methods: slice directions per pixel and steps on each side
    * of a slice, so 2 x HorizonSlices x HorizonSteps depth samples per pixel whatever the radius
-   * (the steps spread over the radius's projection, capped at the viewport). Compile-time
-   * switches. Defaults 3 and 4, ranges [1, 16] and [1, 128]. Presets at full resolution:
-   * 2 x 3 (fast), 3 x 4 (default), 4 x 8 (high); at half resolution 2 x 16 and 2 x 32. The
-   * error against ray-traced AO falls with the steps far more than with the slices (the
-   * denoiser averages the slices' rotations; a horizon between two steps is missed), so more
-   * steps on fewer slices are the better buy: see docs/accuracy/accuracy.md.
+   * (the steps spread over the radius's projection, capped at the viewport). Defaults 3 and 4,
+   * ranges [1, 16] and [1, 128]. Presets: 2 x 3, 3 x 4, 4 x 8 at full resolution, 2 x 16 and
+   * 2 x 32 at half resolution; the error falls with the steps more than with the slices (the
+   * denoiser averages the slices' rotations), see docs/accuracy/accuracy.md. Compile-time:
+   * changing one rebuilds the AO shader once.
    */
   virtual void SetHorizonSlices(int slices);
   vtkGetMacro(HorizonSlices, int);
@@ -299,8 +223,8 @@ public:
 
   ///@{
   /**
-   * Number of kernel samples per pixel. A compile-time switch of the AO shader: changing it
-   * rebuilds that shader once. Default 16, range [1, 256]. Hemisphere method only.
+   * Hemisphere method: kernel samples per pixel. Default 16, range [1, 256]. Compile-time:
+   * changing it rebuilds the AO shader once.
    */
   virtual void SetKernelSize(int size);
   vtkGetMacro(KernelSize, int);
@@ -310,8 +234,8 @@ public:
 
   ///@{
   /**
-   * Exponent applied to the occlusion factor (AO^Intensity): 0 disables the effect, values
-   * above 1 darken occluded areas more. Default 1, range [0, 10].
+   * Exponent applied to the occlusion factor (AO^Intensity, no unit): 0 disables the effect,
+   * values above 1 darken occluded areas more. Default 1, range [0, 10]. A uniform.
    */
   virtual void SetIntensity(double intensity);
   vtkGetMacro(Intensity, double);
@@ -332,8 +256,8 @@ public:
 
   ///@{
   /**
-   * Denoiser, see Denoisers; used when Blur is on. A compile-time switch of the denoiser
-   * shaders. Default BilateralDenoiser.
+   * Denoiser, see Denoisers; used when Blur is on. Default BilateralDenoiser, range
+   * [BoxDenoiser, BilateralDenoiser]. Compile-time: rebuilds the denoiser shaders once.
    */
   virtual void SetDenoiser(int denoiser);
   vtkGetMacro(Denoiser, int);
@@ -351,8 +275,8 @@ public:
    * so that AO does not cross silhouettes or creases. About a quarter of the cost of the
    * occlusion and denoiser passes, at the price of detail finer than two pixels (a pixel that
    * no shading point of its neighbourhood lies on, e.g. a one-pixel line, gets the nearest
-   * plausible value, or none). Changes the AO targets' size and rebuilds the AO shaders once.
-   * Default off.
+   * plausible value, or none). Default off. Compile-time: changes the AO targets' size and
+   * rebuilds the AO shaders once.
    */
   vtkSetMacro(HalfResolution, bool);
   vtkGetMacro(HalfResolution, bool);
@@ -361,9 +285,9 @@ public:
 
   ///@{
   /**
-   * Which light the occlusion attenuates, see CompositeModes. A compile-time switch of the
-   * composite shader and of the G-buffer's layout (the delegate's mappers rebuild their
-   * shaders once when it changes). Default MultiplyColor.
+   * Which light the occlusion attenuates, see CompositeModes. Default MultiplyColor, range
+   * [MultiplyColor, AmbientDiffuseOnly]. Compile-time: rebuilds the composite shader, and
+   * the delegate's mappers rebuild theirs once (the G-buffer gains or loses a target).
    */
   virtual void SetCompositeMode(int mode);
   vtkGetMacro(CompositeMode, int);
@@ -377,7 +301,7 @@ public:
   /**
    * Colour that fully occluded light turns into: the attenuated light is
    * light * (AOColor + (1 - AOColor) * AO). Black (default) removes it, as VTK does; a dark
-   * blue, for instance, tints creases. A uniform. Components in [0, 1].
+   * blue, for instance, tints creases. Default (0, 0, 0), components in [0, 1]. A uniform.
    */
   virtual void SetAOColor(double r, double g, double b);
   virtual void SetAOColor(const double rgb[3]) { this->SetAOColor(rgb[0], rgb[1], rgb[2]); }
@@ -393,7 +317,7 @@ public:
    * and over-occludes; with a value c > 0 a slice's horizon relaxes towards each farther,
    * lower sample by the fraction c, so an occluder's effect fades once the search has passed
    * it. 0 (default) keeps the highest horizon (the height-field assumption), 1 keeps only the
-   * last sample. A uniform. Range [0, 1].
+   * last sample. Range [0, 1], no unit. A uniform.
    */
   virtual void SetThinOccluderCompensation(double c);
   vtkGetMacro(ThinOccluderCompensation, double);
@@ -407,13 +331,11 @@ public:
    * buffer, as a fraction of the effective radius. A sample whose front lies farther than the
    * radius from the shaded point (an object standing well in front of it) still occludes
    * where this slab behind its front comes within the radius, as the hidden side of a solid
-   * does; fronts within the radius count as before. 0 (default) counts fronts only. For
-   * scenes of closed solids (molecules, isosurfaces, porous media) 0.5 lowers the error
-   * against ray-traced AO by a third (accuracy benchmark, horizon 3 x 4 at half resolution:
-   * molecule 0.100 -> 0.064, isosurface 0.156 -> 0.103, porous solid 0.091 -> 0.058); on thin
-   * shells it over-occludes the space behind them (thin-walled scene 0.055 -> 0.163), so it is
-   * not the default. With DepthPeeledThickness the slabs end at the surface behind and this
-   * value only caps them. A uniform. Range [0, 100].
+   * does; fronts within the radius count as before. It suits scenes of closed solids
+   * (molecules, isosurfaces, porous media) and over-occludes the space behind thin shells,
+   * hence not the default (measured in docs/accuracy/accuracy.md). With DepthPeeledThickness
+   * the slabs end at the surface behind and this value only caps them. Default 0 (off), range
+   * [0, 100]. A uniform.
    */
   virtual void SetHorizonThickness(double thickness);
   vtkGetMacro(HorizonThickness, double);
@@ -428,11 +350,9 @@ public:
    * depth layer, which keeps at every pixel the nearest surface behind the visible one (one
    * step of depth peeling); a slab then ends there, and HorizonThickness only caps it. A
    * closed solid's slab is its true depth along the eye ray, a thin wall's its thickness, an
-   * open surface with nothing behind it has none. (The visibility bitmask does not read the
-   * layer: with its occluders ended there, thin-walled 0.052 -> 0.074 at 4x16.) Costs one
-   * more draw of the opaque props (on the porous benchmark solid about as much as a plain
-   * render) and 8 bytes per pixel. Compile-time (the mappers' and the AO shaders change).
-   * Default off.
+   * open surface with nothing behind it has none. The visibility bitmask does not read the
+   * layer. Costs one more draw of the opaque props and 8 bytes per pixel. Default off.
+   * Compile-time: the mappers' and the AO shaders are rebuilt once.
    */
   virtual void SetDepthPeeledThickness(bool peel);
   vtkGetMacro(DepthPeeledThickness, bool);
@@ -445,8 +365,8 @@ public:
    * buffer, as a fraction of the effective radius (so it follows the scene's size with the
    * automatic radius). A sample hides the directions between its front and its back, the
    * front pushed this far along its eye ray; large values approach the horizon method (a
-   * height field), small ones let light through thin walls and behind objects. A uniform.
-   * Default 0.5, range [0.01, 100]. The bitmask needs samples dense enough to cover surfaces:
+   * height field), small ones let light through thin walls and behind objects. Default 0.5,
+   * range [0.01, 100]. A uniform. The bitmask needs samples dense enough to cover surfaces:
    * use HorizonSteps >= 8 (16 recommended); with the default 4 it reads too bright.
    */
   virtual void SetOccluderThickness(double thickness);
@@ -459,7 +379,8 @@ public:
   /**
    * Progressive refinement while the view is still: each render of an unchanged view (same
    * camera, props, viewport and AO settings) adds a frame with new sample rotations to the
-   * running mean, up to RefinementFrames frames. Default off.
+   * running mean, up to RefinementFrames frames. Default off. Allocates the history target
+   * (and makes the raw AO 32-bit) once; no shader changes.
    */
   vtkSetMacro(ProgressiveRefinement, bool);
   vtkGetMacro(ProgressiveRefinement, bool);
@@ -470,7 +391,7 @@ public:
   /**
    * Number of frames progressive refinement accumulates before it is converged; renders of
    * the same view after that reuse the converged AO and skip its passes. Default 16, range
-   * [1, 4096]. Changing it does not restart the accumulation.
+   * [1, 4096]. Changing it does not restart the accumulation, nor recompile anything.
    */
   virtual void SetRefinementFrames(int frames);
   vtkGetMacro(RefinementFrames, int);
@@ -501,8 +422,8 @@ public:
 
   ///@{
   /**
-   * Output mode, see OutputModes. A compile-time switch of the composite shader.
-   * Default Composite.
+   * Output mode, see OutputModes. Default Composite, range [Composite, AmbientOcclusion].
+   * Compile-time: rebuilds the composite shader once.
    */
   virtual void SetOutputMode(int mode);
   vtkGetMacro(OutputMode, int);

@@ -323,8 +323,10 @@ int main(int argc, char* argv[])
       << sweep
       << "\nG-buffer memory at this size: vtkSSAORenderPass 26 bytes/pixel ("
       << 26.0 * width * height / 1048576.0 << " MiB; 19 bytes/pixel at half resolution, "
-      << 19.0 * width * height / 1048576.0 << " MiB), vtkSSAOPass 37 bytes/pixel ("
-      << 37.0 * width * height / 1048576.0 << " MiB).\n\n"
+      << 19.0 * width * height / 1048576.0
+      << " MiB), vtkSSAOPass 33 bytes/pixel as allocated (colour RGBA32F, position and normal "
+         "RGB16F, AO R8, depth 32F), 35 with its position's mip levels ("
+      << 35.0 * width * height / 1048576.0 << " MiB).\n\n"
       << "Regenerate: `cd build && xvfb-run -a -s \"-screen 0 1280x1024x24\" "
          "bin/SSAOBenchmark --report ../docs/benchmark.md` (after `bash scripts/run-tests.sh`).\n";
   if (!out)
