@@ -7,13 +7,16 @@ from vtkmodules.vtkFiltersSources import vtkPlaneSource
 from vtkmodules.util.numpy_support import numpy_to_vtk
 
 DEFAULT_SCENE = "gyroid isosurface on a ground plane"
+HEIGHT = "height"  # the default scene's point array of heights
+DEFAULT_SCENE_ZOOM = 1.3  # the camera zoom of the default scene's view, after a reset
 
 
 def gyroid(n=64, extent=3.0):
     """The default scene: the gyroid sin x cos y + sin y cos z + sin z cos x = 0 over two
     periods, sampled on an n^3 grid of [-extent, extent]^2 x [0, 2 extent] and contoured with
-    flying edges, with a point array "height" (0 at the bottom, 1 at the top); and the ground
-    plane under it. Returns (surface, ground). The same scene as the C++ examples' default."""
+    flying edges, with a point array HEIGHT (0 at the bottom, 1 at the top); and the ground
+    plane under it. Returns (surface, ground). The same scene as the C++ examples' default
+    (examples/common/SSAOScenes.cxx), which Testing/Python/TestSSAOScenes.py checks."""
     spacing = 2.0 * extent / (n - 1)
     k = 2.0 * np.pi / extent
     z, y, x = np.meshgrid(np.arange(n) * spacing, -extent + np.arange(n) * spacing,
@@ -44,14 +47,15 @@ def gyroid(n=64, extent=3.0):
     elevation.SetHighPoint(0, 0, 2 * extent)
     elevation.Update()
     mesh = elevation.GetOutput()
-    mesh.GetPointData().GetArray("Elevation").SetName("height")
+    mesh.GetPointData().GetArray("Elevation").SetName(HEIGHT)
     return mesh, plane.GetOutput()
 
 
-def show_default_scene(simple, color_by="height", colormap="viridis"):
-    """Shows the default scene in simple's active view, camera at a three-quarter view."""
+def show_default_scene(simple, color_by=HEIGHT, colormap=None):
+    """Shows the default scene in simple's active view, camera at a three-quarter view (zoom
+    it by DEFAULT_SCENE_ZOOM after a reset). `colormap` None: simple's default."""
     surface, ground = gyroid()
-    simple.show(surface, color_by=color_by, colormap=colormap)
+    simple.show(surface, color_by=color_by, colormap=colormap or simple.COLORMAP)
     simple.show(ground, color=(0.85, 0.85, 0.82))
     simple.set_active(surface)
     cam = simple.get_view().renderer.GetActiveCamera()

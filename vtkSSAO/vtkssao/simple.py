@@ -11,6 +11,7 @@ There is one active view (renderer, render window, vtkSSAORenderPass), made on f
 ``get_view()`` returns it for everything the functions do not cover, e.g.
 ``get_view().ssao.SetKernelSize(32)``. ``reset_session()`` starts over.
 """
+import importlib
 import os
 import tempfile
 
@@ -27,10 +28,11 @@ from vtkmodules.vtkRenderingCore import (vtkActor, vtkColorTransferFunction, vtk
 
 from .vtkSSAO import vtkSSAORenderPass
 
-# Ambient-occlusion estimators the pass offers (SetOutputMode aside).
-# vtkSSAORenderPass.Hemisphere, .Horizon, .VisibilityBitmask
+# Names of the pass's ambient-occlusion estimators and denoisers, in the order of its enum
+# values (vtkSSAORenderPass.Hemisphere, .Horizon, .VisibilityBitmask; .BoxDenoiser,
+# .BilateralDenoiser): METHODS[ssao.GetMethod()] names the method in use.
 METHODS = ("hemisphere", "horizon", "bitmask")
-DENOISERS = ("box", "bilateral")  # vtkSSAORenderPass.BoxDenoiser, .BilateralDenoiser
+DENOISERS = ("box", "bilateral")
 
 # Control points (position in [0, 1], r, g, b) of the colour maps offered by name.
 COLORMAPS = {
@@ -44,16 +46,29 @@ COLORMAPS = {
                 (0.75, 1.0, 1.0, 0.0), (1.0, 1.0, 0.0, 0.0)),
 }
 
-# File endings read by load(), with the VTK reader used for each.
-FORMATS = {
-    ".ply": "vtkPLYReader (vtkmodules.vtkIOPLY)",
-    ".stl": "vtkSTLReader (vtkmodules.vtkIOGeometry)",
-    ".obj": "vtkOBJReader (vtkmodules.vtkIOGeometry)",
-    ".vtp": "vtkXMLPolyDataReader (vtkmodules.vtkIOXML)",
-    ".vtu": "vtkXMLUnstructuredGridReader (vtkmodules.vtkIOXML)",
-    ".vtk": "vtkGenericDataObjectReader (vtkmodules.vtkIOLegacy)",
-    ".pdb": "vtkPDBReader (vtkmodules.vtkIOChemistry), shown with vtkMoleculeMapper",
+# Default look of the active view and of show().
+BACKGROUND = (0.32, 0.34, 0.43)
+SURFACE_COLOR = (0.85, 0.85, 0.85)
+COLORMAP = "viridis"
+# The horizon method's slab thickness (fraction of the radius) that depth_peeled turns on where
+# no slabs are set: the accuracy benchmark's best cap.
+DEPTH_PEELED_THICKNESS = 2.0
+
+# The readers load() uses, by file ending: (module, class, output port holding the data, note).
+# The one table of formats: load(), its error message, FORMATS and vtkssao-render's help read it.
+READERS = {
+    ".ply": ("vtkmodules.vtkIOPLY", "vtkPLYReader", 0, ""),
+    ".stl": ("vtkmodules.vtkIOGeometry", "vtkSTLReader", 0, ""),
+    ".obj": ("vtkmodules.vtkIOGeometry", "vtkOBJReader", 0, ""),
+    ".vtp": ("vtkmodules.vtkIOXML", "vtkXMLPolyDataReader", 0, ""),
+    ".vtu": ("vtkmodules.vtkIOXML", "vtkXMLUnstructuredGridReader", 0, ""),
+    ".vtk": ("vtkmodules.vtkIOLegacy", "vtkGenericDataObjectReader", 0, ""),
+    # output 1 is the vtkMolecule
+    ".pdb": ("vtkmodules.vtkIOChemistry", "vtkPDBReader", 1, "shown with vtkMoleculeMapper"),
 }
+# File endings read by load(), with the VTK reader used for each (in words).
+FORMATS = {ext: f"{name} ({module})" + (f", {note}" if note else "")
+           for ext, (module, name, _, note) in READERS.items()}
 
 
 class View:
@@ -61,7 +76,7 @@ class View:
 
     def __init__(self):
         self.renderer = vtkRenderer()
-        self.renderer.SetBackground(0.32, 0.34, 0.43)
+        self.renderer.SetBackground(*BACKGROUND)
         self.window = vtkRenderWindow()
         self.window.AddRenderer(self.renderer)
         self.window.SetSize(800, 600)
@@ -95,30 +110,11 @@ def reset_session():
 
 def _reader_for(path):
     ext = os.path.splitext(path)[1].lower()
-    if ext == ".ply":
-        from vtkmodules.vtkIOPLY import vtkPLYReader
-        return vtkPLYReader(), 0
-    if ext == ".stl":
-        from vtkmodules.vtkIOGeometry import vtkSTLReader
-        return vtkSTLReader(), 0
-    if ext == ".obj":
-        from vtkmodules.vtkIOGeometry import vtkOBJReader
-        return vtkOBJReader(), 0
-    if ext == ".vtp":
-        from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
-        return vtkXMLPolyDataReader(), 0
-    if ext == ".vtu":
-        from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader
-        return vtkXMLUnstructuredGridReader(), 0
-    if ext == ".vtk":
-        from vtkmodules.vtkIOLegacy import vtkGenericDataObjectReader
-        return vtkGenericDataObjectReader(), 0
-    if ext == ".pdb":
-        import vtkmodules.vtkDomainsChemistryOpenGL2  # noqa: F401
-        from vtkmodules.vtkIOChemistry import vtkPDBReader
-        return vtkPDBReader(), 1  # output 1 is the vtkMolecule
-    raise ValueError(f"unknown file format '{ext or path}': supported are "
-                     + ", ".join(sorted(FORMATS)))
+    if ext not in READERS:
+        raise ValueError(f"unknown file format '{ext or path}': supported are "
+                         + ", ".join(sorted(READERS)))
+    module, name, port, _ = READERS[ext]
+    return getattr(importlib.import_module(module), name)(), port
 
 
 class _ErrorCatcher:
@@ -139,8 +135,8 @@ class _ErrorCatcher:
 
 
 def load(path):
-    """Reads a mesh (PLY, STL, OBJ, VTP, VTU, legacy VTK) or a PDB molecule and makes it the
-    active data. Raises FileNotFoundError, ValueError (unknown format, unreadable or empty)."""
+    """Reads a mesh or molecule file of one of FORMATS and makes it the active data. Raises
+    FileNotFoundError, ValueError (unknown format, unreadable or empty)."""
     if not os.path.exists(path):
         raise FileNotFoundError(f"cannot read '{path}': no such file")
     if not os.path.isfile(path) or not os.access(path, os.R_OK):
@@ -191,7 +187,7 @@ def make_lookup_table(name, scalar_range):
     return lut
 
 
-def show(data=None, color=(0.85, 0.85, 0.85), color_by=None, colormap="viridis", opacity=1.0):
+def show(data=None, color=SURFACE_COLOR, color_by=None, colormap=COLORMAP, opacity=1.0):
     """Shows `data` (default: the active data) and returns its actor. `color_by` names a point
     array to colour by through `colormap`."""
     view = get_view()
@@ -247,19 +243,19 @@ def ambient_occlusion(enabled=True, radius=None, radius_fraction=None, kernel_si
                       bias=None, intensity=None, blur=None, ao_only=None, method=None,
                       denoiser=None, refine=None, half_resolution=None, thickness=None,
                       depth_peeled=None):
-    """Turns ambient occlusion on or off and sets its parameters (None: leave as is). `radius`
-    in world units turns the automatic radius off; `radius_fraction` (of the scene's bounding
-    diagonal) turns it on; `method` is "hemisphere", "horizon" (GTAO) or "bitmask" (visibility
-    bitmask, thickness-limited occluders); `denoiser` is
-    "bilateral" (default) or "box"; `refine` = N > 0 turns progressive refinement on with N
-    frames (capture() and screenshot() then render until it has converged), 0 turns it off;
-    `half_resolution` computes the AO for one pixel in 2x2 and upsamples it (faster);
-    `thickness`, a fraction of the radius, is the occluder thickness of the method in use:
-    the bitmask's (default 0.5) or the horizon method's solid slabs (default 0, off; 0.5 suits
+    """Turns ambient occlusion on or off and sets its parameters (None: leave as is; until set,
+    the pass's own defaults apply, see vtkSSAORenderPass). `radius` in world units turns the
+    automatic radius off; `radius_fraction` (of the scene's bounding diagonal) turns it on;
+    `method` is "hemisphere", "horizon" (GTAO) or "bitmask" (visibility bitmask,
+    thickness-limited occluders); `denoiser` is "bilateral" or "box"; `refine` = N > 0 turns
+    progressive refinement on with N frames (capture() and screenshot() then render until it
+    has converged), 0 turns it off; `half_resolution` computes the AO for one pixel in 2x2 and
+    upsamples it (faster); `thickness`, a fraction of the radius, is the occluder thickness of
+    the method in use: the bitmask's or the horizon method's solid slabs (0 is off; 0.5 suits
     closed solids); it is refused for the hemisphere method. `depth_peeled` (horizon method)
     ends every slab at the nearest surface behind the visible one, found by drawing the opaque
     props a second time (about the cost of one more plain render); `thickness` then caps it,
-    and where no slabs are set it turns them on with a cap of 2 (the benchmark's best).
+    and where no slabs are set it turns them on with a cap of DEPTH_PEELED_THICKNESS.
     Returns the vtkSSAORenderPass."""
     if method is not None and method not in METHODS:
         raise ValueError(f"unknown AO method '{method}': choose from " + ", ".join(METHODS))
@@ -305,7 +301,8 @@ def ambient_occlusion(enabled=True, radius=None, radius_fraction=None, kernel_si
     if depth_peeled is not None:
         ssao.SetDepthPeeledThickness(bool(depth_peeled))
         if depth_peeled and ssao.GetHorizonThickness() == 0.0:
-            ssao.SetHorizonThickness(2.0)  # without slabs the layer would not be read
+            # without slabs the layer would not be read
+            ssao.SetHorizonThickness(DEPTH_PEELED_THICKNESS)
     if refine is not None:
         ssao.SetProgressiveRefinement(refine > 0)
         if refine > 0:
