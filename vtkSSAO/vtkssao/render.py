@@ -14,7 +14,8 @@ import os
 import sys
 
 from . import simple
-from .scenes import DEFAULT_SCENE, show_default_scene
+from .scenes import DEFAULT_SCENE, DEFAULT_SCENE_ZOOM, HEIGHT, show_default_scene
+from .vtkSSAO import vtkSSAORenderPass
 
 
 def _size(text):
@@ -38,6 +39,7 @@ def _positive(text):
 
 
 def _in_range(lo, hi, kind=float):
+    """A parser of a `kind` in [lo, hi]."""
     def parse(text):
         try:
             v = kind(text)
@@ -47,6 +49,29 @@ def _in_range(lo, hi, kind=float):
             raise argparse.ArgumentTypeError(f"{text} outside [{lo}, {hi}]")
         return v
     return parse
+
+
+def _both(first, second):
+    """A parser that applies `first`, then `second` to the same text."""
+    def parse(text):
+        first(text)
+        return second(text)
+    return parse
+
+
+def _add_pass_option(parser, ssao, option, name, text, kind=float, default=None, first=None):
+    """Adds `option`, which sets the pass's parameter `name`, to `parser`. Its range and its
+    default come from the pass `ssao` (Get<name>MinValue, Get<name>MaxValue, Get<name>): the
+    option refuses values outside the range (after the check `first`, if given) and its help
+    reads "text, MIN..MAX (DEFAULT)"; `default` words the "(DEFAULT)" instead. The option's
+    value is None when not given: the pass's own default then applies."""
+    lo = kind(getattr(ssao, f"Get{name}MinValue")())
+    hi = kind(getattr(ssao, f"Get{name}MaxValue")())
+    if default is None:
+        default = f"{getattr(ssao, f'Get{name}')():g}"
+    check = _in_range(lo, hi, kind)
+    parser.add_argument(option, type=check if first is None else _both(first, check),
+                        help=f"{text}, {lo:g}..{hi:g} ({default})")
 
 
 def _finite(text):
@@ -69,6 +94,10 @@ def _color(text):
     return rgb
 
 
+def _rgb(color):
+    return ",".join(f"{v:g}" for v in color)
+
+
 def make_parser():
     p = argparse.ArgumentParser(
         prog="vtkssao-render",
@@ -78,28 +107,31 @@ def make_parser():
     p.add_argument("input", nargs="?", help="mesh or molecule file")
     p.add_argument("-o", "--output", required=True, help="PNG file to write")
     p.add_argument("--size", type=_size, default=(1280, 720), help="WIDTHxHEIGHT (1280x720)")
-    p.add_argument("--method", choices=simple.METHODS, default="hemisphere",
+    ssao = vtkSSAORenderPass()  # a fresh pass: its ranges and defaults, for checks and help
+    p.add_argument("--method", choices=simple.METHODS,
                    help="AO estimator: hemisphere kernel, horizon-based GTAO or visibility "
-                   "bitmask (hemisphere)")
+                   f"bitmask ({simple.METHODS[ssao.GetMethod()]})")
     g = p.add_mutually_exclusive_group()
-    g.add_argument("--radius", type=_positive, help="AO radius in world units")
-    g.add_argument("--radius-fraction", type=_in_range(1e-4, 1.0),
-                   help="AO radius as a fraction of the scene's bounding diagonal (0.1)")
-    p.add_argument("--kernel-size", type=_in_range(1, 256, int), default=16,
-                   help="AO samples per pixel, 1..256 (16)")
-    p.add_argument("--bias", type=_in_range(0.0, 0.5), default=0.025,
-                   help="depth bias as a fraction of the radius, 0..0.5 (0.025)")
-    p.add_argument("--intensity", type=_in_range(0.0, 10.0), default=1.0,
-                   help="AO exponent, 0..10 (1)")
-    p.add_argument("--no-blur", action="store_true", help="do not blur the AO")
+    _add_pass_option(g, ssao, "--radius", "Radius", "AO radius in world units",
+                     default="default: automatic, see --radius-fraction", first=_positive)
+    _add_pass_option(g, ssao, "--radius-fraction", "RadiusFraction",
+                     "AO radius as a fraction of the scene's bounding diagonal")
+    _add_pass_option(p, ssao, "--kernel-size", "KernelSize", "AO samples per pixel", int)
+    _add_pass_option(p, ssao, "--bias", "Bias", "depth bias as a fraction of the radius")
+    _add_pass_option(p, ssao, "--intensity", "Intensity", "AO exponent")
+    p.add_argument("--no-blur", action="store_true",
+                   help=f"do not blur the AO (blur {'on' if ssao.GetBlur() else 'off'})")
     p.add_argument("--azimuth", type=_finite, default=0.0, help="camera azimuth, degrees")
     p.add_argument("--elevation", type=_finite, default=0.0, help="camera elevation, degrees")
     p.add_argument("--zoom", type=_positive, default=1.0, help="camera zoom factor")
     p.add_argument("--parallel", action="store_true", help="parallel (orthographic) projection")
-    p.add_argument("--background", type=_color, default=(0.32, 0.34, 0.43), help="R,G,B")
-    p.add_argument("--color", type=_color, default=(0.85, 0.85, 0.85), help="surface R,G,B")
+    p.add_argument("--background", type=_color, default=simple.BACKGROUND,
+                   help=f"R,G,B ({_rgb(simple.BACKGROUND)})")
+    p.add_argument("--color", type=_color, default=simple.SURFACE_COLOR,
+                   help=f"surface R,G,B ({_rgb(simple.SURFACE_COLOR)})")
     p.add_argument("--color-by", metavar="ARRAY", help="colour by this point array")
-    p.add_argument("--colormap", choices=sorted(simple.COLORMAPS), default="viridis")
+    p.add_argument("--colormap", choices=sorted(simple.COLORMAPS), default=simple.COLORMAP,
+                   help=f"({simple.COLORMAP})")
     mode = p.add_mutually_exclusive_group()
     mode.add_argument("--ao-only", action="store_true", help="show the AO factor in gray")
     mode.add_argument("--no-ao", action="store_true", help="render without ambient occlusion")
@@ -132,7 +164,7 @@ def main(argv=None):
         if args.input is None:
             print(f"vtkssao-render: no input file given, rendering the built-in default scene "
                   f"({DEFAULT_SCENE})")
-            show_default_scene(simple, args.color_by or "height", args.colormap)
+            show_default_scene(simple, args.color_by or HEIGHT, args.colormap)
         else:
             simple.load(args.input)
             simple.show(color=args.color, color_by=args.color_by, colormap=args.colormap)
@@ -142,14 +174,16 @@ def main(argv=None):
 
     simple.background(args.background)
     if args.input is None and args.azimuth == 0.0 and args.elevation == 0.0:
-        simple.camera(zoom=1.3 * args.zoom, parallel=args.parallel)  # the default scene's view
+        # the default scene's view
+        simple.camera(zoom=DEFAULT_SCENE_ZOOM * args.zoom, parallel=args.parallel)
     else:
         simple.camera(args.azimuth, args.elevation, args.zoom, args.parallel)
+    # None for what the user did not set: the pass keeps its own default
     ssao = simple.ambient_occlusion(
         enabled=not (args.no_ao or args.side_by_side), radius=args.radius,
         radius_fraction=args.radius_fraction, kernel_size=args.kernel_size, bias=args.bias,
-        intensity=args.intensity, blur=not args.no_blur, ao_only=args.ao_only,
-        method=args.method)
+        intensity=args.intensity, blur=False if args.no_blur else None,
+        ao_only=True if args.ao_only else None, method=args.method)
     image = simple.capture(args.size)
     if args.side_by_side:
         simple.ambient_occlusion(enabled=True)
