@@ -3,11 +3,9 @@ occlusion, for users with a display.
 
     python3 -m vtkssao.viewer [FILE]
 
-Keys: a  AO on/off          m  next AO method        o  AO factor only / composite
-      +  radius x 1.25      -  radius / 1.25         b  blur on/off
-      i  intensity + 0.25   I  intensity - 0.25      k  next kernel size (8, 16, 32, 64)
-      r  reset the camera   q  quit (VTK's default)
-A text line shows the settings and the last frame's time.
+Keys (--help lists them with their steps): a AO on/off, m next AO method, o AO factor only /
+composite, + and - radius, b blur on/off, i and I intensity, k next kernel size, r reset the
+camera, q quit (VTK's default). A text line shows the settings and the last frame's time.
 
 For scripted use (tests, screenshots): --keys "a + o" presses those keys in order after the
 first frame, --screenshot FILE.png writes the window and exits without an event loop.
@@ -18,28 +16,31 @@ import sys
 from vtkmodules.vtkRenderingCore import vtkRenderWindowInteractor, vtkTextActor
 
 from . import simple
-from .scenes import DEFAULT_SCENE, show_default_scene
+from .scenes import DEFAULT_SCENE, DEFAULT_SCENE_ZOOM, show_default_scene
 from .vtkSSAO import vtkSSAORenderPass
 
-KERNEL_SIZES = (8, 16, 32, 64)
+KERNEL_SIZES = (8, 16, 32, 64)  # what k steps through
+RADIUS_STEP = 1.25  # the factor + and - scale the radius by
+INTENSITY_STEP = 0.25  # what i and I add and subtract
 
 
 class Viewer:
+    """The window, its interactor and the settings line. Every setting it shows or changes is
+    read from the pass (and the renderer: AO is on while the pass is the renderer's)."""
+
     def __init__(self, path=None, size=(1000, 700)):
         simple.reset_session()
         if path is None:
             print(f"vtkssao-view: no input file given, showing the built-in default scene "
                   f"({DEFAULT_SCENE})")
             show_default_scene(simple)
-            simple.camera(zoom=1.3)
+            simple.camera(zoom=DEFAULT_SCENE_ZOOM)
         else:
             simple.load(path)
             simple.show()
             simple.camera()
         self.view = simple.get_view()
         self.view.window.SetSize(*size)
-        self.ao = True
-        self.method = 0
         self.text = vtkTextActor()
         self.text.GetTextProperty().SetFontSize(15)
         self.text.GetTextProperty().SetColor(1.0, 1.0, 1.0)
@@ -53,6 +54,11 @@ class Viewer:
         self.interactor.AddObserver("KeyPressEvent", self.on_key, 1.0)
         self.update_text()
 
+    @property
+    def ao(self):
+        """True while ambient occlusion is on: the pass is the renderer's."""
+        return self.view.renderer.GetPass() is self.view.ssao
+
     def update_text(self):
         ssao = self.view.ssao
         mode = "AO only" if ssao.GetOutputMode() == vtkSSAORenderPass.AmbientOcclusion \
@@ -61,31 +67,31 @@ class Viewer:
                   else f"radius {ssao.GetEffectiveRadius():.3g} (auto)")
         ms = 1000.0 * self.view.renderer.GetLastRenderTimeInSeconds()
         self.text.SetInput(
-            f"AO {'on' if self.ao else 'off'} | {simple.METHODS[self.method]} | {radius} | "
+            f"AO {'on' if self.ao else 'off'} | {simple.METHODS[ssao.GetMethod()]} | {radius} | "
             f"intensity {ssao.GetIntensity():.2f} | kernel {ssao.GetKernelSize()} | "
             f"blur {'on' if ssao.GetBlur() else 'off'} | {mode} | {ms:.1f} ms")
 
     def press(self, key):
         ssao = self.view.ssao
         if key == "a":
-            self.ao = not self.ao
-            self.view.renderer.SetPass(ssao if self.ao else None)
+            self.view.renderer.SetPass(None if self.ao else ssao)
         elif key == "m":
-            self.method = (self.method + 1) % len(simple.METHODS)
-            ssao.SetMethod(self.method)
+            lo, hi = ssao.GetMethodMinValue(), ssao.GetMethodMaxValue()
+            ssao.SetMethod(lo + (ssao.GetMethod() - lo + 1) % (hi - lo + 1))
         elif key == "o":
             ssao.SetOutputMode(vtkSSAORenderPass.Composite
                                if ssao.GetOutputMode() == vtkSSAORenderPass.AmbientOcclusion
                                else vtkSSAORenderPass.AmbientOcclusion)
         elif key in ("plus", "+", "minus", "-"):
-            factor = 1.25 if key in ("plus", "+") else 1 / 1.25
-            ssao.SetRadius(ssao.GetEffectiveRadius() * factor)
+            factor = RADIUS_STEP if key in ("plus", "+") else 1 / RADIUS_STEP
+            ssao.SetRadius(_clamp(ssao.GetEffectiveRadius() * factor, ssao.GetRadiusMinValue(),
+                                  ssao.GetRadiusMaxValue()))
         elif key == "b":
             ssao.SetBlur(not ssao.GetBlur())
-        elif key == "i":
-            ssao.SetIntensity(ssao.GetIntensity() + 0.25)
-        elif key == "I":
-            ssao.SetIntensity(max(0.0, ssao.GetIntensity() - 0.25))
+        elif key in ("i", "I"):
+            step = INTENSITY_STEP if key == "i" else -INTENSITY_STEP
+            ssao.SetIntensity(_clamp(ssao.GetIntensity() + step, ssao.GetIntensityMinValue(),
+                                     ssao.GetIntensityMaxValue()))
         elif key == "k":
             i = KERNEL_SIZES.index(ssao.GetKernelSize()) if ssao.GetKernelSize() in KERNEL_SIZES \
                 else 0
@@ -109,8 +115,22 @@ class Viewer:
         self.interactor.Start()
 
 
+def keys_help():
+    """The keys and what they do, with this module's steps."""
+    sizes = ", ".join(str(k) for k in KERNEL_SIZES)
+    return (f"keys: a AO on/off | m next AO method | o AO factor only / composite | "
+            f"+ radius x {RADIUS_STEP:g} | - radius / {RADIUS_STEP:g} | b blur on/off | "
+            f"i intensity + {INTENSITY_STEP:g} | I intensity - {INTENSITY_STEP:g} | "
+            f"k next kernel size ({sizes}) | r reset the camera | q quit")
+
+
+def _clamp(value, lo, hi):
+    return min(max(value, lo), hi)
+
+
 def main(argv=None):
-    p = argparse.ArgumentParser(prog="vtkssao-view", description=__doc__.split("\n\n")[0])
+    p = argparse.ArgumentParser(prog="vtkssao-view", description=__doc__.split("\n\n")[0],
+                                epilog=keys_help())
     p.add_argument("input", nargs="?", help="mesh or molecule file (default: built-in scene)")
     p.add_argument("--keys", default="", help="keys to press after the first frame, "
                    "space-separated (scripted use)")
@@ -128,7 +148,6 @@ def main(argv=None):
             viewer.press(key)
             viewer.view.window.Render()
         # the frame-time field varies from run to run: fix it for a comparable image
-        viewer.view.renderer.SetPass(viewer.view.ssao if viewer.ao else None)
         text = viewer.text.GetInput()
         viewer.text.SetInput(text[:text.rfind("|")] + "| frame time")
         simple.write_png(simple.capture(), args.screenshot)
