@@ -20,6 +20,7 @@ if (VTKSSAO_BUILD_EXAMPLES)
       vtkSSAO::vtkSSAO
       vtkSSAOScenes
       VTK::IOImage
+      VTK::IOXML
       VTK::RenderingOpenGL2
       VTK::InteractionStyle)
   vtk_module_autoinit(TARGETS SSAODefaultScene MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)

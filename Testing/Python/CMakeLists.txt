@@ -28,6 +28,8 @@ vtkssao_python_test(TestSSAORender "${samples}" "${baselines}" "${out}")
 vtkssao_python_test(TestSSAORenderErrors "${samples}" "${out}")
 vtkssao_python_test(TestSSAOExamples "${CMAKE_SOURCE_DIR}/examples/Python" "${samples}"
   "${baselines}" "${out}" "$<TARGET_FILE:SSAODefaultScene>")
+# the default scene of the Python package and of the C++ examples agree (no rendering)
+vtkssao_python_test(TestSSAOScenes "$<TARGET_FILE:SSAODefaultScene>" "${out}")
 set_tests_properties(vtkSSAOPython-TestSSAORender vtkSSAOPython-TestSSAORenderErrors
   vtkSSAOPython-TestSSAOExamples PROPERTIES FIXTURES_REQUIRED samples)
 # the error test expects VTK's reader errors for the broken files: do not fail on them

@@ -39,7 +39,6 @@ def gyroid(n=64, extent=3.0):
     plane.SetOrigin(-2 * extent, -2 * extent, -0.01)
     plane.SetPoint1(2 * extent, -2 * extent, -0.01)
     plane.SetPoint2(-2 * extent, 2 * extent, -0.01)
-    plane.SetResolution(8, 8)
     plane.Update()
     elevation = vtkElevationFilter()
     elevation.SetInputConnection(contour.GetOutputPort())
