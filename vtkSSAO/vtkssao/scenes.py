@@ -1,6 +1,5 @@
 """Procedural scenes made on the fly (nothing is downloaded)."""
 import numpy as np
-from vtkmodules.vtkCommonCore import vtkFloatArray
 from vtkmodules.vtkCommonDataModel import vtkImageData
 from vtkmodules.vtkFiltersCore import vtkElevationFilter, vtkFlyingEdges3D
 from vtkmodules.vtkFiltersSources import vtkPlaneSource
