@@ -2,7 +2,8 @@
 spheres-on-a-plane scene built with vtk's Python API and compare with the baseline strictly
 (at most 0.1 % of pixels may differ by more than 2 of 255 levels in any channel, as in the C++
 tests), then check numbers read back: the pass darkens the contact region under a sphere and
-leaves the background colour untouched.
+leaves the background colour untouched. vtkssao.simple's names of the methods and denoisers
+cover the pass's ranges of them.
 
 usage: TestSSAOPython.py BASELINE.png OUTPUT_DIR
 """
@@ -158,6 +159,19 @@ def check_simple_refinement():
     return failures
 
 
+def check_names():
+    """simple.METHODS and DENOISERS name every value of the pass's Method and Denoiser."""
+    from vtkssao import simple
+    ssao = vtkssao.vtkSSAORenderPass()
+    failures = []
+    for names, name in ((simple.METHODS, "Method"), (simple.DENOISERS, "Denoiser")):
+        lo, hi = getattr(ssao, f"Get{name}MinValue")(), getattr(ssao, f"Get{name}MaxValue")()
+        if (lo, hi) != (0, len(names) - 1):
+            failures.append(f"simple names {len(names)} values of {name}, the pass has "
+                            f"[{lo}, {hi}]")
+    return failures
+
+
 def main(baseline, output_dir):
     renderer = vtk.vtkRenderer()
     renderer.SetBackground(0.3, 0.35, 0.45)
@@ -196,7 +210,7 @@ def main(baseline, output_dir):
     writer.Write()
     if not ssao_testing.matches_baseline(baseline, shaded):
         failures.append(f"strict comparison with the baseline failed; this run's image is {out}")
-    failures += check_simple_refinement()
+    failures += check_simple_refinement() + check_names()
     for failure in failures:
         print("FAILED:", failure)
     return 1 if failures else 0

@@ -6,12 +6,21 @@ multiplies by a factor <= 1; one level of rounding allowed) and some must be dar
 the default scene, the molecule, a colour-by-array side-by-side view and the AO-only output are
 compared strictly with baselines.
 
+The options that set parameters of the pass take their ranges and defaults from it: --help must
+show, for each, the range and the default its getters give (Get<Name>MinValue, MaxValue,
+Get<Name>); both ends of a range are accepted; options not given parse to None, reach
+simple.ambient_occlusion as None and leave every parameter of the pass at its default.
+
 usage: TestSSAORender.py SAMPLES_DIR BASELINE_DIR OUTPUT_DIR
 """
 import os
+import re
 import sys
 
 import numpy as np
+
+import vtkssao
+from vtkssao import render as cli, simple
 
 import ssao_testing
 
@@ -30,8 +39,95 @@ def render(out_dir, name, *args):
     return ssao_testing.read_png(out)
 
 
-def main(samples, baselines, out_dir):
+# the parameters of the pass the CLI has options for or touches, compared after a render
+PASS_PARAMETERS = ("Method", "Radius", "RadiusFraction", "AutomaticRadius", "KernelSize", "Bias",
+                   "Intensity", "Blur", "OutputMode", "Denoiser", "HorizonSlices",
+                   "HorizonSteps", "CompositeMode", "ThinOccluderCompensation",
+                   "HorizonThickness", "OccluderThickness", "ProgressiveRefinement",
+                   "RefinementFrames", "HalfResolution", "DepthPeeledThickness", "AOColor")
+
+
+def option_help(help_text, option):
+    """The help of `option` in --help's output, its lines joined by single spaces."""
+    match = re.search(rf"^  {re.escape(option)}\b(.*?)(?=^  -|\Z)", help_text, re.M | re.S)
+    return " ".join(match.group(1).split()) if match else ""
+
+
+def check_help():
+    """--help shows the pass's ranges and defaults."""
+    status, stdout, stderr = ssao_testing.run_tool("vtkssao.render", "--help")
+    if status != 0:
+        return [f"--help: exit {status}: {stderr.strip()}"]
+    ssao = vtkssao.vtkSSAORenderPass()
     failures = []
+    expected = {"--method": f"({simple.METHODS[ssao.GetMethod()]})",
+                "--no-blur": f"(blur {'on' if ssao.GetBlur() else 'off'})"}
+    for option, name, kind in ssao_testing.RANGED_OPTIONS:
+        lo, hi = ssao_testing.pass_range(ssao, name, kind)
+        # the radius is automatic by default: its default is not shown as a number
+        default = "default: automatic" if name == "Radius" else f"{getattr(ssao, f'Get{name}')():g}"
+        expected[option] = f"{lo:g}..{hi:g} ({default}"
+    if not ssao.GetAutomaticRadius():
+        failures.append("--help: the pass's radius is not automatic by default, as --radius says")
+    for option, text in expected.items():
+        shown = option_help(stdout, option)
+        print(f"--help {option}: {shown}")
+        if text not in shown:
+            failures.append(f"--help of {option} does not show '{text}' (from the pass)")
+    return failures
+
+
+def check_options(out_dir):
+    """The ends of the pass's ranges parse; options not given are None and, after a render,
+    every parameter of the pass is at its default."""
+    failures = []
+    parser = cli.make_parser()
+    fresh = vtkssao.vtkSSAORenderPass()
+    for option, name, kind in ssao_testing.RANGED_OPTIONS:
+        for value in ssao_testing.pass_range(fresh, name, kind):
+            args = parser.parse_args(["-o", "x.png", option, repr(value)])
+            if getattr(args, option[2:].replace("-", "_")) != value:
+                failures.append(f"{option} {value!r} (an end of the pass's range) not taken")
+    args = parser.parse_args(["-o", "x.png"])
+    unset = {"method": args.method, "radius": args.radius,
+             "radius_fraction": args.radius_fraction, "kernel_size": args.kernel_size,
+             "bias": args.bias, "intensity": args.intensity}
+    if any(v is not None for v in unset.values()):
+        failures.append(f"options not given are not None: {unset}")
+    # what the CLI hands to simple.ambient_occlusion: None (leave as is) but for `enabled`
+    calls = []
+    original = simple.ambient_occlusion
+
+    def recording(**kwargs):
+        calls.append(kwargs)
+        return original(**kwargs)
+
+    out = os.path.join(out_dir, "TestSSAORender-in-process.png")
+    simple.ambient_occlusion = recording
+    try:
+        if cli.main(["-o", out, "--size", "64x48"]) != 0:
+            failures.append("vtkssao-render in-process failed")
+    finally:
+        simple.ambient_occlusion = original
+        if os.path.exists(out):
+            os.remove(out)
+    for kwargs in calls:
+        given = {k: v for k, v in kwargs.items() if k != "enabled" and v is not None}
+        if given:
+            failures.append(f"the CLI without options sets {given}")
+    ssao = simple.get_view().ssao
+    for name in PASS_PARAMETERS:
+        got, default = getattr(ssao, "Get" + name)(), getattr(fresh, "Get" + name)()
+        if got != default:
+            failures.append(f"the CLI without options set {name} to {got} (pass default {default})")
+    simple.reset_session()
+    print(f"options not given leave the pass's {len(PASS_PARAMETERS)} parameters at their defaults"
+          if not failures else "options: " + "; ".join(failures))
+    return failures
+
+
+def main(samples, baselines, out_dir):
+    failures = check_help() + check_options(out_dir)
     background = np.array([0.32, 0.34, 0.43]) * 255
     view = ("--elevation", "-60", "--azimuth", "20")
     for ext in ("ply", "stl", "obj", "vtp", "vtu", "vtk", "pdb"):

@@ -1,12 +1,37 @@
 """Error cases of the command-line renderer: each must exit with status 2, say what is wrong
-on stderr and leave no output file behind.
+on stderr and leave no output file behind. Among them, for every option that sets a ranged
+parameter of the pass, a value just outside each end of the pass's own range
+(Get<Name>MinValue, Get<Name>MaxValue), e.g. --kernel-size GetKernelSizeMaxValue() + 1.
 
 usage: TestSSAORenderErrors.py SAMPLES_DIR OUTPUT_DIR
 """
 import os
 import sys
 
+import vtkssao
+
 import ssao_testing
+
+
+def outside(lo, hi, kind):
+    """A value below `lo` and one above `hi`, just outside: the next integers, or for floats
+    half of a positive minimum (a negative one, as for the radius, says "positive" instead)
+    and twice a positive maximum, else one less and one more."""
+    if kind is int:
+        return lo - 1, hi + 1
+    return (lo / 2 if lo > 0 else lo - 1.0), (hi * 2 if hi > 0 else hi + 1.0)
+
+
+def range_cases():
+    """(name, arguments, message) of the values outside the pass's ranges."""
+    ssao = vtkssao.vtkSSAORenderPass()
+    cases = []
+    for option, name, kind in ssao_testing.RANGED_OPTIONS:
+        lo, hi = ssao_testing.pass_range(ssao, name, kind)
+        for value in outside(lo, hi, kind):
+            cases.append((f"{option} {value} outside the pass's range", [option, str(value)],
+                          f"{value} outside [{lo}, {hi}]"))
+    return cases
 
 
 def main(samples, out_dir):
@@ -32,7 +57,7 @@ def main(samples, out_dir):
         ("output folder missing", ["-o", os.path.join(out_dir, "no", "such", "x.png")],
          "does not exist"),
         ("output not PNG", ["-o", os.path.join(out_dir, "image.jpg")], "must end in .png"),
-    ]
+    ] + range_cases()
     failures = []
     for name, args, message in cases:
         if os.path.exists(out):

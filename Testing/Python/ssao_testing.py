@@ -1,5 +1,6 @@
 """Helpers shared by the Python tests: strict image comparison against baselines (with VTK-style
-alternates Name_1.png, ...), PNG reading, and running the package's command-line tools."""
+alternates Name_1.png, ...), PNG reading, running the package's command-line tools, and the
+command-line renderer's options that set a parameter of the pass."""
 import os
 import subprocess
 import sys
@@ -54,3 +55,20 @@ def run_tool(module, *args):
     done = subprocess.run([sys.executable, "-m", module, *args], capture_output=True, text=True,
                           stdin=subprocess.DEVNULL, timeout=300)
     return done.returncode, done.stdout, done.stderr
+
+
+# vtkssao-render's options that set a ranged parameter of vtkSSAORenderPass:
+# (option, parameter name as in Get<Name>MinValue, type of its values)
+RANGED_OPTIONS = (
+    ("--radius", "Radius", float),
+    ("--radius-fraction", "RadiusFraction", float),
+    ("--kernel-size", "KernelSize", int),
+    ("--bias", "Bias", float),
+    ("--intensity", "Intensity", float),
+)
+
+
+def pass_range(ssao, name, kind):
+    """The pass's range [min, max] of parameter `name`, as `kind`s."""
+    return (kind(getattr(ssao, f"Get{name}MinValue")()),
+            kind(getattr(ssao, f"Get{name}MaxValue")()))
