@@ -38,9 +38,7 @@ def main(examples, samples, baselines, out_dir, default_scene_exe):
                 os.path.join(baselines, f"TestSSAOExamples-{name}.png"),
                 ssao_testing.read_png(out)):
             failures.append(f"{name}: differs from its baseline")
-    for failure in failures:
-        print("FAILED:", failure)
-    return 1 if failures else 0
+    return ssao_testing.report(failures)
 
 
 if __name__ == "__main__":

@@ -211,9 +211,7 @@ def main(baseline, output_dir):
     if not ssao_testing.matches_baseline(baseline, shaded):
         failures.append(f"strict comparison with the baseline failed; this run's image is {out}")
     failures += check_simple_refinement() + check_names()
-    for failure in failures:
-        print("FAILED:", failure)
-    return 1 if failures else 0
+    return ssao_testing.report(failures)
 
 
 if __name__ == "__main__":

@@ -168,9 +168,7 @@ def main(samples, baselines, out_dir):
     gray = (ao_only[..., 0] == ao_only[..., 1]) & (ao_only[..., 1] == ao_only[..., 2])
     if not (magenta | gray).all() or gray.mean() < 0.05:
         failures.append("ao-only: pixels neither gray nor background")
-    for failure in failures:
-        print("FAILED:", failure)
-    return 1 if failures else 0
+    return ssao_testing.report(failures)
 
 
 if __name__ == "__main__":

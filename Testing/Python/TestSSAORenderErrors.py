@@ -74,9 +74,7 @@ def main(samples, out_dir):
     if status != 0 or "no input file given" not in stdout or not os.path.exists(out):
         failures.append("default scene is not announced")
     print(f"default scene: exit {status}: {stdout.strip()}")
-    for failure in failures:
-        print("FAILED:", failure)
-    return 1 if failures else 0
+    return ssao_testing.report(failures)
 
 
 if __name__ == "__main__":

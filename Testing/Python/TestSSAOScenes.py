@@ -19,6 +19,8 @@ from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
 
 from vtkssao import scenes
 
+import ssao_testing
+
 # Both are float32 coordinates of one computation, up to the last bit of sin/cos: a scene
 # 6 units wide agrees to within 1e-5 units (about 20 float32 steps at 6).
 TOLERANCE = 1e-5
@@ -81,8 +83,7 @@ def main(default_scene_exe, out_dir):
     print(f"SSAODefaultScene --write-scene: exit {done.returncode}: {done.stdout.strip()} "
           f"{done.stderr.strip()}")
     if done.returncode != 0 or not all(os.path.exists(path) for path in files):
-        print("FAILED: SSAODefaultScene did not write the scene")
-        return 1
+        return ssao_testing.report(["SSAODefaultScene did not write the scene"])
     cxx_surface, cxx_ground = (read_vtp(path) for path in files)
 
     failures = compare(cxx_surface, cxx_ground)
@@ -93,9 +94,7 @@ def main(default_scene_exe, out_dir):
         print("  told apart: " + "; ".join(found) if found else "  not told apart")
         if not found:
             failures.append(f"the comparison does not tell gyroid({changed}) from the C++ scene")
-    for failure in failures:
-        print("FAILED:", failure)
-    return 1 if failures else 0
+    return ssao_testing.report(failures)
 
 
 if __name__ == "__main__":

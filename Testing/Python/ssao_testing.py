@@ -1,5 +1,5 @@
 """Helpers shared by the Python tests: strict image comparison against baselines (with VTK-style
-alternates Name_1.png, ...), PNG reading, running the package's command-line tools, and the
+alternates Name_1.png, ...), PNG reading, running the package's command-line tools, the failure report, and the
 command-line renderer's options that set a parameter of the pass."""
 import os
 import subprocess
@@ -48,6 +48,13 @@ def matches_baseline(baseline, rgb):
     candidates = [baseline] + [f"{stem}_{i}.png" for i in range(1, 10)
                                if os.path.exists(f"{stem}_{i}.png")]
     return any(strictly_equal(candidate, rgb) for candidate in candidates)
+
+
+def report(failures):
+    """Prints the failures; the test's exit status: 1 when there are any, else 0."""
+    for failure in failures:
+        print("FAILED:", failure)
+    return 1 if failures else 0
 
 
 def run_tool(module, *args):
