@@ -3,6 +3,9 @@ project(vtkSSAO
   VERSION 0.1.0
   DESCRIPTION "Screen-space ambient occlusion render pass for VTK"
   LANGUAGES C CXX)
+# The licence: the file LICENSE, installed with the package, and its SPDX identifier, which the
+# CMake package (vtkSSAO_LICENSE) and the Python package (vtkssao.__license__) carry.
+set(VTKSSAO_LICENSE "BSD-3-Clause")
 
 set(CMAKE_CXX_STANDARD 14)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -100,6 +103,7 @@ configure_file(cmake/vtkSSAOConfig.cmake.in
 write_basic_package_version_file(
   "${CMAKE_BINARY_DIR}/${VTKSSAO_CMAKE_DESTINATION}/vtkSSAOConfigVersion.cmake"
   VERSION "${PROJECT_VERSION}" COMPATIBILITY SameMajorVersion)
+install(FILES LICENSE DESTINATION "${CMAKE_INSTALL_DATADIR}/doc/vtkSSAO")
 install(
   FILES "${CMAKE_BINARY_DIR}/${VTKSSAO_CMAKE_DESTINATION}/vtkSSAOConfig.cmake"
         "${CMAKE_BINARY_DIR}/${VTKSSAO_CMAKE_DESTINATION}/vtkSSAOConfigVersion.cmake"

@@ -16,6 +16,14 @@ test -f "$prefix/include/vtkSSAO/vtkSSAORenderPass.h"
 test -f "$prefix/lib/cmake/vtkSSAO/vtkSSAOConfig.cmake" || \
   test -n "$(find "$prefix" -name vtkSSAOConfig.cmake)"
 
+# the licence travels with the package: its text, and one identifier in CMake and in Python
+test -f "$prefix/share/doc/vtkSSAO/LICENSE"
+config="$(find "$prefix" -name vtkSSAOConfig.cmake | head -n 1)"
+license="$(sed -n 's/^set(vtkSSAO_LICENSE "\(.*\)")$/\1/p' "$config")"
+test -n "$license"
+PYTHONPATH="$prefix/$pydest" /usr/bin/python3 -c \
+  "import sys, vtkssao; sys.exit(0 if vtkssao.__license__ == '$license' else 1)"
+
 cmake -S "$src/examples/consumer" -B "$work/consumer" -G Ninja -DCMAKE_BUILD_TYPE=Release \
   -DCMAKE_PREFIX_PATH="$prefix" > "$work/consumer-configure.log"
 cmake --build "$work/consumer" > "$work/consumer-build.log"

@@ -9,3 +9,7 @@ import vtkmodules.vtkRenderingOpenGL2  # noqa: F401
 from .vtkSSAO import vtkSSAORenderPass  # noqa: F401
 
 __all__ = ["vtkSSAORenderPass"]
+
+# SPDX identifier of the licence (the text: LICENSE, installed as share/doc/vtkSSAO/LICENSE);
+# the install test checks it against the CMake package's vtkSSAO_LICENSE.
+__license__ = "BSD-3-Clause"
