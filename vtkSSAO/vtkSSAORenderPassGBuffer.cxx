@@ -325,11 +325,7 @@ void vtkSSAORenderPass::RenderViewZResolve(vtkOpenGLRenderWindow* renWin)
   const glm::vec4 viewZNumerator = depthCoefficients(2);
   const glm::vec4 viewZDenominator = depthCoefficients(3);
 
-  ostate->PushFramebufferBindings();
-  in.ResolveFBO->Bind();
-  in.ResolveFBO->ActivateDrawBuffers(1);
-  ostate->vtkglViewport(0, 0, w, h);
-  ostate->vtkglScissor(0, 0, w, h);
+  vtkSSAODrawInto(ostate, in.ResolveFBO, w, h);
   vtkShaderProgram* program = in.Resolve.Quad->Program;
   in.Depth->Activate();
   in.Normal->Activate();

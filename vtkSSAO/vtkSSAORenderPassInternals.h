@@ -206,6 +206,10 @@ public:
 /// (VTK's state tracks GL_BLEND for all of them at once).
 void vtkSSAOSetBlending(int first, int last, bool enable);
 
+/// Pushes the framebuffer bindings, binds `fbo` with its first draw buffer active and sets
+/// viewport and scissor to its w x h pixels; the caller pops the bindings.
+void vtkSSAODrawInto(vtkOpenGLState* ostate, vtkOpenGLFramebufferObject* fbo, int w, int h);
+
 /// Fill the //VTK::SSAO:: tags of one of the pass's own shaders: the settings and the
 /// vtkSSAO*Lib.glsl includes.
 std::string vtkSSAOPrepareShader(const char* source, const std::string& settings);

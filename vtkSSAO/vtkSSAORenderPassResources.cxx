@@ -157,15 +157,19 @@ vtkSmartPointer<vtkTextureObject> NewTexture(
   return ok ? tex : nullptr;
 }
 
-// Attaches to the bound framebuffer `fbo` the targets of its spec that exist and are not
-// attached yet, and detaches those that no longer exist.
-void SyncAttachments(In& in, vtkOpenGLFramebufferObject* fbo, const FramebufferSpec& spec)
+// Binds `fbo`, attaches the targets of its spec that exist and are not attached yet (and
+// detaches those that no longer exist), sizes it to its grid and leaves its first draw buffer
+// active. True when GL accepts it; else `desc` says why.
+bool UpdateFramebuffer(
+  In& in, vtkOpenGLFramebufferObject* fbo, const FramebufferSpec& spec, const char*& desc)
 {
+  fbo->Bind();
   for (unsigned int i = 0; i < 4; ++i)
   {
     vtkTextureObject* tex = spec.Colors[i] ? (in.*spec.Colors[i]).GetPointer() : nullptr;
-    vtkTextureObject* attached =
-      static_cast<int>(i) < fbo->GetNumberOfColorAttachments() ? fbo->GetColorAttachmentAsTextureObject(i) : nullptr;
+    vtkTextureObject* attached = static_cast<int>(i) < fbo->GetNumberOfColorAttachments()
+      ? fbo->GetColorAttachmentAsTextureObject(i)
+      : nullptr;
     if (tex && tex != attached)
     {
       fbo->AddColorAttachment(i, tex);
@@ -179,6 +183,12 @@ void SyncAttachments(In& in, vtkOpenGLFramebufferObject* fbo, const FramebufferS
   {
     fbo->AddDepthAttachment(in.*spec.Depth);
   }
+  int w = 0;
+  int h = 0;
+  GridSize(in, spec.On, w, h);
+  fbo->Resize(w, h);
+  fbo->ActivateDrawBuffers(1);
+  return vtkOpenGLFramebufferObject::GetFrameBufferStatus(GL_FRAMEBUFFER, desc);
 }
 
 // Releases the framebuffers and textures of one group (of every group: null), the group's
@@ -376,14 +386,7 @@ bool vtkSSAORenderPass::ResizeTargets(vtkOpenGLRenderWindow* renWin)
     vtkOpenGLFramebufferObject* fbo = in.*spec.Member;
     if (fbo)
     {
-      int fw = 0;
-      int fh = 0;
-      GridSize(in, spec.On, fw, fh);
-      fbo->Bind();
-      fbo->Resize(fw, fh);
-      fbo->ActivateDrawBuffers(1);
-      complete =
-        complete && vtkOpenGLFramebufferObject::GetFrameBufferStatus(GL_FRAMEBUFFER, desc);
+      complete = UpdateFramebuffer(in, fbo, spec, desc) && complete;
     }
   }
   ostate->PopFramebufferBindings();
@@ -476,15 +479,7 @@ bool vtkSSAORenderPass::UpdateTargetGroup(vtkOpenGLRenderWindow* renWin, int gro
     }
     if (spec.When == group || made)
     {
-      int fw = 0;
-      int fh = 0;
-      GridSize(in, spec.On, fw, fh);
-      fbo->Bind();
-      SyncAttachments(in, fbo, spec);
-      fbo->Resize(fw, fh);
-      fbo->ActivateDrawBuffers(1);
-      complete =
-        complete && vtkOpenGLFramebufferObject::GetFrameBufferStatus(GL_FRAMEBUFFER, desc);
+      complete = UpdateFramebuffer(in, fbo, spec, desc) && complete;
     }
   }
   ostate->PopFramebufferBindings();

@@ -93,6 +93,16 @@ std::string Define(const char* name, int value)
 }
 
 //------------------------------------------------------------------------------
+void vtkSSAODrawInto(vtkOpenGLState* ostate, vtkOpenGLFramebufferObject* fbo, int w, int h)
+{
+  ostate->PushFramebufferBindings();
+  fbo->Bind();
+  fbo->ActivateDrawBuffers(1);
+  ostate->vtkglViewport(0, 0, w, h);
+  ostate->vtkglScissor(0, 0, w, h);
+}
+
+//------------------------------------------------------------------------------
 std::string vtkSSAOPrepareShader(const char* source, const std::string& settings)
 {
   std::string fs = source;
@@ -251,11 +261,7 @@ bool vtkSSAORenderPass::RenderDenoiseRows(vtkOpenGLRenderWindow* renWin)
     return false;
   }
 
-  ostate->PushFramebufferBindings();
-  in.BlurFBO->Bind();
-  in.BlurFBO->ActivateDrawBuffers(1);
-  ostate->vtkglViewport(0, 0, in.Frame.AOWidth, in.Frame.AOHeight);
-  ostate->vtkglScissor(0, 0, in.Frame.AOWidth, in.Frame.AOHeight);
+  vtkSSAODrawInto(ostate, in.BlurFBO, in.Frame.AOWidth, in.Frame.AOHeight);
 
   vtkShaderProgram* program = in.DenoiseRows.Quad->Program;
   in.AO->Activate();
@@ -291,11 +297,7 @@ bool vtkSSAORenderPass::RenderDenoiseColumn(vtkOpenGLRenderWindow* renWin)
     return false;
   }
 
-  ostate->PushFramebufferBindings();
-  in.ColumnFBO->Bind();
-  in.ColumnFBO->ActivateDrawBuffers(1);
-  ostate->vtkglViewport(0, 0, in.Frame.AOWidth, in.Frame.AOHeight);
-  ostate->vtkglScissor(0, 0, in.Frame.AOWidth, in.Frame.AOHeight);
+  vtkSSAODrawInto(ostate, in.ColumnFBO, in.Frame.AOWidth, in.Frame.AOHeight);
   vtkShaderProgram* program = in.DenoiseColumn.Quad->Program;
   in.AO->Activate();
   in.BlurSums->Activate();
