@@ -34,23 +34,16 @@ if (BUILD_TESTING)
   # Numerical hard cases of the pass against this reference (needs a display, like the
   # module's tests): scale, translation, clipping range, grazing angles, thin walls, radii,
   # sub-pixel features, parallel projection.
-  add_executable(TestSSAORenderPassHardCases
-    TestSSAORenderPassHardCases.cxx
-    "${CMAKE_SOURCE_DIR}/Testing/Cxx/vtkSSAOFloatCapturePass.cxx"
-    "${CMAKE_SOURCE_DIR}/Testing/Cxx/vtkSSAOTestUtilities.cxx")
-  target_include_directories(TestSSAORenderPassHardCases PRIVATE "${CMAKE_SOURCE_DIR}/Testing/Cxx")
+  add_executable(TestSSAORenderPassHardCases TestSSAORenderPassHardCases.cxx)
   target_link_libraries(TestSSAORenderPassHardCases
     PRIVATE
       vtkSSAO::vtkSSAO
       vtkSSAOReference
       vtkSSAOScenes
+      vtkSSAOTestUtilities
       VTK::FiltersGeneral
       VTK::RenderingOpenGL2
-      VTK::IOImage
-      VTK::ImagingCore
-      VTK::TestingRendering
-      VTK::glew
-      VTK::opengl)
+      VTK::IOImage)
   vtk_module_autoinit(TARGETS TestSSAORenderPassHardCases MODULES VTK::RenderingOpenGL2)
   add_test(NAME vtkSSAOReference-TestSSAORenderPassHardCases COMMAND TestSSAORenderPassHardCases)
   # the same cases with HalfResolution: the same bounds hold

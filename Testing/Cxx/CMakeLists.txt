@@ -1,6 +1,32 @@
-# C++ tests, run through VTK's test driver. Image tests compare with
-# ../Data/Baseline/<TestName>.png twice: VTK's comparison and a strict one
-# (vtkSSAOTestUtilities.h). Tests marked NO_VALID assert computed properties on read-back
+# The C++ tests, run through VTK's test driver, and the helpers they share.
+
+# Test helpers, built once: linked by the test driver here and by reference/'s hard cases.
+add_library(vtkSSAOTestUtilities STATIC
+  vtkSSAOFloatCapturePass.cxx
+  vtkSSAOFloatCapturePass.h
+  vtkSSAOTestUtilities.cxx
+  vtkSSAOTestUtilities.h)
+set_target_properties(vtkSSAOTestUtilities PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(vtkSSAOTestUtilities PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+# (vtkSSAOScenes: examples/CMakeLists.txt, processed later; a target may be linked before it
+# is defined)
+target_link_libraries(vtkSSAOTestUtilities
+  PUBLIC
+    vtkSSAO::vtkSSAO
+    VTK::CommonCore
+    VTK::RenderingCore
+    VTK::RenderingOpenGL2
+  PRIVATE
+    vtkSSAOScenes
+    VTK::CommonDataModel
+    VTK::IOImage
+    VTK::TestingCore
+    VTK::TestingRendering
+    VTK::glew
+    VTK::opengl)
+
+# Image tests compare with ../Data/Baseline/<TestName>.png twice: VTK's comparison and a strict
+# one (vtkSSAOTestUtilities.h). Tests marked NO_VALID assert computed properties on read-back
 # pixels instead.
 vtk_add_test_cxx(vtkSSAOCxxTests tests
   TestSSAORenderPassAOOnly.cxx
@@ -25,10 +51,8 @@ vtk_add_test_cxx(vtkSSAOCxxTests tests
   TestSSAORenderPassWithPasses.cxx,NO_VALID
   TestSSAORenderPassParameters.cxx,NO_VALID)
 vtk_test_cxx_executable(vtkSSAOCxxTests tests
-  RENDERING_FACTORY
-  vtkSSAOFloatCapturePass.cxx
-  vtkSSAOTestUtilities.cxx)
-target_link_libraries(vtkSSAOCxxTests PRIVATE vtkSSAOScenes)
+  RENDERING_FACTORY)
+target_link_libraries(vtkSSAOCxxTests PRIVATE vtkSSAOTestUtilities vtkSSAOScenes)
 
 # Variants of TestSSAORenderPassWithPasses (the test without argument checks hardware
 # selection): image variants with their own baselines, and a numeric one.
