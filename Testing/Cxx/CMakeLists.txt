@@ -2,6 +2,8 @@
 
 # Test helpers, built once: linked by the test driver here and by reference/'s hard cases.
 add_library(vtkSSAOTestUtilities STATIC
+  vtkSSAODenoiseFixtures.cxx
+  vtkSSAODenoiseFixtures.h
   vtkSSAOFloatCapturePass.cxx
   vtkSSAOFloatCapturePass.h
   vtkSSAOTestUtilities.cxx

@@ -13,7 +13,7 @@
 // small, and the box also blurs the AO's own detail.)
 #include "SSAOScenes.h"
 #include "vtkSSAORenderPass.h"
-#include "vtkSSAOTestUtilities.h"
+#include "vtkSSAODenoiseFixtures.h"
 
 #include "vtkCamera.h"
 #include "vtkNew.h"

@@ -21,7 +21,7 @@
 // perspective (top) and parallel projection (bottom), AO-only output.
 #include "SSAOScenes.h"
 #include "vtkSSAORenderPass.h"
-#include "vtkSSAOTestUtilities.h"
+#include "vtkSSAODenoiseFixtures.h"
 
 #include "vtkActor.h"
 #include "vtkAlgorithmOutput.h"

@@ -1,11 +1,10 @@
-// Helpers shared by the vtkSSAO tests: image comparison against baselines (VTK's and a strict
-// one) and read-back of the exact floating-point output of a render pass.
+// Helpers shared by the vtkSSAO tests (library vtkSSAOTestUtilities, linked by the test driver
+// and by reference/'s hard cases): image comparison against baselines (VTK's and a strict
+// one), read-back of the exact floating-point output of a render pass and numeric assertions
+// (Check, Finish). The denoiser tests' fixtures: vtkSSAODenoiseFixtures.h.
 #ifndef vtkSSAOTestUtilities_h
 #define vtkSSAOTestUtilities_h
 
-#include "vtkSmartPointer.h"
-
-#include <array>
 #include <cstddef>
 #include <cstdlib>
 #include <string>
@@ -14,7 +13,6 @@
 class vtkRenderWindow;
 class vtkRenderer;
 class vtkRenderPass;
-class vtkSSAORenderPass;
 
 namespace SSAOTest
 {
@@ -83,48 +81,6 @@ void Check(bool condition, const std::string& what);
 /// Prints the number of failed Check()s; returns `result` when there was none, else
 /// EXIT_FAILURE.
 int Finish(int result = EXIT_SUCCESS);
-
-/// The estimator's own noise-free AO for `ssao`'s settings: the mean of 64 still frames of
-/// progressive refinement without denoiser (each frame has new rotations), read back as floats.
-/// Restores the pass's Blur, ProgressiveRefinement and RefinementFrames.
-FloatImage RenderNoiseFreeAO(
-  vtkRenderWindow* window, vtkRenderer* renderer, vtkSSAORenderPass* ssao);
-
-/// One frame each without denoiser, with the box filter and with the bilateral filter (read
-/// back as floats); leaves `ssao` with Blur on and the bilateral filter.
-struct DenoiserImages
-{
-  FloatImage Raw;
-  FloatImage Box;
-  FloatImage Bilateral;
-};
-DenoiserImages RenderDenoisers(
-  vtkRenderWindow* window, vtkRenderer* renderer, vtkSSAORenderPass* ssao);
-
-/// Foreground pixels of the window's last frame within 3 pixels of a depth discontinuity (a
-/// 4-neighbour whose view depth differs by more than 5 %, or background), from its depth
-/// buffer: where a filter or an upsampling can mix in the AO of the other side.
-std::vector<bool> SilhouetteBand(vtkRenderWindow* window, vtkRenderer* renderer);
-
-/// RMSE of the first channel of `image` against `limit` in the band and outside it, over the
-/// pixels that are not magenta background in either.
-struct BandErrors
-{
-  double Band = 0.0;
-  double Interior = 0.0;
-};
-BandErrors MeasureBandErrors(
-  const FloatImage& image, const FloatImage& limit, const std::vector<bool>& band);
-
-/// The 2x2 layout of the AO-only image tests: four renderers of the gyroid scene on the
-/// magenta background, perspective on top (0 left, 1 right), parallel projection below (2, 3).
-using GyroidTiles = std::array<vtkSmartPointer<vtkRenderer>, 4>;
-GyroidTiles MakeGyroidTiles();
-
-/// Sets passes[i] (switched to AO-only output) on tiles[i], places the tiles in the quarters of
-/// `window`, resized to 600x400, and renders it.
-void ShowTiles(vtkRenderWindow* window, const GyroidTiles& tiles,
-  const std::array<vtkSSAORenderPass*, 4>& passes);
 
 /// Display (pixel) coordinates of a world point for `renderer`'s current camera.
 void WorldToPixel(vtkRenderer* renderer, const double world[3], double pixel[2]);
