@@ -24,8 +24,7 @@
 namespace
 {
 // Strict comparison of `actual` with one baseline PNG; prints the statistics.
-bool StrictlyEqual(
-  const std::string& baseline, vtkImageData* actual, const SSAOTest::StrictLimits& limits)
+bool StrictlyEqual(const std::string& baseline, vtkImageData* actual)
 {
   vtkNew<vtkPNGReader> reader;
   reader->SetFileName(baseline.c_str());
@@ -59,7 +58,7 @@ bool StrictlyEqual(
       sumDiff += d;
     }
     maxDiff = pixelMax > maxDiff ? pixelMax : maxDiff;
-    if (pixelMax > limits.LevelTolerance)
+    if (pixelMax > SSAOTest::StrictLevelTolerance)
     {
       ++differing;
     }
@@ -67,15 +66,15 @@ bool StrictlyEqual(
   const double fraction = static_cast<double>(differing) / n;
   std::printf("Strict comparison with %s: %ld of %ld pixels (%.4f %%) differ by more than %d "
               "levels (allowed %.4f %%); largest difference %d, mean %.4f levels.\n",
-    baseline.c_str(), differing, n, 100.0 * fraction, limits.LevelTolerance,
-    100.0 * limits.MaxDifferingFraction, maxDiff, sumDiff / (3.0 * n));
-  return fraction <= limits.MaxDifferingFraction;
+    baseline.c_str(), differing, n, 100.0 * fraction, SSAOTest::StrictLevelTolerance,
+    100.0 * SSAOTest::StrictMaxDifferingFraction, maxDiff, sumDiff / (3.0 * n));
+  return fraction <= SSAOTest::StrictMaxDifferingFraction;
 }
 }
 
 namespace SSAOTest
 {
-int CompareWithBaseline(int argc, char* argv[], vtkRenderWindow* window, const StrictLimits& limits)
+int CompareWithBaseline(int argc, char* argv[], vtkRenderWindow* window)
 {
   const int vtkResult = vtkRegressionTester::Test(argc, argv, window, 0.15);
   if (vtkResult == vtkTesting::DO_INTERACTOR)
@@ -117,7 +116,7 @@ int CompareWithBaseline(int argc, char* argv[], vtkRenderWindow* window, const S
   vtkImageData* actual = grab->GetOutput();
   for (const std::string& baseline : baselines)
   {
-    if (StrictlyEqual(baseline, actual, limits))
+    if (StrictlyEqual(baseline, actual))
     {
       return EXIT_SUCCESS;
     }

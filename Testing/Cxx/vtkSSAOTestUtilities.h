@@ -16,21 +16,19 @@ class vtkRenderPass;
 
 namespace SSAOTest
 {
-/// Strict comparison limits: a pixel "differs" when any channel is off by more than
-/// LevelTolerance (of 255); the test fails when more than MaxDifferingFraction of the pixels
-/// differ. llvmpipe is bit-for-bit deterministic, so the default allows for nothing but the
-/// last-bit rounding of a different CPU's LLVM code generation: 2 levels on 0.1 % of pixels.
-struct StrictLimits
-{
-  int LevelTolerance = 2;
-  double MaxDifferingFraction = 0.001;
-};
+/// The limits of the strict comparison (CompareWithBaseline), the same for every image test:
+/// a pixel "differs" when any channel is off by more than StrictLevelTolerance (of 255); the
+/// comparison fails when more than StrictMaxDifferingFraction of the pixels differ. llvmpipe is
+/// bit-for-bit deterministic, so they allow for nothing but the last-bit rounding of a
+/// different CPU's LLVM code generation: 2 levels on 0.1 % of the pixels.
+constexpr int StrictLevelTolerance = 2;
+constexpr double StrictMaxDifferingFraction = 0.001;
 
 /// Compares the window with the test's baseline (-V argument): first with VTK's
-/// vtkRegressionTestImage comparison, then strictly (see StrictLimits), since VTK 9.1's
-/// comparison forgives a uniform 50 % darkening. Returns EXIT_SUCCESS or EXIT_FAILURE.
-int CompareWithBaseline(
-  int argc, char* argv[], vtkRenderWindow* window, const StrictLimits& limits = StrictLimits());
+/// vtkRegressionTestImage comparison, then strictly (StrictLevelTolerance,
+/// StrictMaxDifferingFraction), since VTK 9.1's comparison forgives a uniform 50 % darkening.
+/// Returns EXIT_SUCCESS or EXIT_FAILURE.
+int CompareWithBaseline(int argc, char* argv[], vtkRenderWindow* window);
 
 /// Renders `renderer` with `pass` in a new window of the given size and compares it with the
 /// test's baseline (CompareWithBaseline). Returns EXIT_SUCCESS or EXIT_FAILURE.
