@@ -21,7 +21,6 @@
 #include "vtkSequencePass.h"
 #include "vtkSmartPointer.h"
 #include "vtkTestErrorObserver.h"
-#include "vtk_glew.h"
 
 #include <cmath>
 #include <cstdio>
@@ -33,17 +32,7 @@
 namespace
 {
 using SSAOTest::Check;
-
-bool NoGLError(vtkRenderWindow* window, const char* when)
-{
-  window->MakeCurrent();
-  const GLenum error = glGetError();
-  if (error != GL_NO_ERROR)
-  {
-    std::printf("  OpenGL error 0x%x %s\n", error, when);
-  }
-  return error == GL_NO_ERROR;
-}
+using SSAOTest::NoGLError;
 
 // fraction of pixels of the window equal (within 2 levels) to the colour c
 double Fraction(vtkRenderWindow* window, const double c[3])

@@ -48,7 +48,6 @@
 #include "vtkSphereSource.h"
 #include "vtkToneMappingPass.h"
 #include "vtkTranslucentPass.h"
-#include "vtk_glew.h"
 
 #include <cmath>
 #include <cstdio>
@@ -186,17 +185,6 @@ vtkSmartPointer<vtkRenderWindow> Build(const std::string& variant, bool ssao)
   return window;
 }
 
-bool NoGLError(vtkRenderWindow* window)
-{
-  window->MakeCurrent();
-  const GLenum error = glGetError();
-  if (error != GL_NO_ERROR)
-  {
-    std::printf("OpenGL error 0x%x\n", error);
-  }
-  return error == GL_NO_ERROR;
-}
-
 std::set<std::pair<int, vtkIdType>> Select(vtkRenderWindow* window)
 {
   vtkRenderer* ren = window->GetRenderers()->GetFirstRenderer();
@@ -259,7 +247,7 @@ int TestSSAORenderPassWithPasses(int argc, char* argv[])
     }
     const double mean = 255.0 * sum / (0.75 * tiled.RGBA.size());
     std::printf("tiled 2x image against a 2x window: mean difference %.3f levels\n", mean);
-    return mean < 1.0 && NoGLError(small) ? EXIT_SUCCESS : EXIT_FAILURE;
+    return mean < 1.0 && SSAOTest::NoGLError(small, "after the tiled rendering") ? EXIT_SUCCESS : EXIT_FAILURE;
   }
 
   vtkSmartPointer<vtkRenderWindow> without = Build(variant, false);
@@ -284,7 +272,7 @@ int TestSSAORenderPassWithPasses(int argc, char* argv[])
   const bool edges = variant.find("fxaa") == 0 || variant == "multisamples";
   const long allowed = edges ? Width * Height / 200 : 0;
   std::printf("darkened %ld pixels, brightened %ld (allowed %ld)\n", darkened, brightened, allowed);
-  const bool ok = darkened >= 500 && brightened <= allowed && NoGLError(window);
+  const bool ok = darkened >= 500 && brightened <= allowed && SSAOTest::NoGLError(window, "after the frames");
   const int image = SSAOTest::CompareWithBaseline(argc, argv, window);
   return ok ? image : EXIT_FAILURE;
 }

@@ -13,6 +13,7 @@
 #include "vtkSmartPointer.h"
 #include "vtkTesting.h"
 #include "vtkWindowToImageFilter.h"
+#include "vtk_glew.h"
 #include "vtksys/SystemTools.hxx"
 
 #include <cmath>
@@ -179,6 +180,17 @@ void Check(bool condition, const std::string& what)
   std::printf("%s: %s\n", condition ? "ok" : "FAILED", what.c_str());
   std::fflush(stdout);
   CheckFailures += condition ? 0 : 1;
+}
+
+bool NoGLError(vtkRenderWindow* window, const char* when)
+{
+  window->MakeCurrent();
+  const GLenum error = glGetError();
+  if (error != GL_NO_ERROR)
+  {
+    std::printf("  OpenGL error 0x%x %s\n", error, when);
+  }
+  return error == GL_NO_ERROR;
 }
 
 int Finish(int result)

@@ -1,7 +1,8 @@
 // Helpers shared by the vtkSSAO tests (library vtkSSAOTestUtilities, linked by the test driver
 // and by reference/'s hard cases): image comparison against baselines (VTK's and a strict
-// one), read-back of the exact floating-point output of a render pass and numeric assertions
-// (Check, Finish). The denoiser tests' fixtures: vtkSSAODenoiseFixtures.h.
+// one), read-back of the exact floating-point output of a render pass, numeric assertions
+// (Check, Finish) and the OpenGL error check. The denoiser tests' fixtures:
+// vtkSSAODenoiseFixtures.h.
 #ifndef vtkSSAOTestUtilities_h
 #define vtkSSAOTestUtilities_h
 
@@ -75,6 +76,10 @@ bool AllFiniteInUnitRange(const FloatImage& image);
 /// One assertion of a numeric test: prints "ok" or "FAILED" and what it checks (flushed, so
 /// that it shows even if a later case aborts), and counts the failures for Finish().
 void Check(bool condition, const std::string& what);
+
+/// True when the window's context has no OpenGL error pending; otherwise prints the error and
+/// `when` (what the test had just done) and returns false. Makes the window's context current.
+bool NoGLError(vtkRenderWindow* window, const char* when);
 
 /// Prints the number of failed Check()s; returns `result` when there was none, else
 /// EXIT_FAILURE.
