@@ -28,7 +28,9 @@ target_link_libraries(vtkSSAOReference
 
 if (BUILD_TESTING)
   add_executable(TestSSAOReference TestSSAOReference.cxx)
-  target_link_libraries(TestSSAOReference PRIVATE vtkSSAOReference vtkSSAOScenes)
+  # (vtkSSAOTestUtilities, for Check and Finish: Testing/Cxx/CMakeLists.txt)
+  target_link_libraries(TestSSAOReference
+    PRIVATE vtkSSAOReference vtkSSAOScenes vtkSSAOTestUtilities)
   add_test(NAME vtkSSAOReference-TestSSAOReference COMMAND TestSSAOReference)
 
   # Numerical hard cases of the pass against this reference (needs a display, like the

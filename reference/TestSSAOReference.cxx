@@ -21,6 +21,7 @@
 //    the image).
 #include "SSAOReference.h"
 #include "SSAOScenes.h"
+#include "vtkSSAOTestUtilities.h"
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
@@ -39,13 +40,12 @@
 
 namespace
 {
-int passed = 0;
-int failed = 0;
-
+// SSAOTest::Check with the measured and the expected value
 void Check(bool ok, const char* what, double value, double expected)
 {
-  std::printf("%s %s: %.5f (expected %.5f)\n", ok ? "ok    " : "FAILED", what, value, expected);
-  (ok ? passed : failed)++;
+  char line[512];
+  std::snprintf(line, sizeof(line), "%s: %.5f (expected %.5f)", what, value, expected);
+  SSAOTest::Check(ok, line);
 }
 
 double Estimate(const SSAOReference::Tracer& tracer, double x, double y, double z, double radius)
@@ -272,6 +272,5 @@ int main()
   }
   CheckHeightField(false);
   CheckHeightField(true);
-  std::printf("%d passed, %d failed\n", passed, failed);
-  return failed == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+  return SSAOTest::Finish();
 }

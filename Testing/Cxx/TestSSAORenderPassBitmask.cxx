@@ -21,9 +21,12 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <string>
 
 namespace
 {
+using SSAOTest::Check;
+
 // Mean AO over the foreground of an AO-only image.
 double MeanAO(const SSAOTest::FloatImage& image, long& foreground)
 {
@@ -40,7 +43,8 @@ double MeanAO(const SSAOTest::FloatImage& image, long& foreground)
   return foreground ? sum / foreground : 0.0;
 }
 
-bool Check(
+// The read-back checks of one projection.
+void CheckProjection(
   vtkRenderWindow* window, vtkRenderer* renderer, vtkSSAORenderPass* ssao, const char* name)
 {
   window->SetSize(300, 300);
@@ -57,11 +61,10 @@ bool Check(
   const SSAOTest::FloatImage horizon = SSAOTest::RenderFloat(window, renderer, ssao);
   ssao->SetMethodToVisibilityBitmask();
   window->RemoveRenderer(renderer);
-  if (!SSAOTest::AllFiniteInUnitRange(thick) || !SSAOTest::AllFiniteInUnitRange(thin) ||
-    !SSAOTest::AllFiniteInUnitRange(standard) || !SSAOTest::AllFiniteInUnitRange(horizon))
-  {
-    return false;
-  }
+  const std::string projection = name;
+  Check(SSAOTest::AllFiniteInUnitRange(thick) && SSAOTest::AllFiniteInUnitRange(thin) &&
+      SSAOTest::AllFiniteInUnitRange(standard) && SSAOTest::AllFiniteInUnitRange(horizon),
+    projection + ": every pixel finite and in [0, 1], each thickness and the horizon method");
   long darker = 0;
   for (size_t i = 0; i < thin.RGBA.size(); i += 4)
   {
@@ -79,8 +82,12 @@ bool Check(
               "%.4f, horizon method %.4f; pixels darker with 0.25 than with 1: %ld; shader "
               "builds for the thickness: %d\n",
     name, foreground, meanThin, meanStandard, meanThick, meanHorizon, darker, thicknessBuilds);
-  return foreground > 10000 && darker == 0 && thicknessBuilds == 0 && meanThin > meanThick &&
-    meanStandard > meanHorizon;
+  Check(foreground > 10000, projection + ": more than 10000 foreground pixels");
+  Check(thicknessBuilds == 0, projection + ": the thickness is a uniform, no shader build");
+  Check(darker == 0 && meanThin > meanThick,
+    projection + ": no pixel darker with thickness 0.25 than with 1, brighter on average");
+  Check(meanStandard > meanHorizon,
+    projection + ": brighter on average than the horizon method's infinitely thick occluders");
 }
 }
 
@@ -107,10 +114,10 @@ int TestSSAORenderPassBitmask(int argc, char* argv[])
   // (one window for the checks and the image: Xvfb on Debian 13 sometimes refuses a process's
   // fourth window)
   vtkNew<vtkRenderWindow> window;
-  bool ok = Check(window, left, leftPass, "perspective");
-  ok = Check(window, right, rightPass, "parallel") && ok;
+  CheckProjection(window, left, leftPass, "perspective");
+  CheckProjection(window, right, rightPass, "parallel");
 
   const int result =
     SSAOTest::CompareSideBySide(argc, argv, window, left, leftPass, right, rightPass);
-  return ok ? result : EXIT_FAILURE;
+  return SSAOTest::Finish(result);
 }

@@ -16,12 +16,16 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <string>
 
 namespace
 {
+using SSAOTest::Check;
+
+// The read-back checks of one projection.
 // (one window for all the checks and the image: Xvfb on Debian 13 sometimes refuses a
 // process's fourth window)
-bool Check(
+void CheckProjection(
   vtkRenderWindow* window, vtkRenderer* renderer, vtkSSAORenderPass* ssao, const char* name)
 {
   window->SetSize(300, 300);
@@ -31,15 +35,14 @@ bool Check(
   double pixel[2];
   SSAOTest::WorldToPixel(renderer, open, pixel);
   window->RemoveRenderer(renderer);
-  if (!SSAOTest::AllFiniteInUnitRange(image))
-  {
-    return false;
-  }
+  const std::string projection = name;
+  Check(SSAOTest::AllFiniteInUnitRange(image), projection + ": every pixel finite and in [0, 1]");
   long foreground = 0;
   long darker = 0;
-  for (int y = 0; y < image.Height; ++y)
+  bool gray = true;
+  for (int y = 0; y < image.Height && gray; ++y)
   {
-    for (int x = 0; x < image.Width; ++x)
+    for (int x = 0; x < image.Width && gray; ++x)
     {
       const float* p = image.At(x, y);
       if (SSAOTest::IsMagentaBackground(p))
@@ -49,12 +52,13 @@ bool Check(
       if (p[0] != p[1] || p[1] != p[2])
       {
         std::printf("%s: pixel (%d, %d) is neither gray nor background\n", name, x, y);
-        return false;
+        gray = false;
       }
       ++foreground;
       darker += p[0] < 0.8f ? 1 : 0;
     }
   }
+  Check(gray, projection + ": every pixel gray or the background colour");
   const int px = static_cast<int>(pixel[0]);
   const int py = static_cast<int>(pixel[1]);
   float openMin = 0.f;
@@ -71,7 +75,9 @@ bool Check(
   }
   std::printf("%s: foreground %ld, darker than 0.8: %ld, open plane at pixel (%d, %d): %.4f\n",
     name, foreground, darker, px, py, openMin);
-  return foreground > 10000 && darker > 500 && openMin >= 0.99f;
+  Check(foreground > 10000 && darker > 500,
+    projection + ": more than 10000 foreground pixels, more than 500 darker than 0.8");
+  Check(openMin >= 0.99f, projection + ": the open plane unoccluded (>= 0.99)");
 }
 }
 
@@ -94,8 +100,8 @@ int TestSSAORenderPassHorizon(int argc, char* argv[])
     pass->SetOutputModeToAmbientOcclusion();
   }
   vtkNew<vtkRenderWindow> window;
-  bool ok = Check(window, left, leftPass, "perspective") &&
-    Check(window, right, rightPass, "parallel");
+  CheckProjection(window, left, leftPass, "perspective");
+  CheckProjection(window, right, rightPass, "parallel");
 
   // thickness heuristic: a uniform (no build), and it only ever removes occlusion (with
   // c = 1 a horizon keeps only the last sample, never more than the maximum)
@@ -126,11 +132,13 @@ int TestSSAORenderPassHorizon(int argc, char* argv[])
                 "%ld, shader builds %d\n",
       sumThick / std::max(1L, foreground), sumThin / std::max(1L, foreground), darker,
       leftPass->GetShaderBuildCount() - builds);
-    ok = ok && leftPass->GetShaderBuildCount() == builds && sumThin > sumThick + 1.0 &&
-      darker == 0;
+    Check(leftPass->GetShaderBuildCount() == builds,
+      "thin occluder compensation: a uniform, no shader build");
+    Check(sumThin > sumThick + 1.0 && darker == 0,
+      "thin occluder compensation 1: brighter, no pixel darker than with 0");
   }
 
   const int result =
     SSAOTest::CompareSideBySide(argc, argv, window, left, leftPass, right, rightPass);
-  return ok ? result : EXIT_FAILURE;
+  return SSAOTest::Finish(result);
 }

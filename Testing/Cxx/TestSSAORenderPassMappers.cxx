@@ -440,16 +440,14 @@ int TestSSAORenderPassMappers(int argc, char* argv[])
   window->Render();
   const SSAOTest::FloatImage with = SSAOTest::GrabWindow(window);
 
-  bool ok = true;
   for (size_t i = 0; i < tiles.size(); ++i)
   {
     const Stats s = Compare(with, without, static_cast<int>(i));
-    const bool tileOk = s.Darkened >= MinDarkened && s.Brightened == 0 && s.Mean > 0.2;
-    std::printf("%s %-26s darkened %5ld, brightened %3ld, mean %.3f\n",
-      tileOk ? "ok    " : "FAILED",
+    char what[128];
+    std::snprintf(what, sizeof(what), "%-26s darkened %5ld, brightened %3ld, mean %.3f",
       tiles[i].Name, s.Darkened, s.Brightened, s.Mean);
-    ok = ok && tileOk;
+    SSAOTest::Check(s.Darkened >= MinDarkened && s.Brightened == 0 && s.Mean > 0.2, what);
   }
   const int result = SSAOTest::CompareWithBaseline(argc, argv, window);
-  return ok ? result : EXIT_FAILURE;
+  return SSAOTest::Finish(result);
 }
