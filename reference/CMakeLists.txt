@@ -36,7 +36,11 @@ if (BUILD_TESTING)
   # Numerical hard cases of the pass against this reference (needs a display, like the
   # module's tests): scale, translation, clipping range, grazing angles, thin walls, radii,
   # sub-pixel features, parallel projection.
-  add_executable(TestSSAORenderPassHardCases TestSSAORenderPassHardCases.cxx)
+  # The case list in TestSSAORenderPassHardCases.cxx, its fixtures in SSAOHardCaseFixtures.*.
+  add_executable(TestSSAORenderPassHardCases
+    TestSSAORenderPassHardCases.cxx
+    SSAOHardCaseFixtures.cxx
+    SSAOHardCaseFixtures.h)
   target_link_libraries(TestSSAORenderPassHardCases
     PRIVATE
       vtkSSAO::vtkSSAO

@@ -12,31 +12,20 @@
 // ratio of 1e-6, surfaces seen 85-89 degrees away from their normal, walls thinner than the
 // radius, radii 100x larger and 100x smaller than the scene, features narrower than a pixel,
 // silhouettes against the background, and parallel projections with extreme scales.
-#include "SSAOReference.h"
+// The fixtures (settings, rendering, measurement, scene variants): SSAOHardCaseFixtures.h;
+// this file holds the list of cases and their bounds.
+#include "SSAOHardCaseFixtures.h"
 #include "SSAOScenes.h"
 #include "vtkSSAORenderPass.h"
 #include "vtkSSAOTestUtilities.h"
 
-#include "vtkActor.h"
-#include "vtkActorCollection.h"
 #include "vtkCamera.h"
-#include "vtkCubeSource.h"
-#include "vtkImageData.h"
 #include "vtkMath.h"
 #include "vtkNew.h"
-#include "vtkPNGWriter.h"
-#include "vtkPolyData.h"
-#include "vtkPolyDataMapper.h"
-#include "vtkProperty.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
-#include "vtkRendererCollection.h"
-#include "vtkSmartPointer.h"
-#include "vtkTransform.h"
-#include "vtkTransformPolyDataFilter.h"
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -44,444 +33,16 @@
 #include <string>
 #include <vector>
 
-namespace
-{
-constexpr int Width = 160;
-constexpr int Height = 120;
-// with --images DIR, each case writes DIR/<case>.png: ours | reference | 2 |error|
-std::string ImageDir;
-// with --half-resolution / --horizon, every case runs with HalfResolution / the horizon method
-bool HalfResolution = false;
-bool HorizonMethod = false;
-// with --horizon-preset SxN / --thin-occluder-compensation c: the horizon method's slices x
-// steps and thickness heuristic (the pass's defaults otherwise)
-int HorizonSlices = 0;
-int HorizonSteps = 0;
-double ThinOccluderCompensation = -1.0;
-// with --bitmask T: the visibility bitmask with occluder thickness T (fraction of the radius)
-// instead of the horizon method, same slices and steps
-double OccluderThickness = -1.0;
-// with --horizon-thickness T: the horizon method's solid slabs, T (fraction of the radius)
-double HorizonThickness = -1.0;
-// with --depth-peeled: DepthPeeledThickness (the slabs end at the second depth layer)
-bool DepthPeeled = false;
-
-// The command line's method settings, saved on construction and restored on destruction:
-// for the checks below that set their own.
-struct ScopedMethodSettings
-{
-  const bool SavedHorizonMethod = HorizonMethod;
-  const double SavedOccluderThickness = OccluderThickness;
-  const double SavedHorizonThickness = HorizonThickness;
-  const bool SavedDepthPeeled = DepthPeeled;
-  const int SavedHorizonSlices = HorizonSlices;
-  const int SavedHorizonSteps = HorizonSteps;
-  ~ScopedMethodSettings()
-  {
-    HorizonMethod = this->SavedHorizonMethod;
-    OccluderThickness = this->SavedOccluderThickness;
-    HorizonThickness = this->SavedHorizonThickness;
-    DepthPeeled = this->SavedDepthPeeled;
-    HorizonSlices = this->SavedHorizonSlices;
-    HorizonSteps = this->SavedHorizonSteps;
-  }
-};
-
-// One window for all cases (one X connection, one context), each case's renderer in turn.
-vtkRenderWindow* Window()
-{
-  static vtkSmartPointer<vtkRenderWindow> window;
-  if (!window)
-  {
-    window = vtkSmartPointer<vtkRenderWindow>::New();
-    window->SetOffScreenRendering(1);
-    window->SetMultiSamples(0);
-    window->SetSize(Width, Height);
-  }
-  return window;
-}
-
-// Renders `ren` alone in the shared window with `pass`, read back in float.
-SSAOTest::FloatImage RenderAlone(vtkRenderer* ren, vtkSSAORenderPass* pass)
-{
-  vtkRenderWindow* window = Window();
-  pass->SetHalfResolution(HalfResolution);
-  if (HorizonMethod)
-  {
-    pass->SetMethodToHorizon();
-    if (OccluderThickness > 0.0)
-    {
-      pass->SetMethodToVisibilityBitmask();
-      pass->SetOccluderThickness(OccluderThickness);
-    }
-    if (HorizonSlices > 0)
-    {
-      pass->SetHorizonSlices(HorizonSlices);
-      pass->SetHorizonSteps(HorizonSteps);
-    }
-    if (ThinOccluderCompensation >= 0.0)
-    {
-      pass->SetThinOccluderCompensation(ThinOccluderCompensation);
-    }
-    if (HorizonThickness >= 0.0)
-    {
-      pass->SetHorizonThickness(HorizonThickness);
-    }
-    pass->SetDepthPeeledThickness(DepthPeeled);
-  }
-  window->GetRenderers()->RemoveAllItems();
-  window->AddRenderer(ren);
-  SSAOTest::FloatImage image = SSAOTest::RenderFloat(window, ren, pass);
-  pass->ReleaseGraphicsResources(window);
-  window->RemoveRenderer(ren);
-  return image;
-}
-
-struct Measure
-{
-  bool Valid = false;   // finite, in range, background exact, frame present and not black
-  bool Compared() const { return this->Valid && this->Interior >= 100; }
-  double RMSE = 0.0;    // against the reference, interior pixels
-  double Bias = 0.0;    // mean signed error, interior pixels
-  long Interior = 0;    // pixels compared
-  double MeanAO = 0.0;  // over the pass's covered pixels
-  double Radius = 0.0;  // effective radius used
-  double NoAORMSE = 0.0; // of AO = 1 everywhere (plain VTK), same pixels
-  long Silhouette = 0;  // covered pixels next to the background
-  double SilhouetteSum2 = 0.0;
-  double SilhouetteRMSE() const
-  {
-    return this->Silhouette ? std::sqrt(this->SilhouetteSum2 / this->Silhouette) : 0.0;
-  }
-};
-
-// Replaces every actor's input by a copy transformed in double precision (the points of a
-// scene 1e7 from the origin do not fit in float).
-void TransformScene(vtkRenderer* ren, vtkTransform* transform)
-{
-  vtkActorCollection* actors = ren->GetActors();
-  vtkCollectionSimpleIterator it;
-  actors->InitTraversal(it);
-  while (vtkActor* actor = actors->GetNextActor(it))
-  {
-    auto* mapper = vtkPolyDataMapper::SafeDownCast(actor->GetMapper());
-    mapper->Update();
-    vtkNew<vtkPolyData> input;
-    input->DeepCopy(mapper->GetInput());
-    vtkNew<vtkTransformPolyDataFilter> filter;
-    filter->SetInputData(input);
-    filter->SetTransform(transform);
-    filter->SetOutputPointsPrecision(vtkAlgorithm::DOUBLE_PRECISION);
-    filter->Update();
-    vtkNew<vtkPolyData> output;
-    output->DeepCopy(filter->GetOutput());
-    mapper->SetInputData(output);
-  }
-}
-
-void MakeScene(vtkRenderer* ren, const std::function<void(vtkRenderer*)>& build,
-  vtkTransform* transform)
-{
-  build(ren);
-  if (transform)
-  {
-    TransformScene(ren, transform);
-  }
-  SSAOScenes::MakeAmbientWhite(ren);
-  ren->SetBackground(1, 0, 1);
-  ren->ResetCamera();
-  SSAOScenes::SetThreeQuarterView(ren);
-}
-
-void WriteImages(const std::string& name, const SSAOTest::FloatImage& image,
-  const SSAOReference::Image& ref)
-{
-  vtkNew<vtkImageData> out;
-  out->SetDimensions(3 * Width, Height, 1);
-  out->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
-  auto* px = static_cast<unsigned char*>(out->GetScalarPointer());
-  for (int y = 0; y < Height; ++y)
-  {
-    for (int x = 0; x < Width; ++x)
-    {
-      const size_t i = static_cast<size_t>(y) * Width + x;
-      const float* p = image.At(x, y);
-      const bool bg = SSAOTest::IsMagentaBackground(p);
-      const float values[3] = { p[0], ref.AO[i],
-        std::min(1.f, 2.f * std::fabs(p[0] - ref.AO[i])) };
-      for (int k = 0; k < 3; ++k)
-      {
-        unsigned char* c = px + 3 * (static_cast<size_t>(y) * 3 * Width + k * Width + x);
-        const bool background = k == 0 ? bg : !ref.Covered[i];
-        const auto g = static_cast<unsigned char>(std::lround(255.f * values[k]));
-        c[0] = background ? 255 : g;
-        c[1] = background ? 0 : g;
-        c[2] = background ? 255 : g;
-      }
-    }
-  }
-  std::string file = name;
-  for (char& c : file)
-  {
-    c = std::isalnum(static_cast<unsigned char>(c)) ? c : '-';
-  }
-  vtkNew<vtkPNGWriter> writer;
-  writer->SetFileName((ImageDir + "/" + file + ".png").c_str());
-  writer->SetInputData(out);
-  writer->Write();
-}
-
-Measure Run(vtkRenderer* ren, vtkSSAORenderPass* pass, const std::string& name)
-{
-  Measure m;
-  pass->SetOutputModeToAmbientOcclusion();
-  const SSAOTest::FloatImage image = RenderAlone(ren, pass);
-  m.Radius = pass->GetEffectiveRadius();
-  if (image.Width != Width || image.Height != Height || !SSAOTest::AllFiniteInUnitRange(image))
-  {
-    std::printf("  no valid float image\n");
-    return m;
-  }
-
-  SSAOReference::Tracer tracer(ren);
-  SSAOReference::Options options;
-  options.Radius = m.Radius;
-  options.TargetStdError = 0.01; // adds at most 0.01 in quadrature to the RMSE
-  const SSAOReference::Image ref = tracer.Render(Width, Height, options);
-  if (!ImageDir.empty())
-  {
-    WriteImages(name, image, ref);
-  }
-
-  double bounds[6];
-  ren->ComputeVisiblePropBounds(bounds);
-  const double diagonal = std::sqrt((bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) +
-    (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) +
-    (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
-  long covered = 0;
-  long refCovered = 0;
-  long missing = 0; // covered in the reference, background in ours, away from silhouettes
-  long badBackground = 0;
-  double sumAO = 0.0;
-  double sum = 0.0;
-  double sum2 = 0.0;
-  double noAOSum2 = 0.0;
-  for (int y = 0; y < Height; ++y)
-  {
-    for (int x = 0; x < Width; ++x)
-    {
-      const size_t i = static_cast<size_t>(y) * Width + x;
-      const float* p = image.At(x, y);
-      const bool background = p[0] == 1.f && p[1] == 0.f && p[2] == 1.f;
-      const bool gray = p[0] == p[1] && p[1] == p[2];
-      if (!background && !gray)
-      {
-        ++badBackground; // neither the exact background colour nor an AO gray level
-      }
-      // interior: covered in the reference with all 8 neighbours less than 2 % of the scene's
-      // size deeper or closer (scale-free, independent of the radius and clipping range)
-      bool interior = x > 0 && y > 0 && x < Width - 1 && y < Height - 1 && ref.Covered[i];
-      bool silhouette = false;
-      for (int dy = -1; dy <= 1; ++dy)
-      {
-        for (int dx = -1; dx <= 1; ++dx)
-        {
-          const int nx = std::min(std::max(x + dx, 0), Width - 1);
-          const int ny = std::min(std::max(y + dy, 0), Height - 1);
-          const size_t j = static_cast<size_t>(ny) * Width + nx;
-          const bool near = ref.Covered[j] && ref.Covered[i] &&
-            std::fabs(ref.Depth[j] - ref.Depth[i]) < 0.02 * diagonal;
-          interior = interior && near;
-          silhouette = silhouette || (ref.Covered[i] && !ref.Covered[j]);
-        }
-      }
-      if (silhouette && !background)
-      {
-        const double e = p[0] - ref.AO[i];
-        m.SilhouetteSum2 += e * e;
-        ++m.Silhouette;
-      }
-      refCovered += ref.Covered[i] ? 1 : 0;
-      if (!background)
-      {
-        ++covered;
-        sumAO += p[0];
-      }
-      if (interior && background)
-      {
-        ++missing;
-      }
-      if (interior && !background)
-      {
-        const double e = p[0] - ref.AO[i];
-        sum += e;
-        sum2 += e * e;
-        noAOSum2 += (1.0 - ref.AO[i]) * (1.0 - ref.AO[i]);
-        ++m.Interior;
-      }
-    }
-  }
-  m.MeanAO = covered ? sumAO / covered : 0.0;
-  m.RMSE = m.Interior ? std::sqrt(sum2 / m.Interior) : 0.0;
-  m.Bias = m.Interior ? sum / m.Interior : 0.0;
-  m.NoAORMSE = m.Interior ? std::sqrt(noAOSum2 / m.Interior) : 0.0;
-  const bool present = covered > 0 && covered >= 0.95 * refCovered && missing <= refCovered / 100;
-  const bool notBlack = m.MeanAO > 0.3;
-  m.Valid = present && notBlack && badBackground == 0;
-  std::printf("  radius %.4g, %ld covered (reference %ld, %ld missing), %ld off-background "
-              "colours, mean AO %.4f, %ld compared: RMSE %.4f (no AO %.4f), bias %+.4f; %ld "
-              "silhouette pixels: RMSE %.4f\n",
-    m.Radius, covered, refCovered, missing, badBackground, m.MeanAO, m.Interior, m.RMSE,
-    m.NoAORMSE, m.Bias, m.Silhouette, m.SilhouetteRMSE());
-  return m;
-}
-
-int failures = 0;
-
-void Check(bool ok, const std::string& what)
-{
-  std::printf("%s %s\n", ok ? "ok    " : "FAILED", what.c_str());
-  failures += ok ? 0 : 1;
-}
-
-// A variant of a scene: a similarity transform of its points, a clipping range, a projection.
-struct Variant
-{
-  std::string Name;
-  double Scale = 1.0;
-  double Offset = 0.0;       // added to x, y and z
-  double NearFarRatio = 0.0; // > 0: clipping range (ratio * far, far), far = 2 x the default
-  bool Parallel = false;
-};
-
-Measure RunVariant(const std::string& sceneName, const std::function<void(vtkRenderer*)>& build,
-  const Variant& v, double radiusFactor = 0.0)
-{
-  std::printf("%s, %s\n", sceneName.c_str(), v.Name.c_str());
-  vtkNew<vtkTransform> transform;
-  transform->Translate(v.Offset, v.Offset, v.Offset);
-  transform->Scale(v.Scale, v.Scale, v.Scale);
-  vtkNew<vtkRenderer> ren;
-  MakeScene(ren, build, transform);
-  vtkCamera* camera = ren->GetActiveCamera();
-  if (v.Parallel)
-  {
-    camera->ParallelProjectionOn();
-    ren->ResetCamera(); // parallel scale from the bounds: scales with the scene
-  }
-  if (v.NearFarRatio > 0.0)
-  {
-    double range[2];
-    camera->GetClippingRange(range);
-    camera->SetClippingRange(v.NearFarRatio * 2.0 * range[1], 2.0 * range[1]);
-  }
-  vtkNew<vtkSSAORenderPass> pass;
-  if (radiusFactor > 0.0)
-  {
-    double b[6];
-    ren->ComputeVisiblePropBounds(b);
-    const double diagonal = std::sqrt((b[1] - b[0]) * (b[1] - b[0]) +
-      (b[3] - b[2]) * (b[3] - b[2]) + (b[5] - b[4]) * (b[5] - b[4]));
-    pass->SetRadius(radiusFactor * diagonal);
-  }
-  return Run(ren, pass, sceneName + " " + v.Name);
-}
-
-// Pins narrower than a pixel on a plate, in the three-quarter view: rasterised as broken
-// lines of single pixels, many with no neighbour on the same surface.
-void AddPins(vtkRenderer* ren)
-{
-  auto add = [ren](double x0, double x1, double y0, double y1, double z0, double z1) {
-    vtkNew<vtkCubeSource> cube;
-    cube->SetBounds(x0, x1, y0, y1, z0, z1);
-    vtkNew<vtkPolyDataMapper> mapper;
-    mapper->SetInputConnection(cube->GetOutputPort());
-    vtkNew<vtkActor> actor;
-    actor->SetMapper(mapper);
-    ren->AddActor(actor);
-  };
-  add(-4, 4, -3, 3, -0.2, 0); // plate
-  for (int i = 0; i < 12; ++i)
-  {
-    for (int j = 0; j < 9; ++j)
-    {
-      const double x = -3.3 + 0.6 * i;
-      const double y = -2.4 + 0.6 * j;
-      add(x - 0.01, x + 0.01, y - 0.01, y + 0.01, 0, 0.8); // 0.02 wide: 0.4 pixel
-    }
-  }
-}
-}
+using namespace SSAOHardCases;
+using SSAOTest::Check;
 
 int main(int argc, char* argv[])
 {
-  for (int i = 1; i < argc; ++i)
+  if (!ParseArguments(argc, argv))
   {
-    if (std::string(argv[i]) == "--images" && i + 1 < argc)
-    {
-      ImageDir = argv[++i];
-    }
-    else if (std::string(argv[i]) == "--half-resolution")
-    {
-      HalfResolution = true;
-    }
-    else if (std::string(argv[i]) == "--horizon")
-    {
-      HorizonMethod = true;
-    }
-    else if (std::string(argv[i]) == "--horizon-preset" && i + 1 < argc &&
-      std::sscanf(argv[i + 1], "%dx%d", &HorizonSlices, &HorizonSteps) == 2)
-    {
-      ++i;
-    }
-    else if (std::string(argv[i]) == "--thin-occluder-compensation" && i + 1 < argc)
-    {
-      ThinOccluderCompensation = std::atof(argv[++i]);
-    }
-    else if (std::string(argv[i]) == "--horizon-thickness" && i + 1 < argc)
-    {
-      HorizonMethod = true;
-      HorizonThickness = std::atof(argv[++i]);
-    }
-    else if (std::string(argv[i]) == "--depth-peeled")
-    {
-      HorizonMethod = true;
-      DepthPeeled = true;
-    }
-    else if (std::string(argv[i]) == "--bitmask" && i + 1 < argc && std::atof(argv[i + 1]) > 0.0)
-    {
-      HorizonMethod = true;
-      OccluderThickness = std::atof(argv[++i]);
-    }
-    else
-    {
-      std::fprintf(stderr,
-        "usage: %s [--images DIR] [--half-resolution] [--horizon] [--horizon-preset SxN] "
-        "[--thin-occluder-compensation c] [--horizon-thickness T] [--depth-peeled] "
-        "[--bitmask T]\n",
-        argv[0]);
-      return EXIT_FAILURE;
-    }
+    return EXIT_FAILURE;
   }
-  vtkNew<vtkSSAORenderPass> defaults;
-  std::printf("settings: %s, %s resolution",
-    HorizonMethod ? "horizon method" : "hemisphere kernel", HalfResolution ? "half" : "full");
-  if (OccluderThickness > 0.0)
-  {
-    std::printf(" visibility bitmask, thickness %g", OccluderThickness);
-  }
-  if (HorizonMethod)
-  {
-    std::printf(" %dx%d, thin-occluder compensation %g",
-      HorizonSlices > 0 ? HorizonSlices : defaults->GetHorizonSlices(),
-      HorizonSlices > 0 ? HorizonSteps : defaults->GetHorizonSteps(),
-      ThinOccluderCompensation >= 0.0 ? ThinOccluderCompensation
-                                      : defaults->GetThinOccluderCompensation());
-    std::printf(", horizon thickness %g%s",
-      HorizonThickness >= 0.0 ? HorizonThickness : defaults->GetHorizonThickness(),
-      DepthPeeled ? ", depth-peeled" : "");
-  }
-  std::printf("\n");
+  PrintSettings();
 
   // 1. Invariance. AO is invariant under similarity transforms and does not depend on the
   // clipping range, so in every variant the error may exceed the same scene's error at unit
@@ -589,16 +150,16 @@ int main(int argc, char* argv[])
   {
     Measure horizon, bitmask;
     {
-      ScopedMethodSettings saved;
-      HorizonSlices = 4;
-      HorizonSteps = 16;
+      ScopedSettings saved;
+      Settings.HorizonSlices = 4;
+      Settings.HorizonSteps = 16;
       Variant v;
       v.Name = "unit scale, horizon method";
-      HorizonMethod = true;
-      OccluderThickness = -1.0;
+      Settings.HorizonMethod = true;
+      Settings.OccluderThickness = -1.0;
       horizon = RunVariant("thin walls", SSAOScenes::AddThinWalled, v);
       v.Name = "unit scale, visibility bitmask";
-      OccluderThickness = 0.5;
+      Settings.OccluderThickness = 0.5;
       bitmask = RunVariant("thin walls", SSAOScenes::AddThinWalled, v);
     }
     Check(horizon.Compared() && bitmask.Compared() && bitmask.RMSE < horizon.RMSE &&
@@ -616,18 +177,18 @@ int main(int argc, char* argv[])
   {
     Measure plainHorizon, withSlabs, scaled;
     {
-      ScopedMethodSettings saved;
-      HorizonMethod = true;
-      OccluderThickness = -1.0;
-      DepthPeeled = false;
-      HorizonSlices = 3;
-      HorizonSteps = 4;
+      ScopedSettings saved;
+      Settings.HorizonMethod = true;
+      Settings.OccluderThickness = -1.0;
+      Settings.DepthPeeled = false;
+      Settings.HorizonSlices = 3;
+      Settings.HorizonSteps = 4;
       Variant v;
       v.Name = "unit scale, horizon method";
-      HorizonThickness = 0.0;
+      Settings.HorizonThickness = 0.0;
       plainHorizon = RunVariant("molecule", SSAOScenes::AddMolecule, v);
       v.Name = "unit scale, horizon method, solid slabs 0.5";
-      HorizonThickness = 0.5;
+      Settings.HorizonThickness = 0.5;
       withSlabs = RunVariant("molecule", SSAOScenes::AddMolecule, v);
       v.Name = "scaled by 1e-6, horizon method, solid slabs 0.5";
       v.Scale = 1e-6;
@@ -658,22 +219,22 @@ int main(int argc, char* argv[])
   {
     Measure plainMolecule, constantWalls, walls, molecule;
     {
-      ScopedMethodSettings saved;
-      HorizonMethod = true;
-      OccluderThickness = -1.0;
-      HorizonSlices = 3;
-      HorizonSteps = 4;
+      ScopedSettings saved;
+      Settings.HorizonMethod = true;
+      Settings.OccluderThickness = -1.0;
+      Settings.HorizonSlices = 3;
+      Settings.HorizonSteps = 4;
       Variant v;
       v.Name = "unit scale, horizon method";
-      HorizonThickness = 0.0;
-      DepthPeeled = false;
+      Settings.HorizonThickness = 0.0;
+      Settings.DepthPeeled = false;
       plainMolecule = RunVariant("molecule", SSAOScenes::AddMolecule, v);
       v.Name = "unit scale, horizon method, slabs 0.5";
-      HorizonThickness = 0.5;
+      Settings.HorizonThickness = 0.5;
       constantWalls = RunVariant("thin walls", SSAOScenes::AddThinWalled, v);
       v.Name = "unit scale, horizon method, depth-peeled slabs 2";
-      HorizonThickness = 2.0;
-      DepthPeeled = true;
+      Settings.HorizonThickness = 2.0;
+      Settings.DepthPeeled = true;
       walls = RunVariant("thin walls", SSAOScenes::AddThinWalled, v);
       molecule = RunVariant("molecule", SSAOScenes::AddMolecule, v);
     }
@@ -772,6 +333,5 @@ int main(int argc, char* argv[])
   }
 
   Window()->Finalize();
-  std::printf("%d failed\n", failures);
-  return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+  return SSAOTest::Finish();
 }
