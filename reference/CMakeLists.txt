@@ -58,8 +58,15 @@ if (BUILD_TESTING)
 endif ()
 
 if (VTKSSAO_BUILD_EXAMPLES)
-  # Speed against error, against this reference (examples/Cxx/SSAOAccuracyBenchmark.cxx).
-  add_executable(SSAOAccuracyBenchmark "${CMAKE_SOURCE_DIR}/examples/Cxx/SSAOAccuracyBenchmark.cxx")
+  # Speed against error, against this reference (examples/Cxx/SSAOAccuracyBenchmark.cxx; its
+  # parts: SSAOAccuracy.h).
+  set(_ssao_accuracy_dir "${CMAKE_SOURCE_DIR}/examples/Cxx")
+  add_executable(SSAOAccuracyBenchmark
+    "${_ssao_accuracy_dir}/SSAOAccuracy.h"
+    "${_ssao_accuracy_dir}/SSAOAccuracyBenchmark.cxx"
+    "${_ssao_accuracy_dir}/SSAOAccuracyMeasure.cxx"
+    "${_ssao_accuracy_dir}/SSAOAccuracyPresets.cxx"
+    "${_ssao_accuracy_dir}/SSAOAccuracyReport.cxx")
   target_link_libraries(SSAOAccuracyBenchmark
     PRIVATE
       vtkSSAO::vtkSSAO
