@@ -28,29 +28,28 @@ target_link_libraries(vtkSSAOReference
 
 if (BUILD_TESTING)
   add_executable(TestSSAOReference TestSSAOReference.cxx)
-  target_link_libraries(TestSSAOReference PRIVATE vtkSSAOReference vtkSSAOScenes)
+  # (vtkSSAOTestUtilities, for Check and Finish: Testing/Cxx/CMakeLists.txt)
+  target_link_libraries(TestSSAOReference
+    PRIVATE vtkSSAOReference vtkSSAOScenes vtkSSAOTestUtilities)
   add_test(NAME vtkSSAOReference-TestSSAOReference COMMAND TestSSAOReference)
 
   # Numerical hard cases of the pass against this reference (needs a display, like the
   # module's tests): scale, translation, clipping range, grazing angles, thin walls, radii,
   # sub-pixel features, parallel projection.
+  # The case list in TestSSAORenderPassHardCases.cxx, its fixtures in SSAOHardCaseFixtures.*.
   add_executable(TestSSAORenderPassHardCases
     TestSSAORenderPassHardCases.cxx
-    "${CMAKE_SOURCE_DIR}/Testing/Cxx/vtkSSAOFloatCapturePass.cxx"
-    "${CMAKE_SOURCE_DIR}/Testing/Cxx/vtkSSAOTestUtilities.cxx")
-  target_include_directories(TestSSAORenderPassHardCases PRIVATE "${CMAKE_SOURCE_DIR}/Testing/Cxx")
+    SSAOHardCaseFixtures.cxx
+    SSAOHardCaseFixtures.h)
   target_link_libraries(TestSSAORenderPassHardCases
     PRIVATE
       vtkSSAO::vtkSSAO
       vtkSSAOReference
       vtkSSAOScenes
+      vtkSSAOTestUtilities
       VTK::FiltersGeneral
       VTK::RenderingOpenGL2
-      VTK::IOImage
-      VTK::ImagingCore
-      VTK::TestingRendering
-      VTK::glew
-      VTK::opengl)
+      VTK::IOImage)
   vtk_module_autoinit(TARGETS TestSSAORenderPassHardCases MODULES VTK::RenderingOpenGL2)
   add_test(NAME vtkSSAOReference-TestSSAORenderPassHardCases COMMAND TestSSAORenderPassHardCases)
   # the same cases with HalfResolution: the same bounds hold
@@ -59,8 +58,15 @@ if (BUILD_TESTING)
 endif ()
 
 if (VTKSSAO_BUILD_EXAMPLES)
-  # Speed against error, against this reference (examples/Cxx/SSAOAccuracyBenchmark.cxx).
-  add_executable(SSAOAccuracyBenchmark "${CMAKE_SOURCE_DIR}/examples/Cxx/SSAOAccuracyBenchmark.cxx")
+  # Speed against error, against this reference (examples/Cxx/SSAOAccuracyBenchmark.cxx; its
+  # parts: SSAOAccuracy.h).
+  set(_ssao_accuracy_dir "${CMAKE_SOURCE_DIR}/examples/Cxx")
+  add_executable(SSAOAccuracyBenchmark
+    "${_ssao_accuracy_dir}/SSAOAccuracy.h"
+    "${_ssao_accuracy_dir}/SSAOAccuracyBenchmark.cxx"
+    "${_ssao_accuracy_dir}/SSAOAccuracyMeasure.cxx"
+    "${_ssao_accuracy_dir}/SSAOAccuracyPresets.cxx"
+    "${_ssao_accuracy_dir}/SSAOAccuracyReport.cxx")
   target_link_libraries(SSAOAccuracyBenchmark
     PRIVATE
       vtkSSAO::vtkSSAO

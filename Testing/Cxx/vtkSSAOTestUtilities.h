@@ -1,11 +1,11 @@
-// Helpers shared by the vtkSSAO tests: image comparison against baselines (VTK's and a strict
-// one) and read-back of the exact floating-point output of a render pass.
+// Helpers shared by the vtkSSAO tests (library vtkSSAOTestUtilities, linked by the test driver
+// and by reference/'s hard cases): image comparison against baselines (VTK's and a strict
+// one), read-back of the exact floating-point output of a render pass, numeric assertions
+// (Check, Finish) and the OpenGL error check. The denoiser tests' fixtures:
+// vtkSSAODenoiseFixtures.h.
 #ifndef vtkSSAOTestUtilities_h
 #define vtkSSAOTestUtilities_h
 
-#include "vtkSmartPointer.h"
-
-#include <array>
 #include <cstddef>
 #include <cstdlib>
 #include <string>
@@ -14,25 +14,22 @@
 class vtkRenderWindow;
 class vtkRenderer;
 class vtkRenderPass;
-class vtkSSAORenderPass;
 
 namespace SSAOTest
 {
-/// Strict comparison limits: a pixel "differs" when any channel is off by more than
-/// LevelTolerance (of 255); the test fails when more than MaxDifferingFraction of the pixels
-/// differ. llvmpipe is bit-for-bit deterministic, so the default allows for nothing but the
-/// last-bit rounding of a different CPU's LLVM code generation: 2 levels on 0.1 % of pixels.
-struct StrictLimits
-{
-  int LevelTolerance = 2;
-  double MaxDifferingFraction = 0.001;
-};
+/// The limits of the strict comparison (CompareWithBaseline), the same for every image test:
+/// a pixel "differs" when any channel is off by more than StrictLevelTolerance (of 255); the
+/// comparison fails when more than StrictMaxDifferingFraction of the pixels differ. llvmpipe is
+/// bit-for-bit deterministic, so they allow for nothing but the last-bit rounding of a
+/// different CPU's LLVM code generation: 2 levels on 0.1 % of the pixels.
+constexpr int StrictLevelTolerance = 2;
+constexpr double StrictMaxDifferingFraction = 0.001;
 
 /// Compares the window with the test's baseline (-V argument): first with VTK's
-/// vtkRegressionTestImage comparison, then strictly (see StrictLimits), since VTK 9.1's
-/// comparison forgives a uniform 50 % darkening. Returns EXIT_SUCCESS or EXIT_FAILURE.
-int CompareWithBaseline(
-  int argc, char* argv[], vtkRenderWindow* window, const StrictLimits& limits = StrictLimits());
+/// vtkRegressionTestImage comparison, then strictly (StrictLevelTolerance,
+/// StrictMaxDifferingFraction), since VTK 9.1's comparison forgives a uniform 50 % darkening.
+/// Returns EXIT_SUCCESS or EXIT_FAILURE.
+int CompareWithBaseline(int argc, char* argv[], vtkRenderWindow* window);
 
 /// Renders `renderer` with `pass` in a new window of the given size and compares it with the
 /// test's baseline (CompareWithBaseline). Returns EXIT_SUCCESS or EXIT_FAILURE.
@@ -80,51 +77,13 @@ bool AllFiniteInUnitRange(const FloatImage& image);
 /// that it shows even if a later case aborts), and counts the failures for Finish().
 void Check(bool condition, const std::string& what);
 
+/// True when the window's context has no OpenGL error pending; otherwise prints the error and
+/// `when` (what the test had just done) and returns false. Makes the window's context current.
+bool NoGLError(vtkRenderWindow* window, const char* when);
+
 /// Prints the number of failed Check()s; returns `result` when there was none, else
 /// EXIT_FAILURE.
 int Finish(int result = EXIT_SUCCESS);
-
-/// The estimator's own noise-free AO for `ssao`'s settings: the mean of 64 still frames of
-/// progressive refinement without denoiser (each frame has new rotations), read back as floats.
-/// Restores the pass's Blur, ProgressiveRefinement and RefinementFrames.
-FloatImage RenderNoiseFreeAO(
-  vtkRenderWindow* window, vtkRenderer* renderer, vtkSSAORenderPass* ssao);
-
-/// One frame each without denoiser, with the box filter and with the bilateral filter (read
-/// back as floats); leaves `ssao` with Blur on and the bilateral filter.
-struct DenoiserImages
-{
-  FloatImage Raw;
-  FloatImage Box;
-  FloatImage Bilateral;
-};
-DenoiserImages RenderDenoisers(
-  vtkRenderWindow* window, vtkRenderer* renderer, vtkSSAORenderPass* ssao);
-
-/// Foreground pixels of the window's last frame within 3 pixels of a depth discontinuity (a
-/// 4-neighbour whose view depth differs by more than 5 %, or background), from its depth
-/// buffer: where a filter or an upsampling can mix in the AO of the other side.
-std::vector<bool> SilhouetteBand(vtkRenderWindow* window, vtkRenderer* renderer);
-
-/// RMSE of the first channel of `image` against `limit` in the band and outside it, over the
-/// pixels that are not magenta background in either.
-struct BandErrors
-{
-  double Band = 0.0;
-  double Interior = 0.0;
-};
-BandErrors MeasureBandErrors(
-  const FloatImage& image, const FloatImage& limit, const std::vector<bool>& band);
-
-/// The 2x2 layout of the AO-only image tests: four renderers of the gyroid scene on the
-/// magenta background, perspective on top (0 left, 1 right), parallel projection below (2, 3).
-using GyroidTiles = std::array<vtkSmartPointer<vtkRenderer>, 4>;
-GyroidTiles MakeGyroidTiles();
-
-/// Sets passes[i] (switched to AO-only output) on tiles[i], places the tiles in the quarters of
-/// `window`, resized to 600x400, and renders it.
-void ShowTiles(vtkRenderWindow* window, const GyroidTiles& tiles,
-  const std::array<vtkSSAORenderPass*, 4>& passes);
 
 /// Display (pixel) coordinates of a world point for `renderer`'s current camera.
 void WorldToPixel(vtkRenderer* renderer, const double world[3], double pixel[2]);
