@@ -1,3 +1,6 @@
+# SPDX-License-Identifier: BSD-3-Clause
+# vtkSSAO: the top-level project. Finds VTK and GLM, builds the module (vtkSSAO/) with its
+# tests (Testing/), Python wrapping and CMake package, the examples and the ray-traced reference.
 cmake_minimum_required(VERSION 3.12)
 project(vtkSSAO
   VERSION 0.1.0

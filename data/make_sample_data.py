@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Writes the project's sample inputs into a folder: one procedural mesh (a torus over a
 ground plate, with a point array "height") in every format the CLI reads, a small PDB molecule
 (a helical protein-like backbone), and broken inputs for the error tests. Nothing is downloaded.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Procedural scenes shared by the examples, the benchmark and the tests.
 add_library(vtkSSAOScenes STATIC common/SSAOScenes.cxx common/SSAOScenes.h)
 target_include_directories(vtkSSAOScenes PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/common")

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Ray-traced AO reference (Embree 4 or 3), outside the vtkSSAO module: the pass does not
 # depend on it. Without Embree it is not built. API differences: SSAOEmbree.h.
 find_package(embree 4 QUIET)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The one place where the Embree 3 and Embree 4 APIs differ for the reference tracer
 // (Debian 12 ships Embree 3, Debian 13 Embree 4): the header and the query context that
 // Embree 3's rtcIntersect1/rtcOccluded1 take and Embree 4's do not.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The fixtures of the numerical hard cases (TestSSAORenderPassHardCases.cxx), declared in
 // SSAOHardCaseFixtures.h: the command line's settings, the shared window, a case's render and
 // its measurement against the ray-traced reference, scene variants and the sub-pixel pins.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Fixtures of the numerical hard cases (TestSSAORenderPassHardCases.cxx, whose opening comment
 // states what every case asserts): the command line's settings, the one window every case
 // renders in, a case's render read back in float and measured against the ray-traced

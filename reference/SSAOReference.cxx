@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "SSAOReference.h"
 
 #include "vtkActor.h"

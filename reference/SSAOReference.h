@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Ray-traced ambient-occlusion reference for the vtkSSAO benchmarks and accuracy tests.
 //
 // Definition (the quantity screen-space AO estimates):

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Validates the ray-traced AO reference against closed forms (binary visibility within R,
 // cosine-weighted):
 //  - an open plane: AO = 1 (no ray can be occluded);

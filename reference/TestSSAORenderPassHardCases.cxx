@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Numerical hard cases for vtkSSAORenderPass, against the ray-traced reference
 // (SSAOReference.h) with the pass's own effective radius.
 //

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # Memory check: builds the C++ tests with AddressSanitizer (gcc's libasan, Debian package
 # libasan8, installed with g++) into build-asan/ and runs, under ASan and LeakSanitizer:
 #   TestSSAORenderPassStress (1000 frames, parameters changed every frame, resizes, settings

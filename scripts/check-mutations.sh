@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # Mutation check of the test suite: alters the AO shaders one way at a time (radius doubled,
 # blur removed, ...), rebuilds, runs the tests and records which tests catch the alteration.
 # A mutation that no test catches is a hole in the suite. Restores every shader afterwards.

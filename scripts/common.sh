@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Shared by run-default-scene.sh and run-tests.sh: install what the project needs on a fresh
 # Debian 12 machine (as root), then configure and build into ./build.
 set -euo pipefail

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Plots the speed-against-error results of SSAOAccuracyBenchmark: one PNG per scene (RMSE
 against median ms/frame, a marker per setting, labelled, and a line per family through the
 settings no faster setting beats), accuracy-all.png with every scene, and progressive.png

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # Installs, builds, runs the speed-against-error benchmark at 640x360 on all scenes and writes
 # the report to docs/accuracy/ (accuracy.md, accuracy.csv, side-by-side images, plots).
 # A few minutes on 2 cores. Extra arguments go to the benchmark.

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # Installs what is needed, builds, and runs the whole test suite headless.
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 vtkssao_install

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # Builds vtkSSAO against Debian 13 (trixie)'s VTK 9.3 and runs the whole test suite there,
 # headless, in a Debian 13 root made with debootstrap. Run as root on a Debian machine:
 #

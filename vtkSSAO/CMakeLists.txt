@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # The vtkSSAO module: one public class, vtkSSAORenderPass, whose implementation is split by
 # kind of GL work (see vtkSSAORenderPassInternals.h), and its shaders.
 set(classes

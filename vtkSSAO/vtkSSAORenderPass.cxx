@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkSSAORenderPass.cxx: the object, its settings, the Render() sequence, the radius and the
 // per-frame constants. The GL work lives in vtkSSAORenderPassResources.cxx (targets),
 // vtkSSAORenderPassGBuffer.cxx (inside the delegate's draws) and vtkSSAORenderPassStages.cxx

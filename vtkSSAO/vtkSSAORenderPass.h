@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkSSAORenderPass
  * @brief   Screen-space ambient occlusion as a VTK render pass, with a G-buffer of its own.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkSSAORenderPassGBuffer.cxx: the GL work of vtkSSAORenderPass that runs inside the
 // delegate's draws, where other mappers' state is in force: the shader-replacement hooks that
 // make every polydata mapper write the G-buffer, the G-buffer's and the second depth layer's

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkSSAORenderPassInternals.h (private, not installed): the state vtkSSAORenderPass keeps
 // between frames, shared by its source files:
 // - vtkSSAORenderPass.cxx: object, settings, the Render() sequence, radius, refinement;

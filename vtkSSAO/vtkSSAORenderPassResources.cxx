@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkSSAORenderPassResources.cxx: the textures and framebuffers of vtkSSAORenderPass. One
 // table says what each target is (format, grid, the setting that needs it) and one says which
 // framebuffer draws into which targets; allocation, resizing, release and the resource counter

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkSSAORenderPassStages.cxx: the full-screen stages of vtkSSAORenderPass, in pipeline
 // order: the occlusion estimators (hemisphere kernel, horizon search, visibility bitmask)
 // with their deterministic sample patterns, the two halves of the denoiser, and the composite

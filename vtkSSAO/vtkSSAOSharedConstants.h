@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkSSAOSharedConstants.h: the constants that the pass's C++ code and its shaders both use,
 // defined once. Plain preprocessor definitions, valid C++ and GLSL: the C++ sources include
 // this file, and the build encodes it into the shader string vtkSSAOSharedConstantsGLSL that

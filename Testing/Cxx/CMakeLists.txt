@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # The C++ tests, run through VTK's test driver, and the helpers they share.
 
 # Test helpers, built once: linked by the test driver here and by reference/'s hard cases.
@@ -46,6 +47,7 @@ vtk_add_test_cxx(vtkSSAOCxxTests tests
   TestSSAORenderPassTranslucent.cxx
   TestSSAORenderPassViewports.cxx
   TestSSAORenderPassVolumeOverlay.cxx
+  TestSSAORenderPassCompose.cxx,NO_VALID
   TestSSAORenderPassCorner.cxx,NO_VALID
   TestSSAORenderPassFlatPlane.cxx,NO_VALID
   TestSSAORenderPassMisuse.cxx,NO_VALID

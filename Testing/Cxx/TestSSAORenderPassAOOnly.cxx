@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Image test of the AO-only output mode on the gyroid scene, plus read-back checks: every
 // pixel of the exact float output is finite and in [0, 1], every foreground pixel is gray
 // (R = G = B) and background pixels keep the background colour.

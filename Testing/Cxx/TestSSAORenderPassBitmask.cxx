@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Image test of the visibility bitmask (thickness-limited occluders) in AO-only mode on the
 // thin-walled scene (fins thinner than the radius): perspective (left) and parallel
 // projection (right), 4 slices x 16 steps, default thickness (0.5 of the radius). Read-back

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Composite modes and AO colour, read back as floats, and an image test of the three:
 // multiply the lit colour (left, default), ambient and diffuse light only (middle), AO colour
 // blue (right). Scene: a shiny sphere in a corner (floor and wall with broad highlights, so

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Numeric test: the floor of a 90 degree concave corner. Read back exactly in AO-only mode
 // along the floor line perpendicular to the wall, at distances d from the wall, radius R = 1:
 //  - near the wall the floor is darker than open floor: AO(0.1 R) < AO(2 R) - 0.15;

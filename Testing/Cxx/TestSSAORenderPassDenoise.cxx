@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Denoisers: how much AO bleeds across silhouettes and how much noise is left, read back as
 // floats; and an image test of both denoisers, perspective (top) and parallel projection
 // (bottom), box filter (left) and cross-bilateral filter (right), AO-only output, gyroid

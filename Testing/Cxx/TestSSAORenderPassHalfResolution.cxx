@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // HalfResolution: the occlusion computed for one pixel of each 2x2 block and upsampled by
 // joint-bilateral weights. Read back as floats, for both estimators and both projections, on
 // the gyroid scene at an odd viewport size (301x201: the last AO column and row cover one

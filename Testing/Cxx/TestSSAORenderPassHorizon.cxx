@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Image test of the horizon method (GTAO) in AO-only mode on the gyroid scene: perspective
 // (left) and parallel projection (right), each renderer with its own pass, default preset
 // (3 slices x 4 steps). Read-back checks on the exact float output of each: every pixel

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Image test: a mesh with concavities (gyroid isosurface over a ground plane, the default
 // scene), composite output with a gradient background.
 #include "SSAOScenes.h"

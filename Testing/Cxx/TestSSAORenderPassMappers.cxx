@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Image test: what VTK draws, each kind in its own tile (a renderer in a viewport with its own
 // pass), every object resting on a plate so that it casts AO onto the plate and receives
 // AO from it:

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Numeric test: misuse and faults. Each case must give a clear warning or error where one is
 // due, a sensible frame (read back and checked), no OpenGL error left behind, and no crash:
 // no delegate, a delegate that renders nothing, an empty renderer, a 1x1 window and a

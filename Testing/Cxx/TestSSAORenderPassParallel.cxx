@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Image test: parallel (orthographic) projection of the spheres-on-a-plane scene.
 #include "SSAOScenes.h"
 #include "vtkSSAORenderPass.h"

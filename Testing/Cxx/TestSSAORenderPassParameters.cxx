@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Parameters: documented defaults; NaN rejected and out-of-range values clamped, each with a
 // warning; the automatic radius is 10 % of the visible bounds' diagonal; changing radius, bias,
 // intensity or blur never rebuilds a shader (and does change the image), changing the kernel

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Progressive refinement: frame counting, convergence and what restarts it, read back as
 // floats; and an image test of the converged AO (horizon method 2 x 3 without denoiser, so
 // that only the accumulation removes the noise, AO-only output, gyroid scene), reached by an

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Image test: the window is resized between renders (grow, shrink, change of aspect). The
 // final frame must equal, pixel for pixel, a frame of a new pass in a new window of that size:
 // the G-buffer follows the window and nothing of the earlier sizes survives.

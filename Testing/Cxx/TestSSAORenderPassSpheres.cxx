@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Image test: a molecule-like cluster of spheres on a plane, composite output, defaults
 // (automatic radius, kernel 16, blur on).
 #include "SSAOScenes.h"

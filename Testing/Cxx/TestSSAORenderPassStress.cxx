@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Numeric test: 1000 frames with the runtime parameters changed on every frame, the window
 // resized every 10 frames, the compile-time settings (sample count, output mode) every 50,
 // half resolution switched every 100, and the graphics resources released every 250. Asserts that no OpenGL error is left, that

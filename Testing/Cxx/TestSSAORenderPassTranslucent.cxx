@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Image test: a translucent sphere over the AO-shaded spheres-on-a-plane scene. The
 // translucent actor is rendered after the composite: it neither casts nor receives AO and
 // depth-tests against the opaque scene (the part of it below the plane is hidden).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Image test: four renderers in the four quadrants of one window (viewport offsets), each with
 // its own pass and settings: composite, AO-only, parallel projection, blur off. Read-back
 // check: the lower-left renderer's tile equals, pixel for pixel, the same scene rendered alone

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Image test: a GPU-ray-cast volume and a 2D text overlay over the AO-shaded spheres-on-a-plane
 // scene. Both are rendered after the composite. Read-back checks in AO-only mode, where every
 // AO-shaded pixel is gray: the volume's red and the text's green survive (they receive no AO,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Image tests: vtkSSAORenderPass living with other passes and window features. One variant per
 // run, named by the first argument (each registered as its own test with its own baseline):
 //   fxaa          the renderer's UseFXAA over the pass

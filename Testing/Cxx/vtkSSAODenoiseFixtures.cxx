@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The denoiser tests' fixtures declared in vtkSSAODenoiseFixtures.h: noise-free AO by
 // progressive refinement, one frame per denoiser, the silhouette band from the depth buffer,
 // band and interior errors, and the gyroid tiles.

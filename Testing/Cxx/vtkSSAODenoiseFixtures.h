@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Fixtures of the denoiser tests (TestSSAORenderPassDenoise, TestSSAORenderPassHalfResolution),
 // in the vtkSSAOTestUtilities library: the estimator's noise-free AO, one frame per denoiser,
 // the silhouette band and the errors in it and inside, and the 2x2 gyroid layout of their

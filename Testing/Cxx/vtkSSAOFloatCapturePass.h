@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Test helper: renders its delegate into an RGBA32F framebuffer and reads it back, so tests
 // can assert on exact output values (NaN, Inf and values outside [0, 1] included).
 #ifndef vtkSSAOFloatCapturePass_h

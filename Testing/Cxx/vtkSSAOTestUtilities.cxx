@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The shared test helpers declared in vtkSSAOTestUtilities.h: baseline comparison, float
 // read-back through vtkSSAOFloatCapturePass, window grabs, numeric assertions.
 #include "vtkSSAOTestUtilities.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Helpers shared by the vtkSSAO tests (library vtkSSAOTestUtilities, linked by the test driver
 // and by reference/'s hard cases): image comparison against baselines (VTK's and a strict
 // one), read-back of the exact floating-point output of a render pass, numeric assertions

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # Installs the build tree into a fresh prefix and uses it as a user would: a separate CMake
 # project (examples/consumer) finds it with find_package(vtkSSAO), links vtkSSAO::vtkSSAO and
 # renders; VTK's Python imports vtkssao from the prefix with the documented PYTHONPATH; the

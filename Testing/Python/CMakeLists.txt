@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Python tests, run with VTK's own interpreter (/usr/bin/python3 on Debian) and the build
 # tree's vtkssao package.
 find_program(VTKSSAO_PYTHON_EXECUTABLE NAMES python3

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Runs the Python examples (examples/Python), the interactive viewer in scripted mode and the
 C++ default-scene example, and compares what they write with baselines strictly.
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Python test: import vtkssao, attach vtkSSAORenderPass to a plain vtk renderer, render the
 spheres-on-a-plane scene built with vtk's Python API and compare with the baseline strictly
 (at most 0.1 % of pixels may differ by more than 2 of 255 levels in any channel, as in the C++

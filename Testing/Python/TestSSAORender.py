@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Tests of the command-line renderer (python3 -m vtkssao.render) on every input format.
 
 For each sample file (PLY, STL, OBJ, VTP, VTU, legacy VTK, PDB) it must exit 0 and write an

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Error cases of the command-line renderer: each must exit with status 2, say what is wrong
 on stderr and leave no output file behind. Among them, for every option that sets a ranged
 parameter of the pass, a value just outside each end of the pass's own range

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """The default scene is built twice, by the Python package (vtkssao.scenes.gyroid) and by the C++
 examples (examples/common/SSAOScenes.cxx, written out by SSAODefaultScene --write-scene): this
 test proves the two agree. For the gyroid surface and for the ground plane: the same number of

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Helpers shared by the Python tests: strict image comparison against baselines (with VTK-style
 alternates Name_1.png, ...), PNG reading, running the package's command-line tools, the failure report, and the
 command-line renderer's options that set a parameter of the pass."""

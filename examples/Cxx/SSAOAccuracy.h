@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Declarations shared by the parts of the accuracy benchmark (SSAOAccuracyBenchmark.cxx, whose
 // opening comment says what it measures): its options, scenes and configurations
 // (SSAOAccuracyPresets.cxx), the timed runs and the error measurements against the ray-traced

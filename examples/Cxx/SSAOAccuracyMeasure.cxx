@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The accuracy benchmark's measurements (SSAOAccuracyBenchmark.cxx): every configuration's
 // timed run, the ray-traced reference and height-field AO, the pixels compared, each run's
 // errors against the reference, and the progressive refinement's error after k frames.

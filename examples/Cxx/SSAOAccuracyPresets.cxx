@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The accuracy benchmark's tables (SSAOAccuracyBenchmark.cxx): its scenes and the
 // configurations measured on each (plain VTK, VTK's vtkSSAOPass, and vtkSSAORenderPass's
 // hemisphere kernel, horizon method, visibility bitmask and solid-slab presets).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The accuracy benchmark's report (SSAOAccuracyBenchmark.cxx): the Markdown introduction,
 // each scene's table (with its CSV rows), the speed-against-error criteria, the read-out
 // check, the progressive refinement's table (with its CSV rows) and the side-by-side image.

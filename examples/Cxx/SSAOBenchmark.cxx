@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Speed benchmark: plain rendering, VTK's own vtkSSAOPass and vtkSSAORenderPass on the
 // built-in default scene, measured in the same run, in the same window.
 //

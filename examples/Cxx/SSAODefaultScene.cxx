@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The project's main job: render the built-in default scene (a gyroid isosurface over a
 // ground plane, generated on the fly) with screen-space ambient occlusion and write a PNG.
 //

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """The common case in five lines: load a mesh, show it, ambient occlusion on, camera, screenshot.
 
 usage: /usr/bin/python3 simple_render.py MESH_FILE OUTPUT.png

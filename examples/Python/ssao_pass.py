@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """vtkSSAORenderPass in an ordinary VTK Python pipeline: spheres on a plane, the pass attached
 with renderer.SetPass, a few parameters set, the frame written to a PNG.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Procedural scenes shared by the examples, the benchmark and the tests: nothing is
 // downloaded, every scene is generated on the fly and is the same on every machine.
 #ifndef SSAOScenes_h

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # A separate project that uses an installed vtkSSAO, as a user's project would:
 #   cmake -S examples/consumer -B build-consumer -DCMAKE_PREFIX_PATH=<vtkSSAO install prefix>
 cmake_minimum_required(VERSION 3.12)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Renders a sphere on a plane with vtkSSAORenderPass from an installed vtkSSAO and writes
 // a PNG: the smallest complete use of the package from C++.
 #include "vtkSSAORenderPass.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 //=========================================================================
 // vtkSSAO: functions shared by the G-buffer writer and the AO shaders, and the constants
 // shared with the C++ side (vtkSSAOSharedConstants.h, substituted below).

@@ -1,4 +1,5 @@
 //VTK::System::Dec
+// SPDX-License-Identifier: BSD-3-Clause
 //=========================================================================
 // vtkSSAO: composite into the renderer's framebuffer. Finishes the denoiser (vertical half),
 // turns the factor into the final one, f = clamp(ao)^intensity, and applies it:

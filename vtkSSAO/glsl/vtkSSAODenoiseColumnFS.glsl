@@ -1,4 +1,5 @@
 //VTK::System::Dec
+// SPDX-License-Identifier: BSD-3-Clause
 //=========================================================================
 // vtkSSAO: vertical half of the denoiser as a pass of its own, for AO targets at half
 // resolution (SSAO_SCALE 2). At full resolution the composite runs this half itself; at half

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 //=========================================================================
 // vtkSSAO: edge-stopping weights of the denoiser, shared by its two separable halves (the
 // horizontal pass and the vertical half in the composite). Cross-bilateral filtering

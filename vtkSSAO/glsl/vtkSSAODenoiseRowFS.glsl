@@ -1,4 +1,5 @@
 //VTK::System::Dec
+// SPDX-License-Identifier: BSD-3-Clause
 //=========================================================================
 // vtkSSAO: first, horizontal half of the denoiser of the raw occlusion factor over one tile of
 // the rotation noise (SSAO_NOISE_SIZE^2 pixels, offsets -SSAO_NOISE_SIZE/2 ..

@@ -1,4 +1,5 @@
 //VTK::System::Dec
+// SPDX-License-Identifier: BSD-3-Clause
 //=========================================================================
 // vtkSSAO: occlusion pass, normal-oriented hemisphere kernel.
 // J. Chapman, "SSAO Tutorial" (2011), after M. Mittring, "Finding next gen: CryEngine 2",

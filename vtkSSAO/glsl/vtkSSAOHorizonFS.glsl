@@ -1,4 +1,5 @@
 //VTK::System::Dec
+// SPDX-License-Identifier: BSD-3-Clause
 //=========================================================================
 // vtkSSAO: occlusion pass, horizon-based ground-truth AO (GTAO).
 // J. Jimenez, X.-C. Wu, A. Pesce, A. Jarabo, "Practical Realtime Strategies for Accurate

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 //=========================================================================
 // vtkSSAO: G-buffer output added to the fragment shaders of the delegate's mappers.
 // Inserted after VTK's output declarations; output 1 is the normal target, output 2 the

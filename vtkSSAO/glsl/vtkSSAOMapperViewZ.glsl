@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 //=========================================================================
 // vtkSSAO: view z of a fragment for mappers whose shader has no view-space position (unlit
 // primitives): from the window coordinates, z = a * gl_FragCoord.z + b + c / gl_FragCoord.w + d.

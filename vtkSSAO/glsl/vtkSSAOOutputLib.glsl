@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 //=========================================================================
 // vtkSSAO: how the occlusion estimators write their raw factor, with the running mean of
 // progressive refinement. While the view is still, frame k (1, 2, ...) uses new sample

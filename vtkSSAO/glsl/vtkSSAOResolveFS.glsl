@@ -1,4 +1,5 @@
 //VTK::System::Dec
+// SPDX-License-Identifier: BSD-3-Clause
 //=========================================================================
 // vtkSSAO: view z of the pixels that props drawn by other than polydata mappers (image
 // slices, for instance) covered in the G-buffer: they wrote colour and depth, but no normal

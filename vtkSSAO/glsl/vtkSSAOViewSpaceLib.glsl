@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 //=========================================================================
 // vtkSSAO: the G-buffer in view space, shared by the occlusion estimators. View space is
 // VTK's: camera at the origin (perspective) looking down -z, so a larger z is closer to the

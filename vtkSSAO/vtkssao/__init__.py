@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """vtkssao: screen-space ambient occlusion for VTK.
 
     import vtkssao

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """vtkssao-render: render a mesh file with screen-space ambient occlusion to an image.
 
     python3 -m vtkssao.render part.stl -o part.png --azimuth 30 --elevation 20

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Procedural scenes made on the fly (nothing is downloaded)."""
 import numpy as np
 from vtkmodules.vtkCommonDataModel import vtkImageData

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """A few functions for the common case, in the style of ParaView's ``simple`` module.
 
     from vtkssao import simple

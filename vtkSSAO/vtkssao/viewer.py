@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """vtkssao-view: an interactive window on a mesh file (or the default scene) with ambient
 occlusion, for users with a display.
 
