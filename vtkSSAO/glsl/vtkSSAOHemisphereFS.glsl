@@ -45,13 +45,12 @@ uniform vec2 frameRotation; // (cos, sin) of this frame's extra rotation; (1, 0)
 
 void main()
 {
-  // this fragment's AO pixel (texCoord is at its centre) and its G-buffer pixel
-  ivec2 aoPix = ivec2(texCoord * vec2(ssaoAOSize()));
-  ivec2 pix = ssaoGBufferPixel(aoPix);
+  ivec2 aoPix;
+  ivec2 pix;
   vec3 p;
   vec3 n;
   // background: nothing to occlude, no sample taken; -1 keeps it out of the denoiser
-  if (!ssaoShadingPoint(pix, p, n))
+  if (!ssaoFragmentShadingPoint(aoPix, pix, p, n))
   {
     gl_FragData[0] = vec4(-1.0);
     return;

@@ -295,12 +295,11 @@ float ssaoBitmaskSide(vec2 c, vec2 dir, float exitDistance, vec2 alpha, vec2 bet
 
 void main()
 {
-  // this fragment's AO pixel (texCoord is at its centre) and its G-buffer pixel
-  ivec2 aoPix = ivec2(texCoord * vec2(ssaoAOSize()));
-  ivec2 pix = ssaoGBufferPixel(aoPix);
+  ivec2 aoPix;
+  ivec2 pix;
   vec3 p;
   vec3 n;
-  if (!ssaoShadingPoint(pix, p, n))
+  if (!ssaoFragmentShadingPoint(aoPix, pix, p, n))
   {
     gl_FragData[0] = vec4(-1.0); // background: no samples, left out of the denoiser
     return;

@@ -152,3 +152,13 @@ bool ssaoShadingPoint(ivec2 pix, out vec3 p, out vec3 n)
   }
   return true;
 }
+
+// The shaded point of this fragment of an estimator's pass on the AO grid: its AO pixel
+// (texCoord is at its centre), its G-buffer pixel, position and normal (ssaoShadingPoint).
+// False on background.
+bool ssaoFragmentShadingPoint(out ivec2 aoPix, out ivec2 pix, out vec3 p, out vec3 n)
+{
+  aoPix = ivec2(texCoord * vec2(ssaoAOSize()));
+  pix = ssaoGBufferPixel(aoPix);
+  return ssaoShadingPoint(pix, p, n);
+}
