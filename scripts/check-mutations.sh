@@ -53,7 +53,8 @@ restore() { git checkout -- "$S"/*.glsl; }
 trap restore EXIT
 
 # Optional, for a partial run: MUTATION_LABELS (an extended regular expression on the
-# labels), MUTATION_TESTS (ctest -R expression) and MUTATION_REPORT (the report's path).
+# labels), MUTATION_TESTS (ctest -R expression) and MUTATION_REPORT (the report's path);
+# MUTATION_JOBS runs that many tests at once (ctest -j).
 out="${MUTATION_REPORT:-docs/mutation-check.md}"
 if [[ -n "${MUTATION_TESTS:-}" ]]; then
   scope="the tests matching ${MUTATION_TESTS} (ctest -R), not all"
@@ -83,7 +84,7 @@ for m in "${MUTATIONS[@]}"; do
     exit 1
   fi
   cmake --build "${VTKSSAO_BUILD}" > /dev/null
-  failed=$(cd "${VTKSSAO_BUILD}" && { vtkssao_headless ctest ${MUTATION_TESTS:+-R "$MUTATION_TESTS"} 2>&1 || true; } | sed -n 's/.*- \(vtkSSAO[^ ]*\) (Failed).*/\1/p' \
+  failed=$(cd "${VTKSSAO_BUILD}" && { vtkssao_headless ctest ${MUTATION_JOBS:+-j "$MUTATION_JOBS"} ${MUTATION_TESTS:+-R "$MUTATION_TESTS"} 2>&1 || true; } | sed -n 's/.*- \(vtkSSAO[^ ]*\) (Failed).*/\1/p' \
     | sed 's/^vtkSSAO::vtkSSAOCxx-//; s/^vtkSSAOPython-//' | paste -sd, - | sed 's/,/, /g')
   echo "== $label: ${failed:-NONE}"
   echo "| $label | ${failed:-**none**} |" >> "$out"
