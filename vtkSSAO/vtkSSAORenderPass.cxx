@@ -94,6 +94,9 @@ void vtkSSAORenderPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ShaderBuildCount: " << this->ShaderBuildCount << "\n";
   os << indent << "GraphicsResourceCreationCount: " << this->GraphicsResourceCreationCount
      << "\n";
+  os << indent << "LastRenderHadOcclusion: " << (this->LastRenderHadOcclusion ? "On" : "Off")
+     << "\n";
+  os << indent << "MaximumViewportSize: " << this->MaximumViewportSize << "\n";
 }
 
 //------------------------------------------------------------------------------
@@ -314,6 +317,7 @@ void vtkSSAORenderPass::Render(const vtkRenderState* s)
 {
   vtkOpenGLClearErrorMacro();
   this->NumberOfRenderedProps = 0;
+  this->LastRenderHadOcclusion = false;
 
   vtkRenderer* ren = s->GetRenderer();
   vtkOpenGLRenderWindow* renWin = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
@@ -416,7 +420,22 @@ void vtkSSAORenderPass::Render(const vtkRenderState* s)
     this->RenderAfterComposite(s);
   }
 
+  // the occlusion was computed (or is the converged one) and composited
+  this->LastRenderHadOcclusion = this->Internals->AOValid && this->Internals->Composite.Ready();
   vtkOpenGLCheckErrorMacro("failed after Render");
+}
+
+//------------------------------------------------------------------------------
+void vtkSSAORenderPass::SetDelegatePass(vtkRenderPass* delegatePass)
+{
+  if (vtkSSAORenderPass::SafeDownCast(delegatePass))
+  {
+    vtkErrorMacro(<< (delegatePass == this ? "A vtkSSAORenderPass cannot be its own delegate"
+                                           : "A vtkSSAORenderPass cannot be the delegate of another")
+                  << "; the delegate is left unchanged.");
+    return;
+  }
+  this->Superclass::SetDelegatePass(delegatePass);
 }
 
 //------------------------------------------------------------------------------

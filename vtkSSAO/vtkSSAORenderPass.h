@@ -135,6 +135,30 @@ public:
    */
   void ReleaseGraphicsResources(vtkWindow* w) override;
 
+  /**
+   * The pass that renders the scene, by default a vtkRenderStepsPass. A vtkSSAORenderPass
+   * (this one or another) is refused with an error and the delegate is left as it was: a
+   * pass that fills the G-buffer through the mappers' shaders cannot be nested in another.
+   */
+  void SetDelegatePass(vtkRenderPass* delegatePass) override;
+
+  /**
+   * True when the last Render() drew ambient occlusion; false when it rendered the scene
+   * without (a viewport beyond MaximumViewportSize, a target or shader that could not be
+   * made, hardware selection, no delegate, an empty viewport). Applications that report what
+   * they rendered read it after the render.
+   */
+  vtkGetMacro(LastRenderHadOcclusion, bool);
+
+  /**
+   * The largest viewport width and height with which the pass can render ambient occlusion
+   * in the window it last rendered into: the smallest of that context's maximum texture
+   * size, renderbuffer size and viewport dimensions (0 before the first render). Larger
+   * viewports are rendered without occlusion, with an error. Memory may still run out below
+   * it: LastRenderHadOcclusion says whether it did.
+   */
+  vtkGetMacro(MaximumViewportSize, int);
+
   ///@{
   /**
    * When on (default), the radius is RadiusFraction times the diagonal of the bounds of the
@@ -491,6 +515,8 @@ protected:
   int OutputMode = Composite;
   int ShaderBuildCount = 0;
   int GraphicsResourceCreationCount = 0;
+  bool LastRenderHadOcclusion = false;
+  int MaximumViewportSize = 0;
 
 private:
   vtkSSAORenderPass(const vtkSSAORenderPass&) = delete;

@@ -14,6 +14,7 @@
 #include "vtkOpenGLState.h"
 #include "vtk_glew.h"
 
+#include <algorithm>
 #include <vector>
 
 namespace
@@ -321,11 +322,18 @@ bool vtkSSAORenderPass::UpdateGraphicsResources(vtkOpenGLRenderWindow* renWin, i
   }
   in.Context = renWin;
 
-  const int maxSize = vtkTextureObject::GetMaximumTextureSize(renWin);
+  // what the context allows: textures, renderbuffers and viewports of that size
+  GLint limits[4] = { 0, 0, 0, 0 };
+  glGetIntegerv(GL_MAX_TEXTURE_SIZE, &limits[0]);
+  glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &limits[1]);
+  glGetIntegerv(GL_MAX_VIEWPORT_DIMS, &limits[2]);
+  this->MaximumViewportSize = std::max(0, static_cast<int>(*std::min_element(limits, limits + 4)));
+  const int maxSize = this->MaximumViewportSize;
   if (maxSize > 0 && (w > maxSize || h > maxSize))
   {
-    vtkErrorMacro(<< "Viewport " << w << "x" << h << " exceeds the maximum texture size "
-                  << maxSize << "; rendering without ambient occlusion.");
+    vtkErrorMacro(<< "Viewport " << w << "x" << h << " exceeds the maximum size " << maxSize
+                  << " of textures, renderbuffers and viewports here; rendering without "
+                     "ambient occlusion.");
     return false;
   }
 

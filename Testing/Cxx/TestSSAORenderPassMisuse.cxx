@@ -120,6 +120,32 @@ int TestSSAORenderPassMisuse(int, char*[])
       "no delegate: warning, background frame, no GL error");
   }
 
+  // --- the pass as its own delegate, or another vtkSSAORenderPass as the delegate: refused
+  // with an error, the delegate unchanged; the frame has ambient occlusion
+  {
+    vtkSmartPointer<vtkRenderer> ren = SceneRenderer();
+    vtkNew<vtkSSAORenderPass> pass;
+    vtkNew<vtkSSAORenderPass> inner;
+    pass->AddObserver(vtkCommand::ErrorEvent, observer);
+    vtkRenderPass* delegate = pass->GetDelegatePass();
+    observer->Clear();
+    pass->SetDelegatePass(pass);
+    const bool self = observer->GetError() && pass->GetDelegatePass() == delegate;
+    observer->Clear();
+    pass->SetDelegatePass(inner);
+    const bool nested = observer->GetError() && pass->GetDelegatePass() == delegate;
+    Check(self && nested, "itself or another vtkSSAORenderPass as delegate: refused, unchanged");
+    Check(!pass->GetLastRenderHadOcclusion() && pass->GetMaximumViewportSize() == 0,
+      "before the first render: no occlusion, no known limit");
+    vtkSmartPointer<vtkRenderWindow> window = MakeWindow(ren, pass);
+    observer->Clear();
+    window->Render();
+    Check(!observer->GetError() && pass->GetLastRenderHadOcclusion() &&
+        pass->GetMaximumViewportSize() >= 160 && Mean(window) > 0.2 &&
+        NoGLError(window, "refused delegates"),
+      "then a frame with ambient occlusion (LastRenderHadOcclusion), no GL error");
+  }
+
   // --- a delegate that renders nothing; an empty renderer: the background, no warning
   {
     vtkSmartPointer<vtkRenderer> ren = SceneRenderer();
