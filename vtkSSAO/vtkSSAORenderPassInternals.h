@@ -28,6 +28,7 @@
 #include <glm/glm.hpp>
 
 #include <cstdint>
+#include <list>
 #include <memory>
 #include <string>
 #include <vector>
@@ -157,12 +158,23 @@ struct vtkSSAOTargets
 class vtkSSAORenderPass::vtkInternals : public vtkSSAOTargets
 {
 public:
-  // the full-screen programs and the compile-time settings each was built with
+  // The full-screen programs. A stage keeps the programs of its last few compile-time
+  // settings (a switch back to one of them builds nothing); a program pushed out of that
+  // bounded cache, or released, gives its GL resources back, so that an application that
+  // sweeps settings does not grow without bound.
+  static constexpr size_t MaxProgramsPerStage = 4;
   struct Stage
   {
-    std::unique_ptr<vtkOpenGLQuadHelper> Quad;
-    std::string Settings;
+    struct Program
+    {
+      std::string Settings;
+      std::unique_ptr<vtkOpenGLQuadHelper> Quad;
+    };
+    std::list<Program> Programs; // most recently used first
+    vtkOpenGLQuadHelper* Quad = nullptr; // the current one (Programs.front()), or none
+    std::string Settings;                // its settings
     bool Ready() const { return this->Quad && this->Quad->Program && this->Quad->Program->GetCompiled(); }
+    void Release(vtkWindow* w);
   };
   Stage Resolve;
   Stage Occlusion;

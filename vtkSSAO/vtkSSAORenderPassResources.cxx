@@ -259,8 +259,7 @@ void vtkSSAORenderPass::vtkInternals::Release(vtkWindow* w)
   for (Stage* stage :
     { &this->Resolve, &this->Occlusion, &this->DenoiseRows, &this->DenoiseColumn, &this->Composite })
   {
-    stage->Quad.reset();
-    stage->Settings.clear();
+    stage->Release(w);
   }
   this->RefinementKey.clear();
   this->AOValid = false;
@@ -272,25 +271,60 @@ void vtkSSAORenderPass::vtkInternals::Release(vtkWindow* w)
 }
 
 //------------------------------------------------------------------------------
+void vtkSSAORenderPass::vtkInternals::Stage::Release(vtkWindow* w)
+{
+  for (Program& program : this->Programs)
+  {
+    if (program.Quad->Program)
+    {
+      // the shader cache keeps the program object; its GL program (the compiled code) goes
+      program.Quad->Program->ReleaseGraphicsResources(w);
+    }
+    program.Quad->ReleaseGraphicsResources(w);
+  }
+  this->Programs.clear();
+  this->Quad = nullptr;
+  this->Settings.clear();
+}
+
+//------------------------------------------------------------------------------
 bool vtkSSAORenderPass::vtkInternals::ReadyStage(vtkOpenGLRenderWindow* renWin, Stage& stage,
   const char* source, const std::string& settings, int& buildCount)
 {
-  if (stage.Quad && stage.Settings != settings)
+  auto found = std::find_if(stage.Programs.begin(), stage.Programs.end(),
+    [&](const Stage::Program& program) { return program.Settings == settings; });
+  if (found == stage.Programs.end())
   {
-    stage.Quad.reset();
-  }
-  if (!stage.Quad)
-  {
+    // make room first: releasing a program unbinds the shader cache's current one, and the
+    // new program is bound by its construction
+    while (stage.Programs.size() >= MaxProgramsPerStage)
+    {
+      Stage::Program& oldest = stage.Programs.back();
+      if (oldest.Quad->Program)
+      {
+        oldest.Quad->Program->ReleaseGraphicsResources(renWin);
+      }
+      oldest.Quad->ReleaseGraphicsResources(renWin);
+      stage.Programs.pop_back();
+    }
     const std::string fs = vtkSSAOPrepareShader(source, settings);
-    stage.Quad.reset(new vtkOpenGLQuadHelper(renWin,
+    Stage::Program program;
+    program.Settings = settings;
+    program.Quad.reset(new vtkOpenGLQuadHelper(renWin,
       vtkOpenGLRenderUtilities::GetFullScreenQuadVertexShader().c_str(), fs.c_str(), ""));
-    stage.Settings = settings;
     ++buildCount;
+    stage.Programs.push_front(std::move(program));
   }
   else
   {
-    renWin->GetShaderCache()->ReadyShaderProgram(stage.Quad->Program);
+    stage.Programs.splice(stage.Programs.begin(), stage.Programs, found);
+    if (stage.Programs.front().Quad->Program)
+    {
+      renWin->GetShaderCache()->ReadyShaderProgram(stage.Programs.front().Quad->Program);
+    }
   }
+  stage.Quad = stage.Programs.front().Quad.get();
+  stage.Settings = settings;
   return stage.Ready();
 }
 

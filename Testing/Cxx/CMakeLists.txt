@@ -51,6 +51,7 @@ vtk_add_test_cxx(vtkSSAOCxxTests tests
   TestSSAORenderPassCorner.cxx,NO_VALID
   TestSSAORenderPassFlatPlane.cxx,NO_VALID
   TestSSAORenderPassMisuse.cxx,NO_VALID
+  TestSSAORenderPassShaderCache.cxx,NO_VALID
   TestSSAORenderPassStress.cxx,NO_VALID
   TestSSAORenderPassWithPasses.cxx,NO_VALID
   TestSSAORenderPassParameters.cxx,NO_VALID)
