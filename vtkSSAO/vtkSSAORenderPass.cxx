@@ -28,6 +28,10 @@ vtkStandardNewMacro(vtkSSAORenderPass);
 
 namespace
 {
+// The vtkSSAORenderPass whose Render() is running, to tell a nested one (rendering is done
+// on one thread).
+vtkSSAORenderPass* ActivePass = nullptr;
+
 // Projection matrix (view to clip) of the renderer's camera for its tile, in GLM's layout.
 glm::dmat4 ProjectionMatrix(vtkRenderer* ren)
 {
@@ -333,6 +337,17 @@ void vtkSSAORenderPass::Render(const vtkRenderState* s)
     return;
   }
 
+  // A vtkSSAORenderPass somewhere inside another's delegate: the outer one's G-buffer is
+  // being filled, through the mappers' hooks of both; only the outer one may add its own.
+  if (ActivePass && ActivePass != this)
+  {
+    vtkErrorMacro(<< "A vtkSSAORenderPass inside the delegate of another renders its delegate "
+                     "without ambient occlusion of its own.");
+    this->DelegatePass->Render(s);
+    this->NumberOfRenderedProps = this->DelegatePass->GetNumberOfRenderedProps();
+    return;
+  }
+
   // Hardware selection renders ids, not colours: no occlusion then, and the selector draws
   // the props itself.
   if (ren->GetSelector())
@@ -368,6 +383,11 @@ void vtkSSAORenderPass::Render(const vtkRenderState* s)
   }
   this->UpdateDelegateSplit();
   this->ComputeFrame(s);
+  struct ActiveScope
+  {
+    explicit ActiveScope(vtkSSAORenderPass* pass) { ActivePass = pass; }
+    ~ActiveScope() { ActivePass = nullptr; }
+  } active(this);
   const vtkSSAOFrame& frame = this->Internals->Frame;
 
   vtkOpenGLState* ostate = renWin->GetState();

@@ -146,6 +146,29 @@ int TestSSAORenderPassMisuse(int, char*[])
       "then a frame with ambient occlusion (LastRenderHadOcclusion), no GL error");
   }
 
+  // --- a vtkSSAORenderPass nested deeper in another's delegate (in a sequence): an error, a
+  // lit frame with the outer pass's ambient occlusion, no GL error, no crash
+  {
+    vtkSmartPointer<vtkRenderer> ren = SceneRenderer();
+    vtkNew<vtkSSAORenderPass> outer;
+    vtkNew<vtkSSAORenderPass> inner;
+    inner->AddObserver(vtkCommand::ErrorEvent, observer);
+    vtkNew<vtkSequencePass> sequence;
+    vtkNew<vtkRenderPassCollection> passes;
+    passes->AddItem(inner);
+    sequence->SetPasses(passes);
+    outer->SetDelegatePass(sequence);
+    vtkSmartPointer<vtkRenderWindow> window = MakeWindow(ren, outer);
+    observer->Clear();
+    window->Render();
+    window->Render();
+    Check(observer->GetError() && !inner->GetLastRenderHadOcclusion() &&
+        outer->GetLastRenderHadOcclusion() && Mean(window) > 0.2 &&
+        NoGLError(window, "nested pass"),
+      "a vtkSSAORenderPass nested in another's delegate: error, the outer one's AO, no GL "
+      "error");
+  }
+
   // --- a delegate that renders nothing; an empty renderer: the background, no warning
   {
     vtkSmartPointer<vtkRenderer> ren = SceneRenderer();
