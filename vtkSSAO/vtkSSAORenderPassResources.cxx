@@ -15,6 +15,7 @@
 #include "vtk_glew.h"
 
 #include <algorithm>
+#include <iterator>
 #include <vector>
 
 namespace
@@ -471,7 +472,10 @@ bool vtkSSAORenderPass::UpdateTargetGroup(vtkOpenGLRenderWindow* renWin, int gro
   {
     // refinement switched on or off since the AO target was made: the raw AO target in the
     // other format (if it cannot be made, the old one stays: it works in either case)
-    vtkSmartPointer<vtkTextureObject> ao = NewTexture(renWin, in, Textures[4], this->AOFormat());
+    const TextureSpec& spec =
+      *std::find_if(std::begin(Textures), std::end(Textures),
+        [](const TextureSpec& t) { return t.Member == &In::AO; });
+    vtkSmartPointer<vtkTextureObject> ao = NewTexture(renWin, in, spec, this->AOFormat());
     if (ao)
     {
       ostate->PushFramebufferBindings();
