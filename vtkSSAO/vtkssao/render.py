@@ -7,7 +7,11 @@
 
 Headless: offscreen rendering (run under xvfb-run with an X11 build of VTK). Exit status 0 on
 success; 2 with a message on stderr for a bad option, a missing, unreadable or empty file or an
-unknown format; no output file is written then (images are written atomically).
+unknown format, a --size beyond the OpenGL context's limit (asked with one 8x8 frame before
+rendering at that size), or when ambient occlusion was asked for (the default, --ao-only,
+--side-by-side) but the pass rendered without it (e.g. its G-buffer could not be allocated at
+that size): no output file is written then and an existing one is left as it was (images are
+written atomically).
 """
 import argparse
 import math
@@ -24,9 +28,10 @@ def _size(text):
         w, h = (int(v) for v in text.lower().split("x"))
     except ValueError:
         raise argparse.ArgumentTypeError(f"'{text}' is not WIDTHxHEIGHT, e.g. 1280x720")
-    if not (1 <= w <= 16384 and 1 <= h <= 16384):
-        raise argparse.ArgumentTypeError(f"size {w}x{h} outside 1x1 .. 16384x16384")
-    return w, h
+    try:
+        return simple.check_size((w, h))
+    except ValueError as error:
+        raise argparse.ArgumentTypeError(str(error))
 
 
 def _positive(text):
@@ -107,7 +112,9 @@ def make_parser():
                     "built-in default scene (" + DEFAULT_SCENE + ") is rendered.")
     p.add_argument("input", nargs="?", help="mesh or molecule file")
     p.add_argument("-o", "--output", required=True, help="PNG file to write")
-    p.add_argument("--size", type=_size, default=(1280, 720), help="WIDTHxHEIGHT (1280x720)")
+    p.add_argument("--size", type=_size, default=(1280, 720),
+                   help="WIDTHxHEIGHT, each at most the OpenGL context's limit for textures, "
+                   "renderbuffers and viewports (1280x720)")
     ssao = vtkSSAORenderPass()  # a fresh pass: its ranges and defaults, for checks and help
     p.add_argument("--method", choices=simple.METHODS,
                    help="AO estimator: hemisphere kernel, horizon-based GTAO or visibility "
@@ -185,10 +192,19 @@ def main(argv=None):
         radius_fraction=args.radius_fraction, kernel_size=args.kernel_size, bias=args.bias,
         intensity=args.intensity, blur=False if args.no_blur else None,
         ao_only=True if args.ao_only else None, method=args.method)
-    image = simple.capture(args.size)
-    if args.side_by_side:
-        simple.ambient_occlusion(enabled=True)
-        image = _side_by_side(image, simple.capture(args.size))
+    try:
+        image = simple.capture(args.size)
+        if args.side_by_side:
+            simple.ambient_occlusion(enabled=True)
+            image = _side_by_side(image, simple.capture(args.size))
+    except ValueError as error:  # a size beyond the OpenGL context's limit
+        print(f"vtkssao-render: error: {error}; '{args.output}' not written", file=sys.stderr)
+        return 2
+    if not args.no_ao and not ssao.GetLastRenderHadOcclusion():
+        print(f"vtkssao-render: error: ambient occlusion could not be rendered at "
+              f"{args.size[0]}x{args.size[1]} (the pass's message above says why); "
+              f"'{args.output}' not written", file=sys.stderr)
+        return 2
     try:
         simple.write_png(image, args.output)
     except OSError as error:

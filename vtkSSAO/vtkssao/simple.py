@@ -13,6 +13,7 @@ There is one active view (renderer, render window, vtkSSAORenderPass), made on f
 ``get_view().ssao.SetKernelSize(32)``. ``reset_session()`` starts over.
 """
 import importlib
+import numbers
 import os
 import tempfile
 
@@ -54,6 +55,13 @@ COLORMAP = "viridis"
 # The horizon method's slab thickness (fraction of the radius) that depth_peeled turns on where
 # no slabs are set: the accuracy benchmark's best cap.
 DEPTH_PEELED_THICKNESS = 2.0
+
+# The largest window side accepted before the OpenGL context is asked (X11 window coordinates
+# are 16-bit); the context's own limit, usually lower, is maximum_size(). vtkssao-render's
+# --size is checked against both.
+SIZE_LIMIT = 32767
+# The size of the one frame maximum_size() renders to learn the context's limit.
+PROBE_SIZE = (8, 8)
 
 # The readers load() uses, by file ending: (module, class, output port holding the data, note).
 # The one table of formats: load(), its error message, FORMATS and vtkssao-render's help read it.
@@ -332,12 +340,55 @@ def background(color):
     get_view().renderer.SetBackground(*color)
 
 
+def check_size(size, limit=SIZE_LIMIT):
+    """`size` = (width, height) as ints, when both are whole numbers in 1..limit; else raises
+    ValueError saying what is wrong. vtkssao-render's --size is checked by it too."""
+    try:
+        w, h = size
+        whole = all(isinstance(v, numbers.Real) and not isinstance(v, bool)
+                    and float(v).is_integer() for v in (w, h))
+    except (TypeError, ValueError):
+        whole = False
+    if not whole:
+        raise ValueError(f"size {size!r} is not (width, height) in whole pixels")
+    w, h = int(w), int(h)
+    if not (1 <= w <= limit and 1 <= h <= limit):
+        raise ValueError(f"size {w}x{h} outside 1x1 .. {limit}x{limit}")
+    return w, h
+
+
+def maximum_size():
+    """The largest width and height at which the active view can render ambient occlusion:
+    its OpenGL context's limit for textures, renderbuffers and viewports, as the pass reads it
+    (vtkSSAORenderPass.GetMaximumViewportSize). Before the view's first frame with the pass,
+    one frame of PROBE_SIZE is rendered with it to ask; the window's size and pass are then
+    restored. 0 if the pass could not tell."""
+    view = get_view()
+    ssao = view.ssao
+    if ssao.GetMaximumViewportSize() == 0:
+        window, renderer = view.window, view.renderer
+        used, size = renderer.GetPass(), window.GetSize()
+        renderer.SetPass(ssao)
+        window.SetOffScreenRendering(1)
+        window.SetSize(*PROBE_SIZE)
+        window.Render()
+        renderer.SetPass(used)
+        window.SetSize(*size)
+    return ssao.GetMaximumViewportSize()
+
+
 def render(size=None):
     """Renders the active view (offscreen) at `size` = (width, height); with progressive
-    refinement on, until the AO has converged."""
+    refinement on, until the AO has converged. Raises ValueError, before anything is resized
+    or rendered at that size, for a size check_size() refuses or one beyond maximum_size()."""
     view = get_view()
     if size is not None:
-        view.window.SetSize(int(size[0]), int(size[1]))
+        w, h = check_size(size)
+        limit = maximum_size()
+        if limit and max(w, h) > limit:
+            raise ValueError(f"size {w}x{h} exceeds {limit}x{limit}, the largest this OpenGL "
+                             "context allows for textures, renderbuffers and viewports")
+        view.window.SetSize(w, h)
     view.window.SetOffScreenRendering(1)
     view.window.Render()
     ssao = view.ssao
@@ -350,7 +401,8 @@ def render(size=None):
 
 
 def capture(size=None):
-    """Renders and returns the image as a vtkImageData."""
+    """Renders and returns the image as a vtkImageData (ValueError for a size render()
+    refuses)."""
     window = render(size)
     grab = vtkWindowToImageFilter()
     grab.SetInput(window)
@@ -382,5 +434,6 @@ def write_png(image, path):
 
 
 def screenshot(path, size=None):
-    """Renders the active view and writes it to a PNG file."""
+    """Renders the active view and writes it to a PNG file (ValueError for a size render()
+    refuses: the file is then left as it was)."""
     return write_png(capture(size), path)
