@@ -7,11 +7,11 @@
 
 Headless: offscreen rendering (run under xvfb-run with an X11 build of VTK). Exit status 0 on
 success; 2 with a message on stderr for a bad option, a missing, unreadable or empty file or an
-unknown format, a --size beyond the OpenGL context's limit (asked with one 8x8 frame before
-rendering at that size), or when ambient occlusion was asked for (the default, --ao-only,
---side-by-side) but the pass rendered without it (e.g. its G-buffer could not be allocated at
-that size): no output file is written then and an existing one is left as it was (images are
-written atomically).
+unknown format, no X display for an X11 build of VTK (checked before VTK would abort), a --size
+beyond the OpenGL context's limit (asked with one 8x8 frame before rendering at that size), or
+when ambient occlusion was asked for (the default, --ao-only, --side-by-side) but the pass
+rendered without it (e.g. its G-buffer could not be allocated at that size): no output file is
+written then and an existing one is left as it was (images are written atomically).
 """
 import argparse
 import math
@@ -169,6 +169,7 @@ def main(argv=None):
 
     simple.reset_session()
     try:
+        simple.get_view()  # the window first: no X display is said before a file is read
         if args.input is None:
             print(f"vtkssao-render: no input file given, rendering the built-in default scene "
                   f"({DEFAULT_SCENE})")

@@ -12,6 +12,7 @@ There is one active view (renderer, render window, vtkSSAORenderPass), made on f
 ``get_view()`` returns it for everything the functions do not cover, e.g.
 ``get_view().ssao.SetKernelSize(32)``. ``reset_session()`` starts over.
 """
+import ctypes
 import importlib
 import numbers
 import os
@@ -80,13 +81,45 @@ FORMATS = {ext: f"{name} ({module})" + (f", {note}" if note else "")
            for ext, (module, name, _, note) in READERS.items()}
 
 
+class DisplayError(OSError):
+    """No X display to render with, for a VTK that renders through X11."""
+
+
+def check_display(window):
+    """Raises DisplayError when `window` (a vtkRenderWindow) renders through X11 and no X
+    display can be opened (DISPLAY unset, or a server that is gone or refuses us): VTK would
+    print "bad X server connection" and abort the process. A VTK built with EGL or OSMesa has
+    another window class and needs no display: nothing is checked then. The display is
+    opened with libX11's XOpenDisplay and closed again."""
+    if not window.IsA("vtkXOpenGLRenderWindow"):
+        return
+    try:
+        x11 = ctypes.CDLL("libX11.so.6")
+    except OSError:
+        return  # not loadable here: leave it to VTK, which links it
+    x11.XOpenDisplay.restype = ctypes.c_void_p
+    x11.XOpenDisplay.argtypes = [ctypes.c_char_p]
+    x11.XCloseDisplay.argtypes = [ctypes.c_void_p]
+    display = x11.XOpenDisplay(None)
+    if not display:
+        name = os.environ.get("DISPLAY")
+        raise DisplayError(
+            (f"cannot open the X display '{name}'" if name else "no X display (DISPLAY is not "
+             "set)") + f": this VTK renders through X11 ({window.GetClassName()}). Run under "
+            "a virtual X server, e.g. xvfb-run -a -s \"-screen 0 1280x1024x24\" COMMAND, or "
+            "use a VTK built with EGL or OSMesa, which renders without a display")
+    x11.XCloseDisplay(display)
+
+
 class View:
-    """The active view: renderer, offscreen-capable window and the AO pass."""
+    """The active view: renderer, offscreen-capable window and the AO pass. Raises
+    DisplayError when the window could not render (see check_display)."""
 
     def __init__(self):
+        self.window = vtkRenderWindow()
+        check_display(self.window)
         self.renderer = vtkRenderer()
         self.renderer.SetBackground(*BACKGROUND)
-        self.window = vtkRenderWindow()
         self.window.AddRenderer(self.renderer)
         self.window.SetSize(800, 600)
         # The AO pass renders into its own single-sample G-buffer: without multisampling the

@@ -31,6 +31,7 @@ class Viewer:
 
     def __init__(self, path=None, size=(1000, 700)):
         simple.reset_session()
+        simple.get_view()  # the window first: no X display is said before a file is read
         if path is None:
             print(f"vtkssao-view: no input file given, showing the built-in default scene "
                   f"({DEFAULT_SCENE})")
