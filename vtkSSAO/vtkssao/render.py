@@ -158,14 +158,20 @@ def _side_by_side(left, right):
     return append.GetOutput()
 
 
+def check_output(parser, path):
+    """Ends the program through `parser`.error (exit status 2) unless `path` names a .png
+    file in an existing folder."""
+    out_dir = os.path.dirname(os.path.abspath(path))
+    if not os.path.isdir(out_dir):
+        parser.error(f"output folder '{out_dir}' does not exist")
+    if not path.lower().endswith(".png"):
+        parser.error(f"output '{path}' must end in .png")
+
+
 def main(argv=None):
     parser = make_parser()
     args = parser.parse_args(argv)
-    out_dir = os.path.dirname(os.path.abspath(args.output))
-    if not os.path.isdir(out_dir):
-        parser.error(f"output folder '{out_dir}' does not exist")
-    if not args.output.lower().endswith(".png"):
-        parser.error(f"output '{args.output}' must end in .png")
+    check_output(parser, args.output)
 
     simple.reset_session()
     try:

@@ -6,10 +6,17 @@ occlusion, for users with a display.
 
 Keys (--help lists them with their steps): a AO on/off, m next AO method, o AO factor only /
 composite, + and - radius, b blur on/off, i and I intensity, k next kernel size, r reset the
-camera, q quit (VTK's default). A text line shows the settings and the last frame's time.
+camera, q quit (VTK's default). A text line shows the settings of the frame on screen (the
+radius the pass used for it) and the time of the frame before it.
 
 For scripted use (tests, screenshots): --keys "a + o" presses those keys in order after the
-first frame, --screenshot FILE.png writes the window and exits without an event loop.
+first frame (a key that is not one of the keys above, or q, ends the program with exit status
+2 before anything is shown); --screenshot FILE.png then writes the window and exits without an
+event loop (exit status 2 with a message, and an existing FILE.png left as it was, when the
+folder does not exist, the name does not end in .png or the file cannot be written). --keys
+without --screenshot presses the keys, prints the settings line and leaves the window open for
+interaction. Exit status 2 also for a file that cannot be shown and, with an X11 build of VTK,
+for no X display (said before VTK would abort).
 """
 import argparse
 import sys
@@ -17,12 +24,16 @@ import sys
 from vtkmodules.vtkRenderingCore import vtkRenderWindowInteractor, vtkTextActor
 
 from . import simple
+from .render import check_output
 from .scenes import DEFAULT_SCENE, DEFAULT_SCENE_ZOOM, show_default_scene
 from .vtkSSAO import vtkSSAORenderPass
 
 KERNEL_SIZES = (8, 16, 32, 64)  # what k steps through
 RADIUS_STEP = 1.25  # the factor + and - scale the radius by
 INTENSITY_STEP = 0.25  # what i and I add and subtract
+# The keys press() handles, by the names --keys takes ("+" and "plus", "-" and "minus" are the
+# same key; the interactor reports the names).
+KEYS = ("a", "m", "o", "+", "plus", "-", "minus", "b", "i", "I", "k", "r")
 
 
 class Viewer:
@@ -54,26 +65,39 @@ class Viewer:
         self.interactor = vtkRenderWindowInteractor()
         self.interactor.SetRenderWindow(self.view.window)
         self.interactor.AddObserver("KeyPressEvent", self.on_key, 1.0)
-        self.update_text()
 
     @property
     def ao(self):
         """True while ambient occlusion is on: the pass is the renderer's."""
         return self.view.renderer.GetPass() is self.view.ssao
 
+    def radius(self):
+        """The radius the settings line shows and + and - scale: the one the pass used for the
+        last frame (automatic, or the one set but at most the scene's diagonal); while AO is
+        off, the pass does not render and the one set is shown (the automatic one is that of
+        the last frame with AO)."""
+        ssao = self.view.ssao
+        if self.ao or ssao.GetAutomaticRadius():
+            return ssao.GetEffectiveRadius()
+        return ssao.GetRadius()
+
     def update_text(self):
+        """Sets the settings line from the pass, after a frame: its radius (see radius()) and
+        the renderer's time for it."""
         ssao = self.view.ssao
         mode = "AO only" if ssao.GetOutputMode() == vtkSSAORenderPass.AmbientOcclusion \
             else "composite"
-        radius = (f"radius {ssao.GetEffectiveRadius():.3g}" if not ssao.GetAutomaticRadius()
-                  else f"radius {ssao.GetEffectiveRadius():.3g} (auto)")
-        ms = 1000.0 * self.view.renderer.GetLastRenderTimeInSeconds()
+        radius = f"radius {self.radius():.3g}" + (" (auto)" if ssao.GetAutomaticRadius() else "")
+        seconds = self.view.renderer.GetLastRenderTimeInSeconds()
+        ms = f"{1000.0 * seconds:.1f} ms" if seconds >= 0.0 else "no frame yet"
         self.text.SetInput(
             f"AO {'on' if self.ao else 'off'} | {simple.METHODS[ssao.GetMethod()]} | {radius} | "
             f"intensity {ssao.GetIntensity():.2f} | kernel {ssao.GetKernelSize()} | "
-            f"blur {'on' if ssao.GetBlur() else 'off'} | {mode} | {ms:.1f} ms")
+            f"blur {'on' if ssao.GetBlur() else 'off'} | {mode} | {ms}")
 
     def press(self, key):
+        """Applies `key` (one of KEYS) to the pass, renderer or camera; False for another key.
+        The settings line follows with the next frame (see frame())."""
         ssao = self.view.ssao
         if key == "a":
             self.view.renderer.SetPass(None if self.ao else ssao)
@@ -86,7 +110,7 @@ class Viewer:
                                else vtkSSAORenderPass.AmbientOcclusion)
         elif key in ("plus", "+", "minus", "-"):
             factor = RADIUS_STEP if key in ("plus", "+") else 1 / RADIUS_STEP
-            ssao.SetRadius(_clamp(ssao.GetEffectiveRadius() * factor, ssao.GetRadiusMinValue(),
+            ssao.SetRadius(_clamp(self.radius() * factor, ssao.GetRadiusMinValue(),
                                   ssao.GetRadiusMaxValue()))
         elif key == "b":
             ssao.SetBlur(not ssao.GetBlur())
@@ -98,22 +122,40 @@ class Viewer:
             i = KERNEL_SIZES.index(ssao.GetKernelSize()) if ssao.GetKernelSize() in KERNEL_SIZES \
                 else 0
             ssao.SetKernelSize(KERNEL_SIZES[(i + 1) % len(KERNEL_SIZES)])
+        elif key == "r":
+            self.view.renderer.ResetCamera()  # as VTK's interactor style does on r
         else:
             return False
-        self.update_text()
         return True
+
+    def frame(self):
+        """Renders with the current settings, then shows that frame's settings line (what the
+        pass computed for it, e.g. the automatic radius) in a second render."""
+        self.view.window.Render()
+        self.update_text()
+        self.view.window.Render()
+
+    def play(self, keys):
+        """The first frame, then `keys` (each one of KEYS) pressed in order, each after a
+        frame (+ and - scale the radius of the frame before); the settings line then shows
+        the last frame's. Returns the line."""
+        for key in keys:
+            self.view.window.Render()
+            self.press(key)
+        self.frame()
+        return self.text.GetInput()
 
     def on_key(self, caller, event):
         if self.press(caller.GetKeySym()):
-            self.view.window.Render()
-            self.update_text()  # now with this frame's time
-            self.view.window.Render()
+            self.frame()
 
-    def start(self):
+    def start(self, keys=()):
+        """Opens the window, presses `keys` (see play()) and runs the event loop; with keys,
+        first prints the settings line they lead to."""
         self.interactor.Initialize()
-        self.view.window.Render()
-        self.update_text()
-        self.view.window.Render()
+        line = self.play(keys)
+        if keys:
+            print(f"vtkssao-view: pressed '{' '.join(keys)}': {line}", flush=True)
         self.interactor.Start()
 
 
@@ -135,27 +177,34 @@ def main(argv=None):
                                 epilog=keys_help())
     p.add_argument("input", nargs="?", help="mesh or molecule file (default: built-in scene)")
     p.add_argument("--keys", default="", help="keys to press after the first frame, "
-                   "space-separated (scripted use)")
+                   "space-separated, of " + " ".join(KEYS) + " (another is refused); without "
+                   "--screenshot the window then stays open (scripted use)")
     p.add_argument("--screenshot", help="write the window to this PNG and exit (scripted use)")
     args = p.parse_args(argv)
+    keys = args.keys.split()
+    unknown = [key for key in keys if key not in KEYS]
+    if unknown:
+        p.error(f"unknown key(s) in --keys: {' '.join(unknown)} (known: {' '.join(KEYS)})")
+    if args.screenshot:
+        check_output(p, args.screenshot)
     try:
         viewer = Viewer(args.input)
     except (OSError, ValueError) as error:
         print(f"vtkssao-view: error: {error}", file=sys.stderr)
         return 2
-    if args.screenshot:
-        viewer.view.window.SetOffScreenRendering(1)
-        viewer.view.window.Render()
-        for key in args.keys.split():
-            viewer.press(key)
-            viewer.view.window.Render()
-        # the frame-time field varies from run to run: fix it for a comparable image
-        text = viewer.text.GetInput()
-        viewer.text.SetInput(text[:text.rfind("|")] + "| frame time")
-        simple.write_png(simple.capture(), args.screenshot)
-        print(f"vtkssao-view: pressed '{args.keys}', wrote {args.screenshot}: {text}")
+    if not args.screenshot:
+        viewer.start(keys)
         return 0
-    viewer.start()
+    viewer.view.window.SetOffScreenRendering(1)
+    text = viewer.play(keys)
+    # the frame-time field varies from run to run: fix it for a comparable image
+    viewer.text.SetInput(text[:text.rfind("|")] + "| frame time")
+    try:
+        simple.write_png(simple.capture(), args.screenshot)
+    except OSError as error:
+        print(f"vtkssao-view: error: {error}", file=sys.stderr)
+        return 2
+    print(f"vtkssao-view: pressed '{args.keys}', wrote {args.screenshot}: {text}")
     return 0
 
 
