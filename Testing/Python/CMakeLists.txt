@@ -29,6 +29,8 @@ vtkssao_python_test(TestSSAORender "${samples}" "${baselines}" "${out}")
 vtkssao_python_test(TestSSAORenderErrors "${samples}" "${out}")
 vtkssao_python_test(TestSSAOExamples "${CMAKE_SOURCE_DIR}/examples/Python" "${samples}"
   "${baselines}" "${out}" "$<TARGET_FILE:SSAODefaultScene>")
+# hostile use of the viewer, of simple's and the renderer's sizes, and no X display (issue 20)
+vtkssao_python_test(TestSSAOViewerHostile "${out}")
 # the default scene of the Python package and of the C++ examples agree (no rendering)
 vtkssao_python_test(TestSSAOScenes "$<TARGET_FILE:SSAODefaultScene>" "${out}")
 set_tests_properties(vtkSSAOPython-TestSSAORender vtkSSAOPython-TestSSAORenderErrors

@@ -58,11 +58,16 @@ def report(failures):
     return 1 if failures else 0
 
 
+def run(command, timeout=300):
+    """Runs `command` (a list) without input; returns (status, stdout, stderr)."""
+    done = subprocess.run(command, capture_output=True, text=True, stdin=subprocess.DEVNULL,
+                          timeout=timeout)
+    return done.returncode, done.stdout, done.stderr
+
+
 def run_tool(module, *args):
     """Runs `python3 -m module args` with this interpreter; returns (status, stdout, stderr)."""
-    done = subprocess.run([sys.executable, "-m", module, *args], capture_output=True, text=True,
-                          stdin=subprocess.DEVNULL, timeout=300)
-    return done.returncode, done.stdout, done.stderr
+    return run([sys.executable, "-m", module, *args])
 
 
 # vtkssao-render's options that set a ranged parameter of vtkSSAORenderPass:
