@@ -12,7 +12,9 @@ There is one active view (renderer, render window, vtkSSAORenderPass), made on f
 ``get_view()`` returns it for everything the functions do not cover, e.g.
 ``get_view().ssao.SetKernelSize(32)``. ``reset_session()`` starts over.
 """
+import ctypes
 import importlib
+import numbers
 import os
 import tempfile
 
@@ -55,6 +57,13 @@ COLORMAP = "viridis"
 # no slabs are set: the accuracy benchmark's best cap.
 DEPTH_PEELED_THICKNESS = 2.0
 
+# The largest window side accepted before the OpenGL context is asked (X11 window coordinates
+# are 16-bit); the context's own limit, usually lower, is maximum_size(). vtkssao-render's
+# --size is checked against both.
+SIZE_LIMIT = 32767
+# The size of the one frame maximum_size() renders to learn the context's limit.
+PROBE_SIZE = (8, 8)
+
 # The readers load() uses, by file ending: (module, class, output port holding the data, note).
 # The one table of formats: load(), its error message, FORMATS and vtkssao-render's help read it.
 READERS = {
@@ -72,13 +81,45 @@ FORMATS = {ext: f"{name} ({module})" + (f", {note}" if note else "")
            for ext, (module, name, _, note) in READERS.items()}
 
 
+class DisplayError(OSError):
+    """No X display to render with, for a VTK that renders through X11."""
+
+
+def check_display(window):
+    """Raises DisplayError when `window` (a vtkRenderWindow) renders through X11 and no X
+    display can be opened (DISPLAY unset, or a server that is gone or refuses us): VTK would
+    print "bad X server connection" and abort the process. A VTK built with EGL or OSMesa has
+    another window class and needs no display: nothing is checked then. The display is
+    opened with libX11's XOpenDisplay and closed again."""
+    if not window.IsA("vtkXOpenGLRenderWindow"):
+        return
+    try:
+        x11 = ctypes.CDLL("libX11.so.6")
+    except OSError:
+        return  # not loadable here: leave it to VTK, which links it
+    x11.XOpenDisplay.restype = ctypes.c_void_p
+    x11.XOpenDisplay.argtypes = [ctypes.c_char_p]
+    x11.XCloseDisplay.argtypes = [ctypes.c_void_p]
+    display = x11.XOpenDisplay(None)
+    if not display:
+        name = os.environ.get("DISPLAY")
+        raise DisplayError(
+            (f"cannot open the X display '{name}'" if name else "no X display (DISPLAY is not "
+             "set)") + f": this VTK renders through X11 ({window.GetClassName()}). Run under "
+            "a virtual X server, e.g. xvfb-run -a -s \"-screen 0 1280x1024x24\" COMMAND, or "
+            "use a VTK built with EGL or OSMesa, which renders without a display")
+    x11.XCloseDisplay(display)
+
+
 class View:
-    """The active view: renderer, offscreen-capable window and the AO pass."""
+    """The active view: renderer, offscreen-capable window and the AO pass. Raises
+    DisplayError when the window could not render (see check_display)."""
 
     def __init__(self):
+        self.window = vtkRenderWindow()
+        check_display(self.window)
         self.renderer = vtkRenderer()
         self.renderer.SetBackground(*BACKGROUND)
-        self.window = vtkRenderWindow()
         self.window.AddRenderer(self.renderer)
         self.window.SetSize(800, 600)
         # The AO pass renders into its own single-sample G-buffer: without multisampling the
@@ -332,12 +373,55 @@ def background(color):
     get_view().renderer.SetBackground(*color)
 
 
+def check_size(size, limit=SIZE_LIMIT):
+    """`size` = (width, height) as ints, when both are whole numbers in 1..limit; else raises
+    ValueError saying what is wrong. vtkssao-render's --size is checked by it too."""
+    try:
+        w, h = size
+        whole = all(isinstance(v, numbers.Real) and not isinstance(v, bool)
+                    and float(v).is_integer() for v in (w, h))
+    except (TypeError, ValueError):
+        whole = False
+    if not whole:
+        raise ValueError(f"size {size!r} is not (width, height) in whole pixels")
+    w, h = int(w), int(h)
+    if not (1 <= w <= limit and 1 <= h <= limit):
+        raise ValueError(f"size {w}x{h} outside 1x1 .. {limit}x{limit}")
+    return w, h
+
+
+def maximum_size():
+    """The largest width and height at which the active view can render ambient occlusion:
+    its OpenGL context's limit for textures, renderbuffers and viewports, as the pass reads it
+    (vtkSSAORenderPass.GetMaximumViewportSize). Before the view's first frame with the pass,
+    one frame of PROBE_SIZE is rendered with it to ask; the window's size and pass are then
+    restored. 0 if the pass could not tell."""
+    view = get_view()
+    ssao = view.ssao
+    if ssao.GetMaximumViewportSize() == 0:
+        window, renderer = view.window, view.renderer
+        used, size = renderer.GetPass(), window.GetSize()
+        renderer.SetPass(ssao)
+        window.SetOffScreenRendering(1)
+        window.SetSize(*PROBE_SIZE)
+        window.Render()
+        renderer.SetPass(used)
+        window.SetSize(*size)
+    return ssao.GetMaximumViewportSize()
+
+
 def render(size=None):
     """Renders the active view (offscreen) at `size` = (width, height); with progressive
-    refinement on, until the AO has converged."""
+    refinement on, until the AO has converged. Raises ValueError, before anything is resized
+    or rendered at that size, for a size check_size() refuses or one beyond maximum_size()."""
     view = get_view()
     if size is not None:
-        view.window.SetSize(int(size[0]), int(size[1]))
+        w, h = check_size(size)
+        limit = maximum_size()
+        if limit and max(w, h) > limit:
+            raise ValueError(f"size {w}x{h} exceeds {limit}x{limit}, the largest this OpenGL "
+                             "context allows for textures, renderbuffers and viewports")
+        view.window.SetSize(w, h)
     view.window.SetOffScreenRendering(1)
     view.window.Render()
     ssao = view.ssao
@@ -350,7 +434,8 @@ def render(size=None):
 
 
 def capture(size=None):
-    """Renders and returns the image as a vtkImageData."""
+    """Renders and returns the image as a vtkImageData (ValueError for a size render()
+    refuses)."""
     window = render(size)
     grab = vtkWindowToImageFilter()
     grab.SetInput(window)
@@ -382,5 +467,6 @@ def write_png(image, path):
 
 
 def screenshot(path, size=None):
-    """Renders the active view and writes it to a PNG file."""
+    """Renders the active view and writes it to a PNG file (ValueError for a size render()
+    refuses: the file is then left as it was)."""
     return write_png(capture(size), path)
