@@ -64,6 +64,7 @@ if (VTKSSAO_WRAP_PYTHON)
   vtk_module_add_python_package(vtkSSAO::vtkSSAO
     PACKAGE "vtkssao"
     FILES   "vtkssao/__init__.py"
+            "vtkssao/meshcheck.py"
             "vtkssao/render.py"
             "vtkssao/scenes.py"
             "vtkssao/simple.py"

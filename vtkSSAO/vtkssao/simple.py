@@ -14,6 +14,8 @@ There is one active view (renderer, render window, vtkSSAORenderPass), made on f
 """
 import importlib
 import os
+import re
+import stat
 import tempfile
 
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  (OpenGL factory overrides)
@@ -27,6 +29,7 @@ from vtkmodules.vtkIOImage import vtkPNGWriter
 from vtkmodules.vtkRenderingCore import (vtkActor, vtkColorTransferFunction, vtkPolyDataMapper,
                                          vtkRenderWindow, vtkRenderer, vtkWindowToImageFilter)
 
+from . import meshcheck
 from .vtkSSAO import vtkSSAORenderPass
 
 # Names of the pass's ambient-occlusion estimators and denoisers, in the order of its enum
@@ -87,6 +90,7 @@ class View:
         self.ssao = vtkSSAORenderPass()
         self.renderer.SetPass(self.ssao)
         self.data = None
+        self.checked = None  # the data load() or show() has checked (meshcheck.check_mesh)
         self.actors = []
 
 
@@ -134,34 +138,69 @@ class _ErrorCatcher:
     def remove(self):
         self._obj.RemoveObserver(self._tag)
 
+    def problem(self, reader):
+        """What the messages say, without VTK's source location and object address: the
+        text after "vtkClass (0x...): " of the first that has it (not the executive's
+        "returned failure for request"), else that `reader` failed."""
+        for message in self.messages:
+            for line in message.splitlines():
+                found = re.match(r"\s*vtk\w+ \(0x[0-9a-fA-F]+\): (.+)", line)
+                if found and "returned failure for request" not in line:
+                    return found.group(1).strip()
+        return f"{reader.GetClassName()} failed (not a valid {_format_of(reader)} file?)"
+
+
+def _format_of(reader):
+    return next(ext for ext, entry in READERS.items() if entry[1] == reader.GetClassName())
+
+
+def _as_points(data):
+    """A vtkPolyData of points without cells, with a vertex cell for every point."""
+    from vtkmodules.vtkFiltersGeneral import vtkVertexGlyphFilter
+    verts = vtkVertexGlyphFilter()
+    verts.SetInputData(data)
+    verts.Update()
+    return verts.GetOutput()
+
 
 def load(path):
     """Reads a mesh or molecule file of one of FORMATS and makes it the active data. Raises
-    FileNotFoundError, ValueError (unknown format, unreadable or empty)."""
+    FileNotFoundError, ValueError (unknown format, unreadable, empty, or broken: declared
+    counts that do not match the file, cells referring to missing points, NaN or infinite
+    coordinates, no renderable area; see meshcheck). A PLY file of vertices only is a point
+    cloud: its points are shown as points."""
     if not os.path.exists(path):
         raise FileNotFoundError(f"cannot read '{path}': no such file")
     if not os.path.isfile(path) or not os.access(path, os.R_OK):
         raise ValueError(f"cannot read '{path}': not a readable file")
     reader, port = _reader_for(path)
+    # what VTK's readers do not check, before they read (some crash on a short file)
+    meshcheck.check_file(path)
     reader.SetFileName(path)
     catcher = _ErrorCatcher(reader)
-    executive = reader.GetExecutive()
-    catcher_exec = _ErrorCatcher(executive)
+    catcher_exec = _ErrorCatcher(reader.GetExecutive())
     reader.Update()
     catcher.remove()
     catcher_exec.remove()
     data = reader.GetOutputDataObject(port)
-    if catcher.messages or catcher_exec.messages:
-        raise ValueError(f"cannot read '{path}': " + (catcher.messages + catcher_exec.messages)[0]
-                         .strip().splitlines()[-1])
+    catcher.messages += catcher_exec.messages
+    if catcher.messages:
+        raise ValueError(f"cannot read '{path}': {catcher.problem(reader)}")
     if isinstance(data, vtkMolecule):
         if data.GetNumberOfAtoms() == 0:
             raise ValueError(f"'{path}' contains no atoms")
-    elif not isinstance(data, vtkDataSet) or data.GetNumberOfPoints() == 0 \
-            or data.GetNumberOfCells() == 0:
-        raise ValueError(f"'{path}' contains an empty mesh (no points or no cells)")
+    else:
+        if isinstance(data, vtkPolyData) and path.lower().endswith(".ply") \
+                and data.GetNumberOfCells() == 0 and data.GetNumberOfPoints() > 0:
+            meshcheck.check_mesh(data, f"cannot read '{path}'")
+            data = _as_points(data)
+        if not isinstance(data, vtkDataSet) or data.GetNumberOfPoints() == 0 \
+                or data.GetNumberOfCells() == 0:
+            raise ValueError(f"'{path}' contains an empty mesh (no points or no cells)")
+        # and after: every cell's point ids, finite points, some area
+        meshcheck.check_mesh(data, f"cannot read '{path}'")
     view = get_view()
-    view.data = data
+    view.data = view.checked = data
     return data
 
 

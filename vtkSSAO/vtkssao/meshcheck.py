@@ -1,0 +1,383 @@
+# SPDX-License-Identifier: BSD-3-Clause
+"""Checks of mesh files and meshes that VTK's readers and filters do not make, so that a broken
+file is refused with a message instead of crashing the process or rendering a partial mesh.
+
+Before reading (check_file): the counts a file declares must match its size. A binary PLY's
+elements (its header parsed here, list lengths walked) must fill the body exactly; an ASCII
+PLY must have one line per declared element, each with the declared number of values; a binary
+STL must be 84 + 50 x (its triangle count) bytes; an ASCII STL must have three vertices a
+facet and end with `endsolid`; every statement of an OBJ must be complete (three coordinates
+a vertex, three corners a face, no dangling `/`) and refer to vertices, texture coordinates
+and normals that exist. OBJ declares no counts: a cut at a line boundary cannot be told from a
+complete file; a cut inside a statement is found.
+
+After reading (check_mesh): every cell's point ids must lie in [0, number of points), its
+offsets be consistent and its size enough for its kind (3 points a polygon), every point must be finite (NaN or infinite coordinates are an error,
+not dropped), and a polygonal mesh with nothing but polygons must have a renderable area
+(a total area above AREA_FRACTION of its bounding diagonal squared: less would cover under a
+pixel of a 1000-pixel image). Extreme but finite sizes render from 1e-20 to 1e38 (bounding
+diagonal, RENDER_DIAGONAL); beyond, VTK's single-precision camera math shows nothing, so
+such a mesh is refused, saying so (coordinates of 1e38 or 1e-38 magnitudes). Each check raises ValueError("cannot read 'path': problem").
+"""
+import os
+import re
+import struct
+
+import numpy as np
+from vtkmodules.util.numpy_support import vtk_to_numpy
+from vtkmodules.vtkCommonDataModel import vtkPolyData, vtkUnstructuredGrid
+
+# A mesh of only polygons whose total area is at most this fraction of its bounding diagonal
+# squared has no renderable area.
+AREA_FRACTION = 1e-6
+
+# PLY scalar types: numpy type (without byte order) by name, both spellings.
+PLY_TYPES = {"char": "i1", "int8": "i1", "uchar": "u1", "uint8": "u1", "short": "i2",
+             "int16": "i2", "ushort": "u2", "uint16": "u2", "int": "i4", "int32": "i4",
+             "uint": "u4", "uint32": "u4", "float": "f4", "float32": "f4", "double": "f8",
+             "float64": "f8"}
+# The bounding diagonals VTK's rendering shows: in VTK 9.1 a sphere of diagonal 3.5e-20 or
+# 3.5e37 renders, one of 3.5e-22 or 3.5e38 (coordinates of 1e-22, 1e38) gives an image of
+# nothing but the background, with or without AO (its camera and projection in single
+# precision). Meshes outside are refused, saying so.
+RENDER_DIAGONAL = (1e-20, 1e38)
+# The list properties holding vertex indices (of the faces), as VTK's reader names them.
+PLY_INDEX_LISTS = ("vertex_indices", "vertex_index")
+# The longest PLY header read.
+PLY_HEADER_LIMIT = 1 << 20
+
+
+def _fail(where, problem):
+    raise ValueError(f"{where}: {problem}")
+
+
+def check_file(path):
+    """Checks the file at `path`: not empty and, for PLY, STL and OBJ, its declared counts;
+    raises ValueError naming the file and the problem."""
+    where = f"cannot read '{path}'"
+    size = os.path.getsize(path)
+    if size == 0:
+        _fail(where, "the file is empty")
+    check = {".ply": _check_ply, ".stl": _check_stl, ".obj": _check_obj}.get(
+        os.path.splitext(path)[1].lower())
+    if check is not None:
+        with open(path, "rb") as f:
+            check(where, f, size)
+
+
+# --- PLY ---------------------------------------------------------------------------------
+
+def _ply_header(where, f):
+    """(format, elements, body offset) of a PLY file; elements are (name, count, properties),
+    a property ("name", type) or ("name", count type, index type) for a list, types as numpy
+    type codes without byte order."""
+    head = f.read(PLY_HEADER_LIMIT)
+    if not head.startswith(b"ply") or head[3:4] not in (b"\n", b"\r"):
+        _fail(where, "not a PLY file (it does not start with 'ply')")
+    end = re.search(rb"(?m)^end_header[ \t]*\r?\n", head)
+    if end is None:
+        _fail(where, "the PLY header has no 'end_header' line")
+    fmt, elements = None, []
+    for number, raw in enumerate(head[:end.start()].split(b"\n")[1:], 2):
+        words = raw.decode("latin-1").split()
+        at = f"PLY header line {number}"
+        if not words or words[0] in ("comment", "obj_info"):
+            continue
+        if words[0] == "format" and len(words) == 3 and fmt is None:
+            if words[1] not in ("ascii", "binary_little_endian", "binary_big_endian"):
+                _fail(where, f"{at}: unknown format '{words[1]}'")
+            fmt = words[1]
+        elif words[0] == "element" and len(words) == 3:
+            if not words[2].isdigit():
+                _fail(where, f"{at}: element '{words[1]}' has no valid count '{words[2]}'")
+            elements.append((words[1], int(words[2]), []))
+        elif words[0] == "property" and elements:
+            types = words[2:4] if words[1:2] == ["list"] and len(words) == 5 else words[1:2]
+            if len(words) != 3 + 2 * (words[1] == "list") or \
+                    any(t not in PLY_TYPES for t in types):
+                _fail(where, f"{at}: invalid property '{' '.join(words[1:])}'")
+            elements[-1][2].append((words[-1], *(PLY_TYPES[t] for t in types)))
+        else:
+            _fail(where, f"{at}: unexpected '{' '.join(words)}'")
+    if fmt is None:
+        _fail(where, "the PLY header has no 'format' line")
+    return fmt, elements, end.end()
+
+
+def _check_ply(where, f, size):
+    fmt, elements, body = _ply_header(where, f)
+    # the declared vertices, which the faces' indices must refer to (VTK's reader does not
+    # check them and crashes on some)
+    vertices = next((count for name, count, _ in elements if name == "vertex"), 0)
+    if fmt == "ascii":
+        f.seek(body)
+        _check_ply_ascii(where, elements, f.read(), vertices)
+        return
+    order = "<" if fmt == "binary_little_endian" else ">"
+    offset = body
+    data = None
+    for name, count, props in elements:
+        fixed = sum(np.dtype(p[1]).itemsize for p in props)  # scalars and list counts
+        if offset + count * fixed > size:
+            _fail(where, f"the header declares {count:,} '{name}' elements, at least "
+                         f"{count * fixed:,} bytes, but {size - offset:,} bytes remain")
+        if count and any(len(p) == 3 for p in props):
+            if data is None:
+                f.seek(0)
+                data = f.read()
+            offset = _walk_ply_lists(where, data, offset, (name, count, props), order,
+                                     vertices)
+        else:
+            offset += count * fixed
+    if offset != size:
+        _fail(where, f"the header declares {offset - body:,} bytes of data but "
+                     f"{size - body:,} follow it" + (" (truncated)" if offset > size else ""))
+
+
+def _check_indices(where, name, index, ids, vertices):
+    """Fails unless the vertex ids `ids` of `name` element `index` (or of all from `index`
+    on, in order) lie in [0, vertices)."""
+    bad = np.flatnonzero((ids < 0) | (ids >= vertices))
+    if bad.size:
+        _fail(where, f"'{name}' element {index:,} refers to vertex {int(ids[bad[0]])}, but "
+                     f"the header declares {vertices:,} vertices (0..{vertices - 1})")
+
+
+def _ply_record(data, offset, props, order):
+    """The lists (property, length, offset of the values) and the size of the binary record
+    of `props` at `offset`; the size is None when the record does not fit in `data`."""
+    start, lists = offset, []
+    for prop in props:
+        kind = np.dtype(order + prop[1])
+        if len(prop) == 3:
+            if offset + kind.itemsize > len(data):
+                return lists, None
+            n = int(np.frombuffer(data, kind, 1, offset)[0])
+            lists.append((prop, n, offset + kind.itemsize))
+            offset += kind.itemsize + max(n, 0) * np.dtype(prop[2]).itemsize
+        else:
+            offset += kind.itemsize
+    return lists, (offset - start if offset <= len(data) else None)
+
+
+def _walk_ply_lists(where, data, offset, element, order, vertices):
+    """The offset after an element's binary records holding lists, checking the lengths (not
+    negative) and the vertex indices: all records of the first one's size when their lengths
+    agree (checked with numpy), else walked record by record."""
+    name, count, props = element
+    lists, stride = _ply_record(data, offset, props, order)
+    if stride is not None and all(n >= 0 for _, n, _ in lists) and \
+            offset + count * stride <= len(data):
+        block = np.frombuffer(data, np.uint8, count * stride, offset).reshape(count, stride)
+        columns = lambda at, kind, n: np.ascontiguousarray(  # noqa: E731
+            block[:, at - offset:at - offset + n * kind.itemsize]).view(kind)
+        if all((columns(at - np.dtype(prop[1]).itemsize, np.dtype(order + prop[1]), 1) == n)
+               .all() for prop, n, at in lists):
+            for prop, n, at in lists:
+                if prop[0] in PLY_INDEX_LISTS:
+                    ids = columns(at, np.dtype(order + prop[2]), n).reshape(count, n)
+                    rows = np.flatnonzero(((ids < 0) | (ids >= vertices)).any(axis=1))
+                    if rows.size:
+                        _check_indices(where, name, rows[0], ids[rows[0]], vertices)
+            return offset + count * stride
+    for index in range(count):
+        lists, stride = _ply_record(data, offset, props, order)
+        if stride is None:
+            _fail(where, f"the file ends inside '{name}' element {index:,} of {count:,} "
+                         "(truncated)")
+        for prop, n, at in lists:
+            if n < 0:
+                _fail(where, f"'{name}' element {index:,} has a list of negative length")
+            if prop[0] in PLY_INDEX_LISTS:
+                _check_indices(where, name, index,
+                               np.frombuffer(data, np.dtype(order + prop[2]), n, at), vertices)
+        offset += stride
+    return offset
+
+
+def _check_ply_ascii(where, elements, body, vertices):
+    lines = body.rstrip().split(b"\n") if body.strip() else []
+    declared = sum(count for _, count, _ in elements)
+    if len(lines) != declared:
+        _fail(where, f"the header declares {declared:,} elements (one a line) but "
+                     f"{len(lines):,} lines follow it" + (" (truncated)" if len(lines) < declared
+                                                           else ""))
+    number = 0
+    for name, count, props in elements:
+        for index in range(count):
+            words = lines[number].split()
+            number += 1
+            at = 0
+            for prop in props:
+                if len(prop) == 2:
+                    at += 1
+                    continue
+                values = words[at + 1:at + 1 + int(words[at])] \
+                    if at < len(words) and words[at].isdigit() else None
+                if values is None or len(values) != int(words[at]) or \
+                        not all(re.fullmatch(rb"-?\d+", v) for v in values):
+                    at = -1
+                    break
+                if prop[0] in PLY_INDEX_LISTS:
+                    _check_indices(where, name, index, np.array([int(v) for v in values]),
+                                   vertices)
+                at += 1 + len(values)
+            if at != len(words):
+                _fail(where, f"'{name}' element {index:,} (line {number:,} of the data) does not "
+                             "have the values its properties declare")
+
+
+# --- STL ---------------------------------------------------------------------------------
+
+def _looks_binary(head):
+    """True when more than 5 % of `head`'s bytes are not text (as VTK's STL reader decides)."""
+    text = set(range(32, 127)) | {9, 10, 13}
+    return sum(b not in text for b in head) > 0.05 * len(head)
+
+
+def _check_stl(where, f, size):
+    head = f.read(256)
+    if _looks_binary(head):
+        if size < 84:
+            _fail(where, f"a binary STL has an 84-byte header, the file has {size} bytes")
+        count = struct.unpack("<I", head[80:84])[0]
+        if 84 + 50 * count != size:
+            _fail(where, f"the binary STL header declares {count:,} triangles "
+                         f"({84 + 50 * count:,} bytes) but the file has {size:,} bytes")
+        return
+    f.seek(0)
+    text = f.read()
+    if not re.match(rb"\s*solid\b", text):
+        _fail(where, "not an STL file (neither binary nor starting with 'solid')")
+    if not re.search(rb"(?m)^\s*endsolid\b[^\n]*\s*\Z", text):
+        _fail(where, "the ASCII STL does not end with 'endsolid' (truncated)")
+    counts = {word: len(re.findall(rb"(?m)^\s*" + word + rb"\b", text))
+              for word in (b"facet", b"endfacet", b"outer", b"endloop", b"vertex")}
+    facets = counts[b"facet"]
+    if any(counts[w] != facets for w in (b"endfacet", b"outer", b"endloop")) or \
+            counts[b"vertex"] != 3 * facets:
+        _fail(where, f"the ASCII STL has {facets:,} facets but {counts[b'vertex']:,} vertices "
+                     f"and {counts[b'endfacet']:,} 'endfacet' (3 vertices and one 'endfacet' "
+                     "a facet)")
+
+
+# --- OBJ ---------------------------------------------------------------------------------
+
+# a face corner: v, v/vt, v//vn or v/vt/vn
+OBJ_CORNER = re.compile(rb"(-?\d+)(?:/(-?\d+)|/(-?\d+)?/(-?\d+))?")
+OBJ_ELEMENTS = {b"f": 3, b"l": 2, b"p": 1}  # fewest corners
+OBJ_ATTRIBUTES = {b"v": (3, 7), b"vn": (3, 3), b"vt": (1, 3)}  # numbers of values
+
+
+def _check_obj(where, f, size):
+    counts = dict.fromkeys(OBJ_ATTRIBUTES, 0)
+    used = []  # (line, kind, index)
+    for number, line in enumerate(f.read().split(b"\n"), 1):
+        words = line.split()
+        if not words or words[0] not in OBJ_ATTRIBUTES and words[0] not in OBJ_ELEMENTS:
+            continue
+        key, values = words[0], words[1:]
+        if key in OBJ_ATTRIBUTES:
+            lo, hi = OBJ_ATTRIBUTES[key]
+            try:
+                [float(v) for v in values]
+            except ValueError:
+                values = []
+            if not lo <= len(values) <= hi:
+                _fail(where, f"line {number:,}: '{key.decode()}' needs {lo} to {hi} numbers: "
+                             f"'{line.strip().decode('latin-1')[:60]}'")
+            counts[key] += 1
+            continue
+        corners = [OBJ_CORNER.fullmatch(v) for v in values]
+        if len(corners) < OBJ_ELEMENTS[key] or not all(corners):
+            _fail(where, f"line {number:,}: an incomplete '{key.decode()}' statement: "
+                         f"'{line.strip().decode('latin-1')[:60]}'")
+        for corner in corners:
+            v, vt, vt2, vn = corner.groups()
+            for kind, index in ((b"v", v), (b"vt", vt or vt2), (b"vn", vn)):
+                if index is not None:
+                    used.append((number, kind, int(index)))
+    if counts[b"v"] == 0:
+        _fail(where, "no vertex ('v' statement): not an OBJ mesh")
+    for number, kind, index in used:
+        if not 1 <= index <= counts[kind]:
+            _fail(where, f"line {number:,}: index {index} refers to no '{kind.decode()}' (the "
+                         f"file has {counts[kind]:,}, numbered from 1)")
+
+
+# --- meshes ------------------------------------------------------------------------------
+
+def _cell_arrays(data):
+    """(kind of cell, vtkCellArray, fewest points a cell) of a vtkPolyData or
+    vtkUnstructuredGrid (VTK's filters crash on a polygon of fewer than 3 points)."""
+    if isinstance(data, vtkPolyData):
+        return (("vertex", data.GetVerts(), 1), ("line", data.GetLines(), 2),
+                ("polygon", data.GetPolys(), 3), ("triangle strip", data.GetStrips(), 3))
+    if isinstance(data, vtkUnstructuredGrid) and data.GetCells() is not None:
+        return (("cell", data.GetCells(), 1),)
+    return ()
+
+
+def _connectivity(cells):
+    return (vtk_to_numpy(cells.GetOffsetsArray()).astype(np.int64),
+            vtk_to_numpy(cells.GetConnectivityArray()).astype(np.int64))
+
+
+def check_mesh(data, where):
+    """Checks a vtkDataSet's points (finite) and cells (point ids in range, offsets
+    consistent, some renderable area); raises ValueError as `where`: problem (e.g. where = "cannot read 'x.ply'")."""
+    n = data.GetNumberOfPoints()
+    if n and data.GetPoints() is not None:
+        coords = vtk_to_numpy(data.GetPoints().GetData())
+        bad = np.flatnonzero(~np.isfinite(coords).all(axis=1))
+        if bad.size:
+            _fail(where, f"{bad.size:,} of {n:,} points have NaN or infinite coordinates "
+                         f"(the first is point {bad[0]})")
+        diagonal = float(np.linalg.norm(coords.max(axis=0).astype(np.float64)
+                                        - coords.min(axis=0)))
+        if diagonal and not RENDER_DIAGONAL[0] <= diagonal <= RENDER_DIAGONAL[1]:
+            _fail(where, f"its size (bounding diagonal {diagonal:.3g}) is outside the "
+                         f"{RENDER_DIAGONAL[0]:g} .. {RENDER_DIAGONAL[1]:g} VTK renders "
+                         "(single precision): scale the mesh")
+    for kind, cells, fewest in _cell_arrays(data):
+        offsets, ids = _connectivity(cells)
+        if offsets.size == 0:
+            continue
+        if offsets[0] != 0 or offsets[-1] != ids.size or (np.diff(offsets) < 0).any():
+            _fail(where, f"inconsistent {kind} offsets")
+        short = np.flatnonzero(np.diff(offsets) < fewest)
+        if short.size:
+            _fail(where, f"{kind} {short[0]:,} has {np.diff(offsets)[short[0]]} points, fewer "
+                         f"than a {kind} needs ({fewest})")
+        bad = np.flatnonzero((ids < 0) | (ids >= n))
+        if bad.size:
+            cell = int(np.searchsorted(offsets, bad[0], side="right")) - 1
+            _fail(where, f"{kind} {cell:,} refers to point {ids[bad[0]]}, but the mesh has "
+                         f"{n:,} points (0..{n - 1})")
+    if isinstance(data, vtkPolyData) and data.GetNumberOfVerts() + data.GetNumberOfLines() == 0 \
+            and data.GetNumberOfPolys() + data.GetNumberOfStrips() > 0:
+        _check_area(data, where)
+
+
+def _triangles(offsets, ids, strips):
+    """Corner point ids (3 arrays) of the fans of polygons, or of the triangles of strips."""
+    sizes = np.diff(offsets)
+    cell = np.repeat(np.arange(sizes.size), sizes)
+    local = np.arange(ids.size) - offsets[:-1][cell]
+    inner = np.flatnonzero((local >= (2 if strips else 1)) & (local <= sizes[cell] - 2 + strips))
+    if strips:
+        return ids[inner - 2], ids[inner - 1], ids[inner]
+    return ids[offsets[:-1][cell[inner]]], ids[inner], ids[inner + 1]
+
+
+def _check_area(data, where):
+    points = vtk_to_numpy(data.GetPoints().GetData()).astype(np.float64)
+    diagonal2 = float(((points.max(axis=0) - points.min(axis=0)) ** 2).sum())
+    area = 0.0
+    for cells, strips in ((data.GetPolys(), False), (data.GetStrips(), True)):
+        a, b, c = _triangles(*_connectivity(cells), strips)
+        area += 0.5 * float(np.linalg.norm(np.cross(points[b] - points[a],
+                                                    points[c] - points[a]), axis=1).sum())
+    if not area > AREA_FRACTION * diagonal2:
+        _fail(where, f"no renderable area: the {data.GetNumberOfCells():,} polygons are "
+                     "degenerate (collinear or repeated points)")
