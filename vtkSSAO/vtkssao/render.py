@@ -130,7 +130,9 @@ def make_parser():
                    help=f"R,G,B ({_rgb(simple.BACKGROUND)})")
     p.add_argument("--color", type=_color, default=simple.SURFACE_COLOR,
                    help=f"surface R,G,B ({_rgb(simple.SURFACE_COLOR)})")
-    p.add_argument("--color-by", metavar="ARRAY", help="colour by this point array")
+    p.add_argument("--color-by", metavar="ARRAY",
+                   help="colour by this point array (by its magnitude if it has several "
+                        "components, e.g. Normals); not for molecules")
     p.add_argument("--colormap", choices=sorted(simple.COLORMAPS), default=simple.COLORMAP,
                    help=f"({simple.COLORMAP})")
     mode = p.add_mutually_exclusive_group()
@@ -168,7 +170,10 @@ def main(argv=None):
             show_default_scene(simple, args.color_by or HEIGHT, args.colormap)
         else:
             simple.load(args.input)
-            simple.show(color=args.color, color_by=args.color_by, colormap=args.colormap)
+            try:
+                simple.show(color=args.color, color_by=args.color_by, colormap=args.colormap)
+            except ValueError as error:
+                raise ValueError(f"'{args.input}': {error}") from None
     except (OSError, ValueError) as error:
         print(f"vtkssao-render: error: {error}", file=sys.stderr)
         return 2

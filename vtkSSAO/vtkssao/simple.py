@@ -229,18 +229,27 @@ def make_lookup_table(name, scalar_range):
 
 def show(data=None, color=SURFACE_COLOR, color_by=None, colormap=COLORMAP, opacity=1.0):
     """Shows `data` (default: the active data) and returns its actor. `color_by` names a point
-    array to colour by through `colormap`."""
+    array to colour by through `colormap`, an array of several components (e.g. Normals) by
+    its magnitude; it is refused for a molecule (coloured by element). Data not from load()
+    is checked first (see meshcheck.check_mesh)."""
     view = get_view()
     data = view.data if data is None else data
     if data is None:
         raise ValueError("nothing to show: load() a file or pass data")
     if isinstance(data, vtkMolecule):
+        if color_by is not None:
+            raise ValueError(f"no point array '{color_by}': a molecule is coloured by element, "
+                             "not by an array")
         import vtkmodules.vtkDomainsChemistryOpenGL2  # noqa: F401
         from vtkmodules.vtkDomainsChemistry import vtkMoleculeMapper
         mapper = vtkMoleculeMapper()
         mapper.SetInputData(data)
         mapper.UseBallAndStickSettings()
     else:
+        if data is not view.checked:
+            # no filter gets a mesh with point ids out of range or non-finite points
+            meshcheck.check_mesh(data, "cannot show the data")
+            view.checked = data
         if not isinstance(data, vtkPolyData):
             surface = vtkDataSetSurfaceFilter()
             surface.SetInputData(data)
@@ -263,7 +272,10 @@ def show(data=None, color=SURFACE_COLOR, color_by=None, colormap=COLORMAP, opaci
                                  + (", ".join(n for n in names if n) or "none"))
             mapper.SetScalarModeToUsePointFieldData()
             mapper.SelectColorArray(color_by)
-            mapper.SetLookupTable(make_lookup_table(colormap, array.GetRange(-1)))
+            # an array of several components (e.g. Normals): by its magnitude, as the range
+            lut = make_lookup_table(colormap, array.GetRange(-1))
+            lut.SetVectorModeToMagnitude()
+            mapper.SetLookupTable(lut)
             mapper.SetScalarRange(array.GetRange(-1))
             mapper.SetColorModeToMapScalars()
             mapper.ScalarVisibilityOn()
