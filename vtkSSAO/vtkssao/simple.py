@@ -412,22 +412,41 @@ def capture(size=None):
     return image
 
 
+def _new_file_mode(path):
+    """The mode `path` keeps when it exists, else that of a new file under the umask."""
+    try:
+        return stat.S_IMODE(os.stat(path).st_mode)
+    except FileNotFoundError:
+        umask = os.umask(0o022)
+        os.umask(umask)
+        return 0o666 & ~umask
+
+
 def write_png(image, path):
     """Writes a vtkImageData to PNG atomically: a temporary file in the same folder, renamed
-    once complete, so a failure never leaves a half-written image."""
+    once complete, so a failure never leaves a half-written image (nor touches an existing
+    one). A new file's mode follows the umask; an existing file keeps its mode. Raises
+    OSError naming `path`."""
     folder = os.path.dirname(os.path.abspath(path))
-    fd, tmp = tempfile.mkstemp(suffix=".png", dir=folder)
-    os.close(fd)
+    tmp = None
     try:
+        mode = _new_file_mode(path)
+        fd, tmp = tempfile.mkstemp(suffix=".png", prefix=".vtkssao-", dir=folder)
+        os.close(fd)
         writer = vtkPNGWriter()
         writer.SetFileName(tmp)
         writer.SetInputData(image)
+        catcher = _ErrorCatcher(writer)
         writer.Write()
-        if writer.GetErrorCode() != 0 or os.path.getsize(tmp) == 0:
-            raise OSError(f"cannot write '{path}'")
+        catcher.remove()
+        if catcher.messages or writer.GetErrorCode() != 0 or os.path.getsize(tmp) == 0:
+            raise OSError("the PNG writer failed (disk full?)")
+        os.chmod(tmp, mode)
         os.replace(tmp, path)
+    except OSError as error:
+        raise OSError(f"cannot write '{path}': {error.strerror or error}") from None
     finally:
-        if os.path.exists(tmp):
+        if tmp is not None and os.path.exists(tmp):
             os.remove(tmp)
     return path
 
