@@ -6,8 +6,19 @@
     python3 -m vtkssao.render -o default.png          # the built-in default scene
 
 Headless: offscreen rendering (run under xvfb-run with an X11 build of VTK). Exit status 0 on
-success; 2 with a message on stderr for a bad option, a missing, unreadable or empty file or an
-unknown format; no output file is written then (images are written atomically).
+success; 2 with a message on stderr naming the file and the problem for a bad option, a
+missing, unreadable or empty file, an unknown format, or a broken file. Broken is (see
+vtkssao.meshcheck): a file whose declared size does not match its contents (a PLY header's
+element counts, a binary STL's triangle count; an ASCII STL or an OBJ cut inside a statement)
+is an error, never rendered as the part that was read; so are cells referring to points that
+do not exist, NaN or infinite coordinates (an error, not dropped), a mesh with no renderable
+area (all triangles degenerate or collinear), and an image that shows nothing but the
+background. Extreme but finite coordinates (1e-38 .. 1e38) render. A PLY of vertices only is a
+point cloud, rendered as points. --color-by colours an array of several components (e.g.
+Normals) by its magnitude; it is an error for a molecule (coloured by element), as for a
+mesh without the array. On failure no output is written and an existing one is left as it was
+(images are written atomically); a new image's mode follows the umask, an existing image
+keeps its mode.
 """
 import argparse
 import math
@@ -153,6 +164,15 @@ def _side_by_side(left, right):
     return append.GetOutput()
 
 
+def _shows_nothing(image, background):
+    """True when every pixel of the RGB vtkImageData `image` has the `background` colour
+    (within one level)."""
+    import numpy as np
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    pixels = vtk_to_numpy(image.GetPointData().GetScalars())[:, :3].astype(int)
+    return bool((np.abs(pixels - np.round(np.array(background) * 255)) <= 1).all())
+
+
 def main(argv=None):
     parser = make_parser()
     args = parser.parse_args(argv)
@@ -194,6 +214,12 @@ def main(argv=None):
     if args.side_by_side:
         simple.ambient_occlusion(enabled=True)
         image = _side_by_side(image, simple.capture(args.size))
+    if _shows_nothing(image, args.background):
+        print("vtkssao-render: error: the image of "
+              + (f"'{args.input}'" if args.input else "the default scene")
+              + " shows nothing but the background (is the mesh in view?); not written",
+              file=sys.stderr)
+        return 2
     try:
         simple.write_png(image, args.output)
     except OSError as error:
