@@ -115,7 +115,11 @@ def make_parser():
         prog="vtkssao-render",
         description="Render a mesh file with screen-space ambient occlusion to a PNG image. "
                     "Formats: " + ", ".join(sorted(simple.FORMATS)) + ". Without a file, the "
-                    "built-in default scene (" + DEFAULT_SCENE + ") is rendered.")
+                    "built-in default scene (" + DEFAULT_SCENE + ") is rendered.",
+        epilog="Exit status 0 when the image is written; 2 with a message otherwise: a bad "
+               "option, or a missing, unreadable, empty or broken file (a file whose declared "
+               "size does not match is an error, not a partial mesh), or an image of nothing "
+               "but the background. See the module's docstring (pydoc vtkssao.render).")
     p.add_argument("input", nargs="?", help="mesh or molecule file")
     p.add_argument("-o", "--output", required=True, help="PNG file to write")
     p.add_argument("--size", type=_size, default=(1280, 720), help="WIDTHxHEIGHT (1280x720)")
