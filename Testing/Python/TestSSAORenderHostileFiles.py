@@ -1,0 +1,283 @@
+# SPDX-License-Identifier: BSD-3-Clause
+"""Hostile input files against the command-line renderer (issue 20, the file part), each file
+generated here (hostile_meshes: a small sphere as PLY, STL, OBJ, broken on purpose).
+
+Every broken file must give exit status 2 (never a crash: the status is not negative), a
+message on stderr that names the file and the problem, and leave an existing output file
+byte for byte as it was: truncated or header-only PLY files, counts larger than the file
+(1,000,000 vertices with 3 present, binary and ASCII; 4,000,000,000 vertices), face indices
+out of range (PLY 99999999 and -5, OBJ 99999 and 0; a legacy VTK index out of range, found
+after reading), a PLY face of 2 vertices (found by the fuzz test), a binary STL of random bytes, a truncated
+binary or ASCII STL, an STL declaring 1e8 triangles with 10, a truncated OBJ, NaN or infinite
+coordinates, all-degenerate or collinear triangles, --color-by a missing array on a molecule,
+empty or garbage PLY, OBJ and VTK files (the message says what is wrong, not VTK's
+"FORWARD_DIRECTION: 0" or "unknown error"), an output that cannot be written (the message names
+the user's path, not the temporary file).
+
+Coordinates of 1e38 or 1e-38 magnitudes are refused, saying that VTK does not render them (an
+image of nothing but the background, with or without AO, measured: see
+vtkssao.meshcheck.RENDER_DIAGONAL).
+
+What must render (exit 0, an image with a foreground): coordinates of 1e37 and 1e-19
+magnitudes, a PLY point cloud (vertices only, shown as points), --color-by Normals (by
+magnitude) and --color-by a vector array whose magnitude varies (blue and red of coolwarm
+both present). A new PNG's mode follows the umask (0644 under 022, 0600 under 077); an existing
+output keeps its mode (0644, 0640).
+
+usage: TestSSAORenderHostileFiles.py OUTPUT_DIR
+"""
+import os
+import random
+import re
+import shutil
+import stat
+import struct
+import subprocess
+import sys
+
+import numpy as np
+
+import hostile_meshes as hm
+import ssao_testing
+
+SIZE = "160x120"
+KEPT = b"an existing output file, to be kept byte for byte when rendering fails\n"
+
+
+def run(*args, umask=None):
+    """Runs vtkssao-render with `args` (and `umask`); (status, stdout, stderr)."""
+    done = subprocess.run([sys.executable, "-m", "vtkssao.render", *args, "--size", SIZE],
+                          capture_output=True, text=True, stdin=subprocess.DEVNULL, timeout=120,
+                          preexec_fn=None if umask is None else (lambda: os.umask(umask)))
+    return done.returncode, done.stdout, done.stderr
+
+
+def pdb(atoms=3):
+    """A small PDB file (bytes): a chain of carbon atoms 1.5 A apart."""
+    lines = [f"ATOM  {i + 1:5d} CA   ALA A{i + 1:4d}    {1.5 * i:8.3f}{0.0:8.3f}{0.0:8.3f}"
+             "  1.00  0.00           C" for i in range(atoms)]
+    return ("\n".join(lines + ["END"]) + "\n").encode()
+
+
+def legacy_vtk(points, faces):
+    """A legacy ASCII VTK polydata file (bytes)."""
+    lines = ["# vtk DataFile Version 3.0", "test mesh", "ASCII", "DATASET POLYDATA",
+             f"POINTS {len(points)} float"] + ["%r %r %r" % p for p in points]
+    lines += [f"POLYGONS {len(faces)} {4 * len(faces)}"]
+    lines += ["3 " + " ".join(map(str, f)) for f in faces]
+    return ("\n".join(lines) + "\n").encode()
+
+
+def broken_files():
+    """(case, file name, contents, extra arguments, words the message must contain)."""
+    points, faces = hm.sphere()
+    good = hm.ply(points, faces)
+    header = good[:good.index(b"end_header\n") + len(b"end_header\n")]
+    stl = hm.stl_binary(points, faces)
+    text = hm.obj(points, faces)
+    rng = random.Random(20)
+    noise = (rng.randbytes(80) + struct.pack("<I", 2677484531) + rng.randbytes(398 * 50))
+    flat = [(float(i), 2.0 * i, 0.0) for i in range(6)]  # on one line
+    nan = [(float("nan"), 0.0, 0.0)] + points[1:]
+    return [
+        # crashes before
+        ("first half of a binary PLY", "half.ply", good[:len(good) // 2], (), "truncated"),
+        ("PLY header without a body", "header.ply", header, (), "but 0 bytes remain"),
+        ("binary PLY: 1,000,000 vertices, 3 present", "million.ply",
+         hm.ply(points[:3], [(0, 1, 2)], vertices=1000000), (), "1,000,000 'vertex'"),
+        ("ASCII PLY: 1,000,000 vertices, 3 present", "million-ascii.ply",
+         hm.ply(points[:3], [(0, 1, 2)], binary=False, vertices=1000000), (),
+         "declares 1,000,001 elements"),
+        ("PLY: element vertex 4000000000", "huge.ply", hm.ply(points, faces, vertices=4000000000),
+         (), "4,000,000,000 'vertex'"),
+        ("PLY face index 99999999", "index-big.ply", hm.ply(points, faces[:-1] + [(0, 1, 99999999)]),
+         (), "refers to vertex 99999999"),
+        ("PLY face index -5", "index-negative.ply", hm.ply(points, [(0, -5, 1)] + faces), (),
+         "'face' element 0 refers to vertex -5"),
+        # found by the fuzz test: vtkPolyDataNormals crashes on a polygon of 2 points
+        ("PLY face of 2 vertices", "face-short.ply", hm.ply(points, faces + [(0, 1)]), (),
+         "polygon 80 has 2 points, fewer than a polygon needs (3)"),
+        # a reader that lets an index out of range through: checked after reading
+        ("legacy VTK polygon index 99", "index-big.vtk", legacy_vtk(points, [(0, 1, 99)]), (),
+         "polygon 0 refers to point 99, but the mesh has 42 points"),
+        ("OBJ f 1 2 99999", "index-big.obj", text + b"f 1 2 99999\n", (),
+         "index 99999 refers to no 'v'"),
+        ("OBJ f 0 1 2", "index-zero.obj", text + b"f 0 1 2\n", (), "index 0 refers to no 'v'"),
+        # rendered as success before
+        ("binary STL of random bytes", "noise.stl", noise, (), "2,677,484,531 triangles"),
+        ("truncated binary STL", "cut.stl", stl[:-25], (), "but the file has"),
+        ("STL declaring 1e8 triangles with 10", "promise.stl",
+         hm.stl_binary(points, faces[:10], declared=100000000), (), "100,000,000 triangles"),
+        ("truncated ASCII STL", "cut-ascii.stl", hm.stl_ascii(points, faces)[:3000], (),
+         "does not end with 'endsolid'"),
+        ("truncated OBJ", "cut.obj", text[:text.rindex(b" ")], (), "incomplete 'f' statement"),
+        ("NaN coordinates", "nan.ply", hm.ply(nan, faces), (), "NaN or infinite coordinates"),
+        ("infinite coordinates", "inf.stl",
+         hm.stl_binary([(float("inf"), 0.0, 0.0)] + points[1:], faces), (),
+         "NaN or infinite coordinates"),
+        ("all-degenerate triangles", "degenerate.ply",
+         hm.ply(points, [(i, i, i + 1) for i in range(len(points) - 1)]), (),
+         "no renderable area"),
+        ("collinear triangles", "collinear.obj", hm.obj(flat, [(0, 1, 2), (1, 3, 5), (0, 2, 4)]),
+         (), "no renderable area"),
+        ("coordinates of 1e38", "huge-coordinates.ply",
+         hm.ply([tuple(1e38 * x for x in p) for p in points], faces), (), "outside the 1e-20"),
+        ("coordinates of 1e-38", "tiny-coordinates.ply",
+         hm.ply([tuple(1e-38 * x for x in p) for p in points], faces), (), "outside the 1e-20"),
+        ("--color-by a missing array on a molecule", "chain.pdb", pdb(), ("--color-by", "nope"),
+         "no point array 'nope'"),
+        # messages
+        ("empty PLY", "empty.ply", b"", (), "the file is empty"),
+        ("garbage PLY", "garbage.ply", b"this is not a PLY file\n" * 4, (), "not a PLY file"),
+        ("garbage OBJ", "garbage.obj", b"this is not an OBJ file\n" * 4, (), "no vertex"),
+        ("garbage VTK", "garbage.vtk", b"this is not a VTK file\n" * 4, (), "vtk"),
+    ]
+
+
+def check_failures(out_dir):
+    failures = []
+    out = os.path.join(out_dir, "TestSSAORenderHostileFiles.png")
+    for case, name, contents, extra, words in broken_files():
+        path = os.path.join(out_dir, "hostile-" + name)
+        with open(path, "wb") as f:
+            f.write(contents)
+        with open(out, "wb") as f:
+            f.write(KEPT)
+        status, _, stderr = run(path, "-o", out, *extra)
+        with open(out, "rb") as f:
+            kept = f.read() == KEPT
+        problems = [what for what, bad in (
+            (f"exit {status}, not 2", status != 2), ("a crash", status < 0),
+            (f"no '{words}'", words not in stderr), ("the file not named", path not in stderr),
+            ("VTK's pipeline text", "FORWARD_DIRECTION" in stderr or "unknown error" in stderr),
+            ("the existing output changed", not kept)) if bad]
+        last = stderr.strip().splitlines()[-1] if stderr.strip() else ""
+        print(f"{'FAILED' if problems else 'ok'}: {case}: exit {status}: {last}")
+        if problems:
+            failures.append(f"{case}: " + ", ".join(problems))
+        os.remove(path)
+    # the output cannot be written: the message names it, not the temporary file
+    folder = os.path.join(out_dir, "TestSSAORenderHostileFiles-folder.png")
+    os.makedirs(folder, exist_ok=True)
+    status, _, stderr = run("-o", folder)
+    print(f"output is a folder: exit {status}: {stderr.strip()}")
+    if status != 2 or f"cannot write '{folder}'" not in stderr or ".vtkssao-" in stderr \
+            or re.search(r"tmp\w{8}", stderr):
+        failures.append("an output that cannot be written: not exit 2 naming the user's path")
+    if [n for n in os.listdir(out_dir) if n.startswith(".vtkssao-")]:
+        failures.append("a temporary file was left behind")
+    shutil.rmtree(folder)
+    return failures
+
+
+def foreground(path, background=(0.32, 0.34, 0.43)):
+    rgb = ssao_testing.read_png(path)
+    return rgb, (np.abs(rgb - np.array(background) * 255) > 3).any(axis=2)
+
+
+def vector_mesh(path):
+    """A VTP sphere with a point array "velocity" of 3 components, its magnitude 0..2."""
+    from vtkmodules.util.numpy_support import numpy_to_vtk
+    from vtkmodules.vtkFiltersSources import vtkSphereSource
+    from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
+    source = vtkSphereSource()
+    source.SetThetaResolution(32)
+    source.SetPhiResolution(16)
+    source.Update()
+    mesh = source.GetOutput()
+    points = np.array([mesh.GetPoint(i) for i in range(mesh.GetNumberOfPoints())])
+    velocity = np.zeros_like(points)
+    # only z: its magnitude varies across the view, its x component is 0
+    velocity[:, 2] = points[:, 0] + 1.0
+    array = numpy_to_vtk(velocity, deep=1)
+    array.SetName("velocity")
+    mesh.GetPointData().AddArray(array)
+    writer = vtkXMLPolyDataWriter()
+    writer.SetFileName(path)
+    writer.SetInputData(mesh)
+    writer.Write()
+
+
+def check_renders(out_dir):
+    """What must render: extreme magnitudes, a point cloud, colouring by vectors."""
+    failures = []
+    points, faces = hm.sphere(12, 16)
+    out = os.path.join(out_dir, "TestSSAORenderHostileFiles-render.png")
+    vtp = os.path.join(out_dir, "hostile-velocity.vtp")
+    vector_mesh(vtp)
+    cases = {
+        "coordinates of 1e37": (hm.ply([tuple(1e37 * x for x in p) for p in points], faces), ()),
+        "coordinates of 1e-19": (hm.ply([tuple(1e-19 * x for x in p) for p in points], faces),
+                                 ()),
+        "PLY point cloud": (hm.ply(points, None), ()),
+        "--color-by Normals": (hm.ply(points, faces), ("--color-by", "Normals")),
+        "--color-by velocity (3 components)": (None, ("--color-by", "velocity", "--colormap",
+                                                      "coolwarm", "--no-ao")),
+    }
+    for case, (contents, extra) in cases.items():
+        path = vtp
+        if contents is not None:
+            path = os.path.join(out_dir, "hostile-render.ply")
+            with open(path, "wb") as f:
+                f.write(contents)
+        if os.path.exists(out):
+            os.remove(out)
+        status, stdout, stderr = run(path, "-o", out, *extra)
+        print(f"{case}: exit {status}: {stdout.strip()} {stderr.strip()}")
+        if status != 0 or not os.path.exists(out):
+            failures.append(f"{case}: exit {status}")
+            continue
+        rgb, mask = foreground(out)
+        print(f"  foreground {100 * mask.mean():.1f} %")
+        if not mask.any():
+            failures.append(f"{case}: nothing but the background")
+        if "velocity" in case:
+            # coolwarm: low magnitudes blue, high red
+            red = ((rgb[..., 0] > rgb[..., 2] + 40) & mask).sum()
+            blue = ((rgb[..., 2] > rgb[..., 0] + 40) & mask).sum()
+            print(f"  red pixels {red}, blue pixels {blue}")
+            if red < 50 or blue < 50:
+                failures.append(f"{case}: not coloured by the magnitude (one colour)")
+    return failures
+
+
+def check_help():
+    done = subprocess.run([sys.executable, "-m", "vtkssao.render", "--help"],
+                          capture_output=True, text=True)
+    words = " ".join(done.stdout.split())
+    if "by its magnitude if it has several components" not in words:
+        return ["--help does not say that --color-by colours a vector by its magnitude"]
+    return []
+
+
+def check_modes(out_dir):
+    """A new PNG follows the umask; an existing PNG keeps its mode."""
+    failures = []
+    out = os.path.join(out_dir, "TestSSAORenderHostileFiles-mode.png")
+    mode = lambda: stat.S_IMODE(os.stat(out).st_mode)  # noqa: E731
+    for umask, expected in ((0o022, 0o644), (0o077, 0o600)):
+        if os.path.exists(out):
+            os.remove(out)
+        status = run("-o", out, umask=umask)[0]
+        print(f"new file under umask {umask:03o}: exit {status}, mode {mode():03o}")
+        if status != 0 or mode() != expected:
+            failures.append(f"a new PNG under umask {umask:03o} is not {expected:03o}")
+    for existing in (0o644, 0o640):
+        os.chmod(out, existing)
+        status = run("-o", out, umask=0o077)[0]
+        print(f"existing file of mode {existing:03o}: exit {status}, mode {mode():03o}")
+        if status != 0 or mode() != existing:
+            failures.append(f"an existing {existing:03o} PNG became {mode():03o}")
+    os.remove(out)
+    return failures
+
+
+def main(out_dir):
+    os.makedirs(out_dir, exist_ok=True)
+    failures = check_failures(out_dir) + check_renders(out_dir) + check_help() \
+        + check_modes(out_dir)
+    return ssao_testing.report(failures)
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1]))
