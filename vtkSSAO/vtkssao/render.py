@@ -6,12 +6,22 @@
     python3 -m vtkssao.render -o default.png          # the built-in default scene
 
 Headless: offscreen rendering (run under xvfb-run with an X11 build of VTK). Exit status 0 on
-success; 2 with a message on stderr for a bad option, a missing, unreadable or empty file or an
-unknown format, no X display for an X11 build of VTK (checked before VTK would abort), a --size
-beyond the OpenGL context's limit (asked with one 8x8 frame before rendering at that size), or
-when ambient occlusion was asked for (the default, --ao-only, --side-by-side) but the pass
-rendered without it (e.g. its G-buffer could not be allocated at that size): no output file is
-written then and an existing one is left as it was (images are written atomically).
+success; 2 with a message on stderr naming the file and the problem for a bad option, a
+missing, unreadable or empty file, an unknown format, or a broken file. Broken is (see
+vtkssao.meshcheck): a file whose declared size does not match its contents (a PLY header's
+element counts, a binary STL's triangle count; an ASCII STL or an OBJ cut inside a statement)
+is an error, never rendered as the part that was read; so are cells referring to points that
+do not exist, NaN or infinite coordinates (an error, not dropped), a mesh with no renderable
+area (all triangles degenerate or collinear), and an image that shows nothing but the
+background. Extreme but finite coordinates (1e-38 .. 1e38) render. A PLY of vertices only is a
+point cloud, rendered as points. --color-by colours an array of several components (e.g.
+Normals) by its magnitude; it is an error for a molecule (coloured by element), as for a
+mesh without the array. Also 2: no X display for an X11 build of VTK (checked before VTK
+would abort), a --size beyond the OpenGL context's limit (asked with one 8x8 frame before
+rendering at that size), or ambient occlusion asked for (the default, --ao-only,
+--side-by-side) but rendered without (e.g. its G-buffer could not be allocated at that size).
+On failure no output is written and an existing one is left as it was (images are written
+atomically); a new image's mode follows the umask, an existing image keeps its mode.
 """
 import argparse
 import math
@@ -109,7 +119,11 @@ def make_parser():
         prog="vtkssao-render",
         description="Render a mesh file with screen-space ambient occlusion to a PNG image. "
                     "Formats: " + ", ".join(sorted(simple.FORMATS)) + ". Without a file, the "
-                    "built-in default scene (" + DEFAULT_SCENE + ") is rendered.")
+                    "built-in default scene (" + DEFAULT_SCENE + ") is rendered.",
+        epilog="Exit status 0 when the image is written; 2 with a message otherwise: a bad "
+               "option, or a missing, unreadable, empty or broken file (a file whose declared "
+               "size does not match is an error, not a partial mesh), or an image of nothing "
+               "but the background. See the module's docstring (pydoc vtkssao.render).")
     p.add_argument("input", nargs="?", help="mesh or molecule file")
     p.add_argument("-o", "--output", required=True, help="PNG file to write")
     p.add_argument("--size", type=_size, default=(1280, 720),
@@ -137,7 +151,9 @@ def make_parser():
                    help=f"R,G,B ({_rgb(simple.BACKGROUND)})")
     p.add_argument("--color", type=_color, default=simple.SURFACE_COLOR,
                    help=f"surface R,G,B ({_rgb(simple.SURFACE_COLOR)})")
-    p.add_argument("--color-by", metavar="ARRAY", help="colour by this point array")
+    p.add_argument("--color-by", metavar="ARRAY",
+                   help="colour by this point array (by its magnitude if it has several "
+                        "components, e.g. Normals); not for molecules")
     p.add_argument("--colormap", choices=sorted(simple.COLORMAPS), default=simple.COLORMAP,
                    help=f"({simple.COLORMAP})")
     mode = p.add_mutually_exclusive_group()
@@ -168,6 +184,15 @@ def check_output(parser, path):
         parser.error(f"output '{path}' must end in .png")
 
 
+def _shows_nothing(image, background):
+    """True when every pixel of the RGB vtkImageData `image` has the `background` colour
+    (within one level)."""
+    import numpy as np
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    pixels = vtk_to_numpy(image.GetPointData().GetScalars())[:, :3].astype(int)
+    return bool((np.abs(pixels - np.round(np.array(background) * 255)) <= 1).all())
+
+
 def main(argv=None):
     parser = make_parser()
     args = parser.parse_args(argv)
@@ -182,7 +207,10 @@ def main(argv=None):
             show_default_scene(simple, args.color_by or HEIGHT, args.colormap)
         else:
             simple.load(args.input)
-            simple.show(color=args.color, color_by=args.color_by, colormap=args.colormap)
+            try:
+                simple.show(color=args.color, color_by=args.color_by, colormap=args.colormap)
+            except ValueError as error:
+                raise ValueError(f"'{args.input}': {error}") from None
     except (OSError, ValueError) as error:
         print(f"vtkssao-render: error: {error}", file=sys.stderr)
         return 2
@@ -211,6 +239,12 @@ def main(argv=None):
         print(f"vtkssao-render: error: ambient occlusion could not be rendered at "
               f"{args.size[0]}x{args.size[1]} (the pass's message above says why); "
               f"'{args.output}' not written", file=sys.stderr)
+        return 2
+    if _shows_nothing(image, args.background):
+        print("vtkssao-render: error: the image of "
+              + (f"'{args.input}'" if args.input else "the default scene")
+              + " shows nothing but the background (is the mesh in view?); not written",
+              file=sys.stderr)
         return 2
     try:
         simple.write_png(image, args.output)

@@ -16,6 +16,8 @@ import ctypes
 import importlib
 import numbers
 import os
+import re
+import stat
 import tempfile
 
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  (OpenGL factory overrides)
@@ -29,6 +31,7 @@ from vtkmodules.vtkIOImage import vtkPNGWriter
 from vtkmodules.vtkRenderingCore import (vtkActor, vtkColorTransferFunction, vtkPolyDataMapper,
                                          vtkRenderWindow, vtkRenderer, vtkWindowToImageFilter)
 
+from . import meshcheck
 from .vtkSSAO import vtkSSAORenderPass
 
 # Names of the pass's ambient-occlusion estimators and denoisers, in the order of its enum
@@ -128,6 +131,7 @@ class View:
         self.ssao = vtkSSAORenderPass()
         self.renderer.SetPass(self.ssao)
         self.data = None
+        self.checked = None  # the data load() or show() has checked (meshcheck.check_mesh)
         self.actors = []
 
 
@@ -175,34 +179,69 @@ class _ErrorCatcher:
     def remove(self):
         self._obj.RemoveObserver(self._tag)
 
+    def problem(self, reader):
+        """What the messages say, without VTK's source location and object address: the
+        text after "vtkClass (0x...): " of the first that has it (not the executive's
+        "returned failure for request"), else that `reader` failed."""
+        for message in self.messages:
+            for line in message.splitlines():
+                found = re.match(r"\s*vtk\w+ \(0x[0-9a-fA-F]+\): (.+)", line)
+                if found and "returned failure for request" not in line:
+                    return found.group(1).strip()
+        return f"{reader.GetClassName()} failed (not a valid {_format_of(reader)} file?)"
+
+
+def _format_of(reader):
+    return next(ext for ext, entry in READERS.items() if entry[1] == reader.GetClassName())
+
+
+def _as_points(data):
+    """A vtkPolyData of points without cells, with a vertex cell for every point."""
+    from vtkmodules.vtkFiltersGeneral import vtkVertexGlyphFilter
+    verts = vtkVertexGlyphFilter()
+    verts.SetInputData(data)
+    verts.Update()
+    return verts.GetOutput()
+
 
 def load(path):
     """Reads a mesh or molecule file of one of FORMATS and makes it the active data. Raises
-    FileNotFoundError, ValueError (unknown format, unreadable or empty)."""
+    FileNotFoundError, ValueError (unknown format, unreadable, empty, or broken: declared
+    counts that do not match the file, cells referring to missing points, NaN or infinite
+    coordinates, no renderable area; see meshcheck). A PLY file of vertices only is a point
+    cloud: its points are shown as points."""
     if not os.path.exists(path):
         raise FileNotFoundError(f"cannot read '{path}': no such file")
     if not os.path.isfile(path) or not os.access(path, os.R_OK):
         raise ValueError(f"cannot read '{path}': not a readable file")
     reader, port = _reader_for(path)
+    # what VTK's readers do not check, before they read (some crash on a short file)
+    meshcheck.check_file(path)
     reader.SetFileName(path)
     catcher = _ErrorCatcher(reader)
-    executive = reader.GetExecutive()
-    catcher_exec = _ErrorCatcher(executive)
+    catcher_exec = _ErrorCatcher(reader.GetExecutive())
     reader.Update()
     catcher.remove()
     catcher_exec.remove()
     data = reader.GetOutputDataObject(port)
-    if catcher.messages or catcher_exec.messages:
-        raise ValueError(f"cannot read '{path}': " + (catcher.messages + catcher_exec.messages)[0]
-                         .strip().splitlines()[-1])
+    catcher.messages += catcher_exec.messages
+    if catcher.messages:
+        raise ValueError(f"cannot read '{path}': {catcher.problem(reader)}")
     if isinstance(data, vtkMolecule):
         if data.GetNumberOfAtoms() == 0:
             raise ValueError(f"'{path}' contains no atoms")
-    elif not isinstance(data, vtkDataSet) or data.GetNumberOfPoints() == 0 \
-            or data.GetNumberOfCells() == 0:
-        raise ValueError(f"'{path}' contains an empty mesh (no points or no cells)")
+    else:
+        if isinstance(data, vtkPolyData) and path.lower().endswith(".ply") \
+                and data.GetNumberOfCells() == 0 and data.GetNumberOfPoints() > 0:
+            meshcheck.check_mesh(data, f"cannot read '{path}'")
+            data = _as_points(data)
+        if not isinstance(data, vtkDataSet) or data.GetNumberOfPoints() == 0 \
+                or data.GetNumberOfCells() == 0:
+            raise ValueError(f"'{path}' contains an empty mesh (no points or no cells)")
+        # and after: every cell's point ids, finite points, some area
+        meshcheck.check_mesh(data, f"cannot read '{path}'")
     view = get_view()
-    view.data = data
+    view.data = view.checked = data
     return data
 
 
@@ -231,18 +270,27 @@ def make_lookup_table(name, scalar_range):
 
 def show(data=None, color=SURFACE_COLOR, color_by=None, colormap=COLORMAP, opacity=1.0):
     """Shows `data` (default: the active data) and returns its actor. `color_by` names a point
-    array to colour by through `colormap`."""
+    array to colour by through `colormap`, an array of several components (e.g. Normals) by
+    its magnitude; it is refused for a molecule (coloured by element). Data not from load()
+    is checked first (see meshcheck.check_mesh)."""
     view = get_view()
     data = view.data if data is None else data
     if data is None:
         raise ValueError("nothing to show: load() a file or pass data")
     if isinstance(data, vtkMolecule):
+        if color_by is not None:
+            raise ValueError(f"no point array '{color_by}': a molecule is coloured by element, "
+                             "not by an array")
         import vtkmodules.vtkDomainsChemistryOpenGL2  # noqa: F401
         from vtkmodules.vtkDomainsChemistry import vtkMoleculeMapper
         mapper = vtkMoleculeMapper()
         mapper.SetInputData(data)
         mapper.UseBallAndStickSettings()
     else:
+        if data is not view.checked:
+            # no filter gets a mesh with point ids out of range or non-finite points
+            meshcheck.check_mesh(data, "cannot show the data")
+            view.checked = data
         if not isinstance(data, vtkPolyData):
             surface = vtkDataSetSurfaceFilter()
             surface.SetInputData(data)
@@ -265,7 +313,10 @@ def show(data=None, color=SURFACE_COLOR, color_by=None, colormap=COLORMAP, opaci
                                  + (", ".join(n for n in names if n) or "none"))
             mapper.SetScalarModeToUsePointFieldData()
             mapper.SelectColorArray(color_by)
-            mapper.SetLookupTable(make_lookup_table(colormap, array.GetRange(-1)))
+            # an array of several components (e.g. Normals): by its magnitude, as the range
+            lut = make_lookup_table(colormap, array.GetRange(-1))
+            lut.SetVectorModeToMagnitude()
+            mapper.SetLookupTable(lut)
             mapper.SetScalarRange(array.GetRange(-1))
             mapper.SetColorModeToMapScalars()
             mapper.ScalarVisibilityOn()
@@ -446,22 +497,41 @@ def capture(size=None):
     return image
 
 
+def _new_file_mode(path):
+    """The mode `path` keeps when it exists, else that of a new file under the umask."""
+    try:
+        return stat.S_IMODE(os.stat(path).st_mode)
+    except FileNotFoundError:
+        umask = os.umask(0o022)
+        os.umask(umask)
+        return 0o666 & ~umask
+
+
 def write_png(image, path):
     """Writes a vtkImageData to PNG atomically: a temporary file in the same folder, renamed
-    once complete, so a failure never leaves a half-written image."""
+    once complete, so a failure never leaves a half-written image (nor touches an existing
+    one). A new file's mode follows the umask; an existing file keeps its mode. Raises
+    OSError naming `path`."""
     folder = os.path.dirname(os.path.abspath(path))
-    fd, tmp = tempfile.mkstemp(suffix=".png", dir=folder)
-    os.close(fd)
+    tmp = None
     try:
+        mode = _new_file_mode(path)
+        fd, tmp = tempfile.mkstemp(suffix=".png", prefix=".vtkssao-", dir=folder)
+        os.close(fd)
         writer = vtkPNGWriter()
         writer.SetFileName(tmp)
         writer.SetInputData(image)
+        catcher = _ErrorCatcher(writer)
         writer.Write()
-        if writer.GetErrorCode() != 0 or os.path.getsize(tmp) == 0:
-            raise OSError(f"cannot write '{path}'")
+        catcher.remove()
+        if catcher.messages or writer.GetErrorCode() != 0 or os.path.getsize(tmp) == 0:
+            raise OSError("the PNG writer failed (disk full?)")
+        os.chmod(tmp, mode)
         os.replace(tmp, path)
+    except OSError as error:
+        raise OSError(f"cannot write '{path}': {error.strerror or error}") from None
     finally:
-        if os.path.exists(tmp):
+        if tmp is not None and os.path.exists(tmp):
             os.remove(tmp)
     return path
 
