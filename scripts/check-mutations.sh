@@ -37,7 +37,7 @@ MUTATIONS=(
   "horizon: depth carried the wrong way|$S/vtkSSAOHorizonFS.glsl|s/vec2 push = ssaoPushBack(dot(gradient, fract(s) - 0.5));/vec2 push = ssaoPushBack(-dot(gradient, fract(s) - 0.5));/"
   "horizon: depth carry not limited to the bias|$S/vtkSSAOHorizonFS.glsl|s/float z = min((texelZ - push.y) \/ den, texelZ + bias);/float z = (texelZ - push.y) \/ den;/"
   "horizon: solid slabs ignored|$S/vtkSSAOHorizonFS.glsl|s/if (valid \&\& weight < 1.0 \&\& thickness > 0.0)/if (false)/"
-  "horizon: solid slabs infinitely deep|$S/vtkSSAOHorizonFS.glsl|s/s0 >= 0.0 \&\& s0 <= thickness)/s0 >= 0.0)/"
+  "horizon: solid slabs infinitely deep|$S/vtkSSAOHorizonFS.glsl|s/s0 >= 0.0 \&\& s0 <= slab)/s0 >= 0.0)/"
   "bitmask: thickness ignored|$S/vtkSSAOHorizonFS.glsl|s/vec3 back = front + thickness \* e;/vec3 back = front + 1e-6 * e;/"
   "bitmask: consecutive samples never joined|$S/vtkSSAOHorizonFS.glsl|s/if (dz2 < thickness \* thickness/if (false \&\& dz2 < thickness * thickness/"
   "bitmask: back point not clamped to the tangent plane|$S/vtkSSAOHorizonFS.glsl|s/  x = max(x, -sinG);//"
