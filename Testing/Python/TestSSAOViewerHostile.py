@@ -24,10 +24,11 @@ is wrong, and leave an existing output file byte for byte as it was.
 usage: TestSSAOViewerHostile.py OUTPUT_DIR
 """
 import os
+import queue
 import re
-import select
 import subprocess
 import sys
+import threading
 import time
 
 from vtkmodules.vtkRenderingCore import vtkRenderWindow
@@ -179,13 +180,18 @@ def viewer_cases(c, radius):
     # --keys without --screenshot: the keys, the line on stdout, then the event loop
     child = subprocess.Popen([*VIEWER, "--keys", "a +"], stdout=subprocess.PIPE,
                              stderr=subprocess.DEVNULL, stdin=subprocess.DEVNULL, text=True)
+    # (lines are read by a thread: a select() on the pipe would miss a line that the first
+    # readline() already took into the file object's buffer)
+    lines = queue.Queue()
+    threading.Thread(target=lambda: [lines.put(l) for l in child.stdout] + [lines.put("")],
+                     daemon=True).start()
     line, deadline = "", time.monotonic() + 120
     try:
         while "pressed" not in line and time.monotonic() < deadline:
-            ready, _, _ = select.select([child.stdout], [], [], deadline - time.monotonic())
-            if not ready:
+            try:
+                line = lines.get(timeout=max(0.0, deadline - time.monotonic()))
+            except queue.Empty:
                 break
-            line = child.stdout.readline()
             if not line:
                 break  # ended
         time.sleep(1.0)
