@@ -52,8 +52,8 @@ if (BUILD_TESTING)
       VTK::RenderingOpenGL2
       VTK::IOImage)
   vtk_module_autoinit(TARGETS TestSSAORenderPassHardCases MODULES VTK::RenderingOpenGL2)
+  # the cases with the pass's defaults, and with HalfResolution: the same bounds hold
   add_test(NAME vtkSSAOReference-TestSSAORenderPassHardCases COMMAND TestSSAORenderPassHardCases)
-  # the same cases with HalfResolution: the same bounds hold
   add_test(NAME vtkSSAOReference-TestSSAORenderPassHardCases-half
     COMMAND TestSSAORenderPassHardCases --half-resolution)
 endif ()

@@ -115,11 +115,23 @@ bool ParseArguments(int argc, char* argv[])
     }
     else if (std::string(argv[i]) == "--half-resolution")
     {
-      Settings.HalfResolution = true;
+      Settings.HalfResolution = 1;
+    }
+    else if (std::string(argv[i]) == "--full-resolution")
+    {
+      Settings.HalfResolution = 0;
     }
     else if (std::string(argv[i]) == "--horizon")
     {
       Settings.HorizonMethod = true;
+    }
+    else if (std::string(argv[i]) == "--hemisphere")
+    {
+      Settings.Hemisphere = true;
+    }
+    else if (std::string(argv[i]) == "--every-prop-solid")
+    {
+      Settings.SolidDetection = 0;
     }
     else if (std::string(argv[i]) == "--horizon-preset" && i + 1 < argc &&
       std::sscanf(argv[i + 1], "%dx%d", &Settings.HorizonSlices, &Settings.HorizonSteps) == 2)
@@ -148,9 +160,9 @@ bool ParseArguments(int argc, char* argv[])
     else
     {
       std::fprintf(stderr,
-        "usage: %s [--images DIR] [--half-resolution] [--horizon] [--horizon-preset SxN] "
-        "[--thin-occluder-compensation c] [--horizon-thickness T] [--depth-peeled] "
-        "[--bitmask T]\n",
+        "usage: %s [--images DIR] [--half-resolution | --full-resolution] [--hemisphere | "
+        "--horizon] [--horizon-preset SxN] [--thin-occluder-compensation c] "
+        "[--horizon-thickness T] [--depth-peeled] [--bitmask T] [--every-prop-solid]\n",
         argv[0]);
       return false;
     }
@@ -161,14 +173,20 @@ bool ParseArguments(int argc, char* argv[])
 void PrintSettings()
 {
   vtkNew<vtkSSAORenderPass> defaults;
-  std::printf("settings: %s, %s resolution",
-    Settings.HorizonMethod ? "horizon method" : "hemisphere kernel",
-    Settings.HalfResolution ? "half" : "full");
+  const bool horizon = Settings.HorizonMethod ||
+    (!Settings.Hemisphere && defaults->GetMethod() != vtkSSAORenderPass::Hemisphere);
+  std::printf("settings: %s, %s resolution%s", horizon ? "horizon method" : "hemisphere kernel",
+    (Settings.HalfResolution < 0 ? defaults->GetHalfResolution() : Settings.HalfResolution != 0)
+      ? "half"
+      : "full",
+    (Settings.SolidDetection < 0 ? defaults->GetSolidDetection() : Settings.SolidDetection != 0)
+      ? ", solids detected per prop"
+      : ", every prop solid");
   if (Settings.OccluderThickness > 0.0)
   {
     std::printf(" visibility bitmask, thickness %g", Settings.OccluderThickness);
   }
-  if (Settings.HorizonMethod)
+  if (horizon)
   {
     std::printf(" %dx%d, thin-occluder compensation %g",
       Settings.HorizonSlices > 0 ? Settings.HorizonSlices : defaults->GetHorizonSlices(),
@@ -199,7 +217,18 @@ vtkRenderWindow* Window()
 SSAOTest::FloatImage RenderAlone(vtkRenderer* ren, vtkSSAORenderPass* pass)
 {
   vtkRenderWindow* window = Window();
-  pass->SetHalfResolution(Settings.HalfResolution);
+  if (Settings.HalfResolution >= 0)
+  {
+    pass->SetHalfResolution(Settings.HalfResolution != 0);
+  }
+  if (Settings.SolidDetection >= 0)
+  {
+    pass->SetSolidDetection(Settings.SolidDetection != 0);
+  }
+  if (Settings.Hemisphere)
+  {
+    pass->SetMethodToHemisphere();
+  }
   if (Settings.HorizonMethod)
   {
     pass->SetMethodToHorizon();

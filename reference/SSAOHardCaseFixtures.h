@@ -29,10 +29,14 @@ struct CaseSettings
 {
   /// with --images DIR, each case writes DIR/<case>.png: ours | reference | 2 |error|
   std::string ImageDir;
-  /// with --half-resolution / --horizon, every case runs with HalfResolution / the horizon
-  /// method
-  bool HalfResolution = false;
+  /// without options every case runs with the pass's defaults; with --half-resolution /
+  /// --full-resolution HalfResolution on / off (-1: the default), with --horizon /
+  /// --hemisphere the horizon method / the hemisphere kernel
+  int HalfResolution = -1;
   bool HorizonMethod = false;
+  bool Hemisphere = false;
+  /// with --every-prop-solid: SolidDetection off (-1: the default)
+  int SolidDetection = -1;
   /// with --horizon-preset SxN / --thin-occluder-compensation c: the horizon method's slices x
   /// steps and thickness heuristic (the pass's defaults otherwise)
   int HorizonSlices = 0;

@@ -230,9 +230,11 @@ int main(int argc, char* argv[])
       Settings.HorizonThickness = 0.0;
       Settings.DepthPeeled = false;
       plainMolecule = RunVariant("molecule", SSAOScenes::AddMolecule, v);
-      v.Name = "unit scale, horizon method, slabs 0.5";
+      v.Name = "unit scale, horizon method, slabs 0.5 on every prop";
       Settings.HorizonThickness = 0.5;
+      Settings.SolidDetection = 0; // constant slabs on the walls too (detected: none)
       constantWalls = RunVariant("thin walls", SSAOScenes::AddThinWalled, v);
+      Settings.SolidDetection = -1;
       v.Name = "unit scale, horizon method, depth-peeled slabs 2";
       Settings.HorizonThickness = 2.0;
       Settings.DepthPeeled = true;

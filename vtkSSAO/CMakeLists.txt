@@ -1,8 +1,10 @@
 # SPDX-License-Identifier: BSD-3-Clause
-# The vtkSSAO module: one public class, vtkSSAORenderPass, whose implementation is split by
-# kind of GL work (see vtkSSAORenderPassInternals.h), and its shaders.
+# The vtkSSAO module: the public classes vtkSSAORenderPass, whose implementation is split by
+# kind of GL work (see vtkSSAORenderPassInternals.h), and vtkSSAOSurfaceClassifier (what lies
+# behind a prop's surface), and the shaders.
 set(classes
-  vtkSSAORenderPass)
+  vtkSSAORenderPass
+  vtkSSAOSurfaceClassifier)
 
 set(private_sources
   vtkSSAORenderPassGBuffer.cxx

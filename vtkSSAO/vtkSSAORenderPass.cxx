@@ -7,6 +7,7 @@
 #include "vtkSSAORenderPassInternals.h"
 
 #include "vtkCamera.h"
+#include "vtkInformationIntegerKey.h"
 #include "vtkMath.h"
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
@@ -25,6 +26,7 @@
 #include <cmath>
 
 vtkStandardNewMacro(vtkSSAORenderPass);
+vtkInformationKeyMacro(vtkSSAORenderPass, SOLID, Integer);
 
 namespace
 {
@@ -89,6 +91,7 @@ void vtkSSAORenderPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "OccluderThickness: " << this->OccluderThickness << "\n";
   os << indent << "HorizonThickness: " << this->HorizonThickness << "\n";
   os << indent << "DepthPeeledThickness: " << (this->DepthPeeledThickness ? "On" : "Off") << "\n";
+  os << indent << "SolidDetection: " << (this->SolidDetection ? "On" : "Off") << "\n";
   os << indent << "ProgressiveRefinement: " << (this->ProgressiveRefinement ? "On" : "Off")
      << "\n";
   os << indent << "RefinementFrames: " << this->RefinementFrames << "\n";

@@ -16,8 +16,10 @@
  *   cosine-distributed Halton (2,3) directions and a slope-scaled depth bias.
  * - Horizon: ground-truth AO, J. Jimenez, X.-C. Wu, A. Pesce, A. Jarabo, "Practical Realtime
  *   Strategies for Accurate Indirect Occlusion", SIGGRAPH 2016 course: the cosine-weighted
- *   visibility within the radius integrated analytically over horizon slices; optional solid
- *   slabs behind every surface, measured with one step of depth peeling.
+ *   visibility within the radius integrated analytically over horizon slices, with solid
+ *   slabs behind the surfaces of props that are closed solids (decided per prop from the
+ *   data by vtkSSAOSurfaceClassifier, or set with the SOLID() key); optionally measured with
+ *   one step of depth peeling.
  * - VisibilityBitmask: O. Therrien, Y. Levesque, G. Gilet, "Screen Space Indirect Lighting
  *   with Visibility Bitmask", The Visual Computer 39 (2023): the horizon slices with
  *   occluders of a finite thickness.
@@ -38,7 +40,10 @@
  * The pass uses only the OpenGL context of the render window it renders into: X/GLX, OSMesa
  * and EGL windows alike.
  *
- * @sa vtkSSAOPass vtkImageProcessingPass vtkRenderStepsPass
+ * docs/solids.md measures the per-prop solid detection and the horizon method's defaults
+ * against vtkSSAOPass.
+ *
+ * @sa vtkSSAOPass vtkImageProcessingPass vtkRenderStepsPass vtkSSAOSurfaceClassifier
  */
 
 #ifndef vtkSSAORenderPass_h
@@ -51,6 +56,7 @@
 #include <string> // for std::string
 
 class vtkAbstractMapper;
+class vtkInformationIntegerKey;
 class vtkOpenGLRenderWindow;
 class vtkOpenGLVertexArrayObject;
 class vtkProp;
@@ -158,6 +164,36 @@ public:
    * it: LastRenderHadOcclusion says whether it did.
    */
   vtkGetMacro(MaximumViewportSize, int);
+
+  /**
+   * Per-prop override of what lies behind the prop's visible surface, set on the prop's
+   * property keys (`prop->GetPropertyKeys()`, as vtkShadowMapBakerPass::OCCLUDER()): 1, the
+   * prop is a solid (slabs HorizonThickness x the radius deep stand behind its surface,
+   * without the estimated wall thickness); 0, it is a shell (no slabs). Without the key,
+   * SolidDetection decides.
+   */
+  static vtkInformationIntegerKey* SOLID();
+
+  ///@{
+  /**
+   * Decide per prop, from its data, whether it is a closed solid (vtkSSAOSurfaceClassifier:
+   * closed, consistently oriented, edge-manifold polygons; per leaf of a composite dataset),
+   * and give slabs only to solids, capped by their estimated wall thickness. The answer is
+   * cached per dataset and recomputed when its MTime changes. Off: every prop drawn by a
+   * polygonal mapper gets the full slabs, as if solid. Default on. The SOLID() key overrides
+   * it per prop. A per-draw uniform: toggling it never recompiles.
+   */
+  vtkSetMacro(SolidDetection, bool);
+  vtkGetMacro(SolidDetection, bool);
+  vtkBooleanMacro(SolidDetection, bool);
+  ///@}
+
+  /**
+   * How many times a dataset was classified (SolidDetection) since the pass was created: a
+   * still scene classifies nothing after its first frame; a dataset is classified again when
+   * its MTime changes. For tests and profiling.
+   */
+  int GetSolidClassificationCount() const;
 
   ///@{
   /**
@@ -352,15 +388,15 @@ public:
 
   ///@{
   /**
-   * Horizon method: the depth of solid assumed behind every surface seen in the depth
-   * buffer, as a fraction of the effective radius. A sample whose front lies farther than the
-   * radius from the shaded point (an object standing well in front of it) still occludes
-   * where this slab behind its front comes within the radius, as the hidden side of a solid
-   * does; fronts within the radius count as before. It suits scenes of closed solids
-   * (molecules, isosurfaces, porous media) and over-occludes the space behind thin shells,
-   * hence not the default (measured in docs/accuracy/accuracy.md). With DepthPeeledThickness
-   * the slabs end at the surface behind and this value only caps them. Default 0 (off), range
-   * [0, 100]. A uniform.
+   * Horizon method: the depth of solid assumed behind the surfaces of solid props (see
+   * SolidDetection and SOLID()), as a fraction of the effective radius. A sample whose front
+   * lies farther than the radius from the shaded point (an object standing well in front of
+   * it) still occludes where this slab behind its front comes within the radius, as the
+   * hidden side of a solid does; fronts within the radius count as before. A solid's slab
+   * is also capped by its estimated wall thickness; shells get none (a slab behind a thin
+   * shell over-occludes the space behind it). With DepthPeeledThickness the slabs of solids
+   * end at the surface behind and this value only caps them. Default 0.25, range [0, 100],
+   * 0 turns the slabs off. A uniform.
    */
   virtual void SetHorizonThickness(double thickness);
   vtkGetMacro(HorizonThickness, double);
@@ -376,7 +412,9 @@ public:
    * step of depth peeling); a slab then ends there, and HorizonThickness only caps it. A
    * closed solid's slab is its true depth along the eye ray, a thin wall's its thickness, an
    * open surface with nothing behind it has none. The visibility bitmask does not read the
-   * layer. Costs one more draw of the opaque props and 8 bytes per pixel. Default off.
+   * layer. Costs one more draw of the opaque props (on a GPU a fraction of the frame; with
+   * Mesa's llvmpipe about one plain render) and 8 bytes per pixel. The most accurate setting
+   * on scenes with cavities, undercuts and clustered solids (docs/solids.md). Default off.
    * Compile-time: the mappers' and the AO shaders are rebuilt once.
    */
   virtual void SetDepthPeeledThickness(bool peel);
@@ -507,8 +545,9 @@ protected:
   double AOColor[3] = { 0.0, 0.0, 0.0 };
   double ThinOccluderCompensation = 0.0;
   double OccluderThickness = 0.5;
-  double HorizonThickness = 0.0;
+  double HorizonThickness = 0.25;
   bool DepthPeeledThickness = false;
+  bool SolidDetection = true;
   bool ProgressiveRefinement = false;
   int RefinementFrames = 16;
   int RefinementFrame = 0;

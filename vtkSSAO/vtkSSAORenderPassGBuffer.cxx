@@ -10,7 +10,11 @@
 
 #include "vtkActor.h"
 #include "vtkActor2D.h"
+#include "vtkCompositeDataSet.h"
 #include "vtkHardwareSelector.h"
+#include "vtkInformation.h"
+#include "vtkInformationIntegerKey.h"
+#include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLPolyDataMapper.h"
 #include "vtkOpenGLRenderWindow.h"
@@ -18,7 +22,9 @@
 #include "vtkRenderPassCollection.h"
 #include "vtkRenderState.h"
 #include "vtkRenderStepsPass.h"
+#include "vtkProperty.h"
 #include "vtkRenderer.h"
+#include "vtkSSAOSurfaceClassifier.h"
 #include "vtkVolume.h"
 #include "vtk_glew.h"
 
@@ -30,6 +36,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include <cctype>
+#include <cmath>
 
 namespace
 {
@@ -360,6 +367,81 @@ void vtkSSAORenderPass::RenderAfterComposite(const vtkRenderState* s)
 }
 
 //------------------------------------------------------------------------------
+int vtkSSAORenderPass::GetSolidClassificationCount() const
+{
+  return this->Internals->SolidClassifications;
+}
+
+//------------------------------------------------------------------------------
+float vtkSSAORenderPass::vtkInternals::SolidDepth(
+  vtkAbstractMapper* mapper, vtkProp* prop, bool detect)
+{
+  const float unlimited = static_cast<float>(SSAO_UNLIMITED_SOLID_DEPTH);
+  vtkInformation* keys = prop ? prop->GetPropertyKeys() : nullptr;
+  if (keys && keys->Has(vtkSSAORenderPass::SOLID()))
+  {
+    return keys->Get(vtkSSAORenderPass::SOLID()) != 0 ? unlimited : 0.f;
+  }
+  if (!detect)
+  {
+    return unlimited;
+  }
+  // surfaces only: wireframe and points show no solid
+  vtkActor* actor = vtkActor::SafeDownCast(prop);
+  if (actor && actor->GetProperty()->GetRepresentation() != VTK_SURFACE)
+  {
+    return 0.f;
+  }
+  // the prop's own dataset: a composite mapper's whole input (its helpers, which draw the
+  // blocks, have none), else what this polydata mapper draws
+  vtkDataObject* data = nullptr;
+  if (actor && actor->GetMapper() &&
+    vtkCompositeDataSet::SafeDownCast(actor->GetMapper()->GetInputDataObject(0, 0)))
+  {
+    data = actor->GetMapper()->GetInputDataObject(0, 0);
+  }
+  else if (vtkOpenGLPolyDataMapper* polyMapper = vtkOpenGLPolyDataMapper::SafeDownCast(mapper))
+  {
+    data = polyMapper->GetInputDataObject(0, 0);
+  }
+  if (!data)
+  {
+    return 0.f;
+  }
+  SolidEntry& entry = this->Solids[data];
+  if (entry.Data.GetPointer() != data || entry.MTime != data->GetMTime())
+  {
+    if (this->Solids.size() > 1024)
+    {
+      // forget datasets that no longer exist (the map is keyed by address)
+      for (auto it = this->Solids.begin(); it != this->Solids.end();)
+      {
+        it = it->second.Data.GetPointer() || it->first == data ? std::next(it) : this->Solids.erase(it);
+      }
+    }
+    vtkNew<vtkSSAOSurfaceClassifier> classifier;
+    entry.Solid = classifier->Classify(data);
+    entry.Thickness = classifier->GetThickness();
+    entry.Data = data;
+    entry.MTime = data->GetMTime();
+    ++this->SolidClassifications;
+  }
+  if (!entry.Solid)
+  {
+    return 0.f;
+  }
+  // data units to view (= world) units: the prop's matrix scales by the cube root of its
+  // determinant on average
+  double scale = 1.0;
+  if (vtkProp3D* prop3D = vtkProp3D::SafeDownCast(prop))
+  {
+    scale = std::cbrt(std::fabs(prop3D->GetMatrix()->Determinant()));
+  }
+  const double depth = entry.Thickness * scale;
+  return std::isfinite(depth) && depth > 0.0 ? static_cast<float>(std::min<double>(depth, unlimited)) : 0.f;
+}
+
+//------------------------------------------------------------------------------
 bool vtkSSAORenderPass::PreReplaceShaderValues(std::string&, std::string&,
   std::string& fragmentShader, vtkAbstractMapper* mapper, vtkProp*)
 {
@@ -413,7 +495,7 @@ bool vtkSSAORenderPass::PostReplaceShaderValues(std::string&, std::string&,
 
 //------------------------------------------------------------------------------
 bool vtkSSAORenderPass::SetShaderParameters(
-  vtkShaderProgram* program, vtkAbstractMapper* mapper, vtkProp*, vtkOpenGLVertexArrayObject*)
+  vtkShaderProgram* program, vtkAbstractMapper* mapper, vtkProp* prop, vtkOpenGLVertexArrayObject*)
 {
   vtkInternals& in = *this->Internals;
   const bool polyData = vtkOpenGLPolyDataMapper::SafeDownCast(mapper) != nullptr;
@@ -440,6 +522,14 @@ bool vtkSSAORenderPass::SetShaderParameters(
     program->IsUniformUsed("ssaoFragCoordToViewZ"))
   {
     program->SetUniform4f("ssaoFragCoordToViewZ", glm::value_ptr(in.Frame.FragCoordToViewZ));
+  }
+  if (in.RenderingGBuffer && polyData && program && program->IsUniformUsed("ssaoSolidDepth"))
+  {
+    // what lies behind this prop's surface (SolidDetection, SOLID()): only the horizon
+    // method's slabs read it
+    const bool slabs = this->Method == Horizon && this->HorizonThickness > 0.0;
+    program->SetUniformf(
+      "ssaoSolidDepth", slabs ? in.SolidDepth(mapper, prop, this->SolidDetection) : 0.f);
   }
   if (in.RenderingGBuffer && in.GBufferFBO)
   {

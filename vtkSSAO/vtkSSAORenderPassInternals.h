@@ -31,10 +31,14 @@
 #include <list>
 #include <memory>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
+class vtkAbstractMapper;
+class vtkDataObject;
 class vtkOpenGLRenderWindow;
 class vtkOpenGLState;
+class vtkProp;
 class vtkRenderStepsPass;
 
 /**
@@ -200,6 +204,21 @@ public:
   // depth layer
   bool RenderingGBuffer = false;
   bool RenderingBackLayer = false;
+
+  // SolidDetection: the classification of every dataset drawn, valid while the dataset lives
+  // and its MTime is unchanged (vtkSSAORenderPassGBuffer.cxx, SolidDepth)
+  struct SolidEntry
+  {
+    vtkWeakPointer<vtkDataObject> Data;
+    vtkMTimeType MTime = 0;
+    bool Solid = false;
+    double Thickness = 0.0; // data units
+  };
+  std::unordered_map<const vtkDataObject*, SolidEntry> Solids;
+  int SolidClassifications = 0; // how many datasets were classified (tests read the cache)
+  // The depth of solid behind `prop`'s surface in view units for the G-buffer: 0 for a
+  // shell, SSAO_UNLIMITED_SOLID_DEPTH for a solid without an estimated thickness.
+  float SolidDepth(vtkAbstractMapper* mapper, vtkProp* prop, bool detect);
 
   vtkNew<vtkCameraPass> SelectionCamera; // camera, then the selector's own prop rendering
   vtkNew<vtkOpaquePass> BackLayerOpaque; // the second depth layer's draw of the opaque props

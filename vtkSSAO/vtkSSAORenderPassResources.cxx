@@ -58,7 +58,7 @@ struct TextureSpec
 const TextureSpec Textures[] = {
   { &In::Color,      Need::Always,         Grid::GBuffer,   GL_RGBA8,   GL_RGBA, 4, VTK_UNSIGNED_CHAR },
   { &In::Normal,     Need::Always,         Grid::GBuffer,   GL_RG16F,   GL_RG,   2, VTK_FLOAT },
-  { &In::ViewZ,      Need::Always,         Grid::GBuffer,   GL_R32F,    GL_RED,  1, VTK_FLOAT },
+  { &In::ViewZ,      Need::Always,         Grid::GBuffer,   GL_RG32F,   GL_RG,   2, VTK_FLOAT },
   { &In::Depth,      Need::Always,         Grid::GBuffer,   0,          0,       1, VTK_FLOAT },
   { &In::AO,         Need::Always,         Grid::AO,        0,          GL_RED,  1, VTK_FLOAT },
   { &In::BlurSums,   Need::Always,         Grid::AO,        GL_RGBA16F, GL_RGBA, 4, VTK_FLOAT },

@@ -21,6 +21,11 @@
 // surface: in front of the eye, which the AO shader reads as no depth of solid.
 #define SSAO_NOTHING_BEHIND 3.0e38
 
+// Depth of solid (view units, the view-z target's second channel) written for a solid whose
+// wall thickness is not estimated (SolidDetection off, or the SOLID() key): the slabs are
+// then HorizonThickness x R deep. A shell writes 0.
+#define SSAO_UNLIMITED_SOLID_DEPTH 1.0e30
+
 // Tangent-plane distance, as a fraction of R, at which the bilateral denoiser's and the
 // upsampling's depth weight reaches zero (vtkSSAODenoiseLib.glsl, tau).
 #define SSAO_DENOISE_TOLERANCE 0.1

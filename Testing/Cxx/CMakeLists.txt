@@ -7,6 +7,8 @@ add_library(vtkSSAOTestUtilities STATIC
   vtkSSAODenoiseFixtures.h
   vtkSSAOFloatCapturePass.cxx
   vtkSSAOFloatCapturePass.h
+  vtkSSAOSolidFixtures.cxx
+  vtkSSAOSolidFixtures.h
   vtkSSAOTestUtilities.cxx
   vtkSSAOTestUtilities.h)
 set_target_properties(vtkSSAOTestUtilities PROPERTIES POSITION_INDEPENDENT_CODE ON)
@@ -54,7 +56,10 @@ vtk_add_test_cxx(vtkSSAOCxxTests tests
   TestSSAORenderPassShaderCache.cxx,NO_VALID
   TestSSAORenderPassStress.cxx,NO_VALID
   TestSSAORenderPassWithPasses.cxx,NO_VALID
-  TestSSAORenderPassParameters.cxx,NO_VALID)
+  TestSSAORenderPassParameters.cxx,NO_VALID
+  TestSSAOSurfaceClassifier.cxx,NO_VALID)
+# in the driver, registered below as variants only
+list(APPEND tests TestSSAORenderPassSolids.cxx)
 vtk_test_cxx_executable(vtkSSAOCxxTests tests
   RENDERING_FACTORY)
 target_link_libraries(vtkSSAOCxxTests PRIVATE vtkSSAOTestUtilities vtkSSAOScenes)
@@ -68,6 +73,16 @@ foreach (variant IN ITEMS fxaa fxaapass tonemapping sequence peeling layers mult
   add_test(NAME "vtkSSAO::vtkSSAOCxx-TestSSAORenderPassWithPasses-${variant}"
     COMMAND vtkSSAOCxxTests TestSSAORenderPassWithPasses ${variant} ${_ssao_test_args}
       -V "${CMAKE_CURRENT_SOURCE_DIR}/../Data/Baseline/TestSSAORenderPassWithPasses-${variant}.png")
+endforeach ()
+# Variants of TestSSAORenderPassSolids: one per kind of surface, each with its baseline.
+foreach (variant IN ITEMS closed open hole nonmanifold composite override)
+  add_test(NAME "vtkSSAO::vtkSSAOCxx-TestSSAORenderPassSolids-${variant}"
+    COMMAND vtkSSAOCxxTests TestSSAORenderPassSolids ${variant} ${_ssao_test_args}
+      -V "${CMAKE_CURRENT_SOURCE_DIR}/../Data/Baseline/TestSSAORenderPassSolids-${variant}.png")
+  set_tests_properties("vtkSSAO::vtkSSAOCxx-TestSSAORenderPassSolids-${variant}"
+    PROPERTIES
+      LABELS "vtkSSAO"
+      FAIL_REGULAR_EXPRESSION "(\n|^)ERROR: ;ERR\\|;instances? still around")
 endforeach ()
 add_test(NAME "vtkSSAO::vtkSSAOCxx-TestSSAORenderPassWithPasses-scaled"
   COMMAND vtkSSAOCxxTests TestSSAORenderPassWithPasses scaled ${_ssao_test_args})

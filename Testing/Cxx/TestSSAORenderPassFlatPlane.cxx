@@ -209,19 +209,28 @@ int TestSSAORenderPassFlatPlane(int, char*[])
     double mean = 0.0;
     ok = MeasurePlane(window, lone, ssao, 0.0, parallel, mean) && ok;
   }
-  // Slabs 100 R deep, the same sphere: without a second depth layer the silhouette's slabs
-  // reach the plane 8 R behind and darken it (asserted, so that this view can see it); with
+  // Slabs 100 R deep, the same sphere, every prop taken as solid (SolidDetection off):
+  // without a second depth layer the silhouette's slabs reach the plane 8 R behind and darken
+  // it (asserted, so that this view can see it). Detected, the sphere is a solid 4 deep
+  // (2 R), thinner than the slabs, so it gets none: the same bounds as without slabs. With
   // DepthPeeledThickness they end at the sphere's back, 4 R in front of the plane: the same
-  // bounds as without slabs. The second layer's 3 resources (view z, depth, framebuffer) are
-  // made once.
-  std::printf("a sphere in front of a plane, horizon method, slabs 100 deep:\n");
+  // bounds. The second layer's 3 resources (view z, depth, framebuffer) are made once.
+  std::printf("a sphere in front of a plane, horizon method, slabs 100 deep, every prop solid:\n");
   ssao->SetHorizonThickness(100.0);
+  ssao->SolidDetectionOff();
   {
     double mean = 0.0;
     const bool unharmed = MeasurePlane(window, lone, ssao, 0.0, false, mean);
     std::printf("%s\n", unharmed ? "not darkened: the check cannot see the slabs"
                                   : "darkened, as expected without the second layer");
     ok = !unharmed && ok;
+  }
+  ssao->SolidDetectionOn();
+  std::printf("the same with the solids detected (the sphere's depth 2 R caps the slabs):\n");
+  for (bool parallel : { false, true })
+  {
+    double mean = 0.0;
+    ok = MeasurePlane(window, lone, ssao, 0.0, parallel, mean) && ok;
   }
   std::printf("the same with DepthPeeledThickness:\n");
   const int resources = ssao->GetGraphicsResourceCreationCount();

@@ -61,7 +61,9 @@ int TestSSAORenderPassParameters(int, char*[])
     "CompositeMode defaults to MultiplyColor");
   Check(ssao->GetThinOccluderCompensation() == 0.0, "ThinOccluderCompensation defaults to 0");
   Check(ssao->GetOccluderThickness() == 0.5, "OccluderThickness defaults to 0.5");
-  Check(ssao->GetHorizonThickness() == 0.0, "HorizonThickness defaults to 0 (no slabs)");
+  Check(ssao->GetHorizonThickness() == 0.25, "HorizonThickness defaults to 0.25");
+  Check(ssao->GetSolidDetection(), "SolidDetection defaults to on");
+  Check(ssao->GetSolidClassificationCount() == 0, "no dataset classified before a render");
   Check(!ssao->GetDepthPeeledThickness(), "DepthPeeledThickness defaults to off");
   Check(!ssao->GetHalfResolution(), "HalfResolution defaults to off");
   Check(!ssao->GetProgressiveRefinement() && ssao->GetRefinementFrames() == 16,

@@ -116,17 +116,26 @@ def check_simple_refinement():
         if not b > a:
             failures.append(f"simple: the bitmask ({b:.2f}) is not brighter than horizon ({a:.2f})")
     simple.ambient_occlusion(method="bitmask", thickness=0.5)
-    # the horizon method's solid slabs only add occluders: darker on a scene of solids
+    # the horizon method's solid slabs stand behind solid props only: the default scene's
+    # gyroid is open at its box and the ground is a plane, so thickness changes nothing
+    # there; with every prop taken as solid (SolidDetection off) the slabs only add occluders:
+    # darker
     simple.ambient_occlusion(method="horizon", thickness=0.5)
     slabs = simple.capture((120, 90))
+    ssao.SolidDetectionOff()
+    solid = simple.capture((120, 90))
     if ssao.GetHorizonThickness() != 0.5 or ssao.GetOccluderThickness() != 0.5 or slabs is None:
         failures.append("simple: method='horizon', thickness=0.5 not applied")
-    elif horizon is not None:
+    elif horizon is not None and solid is not None:
         a = mean_level(horizon)
         b = mean_level(slabs)
-        print(f"simple: mean level horizon {a:.2f}, with solid slabs 0.5 {b:.2f}")
-        if not b < a:
-            failures.append(f"simple: the slabs ({b:.2f}) are not darker than without ({a:.2f})")
+        c = mean_level(solid)
+        print(f"simple: mean level horizon {a:.2f}, with solid slabs 0.5 {b:.2f}, every prop "
+              f"solid {c:.2f}")
+        if b != a:
+            failures.append(f"simple: slabs on shells changed the image ({b:.2f} against {a:.2f})")
+        if not c < a:
+            failures.append(f"simple: the slabs ({c:.2f}) are not darker than without ({a:.2f})")
     # deep slabs fill the gyroid's channels behind its walls; ended at the next surface (the
     # second depth layer) they only fill the walls: brighter
     simple.ambient_occlusion(thickness=3.0)
@@ -149,6 +158,7 @@ def check_simple_refinement():
         failures.append(f"simple: depth_peeled=True without slabs left thickness "
                         f"{ssao.GetHorizonThickness()}")
     simple.ambient_occlusion(thickness=0.0, depth_peeled=False)
+    ssao.SolidDetectionOn()
     simple.ambient_occlusion(method="hemisphere")
     for bad in ({"denoiser": "median"}, {"refine": -1}, {"refine": 2.5}, {"thickness": 0.5},
                 {"depth_peeled": True}):

@@ -55,6 +55,8 @@ struct Config
   bool Bitmask = false; // horizon family: the VisibilityBitmask method
   double Slabs = 0.0;   // horizon method: HorizonThickness (solid slabs), 0 = off
   bool Peeled = false;  // horizon method: DepthPeeledThickness (slabs end at the layer behind)
+  bool AllSolid = false; // horizon method: SolidDetection off (every prop solid)
+  bool Default = false;  // vtkSSAORenderPass with nothing set (only the radius and the AO output)
   std::string Label() const
   {
     return this->Steps ? std::to_string(this->Kernel) + "x" + std::to_string(this->Steps)
@@ -197,10 +199,24 @@ void WriteTable(const Scene& scene, double radius, const References& references,
   const std::vector<Config>& configs, const std::vector<Result>& results, std::ostream& md,
   std::ostream& csv);
 
+/// One scene's line of the default's summary (WriteCriteria, WriteDefaultSummary).
+struct DefaultSummary
+{
+  std::string Scene;
+  double DefaultRMSE = 0.0, DefaultMs = 0.0;      // vtkSSAORenderPass with nothing set
+  double VtkBestRMSE = 0.0;                       // vtkSSAOPass's most accurate configuration
+  double VtkDefaultRMSE = 0.0, VtkDefaultMs = 0.0; // vtkSSAOPass kernel 32
+};
+
 /// The speed-against-error criteria of the scene and the height-field AO beside our most
-/// accurate horizon setting; printed too.
-void WriteCriteria(const std::vector<Config>& configs, const std::vector<Result>& results,
-  const Errors& heightField, std::ostream& md);
+/// accurate horizon setting; printed too. Returns the default's line of the summary.
+DefaultSummary WriteCriteria(const std::vector<Config>& configs,
+  const std::vector<Result>& results, const Errors& heightField, std::ostream& md);
+
+/// The table of the default against vtkSSAOPass over all scenes, and the criteria:
+/// below vtkSSAOPass's best RMSE in no more than its default time on every scene, and on
+/// average at most 0.6 of its default RMSE; printed too.
+void WriteDefaultSummary(const std::vector<DefaultSummary>& rows, std::ostream& md);
 
 /// The read-out check (plain VTK reads 1 on every covered pixel); printed too. False, after
 /// printing an error, when it fails.
@@ -211,7 +227,7 @@ bool WriteReadOutCheck(const std::vector<Run>& runs, const SSAOReference::Image&
 void WriteProgressive(const Scene& scene, const std::vector<ProgressiveRow>& rows,
   std::ostream& md, std::ostream& csv);
 
-/// DIR/<scene>.png: ours (kernel 16, blur) | VTK's (kernel 32) | reference | height-field AO |
+/// DIR/<scene>.png: ours (the default) | VTK's (kernel 32) | reference | height-field AO |
 /// |ours - reference|, and its place in the report.
 void WriteImages(const Scene& scene, const std::vector<Config>& configs,
   const std::vector<Run>& runs, const References& references, const Options& options,

@@ -84,6 +84,7 @@ int main(int argc, char* argv[])
   heightFieldCsv << "scene,rmse,bias\n";
   std::ostringstream md;
   WriteIntroduction(md, options);
+  std::vector<DefaultSummary> summary;
 
   for (const Scene& scene : scenes)
   {
@@ -113,7 +114,8 @@ int main(int argc, char* argv[])
       results.push_back(MeasureRun(runs[c], configs[c].Family == "plain", ref, masks));
     }
     WriteTable(scene, radius, references, configs, results, md, csv);
-    WriteCriteria(configs, results, heightFieldErrors, md);
+    summary.push_back(WriteCriteria(configs, results, heightFieldErrors, md));
+    summary.back().Scene = scene.Name;
     if (!WriteReadOutCheck(runs, ref, masks.Interior, md))
     {
       return EXIT_FAILURE;
@@ -122,7 +124,13 @@ int main(int argc, char* argv[])
       scene, MeasureProgressive(scene, radius, ref, masks.Interior, options), md, progressiveCsv);
     WriteImages(scene, configs, runs, references, options, md);
   }
-  std::ofstream(options.Out + "/accuracy.md") << md.str();
+  // the summary first, after the introduction's paragraph
+  std::ostringstream head;
+  WriteDefaultSummary(summary, head);
+  std::string report = md.str();
+  const size_t firstScene = report.find("\n## ");
+  report.insert(firstScene == std::string::npos ? report.size() : firstScene + 1, head.str());
+  std::ofstream(options.Out + "/accuracy.md") << report;
   std::printf("wrote %s/accuracy.csv, %s/progressive.csv, %s/heightfield.csv, %s/accuracy.md "
               "and the side-by-side images\n",
     options.Out.c_str(), options.Out.c_str(), options.Out.c_str(), options.Out.c_str());

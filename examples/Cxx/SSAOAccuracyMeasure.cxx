@@ -93,7 +93,11 @@ std::vector<Run> TimeConfigurations(const Scene& scene, const std::vector<Config
     {
       vtkNew<vtkSSAORenderPass> pass;
       pass->SetRadius(radius);
-      if (config.Steps)
+      if (config.Default)
+      {
+        // nothing else: the defaults
+      }
+      else if (config.Steps)
       {
         pass->SetMethod(config.Bitmask ? vtkSSAORenderPass::VisibilityBitmask
                                        : vtkSSAORenderPass::Horizon);
@@ -101,17 +105,21 @@ std::vector<Run> TimeConfigurations(const Scene& scene, const std::vector<Config
         pass->SetHorizonSteps(config.Steps);
         pass->SetHorizonThickness(config.Slabs);
         pass->SetDepthPeeledThickness(config.Peeled);
+        pass->SetSolidDetection(!config.AllSolid);
       }
       else
       {
         pass->SetKernelSize(config.Kernel);
       }
-      pass->SetBlur(config.Blur);
-      if (config.Box)
+      if (!config.Default)
       {
-        pass->SetDenoiserToBox();
+        pass->SetBlur(config.Blur);
+        if (config.Box)
+        {
+          pass->SetDenoiserToBox();
+        }
+        pass->SetHalfResolution(config.Half);
       }
-      pass->SetHalfResolution(config.Half);
       pass->SetOutputModeToAmbientOcclusion();
       run.Pass = pass;
     }

@@ -23,6 +23,9 @@ std::vector<Scene> MakeScenes()
     { "porous", SSAOScenes::AddPorousSolid, false },
     { "thin-walled", SSAOScenes::AddThinWalled, false },
     { "isosurface-parallel", SSAOScenes::AddGyroidScene, true },
+    { "machined-part", SSAOScenes::AddMachinedPart, false },
+    { "cavity-block", SSAOScenes::AddCavityBlock, false },
+    { "creature", SSAOScenes::AddCreature, false },
   };
 }
 
@@ -94,7 +97,8 @@ std::vector<Config> MakeConfigs(const std::string& only)
   // (with the second depth layer the thickness only caps the measured depth)
   for (const SlabPreset& preset : std::vector<SlabPreset>{ { 3, 4, false, 1.0, false },
          { 3, 4, true, 0.5, false }, { 3, 4, true, 1.0, false }, { 2, 16, true, 0.5, false },
-         { 2, 32, true, 0.5, false }, { 3, 4, true, 1.0, true }, { 2, 16, true, 2.0, true },
+         { 2, 16, true, 0.25, false }, { 2, 16, true, 1.0, false }, { 2, 8, true, 0.5, false },
+         { 4, 8, true, 0.5, false }, { 4, 8, true, 0.25, false }, { 2, 32, true, 0.5, false }, { 3, 4, true, 1.0, true }, { 2, 16, true, 2.0, true },
          { 2, 32, true, 2.0, true } })
   {
     const bool half = preset.Half;
@@ -112,6 +116,22 @@ std::vector<Config> MakeConfigs(const std::string& only)
     c.Peeled = preset.Peeled;
     configs.push_back(c);
   }
+  // every prop solid, the slabs' behaviour before the per-prop rule (SolidDetection off)
+  {
+    Config c{ "vtkSSAORenderPass horizon 2x16, slabs 0.5 on every prop, blur, half resolution",
+      "vtkSSAORenderPass slabs half", 2, true };
+    c.Steps = 16;
+    c.Half = true;
+    c.Slabs = 0.5;
+    c.AllSolid = true;
+    configs.push_back(c);
+  }
+  // the product: nothing set
+  {
+    Config c{ "vtkSSAORenderPass default (nothing set)", "vtkSSAORenderPass default", 0, true };
+    c.Default = true;
+    configs.push_back(c);
+  }
   if (!only.empty())
   {
     // keep plain VTK (the read-out check), vtkSSAOPass (the criteria) and the configurations
@@ -119,7 +139,7 @@ std::vector<Config> MakeConfigs(const std::string& only)
     std::vector<Config> kept;
     for (const Config& c : configs)
     {
-      bool keep = c.Family == "plain" || c.Family == "vtkSSAOPass";
+      bool keep = c.Family == "plain" || c.Family == "vtkSSAOPass" || c.Default;
       for (const std::string& part : SplitList(only))
       {
         keep = keep || c.Name.find(part) != std::string::npos;

@@ -88,8 +88,8 @@ void WriteTable(const Scene& scene, double radius, const References& references,
   std::fflush(stdout);
 }
 
-void WriteCriteria(const std::vector<Config>& configs, const std::vector<Result>& results,
-  const Errors& heightField, std::ostream& md)
+DefaultSummary WriteCriteria(const std::vector<Config>& configs,
+  const std::vector<Result>& results, const Errors& heightField, std::ostream& md)
 {
   // The speed-against-error criteria of this scene, from the table above: (1) a
   // configuration of ours more accurate than vtkSSAOPass's most accurate one, in no more
@@ -153,6 +153,60 @@ void WriteCriteria(const std::vector<Config>& configs, const std::vector<Result>
     heightField.RMSE, heightField.Bias, 0.5 * results[VtkDefaultIndex].RMSE, bestHorizon);
   md << "\n" << line;
   std::printf("  %s", line);
+
+  DefaultSummary summary;
+  summary.VtkBestRMSE = bestVtk;
+  summary.VtkDefaultRMSE = results[VtkDefaultIndex].RMSE;
+  summary.VtkDefaultMs = budget;
+  for (size_t c = 0; c < configs.size(); ++c)
+  {
+    if (configs[c].Default)
+    {
+      summary.DefaultRMSE = results[c].RMSE;
+      summary.DefaultMs = results[c].Median;
+      std::snprintf(line, sizeof(line),
+        "The default (nothing set): RMSE %.4f in %.2f ms: %s vtkSSAOPass's lowest RMSE, %s its "
+        "default time; %.2f of its default RMSE.\n",
+        summary.DefaultRMSE, summary.DefaultMs, summary.DefaultRMSE < bestVtk ? "below" : "NOT below",
+        summary.DefaultMs <= budget ? "within" : "NOT within",
+        summary.DefaultRMSE / summary.VtkDefaultRMSE);
+      md << "\n" << line;
+      std::printf("  %s", line);
+    }
+  }
+  return summary;
+}
+
+void WriteDefaultSummary(const std::vector<DefaultSummary>& rows, std::ostream& md)
+{
+  md << "## The default against vtkSSAOPass\n\n"
+     << "vtkSSAORenderPass with nothing set against VTK's vtkSSAOPass in the same run: its most "
+        "accurate configuration (lowest RMSE over kernel 16-128, blur on and off) and its "
+        "default (kernel 32). Frame times on Mesa llvmpipe (CPU), where every geometry draw "
+        "costs about a plain render.\n\n"
+     << "| scene | default RMSE | vtkSSAOPass best RMSE | vtkSSAOPass default RMSE | default / "
+        "vtkSSAOPass default RMSE | default ms | vtkSSAOPass default ms | below best, in time |\n"
+     << "|---|---:|---:|---:|---:|---:|---:|---|\n";
+  double ratioSum = 0.0;
+  int passed = 0;
+  char line[512];
+  for (const DefaultSummary& r : rows)
+  {
+    const bool ok = r.DefaultRMSE < r.VtkBestRMSE && r.DefaultMs <= r.VtkDefaultMs;
+    passed += ok ? 1 : 0;
+    ratioSum += r.DefaultRMSE / r.VtkDefaultRMSE;
+    std::snprintf(line, sizeof(line), "| %s | %.4f | %.4f | %.4f | %.2f | %.2f | %.2f | %s |\n",
+      r.Scene.c_str(), r.DefaultRMSE, r.VtkBestRMSE, r.VtkDefaultRMSE,
+      r.DefaultRMSE / r.VtkDefaultRMSE, r.DefaultMs, r.VtkDefaultMs, ok ? "yes" : "no");
+    md << line;
+  }
+  const double mean = rows.empty() ? 0.0 : ratioSum / rows.size();
+  std::snprintf(line, sizeof(line),
+    "\nOn %d of %zu scenes below vtkSSAOPass's lowest RMSE within its default time; mean "
+    "RMSE ratio to its default %.2f (criterion: every scene, and at most 0.60).\n\n",
+    passed, rows.size(), mean);
+  md << line;
+  std::printf("%s", line);
 }
 
 bool WriteReadOutCheck(const std::vector<Run>& runs, const SSAOReference::Image& ref,
@@ -246,7 +300,7 @@ void WriteImages(const Scene& scene, const std::vector<Config>& configs,
   size_t oursIndex = 0;
   for (size_t c = 0; c < configs.size(); ++c)
   {
-    oursIndex = configs[c].Name == "vtkSSAORenderPass kernel 16, blur" ? c : oursIndex;
+    oursIndex = configs[c].Default ? c : oursIndex;
   }
   const Run& ours = runs[oursIndex];
   std::vector<bool> refCovered(n);
@@ -269,7 +323,7 @@ void WriteImages(const Scene& scene, const std::vector<Config>& configs,
   writer->SetInputConnection(append->GetOutputPort());
   writer->Write();
   md << "\n![" << scene.Name << "](" << scene.Name
-     << ".png)\n\nvtkSSAORenderPass kernel 16 | vtkSSAOPass kernel 32 | reference | "
+     << ".png)\n\nvtkSSAORenderPass default | vtkSSAOPass kernel 32 | reference | "
         "height-field AO | |ours - reference| (white >= 0.5)\n";
 }
 }

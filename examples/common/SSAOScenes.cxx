@@ -25,7 +25,10 @@
 #include "vtkPolyDataNormals.h"
 #include "vtkWarpScalar.h"
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
+#include <vector>
 
 namespace
 {
@@ -302,6 +305,189 @@ void AddThinWalled(vtkRenderer* ren)
   const double color[3] = { 0.75, 0.75, 0.8 };
   AddPolyData(ren, append->GetOutputPort(), color);
   SetThreeQuarterView(ren);
+}
+
+namespace
+{
+// Signed distances (negative inside) of the primitives the solids below are made of.
+double BoxDistance(double x, double y, double z, const double b[6])
+{
+  const double cx = 0.5 * (b[0] + b[1]), cy = 0.5 * (b[2] + b[3]), cz = 0.5 * (b[4] + b[5]);
+  const double qx = std::fabs(x - cx) - 0.5 * (b[1] - b[0]);
+  const double qy = std::fabs(y - cy) - 0.5 * (b[3] - b[2]);
+  const double qz = std::fabs(z - cz) - 0.5 * (b[5] - b[4]);
+  const double ox = std::max(qx, 0.0), oy = std::max(qy, 0.0), oz = std::max(qz, 0.0);
+  return std::sqrt(ox * ox + oy * oy + oz * oz) + std::min(std::max(qx, std::max(qy, qz)), 0.0);
+}
+
+double EllipsoidDistance(double x, double y, double z, const double c[3], const double r[3])
+{
+  const double u = (x - c[0]) / r[0], v = (y - c[1]) / r[1], w = (z - c[2]) / r[2];
+  return (std::sqrt(u * u + v * v + w * w) - 1.0) * std::min(r[0], std::min(r[1], r[2]));
+}
+
+// The zero level set of `field` sampled on a grid of `spacing` over `bounds`, contoured with
+// flying edges; normals split at 30 degrees (sharp) or smooth.
+void AddLevelSet(vtkRenderer* ren, const std::function<double(double, double, double)>& field,
+  const double bounds[6], double spacing, bool sharp, const double color[3])
+{
+  int dims[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    dims[a] = static_cast<int>(std::ceil((bounds[2 * a + 1] - bounds[2 * a]) / spacing)) + 1;
+  }
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(dims);
+  image->SetOrigin(bounds[0], bounds[2], bounds[4]);
+  image->SetSpacing(spacing, spacing, spacing);
+  vtkNew<vtkFloatArray> values;
+  values->SetNumberOfTuples(static_cast<vtkIdType>(dims[0]) * dims[1] * dims[2]);
+  vtkIdType id = 0;
+  for (int k = 0; k < dims[2]; ++k)
+  {
+    for (int j = 0; j < dims[1]; ++j)
+    {
+      for (int i = 0; i < dims[0]; ++i)
+      {
+        values->SetValue(id++, static_cast<float>(field(bounds[0] + i * spacing,
+                                 bounds[2] + j * spacing, bounds[4] + k * spacing)));
+      }
+    }
+  }
+  image->GetPointData()->SetScalars(values);
+  vtkNew<vtkFlyingEdges3D> contour;
+  contour->SetInputData(image);
+  contour->SetValue(0, 0.0);
+  contour->ComputeNormalsOff();
+  contour->ComputeScalarsOff();
+  vtkNew<vtkPolyDataNormals> normals;
+  normals->SetInputConnection(contour->GetOutputPort());
+  normals->SetFeatureAngle(30.0);
+  normals->SetSplitting(sharp);
+  normals->ConsistencyOn();
+  AddPolyData(ren, normals->GetOutputPort(), color);
+}
+}
+
+void AddMachinedPart(vtkRenderer* ren)
+{
+  const double base[6] = { -3, 3, -2, 2, 0, 1 };
+  const double boss[6] = { -1.6, 1.6, -2, 2, 1, 2 };
+  const double pocket[6] = { -1.2, -0.3, -1.6, -0.6, 1.6, 2.5 };
+  const double slot[6] = { 2.0, 3.5, -0.4, 0.4, 0.5, 1.5 };
+  auto field = [&](double x, double y, double z) {
+    double d = std::min(BoxDistance(x, y, z, base), BoxDistance(x, y, z, boss));
+    // four vertical through bores in the flange, one horizontal through the boss
+    for (double sx : { -2.3, 2.3 })
+    {
+      for (double sy : { -1.3, 1.3 })
+      {
+        d = std::max(d, 0.35 - std::hypot(x - sx, y - sy));
+      }
+    }
+    d = std::max(d, 0.35 - std::hypot(x, z - 1.45));
+    // a blind bore from the boss's top, 0.8 deep, a pocket and a slot
+    d = std::max(d, std::min(0.5 - std::hypot(x - 0.8, y - 0.9), z - 1.2));
+    d = std::max(d, -BoxDistance(x, y, z, pocket));
+    d = std::max(d, -BoxDistance(x, y, z, slot));
+    return d;
+  };
+  const double bounds[6] = { -3.2, 3.2, -2.2, 2.2, -0.2, 2.2 };
+  const double color[3] = { 0.7, 0.72, 0.76 };
+  AddLevelSet(ren, field, bounds, 0.04, true, color);
+  SetThreeQuarterView(ren);
+}
+
+void AddCavityBlock(vtkRenderer* ren)
+{
+  const double block[6] = { -3, 3, -2, 2, -1, 1 };
+  struct Cavity
+  {
+    double C[3];
+    double Radius;
+  };
+  std::vector<Cavity> cavities;
+  for (int i = 0; i < 18; ++i)
+  {
+    // radius 0.35-0.55 (the diagonal's 10 % is 0.75), centre 0.2-0.8 radii below the face
+    const double a = 0.35 + 0.2 * Halton(i + 1, 5);
+    const double depth = (0.2 + 0.6 * Halton(i + 1, 7)) * a;
+    Cavity c;
+    c.Radius = a;
+    if (i < 12)
+    {
+      // top face, a jittered 4 x 3 grid
+      c.C[0] = -2.25 + 1.5 * (i % 4) + 0.4 * (Halton(i + 1, 2) - 0.5);
+      c.C[1] = -1.3 + 1.3 * (i / 4) + 0.4 * (Halton(i + 1, 3) - 0.5);
+      c.C[2] = 1.0 - depth;
+    }
+    else
+    {
+      // front face, a 3 x 2 grid
+      c.C[0] = -2.0 + 2.0 * ((i - 12) % 3) + 0.4 * (Halton(i + 1, 2) - 0.5);
+      c.C[1] = -2.0 + depth;
+      c.C[2] = -0.45 + 0.9 * ((i - 12) / 3);
+    }
+    cavities.push_back(c);
+  }
+  auto field = [&](double x, double y, double z) {
+    double d = BoxDistance(x, y, z, block);
+    for (const Cavity& c : cavities)
+    {
+      d = std::max(d, c.Radius - std::sqrt((x - c.C[0]) * (x - c.C[0]) +
+                                   (y - c.C[1]) * (y - c.C[1]) + (z - c.C[2]) * (z - c.C[2])));
+    }
+    return d;
+  };
+  const double bounds[6] = { -3.2, 3.2, -2.2, 2.2, -1.2, 1.2 };
+  const double color[3] = { 0.78, 0.75, 0.7 };
+  AddLevelSet(ren, field, bounds, 0.035, true, color);
+  SetThreeQuarterView(ren);
+}
+
+void AddCreature(vtkRenderer* ren)
+{
+  struct Part
+  {
+    double C[3];
+    double R[3];
+  };
+  const std::vector<Part> parts = {
+    { { 1.9, 0.0, 0.95 }, { 0.6, 0.55, 0.55 } },    // head
+    { { 1.95, 0.42, 1.6 }, { 0.22, 0.07, 0.42 } },  // ears, thin
+    { { 1.95, -0.42, 1.6 }, { 0.22, 0.07, 0.42 } },
+    { { 2.45, 0.0, 0.8 }, { 0.3, 0.25, 0.2 } },     // snout
+    { { 1.0, 0.55, -0.85 }, { 0.4, 0.28, 0.5 } },   // feet
+    { { 1.0, -0.55, -0.85 }, { 0.4, 0.28, 0.5 } },
+    { { -1.0, 0.55, -0.85 }, { 0.4, 0.28, 0.5 } },
+    { { -1.0, -0.55, -0.85 }, { 0.4, 0.28, 0.5 } },
+    { { -2.0, 0.0, 0.55 }, { 0.6, 0.16, 0.16 } },   // tail
+  };
+  auto field = [&](double x, double y, double z) {
+    // the body, folded: its radius ripples across x (skin folds)
+    const double body[3] = { 0.0, 0.0, 0.2 };
+    const double fold = 1.0 + 0.05 * std::sin(9.0 * x) * (1.0 - std::min(std::fabs(x) / 1.6, 1.0));
+    const double bodyR[3] = { 1.6, 0.9 * fold, 0.8 * fold };
+    // smooth union: -log(sum exp(-k d)) / k
+    const double k = 10.0;
+    double sum = std::exp(-k * EllipsoidDistance(x, y, z, body, bodyR));
+    for (const Part& p : parts)
+    {
+      sum += std::exp(-k * EllipsoidDistance(x, y, z, p.C, p.R));
+    }
+    return -std::log(std::max(sum, 1e-300)) / k;
+  };
+  const double bounds[6] = { -2.8, 3.0, -1.4, 1.4, -1.6, 2.2 };
+  const double color[3] = { 0.85, 0.7, 0.6 };
+  AddLevelSet(ren, field, bounds, 0.03, false, color);
+  // a scanned body is looked at filling the view: from the front-left side, framed closely
+  vtkCamera* camera = ren->GetActiveCamera();
+  camera->SetFocalPoint(0, 0, 0);
+  camera->SetPosition(1.4, -2.2, 0.9);
+  camera->SetViewUp(0, 0, 1);
+  ren->ResetCamera();
+  camera->Zoom(1.9);
+  ren->ResetCameraClippingRange();
 }
 
 void MakeAmbientWhite(vtkRenderer* ren)

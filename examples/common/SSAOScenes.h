@@ -39,6 +39,21 @@ void AddPorousSolid(vtkRenderer* ren);
 /// Spans [-2, 2] x [-2, 2] x [0, 1.6].
 void AddThinWalled(vtkRenderer* ren);
 
+/// An engineering part: a flanged block with through bores, a blind bore, a pocket and a
+/// step, contoured from a sampled implicit solid, with feature-angle normals (sharp edges,
+/// flat facets). A closed solid. Spans about [-3, 3] x [-2, 2] x [0, 2].
+void AddMachinedPart(vtkRenderer* ren);
+
+/// A solid block with 18 spherical cavities cut by its top and front faces, each about as
+/// wide as the benchmark's radius (10 % of the diagonal), centred 0.2-0.8 of their radius
+/// below the face (undercut openings). A closed solid. Spans [-3, 3] x [-2, 2] x [-1, 1].
+void AddCavityBlock(vtkRenderer* ren);
+
+/// A closed organic surface with no ground plane: a smooth union of a folded body, a head,
+/// two thin ears, four feet and a tail (a creature), framed closely from the front-left.
+/// Spans about [-2.5, 2.9] x [-1.3, 1.3] x [-1.4, 2.0].
+void AddCreature(vtkRenderer* ren);
+
 /// Every actor of the renderer white with ambient 1, diffuse 0, specular 0: the composited
 /// colour of an AO pass then equals its AO factor (used to read VTK's vtkSSAOPass).
 void MakeAmbientWhite(vtkRenderer* ren);

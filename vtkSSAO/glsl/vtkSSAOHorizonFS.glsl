@@ -32,10 +32,14 @@
 // (e along the eye ray, away from the eye); where the front lies beyond R, the point at which
 // the segment enters the sphere of radius R about P stands for it, and counts fully: the rest
 // of the slab within R lies farther along the eye ray, lower as seen from P (unless the ray
-// passes over P). T = 0 turns the slabs off; they are not the default because a thin shell
-// standing in front of P would then occlude it as if it were solid. With SSAO_BACK_LAYER
-// (DepthPeeledThickness) a slab ends at the nearest surface behind its front, from a second
-// depth layer, so T only caps it: a solid's slab is its own depth, a wall's its thickness.
+// passes over P). T = 0 turns the slabs off. Slabs stand only behind solid props: the
+// G-buffer's view-z target carries per pixel the depth of solid behind the prop's surface
+// (0 for a shell, whose slab would occlude the space behind it as if it were solid; the
+// estimated wall thickness for a closed solid): a solid whose walls are thinner than T has
+// no slabs either. With SSAO_BACK_LAYER
+// (DepthPeeledThickness) a solid's slab ends at the nearest surface behind its front, from a
+// second depth layer, so T only caps it: a solid's slab is its own depth, a wall's its
+// thickness.
 //
 // Visibility bitmask (SSAO_BITMASK, ssaoBitmaskSide): the same slices and samples, but each
 // sample hides only the directions it covers as a surface of finite thickness, recorded in 32
@@ -102,10 +106,11 @@ float ssaoExitDistance(vec2 c, vec2 dir)
 // and elsewhere an error of at most half a texel of the difference of the two slopes, of
 // either sign, but never nearer to the eye by more than the bias. (A one-sided push-back by
 // half a texel of P's slope, used before, lowered every occluder and biased the AO bright.)
-// False when the sample is off screen or its carried z is beyond infinity.
+// False when the sample is off screen or its carried z is beyond infinity. `solidDepth` is
+// the depth of solid behind the texel's surface (view units, 0 for a shell).
 bool ssaoSliceSample(int step, vec2 c, vec2 dir, float exitDistance, vec2 alpha, vec2 beta,
   vec2 dAlpha, vec2 dBeta, vec2 gradient, float screenRadius, float stepJitter, out vec3 q,
-  out ivec2 texel, out float texelZ)
+  out ivec2 texel, out float texelZ, out float solidDepth)
 {
   // distances from 1 pixel to R. The horizon search spaces them evenly: the reference counts
   // an occluder anywhere within R, and a horizon peak between two samples is missed (its
@@ -128,7 +133,9 @@ bool ssaoSliceSample(int step, vec2 c, vec2 dir, float exitDistance, vec2 alpha,
   vec2 s = c + t * dir;
   vec2 push = ssaoPushBack(dot(gradient, fract(s) - 0.5));
   texel = clamp(ivec2(s), ivec2(0), size - ivec2(1));
-  texelZ = ssaoSceneZ(texel);
+  vec2 zs = texelFetch(viewZTex, texel, 0).rg;
+  texelZ = zs.r;
+  solidDepth = zs.g;
   float den = 1.0 + push.x * texelZ;
   float z = min((texelZ - push.y) / den, texelZ + bias);
   q = vec3(z * (alpha + t * dAlpha) + beta + t * dBeta, z);
@@ -154,14 +161,15 @@ float ssaoHorizonSide(vec2 c, vec2 dir, float exitDistance, vec2 alpha, vec2 bet
     vec3 q;
     ivec2 texel;
     float texelZ;
+    float solidDepth;
     bool valid = ssaoSliceSample(step, c, dir, exitDistance, alpha, beta, dAlpha, dBeta,
-      gradient, screenRadius, stepJitter, q, texel, texelZ);
+      gradient, screenRadius, stepJitter, q, texel, texelZ, solidDepth);
     vec3 delta = q - pb;
     float d2 = dot(delta, delta);
     float weight = clamp((hi - d2) * invRange, 0.0, 1.0);
     float cosine = dot(delta, v) * inversesqrt(max(d2, 1e-30));
     float h = valid && weight > 0.0 ? max(mix(low, cosine, weight), low) : low;
-    if (valid && weight < 1.0 && thickness > 0.0)
+    if (valid && weight < 1.0 && thickness > 0.0 && solidDepth > 0.0)
     {
       // |delta + s e|^2 = (0.975 R)^2: s = -b -+ sqrt(b^2 - d2 + lo), b = delta . e; the first
       // root, when it lies on the slab (0 <= s <= T), is its entry into the sphere
@@ -169,11 +177,15 @@ float ssaoHorizonSide(vec2 c, vec2 dir, float exitDistance, vec2 alpha, vec2 bet
       float b = dot(delta, e);
       float disc = b * b - d2 + lo;
       float s0 = -b - sqrt(max(disc, 0.0));
-      float slab = thickness;
 #ifdef SSAO_BACK_LAYER
       // the slab ends at the surface behind: its view-z depth, along the eye ray (e.z < 0)
       float depth = max(texelZ - texelFetch(backZTex, texel, 0).r, 0.0);
-      slab = min(slab, depth / max(-e.z, 1e-6));
+      float slab = min(thickness, depth / max(-e.z, 1e-6));
+#else
+      // a solid thinner than the slab gets none: behind a wall thinner than T the space is
+      // open, and the slab's entry would make the horizon count it as blocked (a heat sink's
+      // fins, a shell of closed boxes)
+      float slab = solidDepth >= thickness ? thickness : 0.0;
 #endif
       if (disc >= 0.0 && s0 >= 0.0 && s0 <= slab)
       {
@@ -253,8 +265,9 @@ float ssaoBitmaskSide(vec2 c, vec2 dir, float exitDistance, vec2 alpha, vec2 bet
     vec3 q;
     ivec2 texel;
     float texelZ;
+    float solidDepth;
     bool valid = ssaoSliceSample(step, c, dir, exitDistance, alpha, beta, dAlpha, dBeta,
-      gradient, screenRadius, stepJitter, q, texel, texelZ);
+      gradient, screenRadius, stepJitter, q, texel, texelZ, solidDepth);
     vec3 front = q - pb;
     float d2 = dot(front, front);
     // binary visibility within R (of the front point); background is infinitely far

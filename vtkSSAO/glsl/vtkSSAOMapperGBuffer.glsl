@@ -2,7 +2,8 @@
 //=========================================================================
 // vtkSSAO: G-buffer output added to the fragment shaders of the delegate's mappers.
 // Inserted after VTK's output declarations; output 1 is the normal target, output 2 the
-// view-space z. Colour (output 0) and depth are written by the mapper itself.
+// view-space z and the depth of solid behind the surface. Colour (output 0) and depth are
+// written by the mapper itself.
 //
 // View z is stored linearly, in float. The depth buffer holds about 1 - n/|z| (perspective):
 // near 1, a 32-bit float resolves steps of 2^-24, so z is known only to 2^-24 |z| / n, which
@@ -10,6 +11,10 @@
 //=========================================================================
 
 //VTK::SSAO::Common
+
+// Depth of solid behind this prop's surface, view units (vtkSSAORenderPass::SolidDetection,
+// SOLID()): 0 for a shell, SSAO_UNLIMITED_SOLID_DEPTH for a solid of unknown thickness.
+uniform float ssaoSolidDepth;
 
 #ifdef SSAO_PEEL
 // DepthPeeledThickness: in the second depth layer's draw (ssaoPeel 1) only fragments behind
@@ -33,7 +38,7 @@ void ssaoWriteGBuffer(vec3 normalVC, float viewZ)
   }
 #endif
   gl_FragData[1] = vec4(ssaoEncodeNormal(normalVC), 0.0, 1.0);
-  gl_FragData[2] = vec4(viewZ, 0.0, 0.0, 1.0);
+  gl_FragData[2] = vec4(viewZ, ssaoSolidDepth, 0.0, 1.0);
 }
 
 // CompositeMode AmbientDiffuseOnly: the specular light of the fragment, left unoccluded by

@@ -7,9 +7,9 @@
 # the wrapped module depends on VTK's OpenGL2 rendering module; import it first
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401
 
-from .vtkSSAO import vtkSSAORenderPass  # noqa: F401
+from .vtkSSAO import vtkSSAORenderPass, vtkSSAOSurfaceClassifier  # noqa: F401
 
-__all__ = ["vtkSSAORenderPass"]
+__all__ = ["vtkSSAORenderPass", "vtkSSAOSurfaceClassifier"]
 
 # SPDX identifier of the licence (the text: LICENSE, installed as share/doc/vtkSSAO/LICENSE);
 # the install test checks it against the CMake package's vtkSSAO_LICENSE.

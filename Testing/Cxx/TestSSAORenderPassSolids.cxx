@@ -1,0 +1,265 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// What stands behind a prop's surface, decided per prop (SolidDetection) or set with the
+// SOLID() key. One variant per case, each with its baseline (AO only, magenta background),
+// and numeric checks on the exact read-back AO of the horizon method with its default
+// slabs (I), of the same without slabs (HorizonThickness 0, I0) and with every prop solid
+// (SolidDetection off):
+//  - closed: a closed sphere on a plane is solid: its slabs darken the plane around it
+//    (I < I0 on >= 100 pixels, by up to >= 0.05) and never brighten (slabs only add occluders
+//    and the denoiser's weights do not depend on the AO); still frames classify nothing,
+//    modifying the sphere's source classifies it again, changing HorizonThickness does not;
+//  - open, hole, nonmanifold: a dome on the plane, a sphere with a hole at the bottom, a sphere with a fin
+//    inside: shells, I == I0 exactly, while every-prop-solid would have darkened (the case
+//    is not shell-like by accident);
+//  - composite: the four in one vtkMultiBlockDataSet (vtkCompositePolyDataMapper2): one
+//    block is not solid, so the prop is a shell, I == I0;
+//  - override: SOLID() = 0 on the closed sphere and SOLID() = 1 on the sphere with the hole
+//    give exactly the image of the two swapped without keys.
+#include "vtkSSAORenderPass.h"
+#include "vtkSSAOSolidFixtures.h"
+#include "vtkSSAOTestUtilities.h"
+
+#include "SSAOScenes.h"
+
+#include "vtkActor.h"
+#include "vtkCamera.h"
+#include "vtkCompositePolyDataMapper2.h"
+#include "vtkInformation.h"
+#include "vtkInformationIntegerKey.h"
+#include "vtkMultiBlockDataSet.h"
+#include "vtkNew.h"
+#include "vtkPolyData.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkProperty.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkSphereSource.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+using SSAOTest::Check;
+namespace Fix = SSAOSolidFixtures;
+
+namespace
+{
+constexpr int Width = 320;
+constexpr int Height = 240;
+
+vtkActor* AddMesh(vtkRenderer* ren, vtkDataObject* data, double dx, int solidKey = -1)
+{
+  vtkNew<vtkActor> actor;
+  if (vtkMultiBlockDataSet::SafeDownCast(data))
+  {
+    vtkNew<vtkCompositePolyDataMapper2> mapper;
+    mapper->SetInputDataObject(data);
+    actor->SetMapper(mapper);
+  }
+  else
+  {
+    vtkNew<vtkPolyDataMapper> mapper;
+    mapper->SetInputDataObject(data);
+    actor->SetMapper(mapper);
+  }
+  actor->SetPosition(dx, 0.0, 0.0);
+  actor->GetProperty()->SetColor(0.9, 0.8, 0.7);
+  if (solidKey >= 0)
+  {
+    vtkNew<vtkInformation> keys;
+    keys->Set(vtkSSAORenderPass::SOLID(), solidKey);
+    actor->SetPropertyKeys(keys);
+  }
+  ren->AddActor(actor);
+  return actor;
+}
+
+void SetView(vtkRenderer* ren)
+{
+  ren->SetBackground(1.0, 0.0, 1.0);
+  vtkCamera* camera = ren->GetActiveCamera();
+  camera->SetFocalPoint(0, 0, 0.6);
+  camera->SetPosition(2.0, -6.0, 4.5);
+  camera->SetViewUp(0, 0, 1);
+  ren->ResetCamera();
+  camera->Zoom(1.9);
+  ren->ResetCameraClippingRange();
+}
+
+struct Difference
+{
+  long Darker = 0;     // pixels darker by more than a grey level
+  float MaxDarker = 0.f;
+  float MaxBrighter = 0.f;
+};
+
+Difference Compare(const SSAOTest::FloatImage& a, const SSAOTest::FloatImage& b)
+{
+  Difference d;
+  for (size_t i = 0; i + 3 < a.RGBA.size(); i += 4)
+  {
+    const float delta = b.RGBA[i] - a.RGBA[i]; // > 0: a darker than b
+    d.Darker += delta > 1.f / 255.f ? 1 : 0;
+    d.MaxDarker = std::max(d.MaxDarker, delta);
+    d.MaxBrighter = std::max(d.MaxBrighter, -delta);
+  }
+  return d;
+}
+
+// The default pass (AO only), without slabs, and with every prop solid.
+struct Renders
+{
+  SSAOTest::FloatImage Default, NoSlabs, AllSolid;
+};
+
+Renders RenderThree(vtkRenderWindow* window, vtkRenderer* ren, vtkSSAORenderPass* pass)
+{
+  Renders r;
+  r.Default = SSAOTest::RenderFloat(window, ren, pass);
+  vtkNew<vtkSSAORenderPass> noSlabs;
+  noSlabs->SetOutputModeToAmbientOcclusion();
+  noSlabs->SetMethodToHorizon();
+  noSlabs->SetHorizonThickness(0.0);
+  r.NoSlabs = SSAOTest::RenderFloat(window, ren, noSlabs);
+  noSlabs->ReleaseGraphicsResources(window);
+  vtkNew<vtkSSAORenderPass> allSolid;
+  allSolid->SetOutputModeToAmbientOcclusion();
+  allSolid->SetMethodToHorizon();
+  allSolid->SetSolidDetection(false);
+  r.AllSolid = SSAOTest::RenderFloat(window, ren, allSolid);
+  allSolid->ReleaseGraphicsResources(window);
+  return r;
+}
+
+void CheckShell(const Renders& r, const std::string& what)
+{
+  const Difference d = Compare(r.Default, r.NoSlabs);
+  std::printf("%s against no slabs: %ld darker, max darker %.5f, max brighter %.5f\n",
+    what.c_str(), d.Darker, d.MaxDarker, d.MaxBrighter);
+  Check(d.MaxDarker == 0.f && d.MaxBrighter == 0.f, what + ": a shell, exactly the AO without slabs");
+  const Difference all = Compare(r.AllSolid, r.NoSlabs);
+  std::printf("%s, every prop solid, against no slabs: %ld darker\n", what.c_str(), all.Darker);
+  Check(all.Darker >= 100, what + ": as a solid it would have been darker (the case can tell)");
+}
+}
+
+int TestSSAORenderPassSolids(int argc, char* argv[])
+{
+  const std::string variant = argc > 1 && argv[1][0] != '-' ? argv[1] : "closed";
+  std::printf("variant '%s'\n", variant.c_str());
+  vtkNew<vtkRenderWindow> window;
+  window->SetSize(Width, Height);
+  window->SetMultiSamples(0);
+  vtkNew<vtkRenderer> ren;
+  window->AddRenderer(ren);
+  vtkNew<vtkSSAORenderPass> pass;
+  pass->SetOutputModeToAmbientOcclusion();
+  pass->SetMethodToHorizon();
+
+  if (variant == "override")
+  {
+    SSAOScenes::AddPlane(ren, 4.0);
+    AddMesh(ren, Fix::ClosedSphere(), -1.5, 0);
+    AddMesh(ren, Fix::SphereWithHole(), 1.5, 1);
+    SetView(ren);
+    const Renders keyed = RenderThree(window, ren, pass);
+    vtkNew<vtkRenderer> swapped;
+    SSAOScenes::AddPlane(swapped, 4.0);
+    AddMesh(swapped, Fix::SphereWithHole(), -1.5);
+    AddMesh(swapped, Fix::ClosedSphere(), 1.5);
+    SetView(swapped);
+    window->RemoveRenderer(ren);
+    window->AddRenderer(swapped);
+    vtkNew<vtkSSAORenderPass> other;
+    other->SetOutputModeToAmbientOcclusion();
+    other->SetMethodToHorizon();
+    const SSAOTest::FloatImage plain = SSAOTest::RenderFloat(window, swapped, other);
+    other->ReleaseGraphicsResources(window);
+    window->RemoveRenderer(swapped);
+    window->AddRenderer(ren);
+    const Difference d = Compare(keyed.Default, plain);
+    std::printf("keys against the swapped meshes: max darker %.5f, max brighter %.5f\n",
+      d.MaxDarker, d.MaxBrighter);
+    Check(d.MaxDarker == 0.f && d.MaxBrighter == 0.f,
+      "SOLID() 0 / 1: exactly the detected shell / solid of the swapped meshes");
+    Check(Compare(keyed.Default, keyed.NoSlabs).Darker >= 100, "SOLID() 1: slabs");
+  }
+  else
+  {
+    SSAOScenes::AddPlane(ren, variant == "composite" ? 7.0 : 4.0);
+    vtkNew<vtkSphereSource> source; // closed: a pipeline, to modify it below
+    source->SetRadius(1.0);
+    source->SetCenter(0.0, 0.0, 1.0);
+    source->SetThetaResolution(32);
+    source->SetPhiResolution(16);
+    if (variant == "closed")
+    {
+      vtkNew<vtkPolyDataMapper> mapper;
+      mapper->SetInputConnection(source->GetOutputPort());
+      vtkNew<vtkActor> actor;
+      actor->SetMapper(mapper);
+      actor->GetProperty()->SetColor(0.9, 0.8, 0.7);
+      ren->AddActor(actor);
+    }
+    else if (variant == "open")
+    {
+      AddMesh(ren, Fix::OpenDome(1.0, 0.0), 0.0); // resting on the plane
+    }
+    else if (variant == "hole")
+    {
+      AddMesh(ren, Fix::SphereWithHole(), 0.0);
+    }
+    else if (variant == "nonmanifold")
+    {
+      AddMesh(ren, Fix::NonManifoldSphere(), 0.0);
+    }
+    else if (variant == "composite")
+    {
+      AddMesh(ren, Fix::OneOfEach(), 0.0);
+    }
+    else
+    {
+      std::printf("unknown variant\n");
+      return EXIT_FAILURE;
+    }
+    SetView(ren);
+    const Renders r = RenderThree(window, ren, pass);
+    Check(SSAOTest::AllFiniteInUnitRange(r.Default), variant + ": finite, in [0, 1]");
+    if (variant == "closed")
+    {
+      const Difference d = Compare(r.Default, r.NoSlabs);
+      std::printf("closed against no slabs: %ld darker, max darker %.5f, max brighter %.5f\n",
+        d.Darker, d.MaxDarker, d.MaxBrighter);
+      Check(d.Darker >= 100 && d.MaxDarker >= 0.05, "closed: solid, its slabs darken the plane");
+      Check(d.MaxBrighter <= 1e-5f, "closed: slabs never brighten");
+      // the cache: the plane and the sphere were classified once; still frames add nothing
+      const int first = pass->GetSolidClassificationCount();
+      SSAOTest::RenderFloat(window, ren, pass);
+      pass->SetHorizonThickness(0.4);
+      SSAOTest::RenderFloat(window, ren, pass);
+      std::printf("classifications: %d after the first frame, %d after two more\n", first,
+        pass->GetSolidClassificationCount());
+      Check(first == 2 && pass->GetSolidClassificationCount() == 2,
+        "closed: two datasets classified once, still frames and uniforms classify nothing");
+      source->SetRadius(0.9);
+      SSAOTest::RenderFloat(window, ren, pass);
+      SSAOTest::RenderFloat(window, ren, pass);
+      Check(pass->GetSolidClassificationCount() == 3,
+        "closed: a modified dataset is classified again, once");
+      pass->SetHorizonThickness(0.5);
+      source->SetRadius(1.0);
+    }
+    else
+    {
+      CheckShell(r, variant);
+    }
+  }
+  Check(SSAOTest::NoGLError(window, "after the frames"), variant + ": no GL error");
+  ren->SetPass(pass);
+  window->Render();
+  const int image = SSAOTest::CompareWithBaseline(argc, argv, window);
+  pass->ReleaseGraphicsResources(window);
+  return SSAOTest::Finish(image);
+}
