@@ -245,7 +245,24 @@ vtkSSAOSurfaceClassifier::Block vtkSSAOSurfaceClassifier::ClassifyPolyData(vtkPo
   vtkNew<vtkGenericCell> cell;
   const double g = 1.22074408460575947536; // the plastic number's 3-d analogue: x^4 = x + 1
   const glm::dvec3 step(1.0 / g, 1.0 / (g * g), 1.0 / (g * g * g));
-  const double start = 1e-7 * diagonal, length = 2.0 * diagonal;
+  // rays start just inside the surface and end where they leave the bounds (padded): VTK
+  // 9.3's vtkStaticCellLocator reports no hit for segments that end far outside its bounds
+  const double start = 1e-7 * diagonal, pad = 1e-3 * diagonal;
+  auto exitDistance = [&](const glm::dvec3& p, const glm::dvec3& d) {
+    double t = 2.0 * diagonal;
+    for (int i = 0; i < 3; ++i)
+    {
+      if (d[i] > 0.0)
+      {
+        t = std::min(t, (bounds[2 * i + 1] + pad - p[i]) / d[i]);
+      }
+      else if (d[i] < 0.0)
+      {
+        t = std::min(t, (bounds[2 * i] - pad - p[i]) / d[i]);
+      }
+    }
+    return std::max(t, 2.0 * start);
+  };
   std::vector<double> depths;
   depths.reserve(static_cast<std::size_t>(this->ThicknessSamples));
   for (int k = 0; k < this->ThicknessSamples; ++k)
@@ -266,6 +283,7 @@ vtkSSAOSurfaceClassifier::Block vtkSSAOSurfaceClassifier::ClassifyPolyData(vtkPo
     const double r1 = u.y + u.z > 1.0 ? 1.0 - u.y : u.y;
     const double r2 = u.y + u.z > 1.0 ? 1.0 - u.z : u.z;
     const glm::dvec3 p = a + r1 * (b - a) + r2 * (c - a) + centre;
+    const double length = exitDistance(p, inward);
     const glm::dvec3 p1 = p + start * inward, p2 = p + length * inward;
     double x[3], pcoords[3], hit = 0.0;
     int subId = 0;
