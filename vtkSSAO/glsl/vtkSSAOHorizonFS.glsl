@@ -167,6 +167,11 @@ float ssaoHorizonSide(vec2 c, vec2 dir, float exitDistance, vec2 alpha, vec2 bet
     vec3 delta = q - pb;
     float d2 = dot(delta, delta);
     float weight = clamp((hi - d2) * invRange, 0.0, 1.0);
+    // a solid thinner than a texel's footprint (pins, wires) is drawn only where it covers
+    // the texel's centre, so the texel overstates it: it occludes by the fraction it covers
+    float footprint = 2.0 * (projMatrix[2][3] * q.z + projMatrix[3][3]) /
+      (float(size.x) * projMatrix[0][0]);
+    weight *= solidDepth > 0.0 ? min(solidDepth / max(footprint, 1e-30), 1.0) : 1.0;
     float cosine = dot(delta, v) * inversesqrt(max(d2, 1e-30));
     float h = valid && weight > 0.0 ? max(mix(low, cosine, weight), low) : low;
     if (valid && weight < 1.0 && thickness > 0.0 && solidDepth > 0.0)
