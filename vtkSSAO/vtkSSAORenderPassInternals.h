@@ -140,7 +140,7 @@ struct vtkSSAOTargets
 
   vtkSmartPointer<vtkTextureObject> Color;
   vtkSmartPointer<vtkTextureObject> Normal;
-  vtkSmartPointer<vtkTextureObject> ViewZ; // linear view-space z, R32F
+  vtkSmartPointer<vtkTextureObject> ViewZ; // linear view-space z, R32F (RG32F with the depth of solid: horizon)
   vtkSmartPointer<vtkTextureObject> Depth;
   vtkSmartPointer<vtkTextureObject> AO;
   vtkSmartPointer<vtkTextureObject> BlurSums; // the denoiser's row sums

@@ -58,7 +58,7 @@ struct TextureSpec
 const TextureSpec Textures[] = {
   { &In::Color,      Need::Always,         Grid::GBuffer,   GL_RGBA8,   GL_RGBA, 4, VTK_UNSIGNED_CHAR },
   { &In::Normal,     Need::Always,         Grid::GBuffer,   GL_RG16F,   GL_RG,   2, VTK_FLOAT },
-  { &In::ViewZ,      Need::Always,         Grid::GBuffer,   GL_RG32F,   GL_RG,   2, VTK_FLOAT },
+  { &In::ViewZ,      Need::Always,         Grid::GBuffer,   GL_R32F,    GL_RED,  1, VTK_FLOAT },
   { &In::Depth,      Need::Always,         Grid::GBuffer,   0,          0,       1, VTK_FLOAT },
   { &In::AO,         Need::Always,         Grid::AO,        0,          GL_RED,  1, VTK_FLOAT },
   { &In::BlurSums,   Need::Always,         Grid::AO,        GL_RGBA16F, GL_RGBA, 4, VTK_FLOAT },
@@ -127,9 +127,18 @@ void GridSize(const In& in, Grid grid, int& w, int& h)
   }
 }
 
+// The formats that follow the settings: the raw AO's (vtkSSAORenderPass::AOFormat), and
+// whether view z carries the props' depth of solid in a second channel (the horizon
+// method's slabs read it: RG32F instead of R32F, 4 bytes per pixel more).
+struct DynamicFormats
+{
+  unsigned int AO;
+  bool SolidDepth;
+};
+
 // A new texture of the spec, nearest filtering, clamped; null when it cannot be allocated.
 vtkSmartPointer<vtkTextureObject> NewTexture(
-  vtkOpenGLRenderWindow* renWin, const In& in, const TextureSpec& spec, unsigned int aoFormat)
+  vtkOpenGLRenderWindow* renWin, const In& in, const TextureSpec& spec, const DynamicFormats& f)
 {
   auto tex = vtkSmartPointer<vtkTextureObject>::New();
   tex->SetContext(renWin);
@@ -152,10 +161,11 @@ vtkSmartPointer<vtkTextureObject> NewTexture(
   }
   else
   {
-    tex->SetInternalFormat(spec.InternalFormat ? spec.InternalFormat : aoFormat);
-    tex->SetFormat(spec.Format);
+    const bool solidDepth = spec.Member == &In::ViewZ && f.SolidDepth;
+    tex->SetInternalFormat(solidDepth ? GL_RG32F : (spec.InternalFormat ? spec.InternalFormat : f.AO));
+    tex->SetFormat(solidDepth ? GL_RG : spec.Format);
     tex->SetDataType(spec.Type == VTK_FLOAT ? GL_FLOAT : GL_UNSIGNED_BYTE);
-    ok = tex->Allocate2D(w, h, spec.Components, spec.Type);
+    ok = tex->Allocate2D(w, h, solidDepth ? 2 : spec.Components, spec.Type);
   }
   return ok ? tex : nullptr;
 }
@@ -467,6 +477,37 @@ bool vtkSSAORenderPass::UpdateTargetGroup(vtkOpenGLRenderWindow* renWin, int gro
   }
 
   vtkOpenGLState* ostate = renWin->GetState();
+  const DynamicFormats formats = { this->AOFormat(), this->Method == Horizon };
+  if (group == Need::Always && in.ViewZ &&
+    (in.ViewZ->GetInternalFormat(VTK_FLOAT, 1, false) == GL_RG32F) != formats.SolidDepth)
+  {
+    // the method switched to or from the horizon method: view z with or without the depth
+    // of solid (if it cannot be made, the old one stays: the mappers write both channels,
+    // and a missing second channel reads as no solid)
+    const TextureSpec& spec =
+      *std::find_if(std::begin(Textures), std::end(Textures),
+        [](const TextureSpec& t) { return t.Member == &In::ViewZ; });
+    vtkSmartPointer<vtkTextureObject> z = NewTexture(renWin, in, spec, formats);
+    if (z)
+    {
+      ostate->PushFramebufferBindings();
+      if (in.GBufferFBO)
+      {
+        in.GBufferFBO->Bind();
+        in.GBufferFBO->AddColorAttachment(2, z);
+      }
+      if (in.ResolveFBO)
+      {
+        in.ResolveFBO->Bind();
+        in.ResolveFBO->AddColorAttachment(0, z);
+      }
+      ostate->PopFramebufferBindings();
+      in.ViewZ->ReleaseGraphicsResources(renWin);
+      in.ViewZ = z;
+      in.AOValid = false;
+      ++this->GraphicsResourceCreationCount;
+    }
+  }
   if (group == Need::Refinement && in.AO &&
     in.AO->GetInternalFormat(VTK_FLOAT, 1, false) != this->AOFormat())
   {
@@ -475,7 +516,7 @@ bool vtkSSAORenderPass::UpdateTargetGroup(vtkOpenGLRenderWindow* renWin, int gro
     const TextureSpec& spec =
       *std::find_if(std::begin(Textures), std::end(Textures),
         [](const TextureSpec& t) { return t.Member == &In::AO; });
-    vtkSmartPointer<vtkTextureObject> ao = NewTexture(renWin, in, spec, this->AOFormat());
+    vtkSmartPointer<vtkTextureObject> ao = NewTexture(renWin, in, spec, formats);
     if (ao)
     {
       ostate->PushFramebufferBindings();
@@ -500,7 +541,7 @@ bool vtkSSAORenderPass::UpdateTargetGroup(vtkOpenGLRenderWindow* renWin, int gro
       vtkSmartPointer<vtkTextureObject>& tex = in.*spec.Member;
       if (spec.When == group && !tex && allocated)
       {
-        tex = NewTexture(renWin, in, spec, this->AOFormat());
+        tex = NewTexture(renWin, in, spec, formats);
         allocated = tex != nullptr;
         made = true;
         this->GraphicsResourceCreationCount += allocated ? 1 : 0;
