@@ -170,6 +170,30 @@ vtkSmartPointer<vtkTextureObject> NewTexture(
   return ok ? tex : nullptr;
 }
 
+// Puts `fresh` in the place of the target `member`: in every framebuffer that holds it, at its
+// slot of the framebuffer table, then releases the old one.
+void ReplaceTarget(In& in, vtkOpenGLRenderWindow* renWin, TextureMember member,
+  vtkTextureObject* fresh)
+{
+  vtkOpenGLState* ostate = renWin->GetState();
+  ostate->PushFramebufferBindings();
+  for (const FramebufferSpec& spec : Framebuffers)
+  {
+    vtkOpenGLFramebufferObject* fbo = in.*spec.Member;
+    for (unsigned int i = 0; fbo && i < 4; ++i)
+    {
+      if (spec.Colors[i] == member)
+      {
+        fbo->Bind();
+        fbo->AddColorAttachment(i, fresh);
+      }
+    }
+  }
+  ostate->PopFramebufferBindings();
+  (in.*member)->ReleaseGraphicsResources(renWin);
+  in.*member = fresh;
+}
+
 // Binds `fbo`, attaches the targets of its spec that exist and are not attached yet (and
 // detaches those that no longer exist), sizes it to its grid and leaves its first draw buffer
 // active. True when GL accepts it; else `desc` says why.
@@ -478,56 +502,31 @@ bool vtkSSAORenderPass::UpdateTargetGroup(vtkOpenGLRenderWindow* renWin, int gro
 
   vtkOpenGLState* ostate = renWin->GetState();
   const DynamicFormats formats = { this->AOFormat(), this->Method == Horizon };
-  if (group == Need::Always && in.ViewZ &&
-    (in.ViewZ->GetInternalFormat(VTK_FLOAT, 1, false) == GL_RG32F) != formats.SolidDepth)
-  {
-    // the method switched to or from the horizon method: view z with or without the depth
-    // of solid (if it cannot be made, the old one stays: the mappers write both channels,
-    // and a missing second channel reads as no solid)
-    const TextureSpec& spec =
-      *std::find_if(std::begin(Textures), std::end(Textures),
-        [](const TextureSpec& t) { return t.Member == &In::ViewZ; });
-    vtkSmartPointer<vtkTextureObject> z = NewTexture(renWin, in, spec, formats);
-    if (z)
+  // A setting changed the format of a target made before: the method switched to or from the
+  // horizon method (view z with or without the depth of solid), or refinement switched on or
+  // off (the raw AO in 32 or 16 bits). The target is made again in the new format; if it
+  // cannot be, the old one stays: both work either way (the mappers write both channels of
+  // view z, and a missing second channel reads as no solid).
+  auto remake = [&](TextureMember member) {
+    const TextureSpec& spec = *std::find_if(std::begin(Textures), std::end(Textures),
+      [member](const TextureSpec& t) { return t.Member == member; });
+    vtkSmartPointer<vtkTextureObject> fresh = NewTexture(renWin, in, spec, formats);
+    if (fresh)
     {
-      ostate->PushFramebufferBindings();
-      if (in.GBufferFBO)
-      {
-        in.GBufferFBO->Bind();
-        in.GBufferFBO->AddColorAttachment(2, z);
-      }
-      if (in.ResolveFBO)
-      {
-        in.ResolveFBO->Bind();
-        in.ResolveFBO->AddColorAttachment(0, z);
-      }
-      ostate->PopFramebufferBindings();
-      in.ViewZ->ReleaseGraphicsResources(renWin);
-      in.ViewZ = z;
+      ReplaceTarget(in, renWin, member, fresh);
       in.AOValid = false;
       ++this->GraphicsResourceCreationCount;
     }
+  };
+  if (group == Need::Always && in.ViewZ &&
+    (in.ViewZ->GetInternalFormat(VTK_FLOAT, 1, false) == GL_RG32F) != formats.SolidDepth)
+  {
+    remake(&In::ViewZ);
   }
   if (group == Need::Refinement && in.AO &&
     in.AO->GetInternalFormat(VTK_FLOAT, 1, false) != this->AOFormat())
   {
-    // refinement switched on or off since the AO target was made: the raw AO target in the
-    // other format (if it cannot be made, the old one stays: it works in either case)
-    const TextureSpec& spec =
-      *std::find_if(std::begin(Textures), std::end(Textures),
-        [](const TextureSpec& t) { return t.Member == &In::AO; });
-    vtkSmartPointer<vtkTextureObject> ao = NewTexture(renWin, in, spec, formats);
-    if (ao)
-    {
-      ostate->PushFramebufferBindings();
-      in.AOFBO->Bind();
-      in.AOFBO->AddColorAttachment(0, ao);
-      ostate->PopFramebufferBindings();
-      in.AO->ReleaseGraphicsResources(renWin);
-      in.AO = ao;
-      in.AOValid = false;
-      ++this->GraphicsResourceCreationCount;
-    }
+    remake(&In::AO);
   }
 
   bool made = false;     // a target or framebuffer of the group was made now

@@ -43,10 +43,12 @@ struct CoordinateHash
   }
 };
 
-std::vector<std::int64_t> MergeCoincidentPoints(vtkPoints* points)
+// False (and an empty result) when a coordinate is not finite: such a surface encloses
+// nothing that can be measured, and NaN keys would break the map's equality.
+bool MergeCoincidentPoints(vtkPoints* points, std::vector<std::int64_t>& canonical)
 {
   const vtkIdType n = points->GetNumberOfPoints();
-  std::vector<std::int64_t> canonical(static_cast<std::size_t>(n));
+  canonical.assign(static_cast<std::size_t>(n), 0);
   std::unordered_map<std::array<double, 3>, std::int64_t, CoordinateHash> first;
   first.reserve(static_cast<std::size_t>(n));
   for (vtkIdType i = 0; i < n; ++i)
@@ -55,11 +57,16 @@ std::vector<std::int64_t> MergeCoincidentPoints(vtkPoints* points)
     points->GetPoint(i, p.data());
     for (double& c : p)
     {
+      if (!std::isfinite(c))
+      {
+        canonical.clear();
+        return false;
+      }
       c = c == 0.0 ? 0.0 : c; // -0 and +0 are one coordinate
     }
     canonical[static_cast<std::size_t>(i)] = first.emplace(p, i).first->second;
   }
-  return canonical;
+  return true;
 }
 
 // The triangles of the polygons (fans) and strips, in the points' own ids, wound as the cells.
@@ -153,7 +160,11 @@ vtkSSAOSurfaceClassifier::Block vtkSSAOSurfaceClassifier::ClassifyPolyData(vtkPo
 
   // the edges, as (lower, higher) canonical point ids, the direction in the sign of the
   // lower's slot: sorted, an edge's uses are adjacent
-  const std::vector<std::int64_t> id = MergeCoincidentPoints(pd->GetPoints());
+  std::vector<std::int64_t> id;
+  if (!MergeCoincidentPoints(pd->GetPoints(), id))
+  {
+    return shell; // a NaN or infinite coordinate
+  }
   std::vector<std::array<vtkIdType, 3>> triangles;
   std::vector<std::pair<std::int64_t, std::int64_t>> directed;
   directed.reserve(static_cast<std::size_t>(3 * (pd->GetNumberOfPolys() + pd->GetNumberOfStrips())));

@@ -20,7 +20,7 @@
  *   cubes, whose coincident vertices are merged) is closed too;
  * - otherwise it is a **shell**: boundary edges (an open sheet, a mesh with a hole), edges
  *   with an odd number of uses (a fin on a closed surface: non-manifold), inconsistent
- *   orientation, lines, points.
+ *   orientation, lines, points, a NaN or infinite coordinate, no enclosed volume.
  * A composite dataset is solid when every non-empty leaf is.
  *
  * For a solid, the depth of solid behind its front is estimated too: the median, over

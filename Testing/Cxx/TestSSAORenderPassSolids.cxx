@@ -236,6 +236,7 @@ int TestSSAORenderPassSolids(int argc, char* argv[])
       Check(d.MaxBrighter <= 1e-5f, "closed: slabs never brighten");
       // the cache: the plane and the sphere were classified once; still frames add nothing
       const int first = pass->GetSolidClassificationCount();
+      const double thickness = pass->GetHorizonThickness();
       SSAOTest::RenderFloat(window, ren, pass);
       pass->SetHorizonThickness(0.4);
       SSAOTest::RenderFloat(window, ren, pass);
@@ -248,7 +249,7 @@ int TestSSAORenderPassSolids(int argc, char* argv[])
       SSAOTest::RenderFloat(window, ren, pass);
       Check(pass->GetSolidClassificationCount() == 3,
         "closed: a modified dataset is classified again, once");
-      pass->SetHorizonThickness(0.5);
+      pass->SetHorizonThickness(thickness); // the baseline below: the default slabs
       source->SetRadius(1.0);
     }
     else

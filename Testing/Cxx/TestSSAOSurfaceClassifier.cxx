@@ -161,6 +161,30 @@ int TestSSAOSurfaceClassifier(int, char*[])
     "composite of two closed blocks: solid, thickness the thinner's");
   Check(!c->GetBlockSolid(7) && c->GetBlockThickness(-1) == 0.0, "out-of-range block: shell");
 
+  // hostile meshes: a NaN or an infinite coordinate in a closed sphere, every point at one
+  // place, no points, no cells: shells, no crash
+  for (double bad : { std::nan(""), HUGE_VAL })
+  {
+    vtkSmartPointer<vtkPolyData> broken = Fix::ClosedSphere();
+    broken->GetPoints()->SetPoint(5, bad, 0.0, 1.0);
+    Check(!Classify(broken, std::isnan(bad) ? "sphere with a NaN point" : "sphere with an infinite point", c) &&
+        c->GetThickness() == 0.0,
+      "a closed mesh with a non-finite point: shell, thickness 0");
+  }
+  {
+    vtkSmartPointer<vtkPolyData> collapsed = Fix::ClosedSphere();
+    for (vtkIdType i = 0; i < collapsed->GetNumberOfPoints(); ++i)
+    {
+      collapsed->GetPoints()->SetPoint(i, 1.0, 2.0, 3.0);
+    }
+    Check(!Classify(collapsed, "sphere collapsed to a point", c), "every point at one place: shell");
+    vtkNew<vtkPolyData> empty;
+    Check(!Classify(empty, "empty polydata", c), "no points: shell");
+    vtkNew<vtkPolyData> pointsOnly;
+    pointsOnly->SetPoints(collapsed->GetPoints());
+    Check(!Classify(pointsOnly, "points without cells", c), "no cells: shell");
+  }
+
   c->SetThicknessSamples(0);
   Check(c->GetThicknessSamples() == 1, "ThicknessSamples clamped to [1, 65536]");
   return SSAOTest::Finish();
