@@ -5,6 +5,7 @@
 // (the full-screen stages).
 #include "vtkSSAORenderPass.h"
 #include "vtkSSAORenderPassInternals.h"
+#include "vtkSSAOSharedConstants.h"
 
 #include "vtkCamera.h"
 #include "vtkInformationIntegerKey.h"
@@ -513,6 +514,23 @@ void vtkSSAORenderPass::ComputeFrame(const vtkRenderState* s)
   {
     frame.FragCoordToViewZ =
       glm::vec4(static_cast<float>(2.0 / p22), static_cast<float>(-(1.0 + p23) / p22), 0.f, 0.f);
+  }
+  // The depth test's resolution at the far plane: one step of the float window depth
+  // (2^-24 in [0.5, 1)) over d(depth)/dz = 0.5 (P22 P33 - P23 P32) / w^2. Where it exceeds
+  // SSAO_COARSE_DEPTH of the depth range (perspective near/far ratios below about 1e-3.2; a
+  // parallel projection never), walls of solids thinner than a few steps fight in the depth
+  // test: a pixel shows the back face behind the front one, and the AO reads it as a pit.
+  double nearFar[2] = { 0.0, 0.0 };
+  ren->GetActiveCamera()->GetClippingRange(nearFar);
+  const double farW = -p32 * nearFar[1] + p33;
+  const double slope = std::fabs(p22 * p33 - p23 * p32);
+  frame.FarDepthResolution = slope > 0.0 ? std::ldexp(1.0, -23) * farW * farW / slope : 0.0;
+  const bool frontFirst =
+    frame.FarDepthResolution > SSAO_COARSE_DEPTH * std::fabs(nearFar[1] - nearFar[0]);
+  if (frontFirst != in.FrontFacesFirst)
+  {
+    in.FrontFacesFirst = frontFirst;
+    in.ShaderStageTime.Modified(); // the mappers' G-buffer shaders change
   }
   // false when progressive refinement has converged on this view: the AO target holds it
   frame.ComputeOcclusion = this->UpdateRefinement(s);

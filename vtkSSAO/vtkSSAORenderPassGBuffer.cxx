@@ -85,6 +85,22 @@ bool DeclaresVec4(const std::string& source, const std::string& name)
   }
   return false;
 }
+
+// Whether a shader assigns gl_FragDepth (VTK's template names it in a comment as well).
+bool WritesFragDepth(const std::string& source)
+{
+  const std::string name = "gl_FragDepth";
+  for (size_t pos = source.find(name); pos != std::string::npos; pos = source.find(name, pos + 1))
+  {
+    size_t next = source.find_first_not_of(" \t", pos + name.size());
+    if (next != std::string::npos && source[next] == '=' &&
+      (next + 1 >= source.size() || source[next + 1] != '='))
+    {
+      return true;
+    }
+  }
+  return false;
+}
 }
 
 //------------------------------------------------------------------------------
@@ -468,6 +484,12 @@ bool vtkSSAORenderPass::PostReplaceShaderValues(std::string&, std::string&,
   {
     gbuffer = "#define SSAO_PEEL\n" + gbuffer;
   }
+  // coarse depth: back faces of solids yield to front faces, unless the mapper writes its own
+  // depth (impostors: front-facing quads whose depth is the surface's)
+  if (this->Internals->FrontFacesFirst && !WritesFragDepth(fragmentShader))
+  {
+    gbuffer = "#define SSAO_FRONT_FACES_FIRST\n" + gbuffer;
+  }
   // View z: the view-space position where the shader has one (impostors update it to the
   // true surface point before lighting), else from the window coordinates.
   const bool hasPosition = DeclaresVec4(fragmentShader, "vertexVC");
@@ -525,9 +547,10 @@ bool vtkSSAORenderPass::SetShaderParameters(
   }
   if (in.RenderingGBuffer && polyData && program && program->IsUniformUsed("ssaoSolidDepth"))
   {
-    // what lies behind this prop's surface (SolidDetection, SOLID()): only the horizon
-    // method's slabs read it
-    const bool slabs = this->Method == Horizon && this->HorizonThickness > 0.0;
+    // what lies behind this prop's surface (SolidDetection, SOLID()): the horizon method's
+    // slabs read it, and the face order of solids where the depth buffer is coarse
+    const bool slabs =
+      (this->Method == Horizon && this->HorizonThickness > 0.0) || in.FrontFacesFirst;
     program->SetUniformf(
       "ssaoSolidDepth", slabs ? in.SolidDepth(mapper, prop, this->SolidDetection) : 0.f);
   }

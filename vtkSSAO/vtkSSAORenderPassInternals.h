@@ -105,6 +105,8 @@ struct vtkSSAOFrame
   bool Accumulate = false;
   // false when refinement has converged on this view: the AO target already holds it
   bool ComputeOcclusion = true;
+  // the depth test's resolution at the far plane, view units (FrontFacesFirst)
+  double FarDepthResolution = 0.0;
 };
 
 /**
@@ -196,6 +198,9 @@ public:
   bool AOValid = false;
   // when the G-buffer layout the mappers write last changed (GetShaderStageMTime)
   vtkTimeStamp ShaderStageTime;
+  // the depth buffer is too coarse for the clipping range: in the G-buffer draw the back
+  // faces of solids yield to front faces a few depth steps behind them (ComputeFrame)
+  bool FrontFacesFirst = false;
 
   std::vector<float> Kernel;
   int KernelFrame = 0; // refinement frame the kernel was generated for

@@ -30,4 +30,13 @@
 // upsampling's depth weight reaches zero (vtkSSAODenoiseLib.glsl, tau).
 #define SSAO_DENOISE_TOLERANCE 0.1
 
+// The depth test's resolution at the far plane, as a fraction of the depth range, above
+// which the G-buffer draw orders the faces of solids itself: a back face yields to a front
+// face up to SSAO_FRONT_FACE_STEPS steps of the float depth (2^-24) behind it. Walls thinner
+// than the resolution otherwise fight in the depth test, and a pixel that shows the wall's
+// back face reads as a pit that occludes it (TestSSAORenderPassHardCases, near/far 1e-6).
+// VTK's usual clipping ranges (near/far 1e-3, a resolution of 6e-5) stay below it.
+#define SSAO_COARSE_DEPTH 1.0e-4
+#define SSAO_FRONT_FACE_STEPS 4.0
+
 #endif

@@ -98,7 +98,8 @@ std::vector<Config> MakeConfigs(const std::string& only)
   for (const SlabPreset& preset : std::vector<SlabPreset>{ { 3, 4, false, 1.0, false },
          { 3, 4, true, 0.5, false }, { 3, 4, true, 1.0, false }, { 2, 16, true, 0.5, false },
          { 2, 16, true, 0.25, false }, { 2, 16, true, 1.0, false }, { 2, 8, true, 0.5, false },
-         { 4, 8, true, 0.5, false }, { 4, 8, true, 0.25, false }, { 2, 32, true, 0.5, false }, { 3, 4, true, 1.0, true }, { 2, 16, true, 2.0, true },
+         { 4, 8, true, 0.5, false }, { 4, 8, true, 0.25, false }, { 3, 4, true, 0.25, false },
+         { 4, 4, true, 0.25, false }, { 3, 6, true, 0.25, false }, { 2, 32, true, 0.5, false }, { 3, 4, true, 1.0, true }, { 2, 16, true, 2.0, true },
          { 2, 32, true, 2.0, true } })
   {
     const bool half = preset.Half;

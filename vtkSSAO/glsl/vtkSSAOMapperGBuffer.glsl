@@ -3,7 +3,9 @@
 // vtkSSAO: G-buffer output added to the fragment shaders of the delegate's mappers.
 // Inserted after VTK's output declarations; output 1 is the normal target, output 2 the
 // view-space z and the depth of solid behind the surface. Colour (output 0) and depth are
-// written by the mapper itself.
+// written by the mapper itself, except where the depth buffer is too coarse for the clipping
+// range (SSAO_FRONT_FACES_FIRST): there the back faces of solids move a few depth steps back,
+// so that a wall's front face wins the depth test against its own back face.
 //
 // View z is stored linearly, in float. The depth buffer holds about 1 - n/|z| (perspective):
 // near 1, a 32-bit float resolves steps of 2^-24, so z is known only to 2^-24 |z| / n, which
@@ -36,6 +38,12 @@ void ssaoWriteGBuffer(vec3 normalVC, float viewZ)
       discard;
     }
   }
+#endif
+#ifdef SSAO_FRONT_FACES_FIRST
+  // coarse depth (SSAO_COARSE_DEPTH): a solid's back face yields to its front face
+  gl_FragDepth = gl_FrontFacing || ssaoSolidDepth <= 0.0
+    ? gl_FragCoord.z
+    : min(gl_FragCoord.z + SSAO_FRONT_FACE_STEPS * exp2(-24.0), 1.0);
 #endif
   gl_FragData[1] = vec4(ssaoEncodeNormal(normalVC), 0.0, 1.0);
   gl_FragData[2] = vec4(viewZ, ssaoSolidDepth, 0.0, 1.0);
