@@ -52,10 +52,11 @@ if (BUILD_TESTING)
       VTK::RenderingOpenGL2
       VTK::IOImage)
   vtk_module_autoinit(TARGETS TestSSAORenderPassHardCases MODULES VTK::RenderingOpenGL2)
-  # the cases with the pass's defaults, and with HalfResolution: the same bounds hold
+  # the cases with the pass's defaults (the horizon method at half resolution), and with the
+  # hemisphere kernel at full resolution: the same bounds hold
   add_test(NAME vtkSSAOReference-TestSSAORenderPassHardCases COMMAND TestSSAORenderPassHardCases)
-  add_test(NAME vtkSSAOReference-TestSSAORenderPassHardCases-half
-    COMMAND TestSSAORenderPassHardCases --half-resolution)
+  add_test(NAME vtkSSAOReference-TestSSAORenderPassHardCases-hemisphere
+    COMMAND TestSSAORenderPassHardCases --hemisphere --full-resolution)
 endif ()
 
 if (VTKSSAO_BUILD_EXAMPLES)

@@ -11,15 +11,16 @@
  * the delegate (translucent geometry, volumes, overlays) on top, against the restored depth.
  *
  * Occlusion estimators (Method):
- * - Hemisphere (default): the normal-oriented hemisphere kernel of J. Chapman, "SSAO
+ * - Hemisphere: the normal-oriented hemisphere kernel of J. Chapman, "SSAO
  *   Tutorial" (2011), after M. Mittring, "Finding next gen: CryEngine 2", SIGGRAPH 2007, with
  *   cosine-distributed Halton (2,3) directions and a slope-scaled depth bias.
- * - Horizon: ground-truth AO, J. Jimenez, X.-C. Wu, A. Pesce, A. Jarabo, "Practical Realtime
+ * - Horizon (default): ground-truth AO, J. Jimenez, X.-C. Wu, A. Pesce, A. Jarabo, "Practical Realtime
  *   Strategies for Accurate Indirect Occlusion", SIGGRAPH 2016 course: the cosine-weighted
  *   visibility within the radius integrated analytically over horizon slices, with solid
  *   slabs behind the surfaces of props that are closed solids (decided per prop from the
- *   data by vtkSSAOSurfaceClassifier, or set with the SOLID() key); optionally measured with
- *   one step of depth peeling.
+ *   data by vtkSSAOSurfaceClassifier, or set with the SOLID() key) and thin solids that hide
+ *   only the directions their surface spans; optionally measured with one step of depth
+ *   peeling.
  * - VisibilityBitmask: O. Therrien, Y. Levesque, G. Gilet, "Screen Space Indirect Lighting
  *   with Visibility Bitmask", The Visual Computer 39 (2023): the horizon slices with
  *   occluders of a finite thickness.
@@ -250,7 +251,7 @@ public:
 
   ///@{
   /**
-   * Occlusion estimator, see Methods. Default Hemisphere, range [Hemisphere,
+   * Occlusion estimator, see Methods. Default Horizon, range [Hemisphere,
    * VisibilityBitmask]. Compile-time: changing it builds the other AO shader once.
    */
   virtual void SetMethod(int method);
@@ -266,10 +267,9 @@ public:
   /**
    * Horizon and VisibilityBitmask methods: slice directions per pixel and steps on each side
    * of a slice, so 2 x HorizonSlices x HorizonSteps depth samples per pixel whatever the radius
-   * (the steps spread over the radius's projection, capped at the viewport). Defaults 3 and 4,
-   * ranges [1, 16] and [1, 128]. Presets: 2 x 3, 3 x 4, 4 x 8 at full resolution, 2 x 16 and
-   * 2 x 32 at half resolution; the error falls with the steps more than with the slices (the
-   * denoiser averages the slices' rotations), see docs/accuracy/accuracy.md. Compile-time:
+   * (the steps spread over the radius's projection, capped at the viewport). Defaults 2 and 16,
+   * ranges [1, 16] and [1, 128]. The error falls with the steps more than with the slices
+   * (the denoiser averages the slices' rotations), see docs/accuracy/accuracy.md. Compile-time:
    * changing one rebuilds the AO shader once.
    */
   virtual void SetHorizonSlices(int slices);
@@ -336,7 +336,7 @@ public:
    * so that AO does not cross silhouettes or creases. About a quarter of the cost of the
    * occlusion and denoiser passes, at the price of detail finer than two pixels (a pixel that
    * no shading point of its neighbourhood lies on, e.g. a one-pixel line, gets the nearest
-   * plausible value, or none). Default off. Compile-time: changes the AO targets' size and
+   * plausible value, or none). Default on. Compile-time: changes the AO targets' size and
    * rebuilds the AO shaders once.
    */
   vtkSetMacro(HalfResolution, bool);
@@ -394,9 +394,11 @@ public:
    * it) still occludes where this slab behind its front comes within the radius, as the
    * hidden side of a solid does; fronts within the radius count as before. A solid's slab
    * is also capped by its estimated wall thickness; shells get none (a slab behind a thin
-   * shell over-occludes the space behind it). With DepthPeeledThickness the slabs of solids
-   * end at the surface behind and this value only caps them. Default 0.25, range [0, 100],
-   * 0 turns the slabs off. A uniform.
+   * shell over-occludes the space behind it). A solid whose walls are thinner than the slab
+   * is a thin solid (fins, thin boxes, pins): it hides only the directions its visible surface
+   * spans within the radius, not the ones below it. With DepthPeeledThickness the slabs of
+   * solids end at the surface behind and this value only caps them. Default 0.25, range
+   * [0, 100], 0 turns the slabs (and the thin-solid rule) off. A uniform.
    */
   virtual void SetHorizonThickness(double thickness);
   vtkGetMacro(HorizonThickness, double);
@@ -430,7 +432,7 @@ public:
    * front pushed this far along its eye ray; large values approach the horizon method (a
    * height field), small ones let light through thin walls and behind objects. Default 0.5,
    * range [0.01, 100]. A uniform. The bitmask needs samples dense enough to cover surfaces:
-   * use HorizonSteps >= 8 (16 recommended); with the default 4 it reads too bright.
+   * use HorizonSteps >= 8 (the default 16 is enough); with 4 it reads too bright.
    */
   virtual void SetOccluderThickness(double thickness);
   vtkGetMacro(OccluderThickness, double);
@@ -534,13 +536,13 @@ protected:
   double EffectiveRadius = 1.0;
   double Bias = 0.025;
   int KernelSize = 16;
-  int Method = Hemisphere;
-  int HorizonSlices = 3;
-  int HorizonSteps = 4;
+  int Method = Horizon;
+  int HorizonSlices = 2;
+  int HorizonSteps = 16;
   double Intensity = 1.0;
   bool Blur = true;
   int Denoiser = BilateralDenoiser;
-  bool HalfResolution = false;
+  bool HalfResolution = true;
   int CompositeMode = MultiplyColor;
   double AOColor[3] = { 0.0, 0.0, 0.0 };
   double ThinOccluderCompensation = 0.0;

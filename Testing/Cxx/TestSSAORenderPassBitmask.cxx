@@ -58,8 +58,13 @@ void CheckProjection(
   const int thicknessBuilds = ssao->GetShaderBuildCount() - builds;
   ssao->SetOccluderThickness(0.5);
   const SSAOTest::FloatImage standard = SSAOTest::RenderFloat(window, renderer, ssao);
+  // the horizon method as a height field (no slabs, no thin solids): every occluder
+  // infinitely thick
+  const double slabs = ssao->GetHorizonThickness();
   ssao->SetMethodToHorizon();
+  ssao->SetHorizonThickness(0.0);
   const SSAOTest::FloatImage horizon = SSAOTest::RenderFloat(window, renderer, ssao);
+  ssao->SetHorizonThickness(slabs);
   ssao->SetMethodToVisibilityBitmask();
   window->RemoveRenderer(renderer);
   const std::string projection = name;

@@ -114,9 +114,11 @@ int TestSSAORenderPassComposite(int argc, char* argv[])
 
   Configure(ssao, vtkSSAORenderPass::MultiplyColor, false);
   const SSAOTest::FloatImage multiply = SSAOTest::RenderFloat(window, renderer, ssao);
+  const int resources = ssao->GetGraphicsResourceCreationCount();
   Configure(ssao, vtkSSAORenderPass::AmbientDiffuseOnly, false);
   const SSAOTest::FloatImage ambientDiffuse = SSAOTest::RenderFloat(window, renderer, ssao);
-  Check(ssao->GetGraphicsResourceCreationCount() == 12, "one specular target (4 bytes/pixel)");
+  Check(ssao->GetGraphicsResourceCreationCount() == resources + 1,
+    "one specular target (4 bytes/pixel) more");
   Configure(ssao, vtkSSAORenderPass::MultiplyColor, true);
   const SSAOTest::FloatImage blue = SSAOTest::RenderFloat(window, renderer, ssao);
   ssao->SetAOColor(0.0, 0.0, 0.0);

@@ -73,10 +73,14 @@ void CheckHalfResolution(
   window->AddRenderer(renderer);
   vtkNew<vtkSSAORenderPass> ssao;
   ssao->SetOutputModeToAmbientOcclusion();
-  if (horizon)
-  {
-    ssao->SetMethodToHorizon();
-  }
+  ssao->SetMethod(horizon ? vtkSSAORenderPass::Horizon : vtkSSAORenderPass::Hemisphere);
+  ssao->HalfResolutionOff(); // full resolution first, the reference for half resolution
+  // 3 x 4 samples (of 16 for the hemisphere): rotation noise the denoisers must remove
+  // dominates the raw AO, as the comparisons below with the full-resolution box filter
+  // assume (at the default 2 x 16 the box filter's interior error is already at the level of
+  // half resolution's lost detail: 0.052 against 0.053 in parallel projection)
+  ssao->SetHorizonSlices(3);
+  ssao->SetHorizonSteps(4);
   std::printf("%s:\n", name.c_str());
 
   // the estimator's noise-free AO at full resolution
@@ -214,6 +218,7 @@ void CheckThinFeatures(vtkRenderWindow* window, bool pins)
   }
   const std::vector<float> featureDepth = depth();
 
+  ssao->HalfResolutionOff();
   const SSAOTest::FloatImage full = SSAOTest::RenderFloat(window, renderer, ssao);
   ssao->HalfResolutionOn();
   const SSAOTest::FloatImage half = SSAOTest::RenderFloat(window, renderer, ssao);
@@ -282,8 +287,9 @@ int TestSSAORenderPassHalfResolution(int argc, char* argv[])
   {
     pass->HalfResolutionOn();
   }
-  passes[1]->SetMethodToHorizon();
-  passes[3]->SetMethodToHorizon();
+  // the hemisphere kernel on the left, the horizon method (the default) on the right
+  passes[0]->SetMethodToHemisphere();
+  passes[2]->SetMethodToHemisphere();
   SSAOTest::ShowTiles(window, renderers, { passes[0], passes[1], passes[2], passes[3] });
   const int result = SSAOTest::CompareWithBaseline(argc, argv, window);
   return SSAOTest::Finish(result);

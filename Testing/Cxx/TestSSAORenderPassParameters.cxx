@@ -54,7 +54,9 @@ int TestSSAORenderPassParameters(int, char*[])
   Check(ssao->GetIntensity() == 1.0, "Intensity defaults to 1");
   Check(ssao->GetBlur(), "Blur defaults to on");
   Check(ssao->GetOutputMode() == vtkSSAORenderPass::Composite, "OutputMode defaults to Composite");
-  Check(ssao->GetMethod() == vtkSSAORenderPass::Hemisphere, "Method defaults to Hemisphere");
+  Check(ssao->GetMethod() == vtkSSAORenderPass::Horizon, "Method defaults to Horizon");
+  Check(ssao->GetHorizonSlices() == 2 && ssao->GetHorizonSteps() == 16,
+    "HorizonSlices and HorizonSteps default to 2 and 16");
   Check(ssao->GetDenoiser() == vtkSSAORenderPass::BilateralDenoiser,
     "Denoiser defaults to BilateralDenoiser");
   Check(ssao->GetCompositeMode() == vtkSSAORenderPass::MultiplyColor,
@@ -65,7 +67,7 @@ int TestSSAORenderPassParameters(int, char*[])
   Check(ssao->GetSolidDetection(), "SolidDetection defaults to on");
   Check(ssao->GetSolidClassificationCount() == 0, "no dataset classified before a render");
   Check(!ssao->GetDepthPeeledThickness(), "DepthPeeledThickness defaults to off");
-  Check(!ssao->GetHalfResolution(), "HalfResolution defaults to off");
+  Check(ssao->GetHalfResolution(), "HalfResolution defaults to on");
   Check(!ssao->GetProgressiveRefinement() && ssao->GetRefinementFrames() == 16,
     "ProgressiveRefinement defaults to off, RefinementFrames to 16");
   Check(vtkRenderStepsPass::SafeDownCast(ssao->GetDelegatePass()) != nullptr,
@@ -163,6 +165,8 @@ int TestSSAORenderPassParameters(int, char*[])
   SSAOScenes::AddCorner(renderer, 4.0); // bounds [0,4] x [-2,2] x [0,4]
   SSAOScenes::SetThreeQuarterView(renderer);
   renderer->SetPass(ssao);
+  // full resolution first: the switch to half resolution is one of the changes below
+  ssao->HalfResolutionOff();
   vtkNew<vtkRenderWindow> window;
   window->SetSize(200, 150);
   window->AddRenderer(renderer);
@@ -187,6 +191,8 @@ int TestSSAORenderPassParameters(int, char*[])
     { "AO colour", [&] { ssao->SetAOColor(0.2, 0.1, 0.3); }, 0 },
     { "box denoiser (denoiser and composite)", [&] { ssao->SetDenoiserToBox(); }, 2 },
     { "blur off", [&] { ssao->BlurOff(); }, 0 },
+    { "horizon steps", [&] { ssao->SetHorizonSteps(8); }, 1 },
+    { "hemisphere method", [&] { ssao->SetMethodToHemisphere(); }, 1 },
     { "kernel size", [&] { ssao->SetKernelSize(32); }, 1 },
     { "output mode", [&] { ssao->SetOutputModeToAmbientOcclusion(); }, 1 },
     // (the AO targets change size; occlusion and composite rebuild, the blur is off)

@@ -136,6 +136,10 @@ int TestSSAORenderPassProgressive(int argc, char* argv[])
   SSAOScenes::AddGyroidScene(renderer);
   vtkNew<vtkSSAORenderPass> ssao;
   ssao->SetOutputModeToAmbientOcclusion();
+  // the hemisphere kernel at full resolution first, the horizon method after it: the
+  // accumulation's mechanics, with each estimator's own noise
+  ssao->SetMethodToHemisphere();
+  ssao->HalfResolutionOff();
   vtkNew<vtkRenderWindow> window;
   window->SetSize(300, 300);
   window->AddRenderer(renderer);
@@ -149,7 +153,7 @@ int TestSSAORenderPassProgressive(int argc, char* argv[])
     "without refinement a still view renders frame 1 again, identically");
   Check(ssao->GetGraphicsResourceCreationCount() == 11, "no refinement target without refinement");
 
-  // hemisphere kernel (default) without denoiser: what the accumulation alone achieves
+  // hemisphere kernel without denoiser: what the accumulation alone achieves
   ssao->BlurOff();
   CheckConvergence(window, renderer, ssao, "hemisphere 16, no denoiser");
   Check(ssao->GetGraphicsResourceCreationCount() == 13,

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // TestSSAORenderPassShaderCache: an application that sweeps compile-time settings does not
-// grow without bound. 1000 frames cycle through 20 shader variants (kernel sizes 1..20, ten
+// grow without bound. 1000 frames cycle through 20 shader variants (horizon steps 1..20, ten
 // frames each, five times round); the pass keeps the programs of its last few settings per
 // stage and gives the GL resources of the others back, so the resident memory after the
 // sweep stays within a bound stated below of what it was after the first variants. A switch
@@ -59,7 +59,7 @@ int TestSSAORenderPassShaderCache(int, char*[])
   double afterFirst = 0.0;
   for (int frame = 0; frame < Frames; ++frame)
   {
-    ssao->SetKernelSize(1 + (frame / FramesPerVariant) % Variants);
+    ssao->SetHorizonSteps(1 + (frame / FramesPerVariant) % Variants);
     window->Render();
     if (frame == 4 * FramesPerVariant - 1)
     {
@@ -75,10 +75,10 @@ int TestSSAORenderPassShaderCache(int, char*[])
 
   // a switch back to one of the last settings builds nothing; an older one builds again
   const int builds = ssao->GetShaderBuildCount();
-  ssao->SetKernelSize(19);
+  ssao->SetHorizonSteps(19);
   window->Render();
   SSAOTest::Check(ssao->GetShaderBuildCount() == builds, "a recent setting again: no build");
-  ssao->SetKernelSize(5);
+  ssao->SetHorizonSteps(5);
   window->Render();
   SSAOTest::Check(ssao->GetShaderBuildCount() == builds + 1, "an older setting: built again");
   SSAOTest::Check(SSAOTest::NoGLError(window, "sweep"), "no GL error");

@@ -36,7 +36,8 @@ int TestSSAORenderPassStress(int, char*[])
   int releases = 0;
   int settingsChanges = 0;
   int resolutionSwitches = 0;
-  int halfAllocations = 0; // renders that need the half-resolution target anew
+  // renders that need the half-resolution targets anew: the first, at the default resolution
+  int halfAllocations = pass->GetHalfResolution() ? 1 : 0;
   int glErrors = 0;
   int darkFrames = 0;
   for (int f = 0; f < Frames; ++f)
@@ -51,7 +52,15 @@ int TestSSAORenderPassStress(int, char*[])
     }
     if (f > 0 && f % 50 == 0)
     {
-      pass->SetKernelSize(pass->GetKernelSize() == 16 ? 24 : 16);
+      // a compile-time setting of the method in use (the sample counts)
+      if (pass->GetMethod() == vtkSSAORenderPass::Hemisphere)
+      {
+        pass->SetKernelSize(pass->GetKernelSize() == 16 ? 24 : 16);
+      }
+      else
+      {
+        pass->SetHorizonSteps(pass->GetHorizonSteps() == 16 ? 24 : 16);
+      }
       pass->SetOutputMode(1 - pass->GetOutputMode());
       ++settingsChanges;
     }

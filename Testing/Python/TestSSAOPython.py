@@ -86,7 +86,11 @@ def check_simple_refinement():
     simple.capture()
     if ssao.GetProgressiveRefinement() or ssao.GetRefinementFrame() != 1:
         failures.append("simple: refine=0 does not turn refinement off")
+    # half resolution is the default: off, then on again
+    simple.ambient_occlusion(half_resolution=False)
     full = simple.capture((120, 90))
+    if ssao.GetHalfResolution():
+        failures.append("simple: half_resolution=False does not turn half resolution off")
     simple.ambient_occlusion(half_resolution=True)
     half = simple.capture((120, 90))
     if not ssao.GetHalfResolution() or full is None or half is None:
@@ -99,7 +103,6 @@ def check_simple_refinement():
         # the same AO up to the resolution's detail: close, yet computed differently
         if not 0.0 < diff < 8.0:
             failures.append(f"simple: half resolution differs by {diff:.3f} levels on average")
-    simple.ambient_occlusion(half_resolution=False)
     # the visibility bitmask with a thin occluder thickness lets more light through than the
     # horizon method on the same samples (never less: it hides a subset of the directions)
     simple.ambient_occlusion(method="horizon")

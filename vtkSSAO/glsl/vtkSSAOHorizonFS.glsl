@@ -142,10 +142,43 @@ bool ssaoSliceSample(int step, vec2 c, vec2 dir, float exitDistance, vec2 alpha,
   return t < exitDistance && den > 0.0;
 }
 
+// Consecutive samples belong to one surface when their depth difference is below the
+// thickness or below this many times their lateral distance (a surface seen up to 85 degrees
+// from face-on); the surface between them hides the directions between their fronts. Larger
+// depth steps are edges in front of farther surfaces, where only the thickness hides. (On the
+// hard cases' spheres and thin walls at 4 x 16, ray-traced RMSE: 6 gave 0.030 / 0.051, 12
+// gives 0.024 / 0.054, and a test on the depth difference alone 0.041 / 0.042.)
+const float ssaoSurfaceSlope = 12.0;
+
 #ifndef SSAO_BITMASK
-// One side of a slice's horizon search: the cosine of the highest horizon angle (from v)
-// within R, starting at `low`, the tangent plane's.
-float ssaoHorizonSide(vec2 c, vec2 dir, float exitDistance, vec2 alpha, vec2 beta, vec2 dAlpha,
+// The union of two bands of hidden directions (top, bottom cosines) when they overlap, else
+// the wider; an empty band is (low, low).
+vec2 ssaoMergeBand(vec2 band, vec2 chain, float low)
+{
+  if (band.x <= low)
+  {
+    return chain;
+  }
+  bool overlap = chain.y <= band.x && chain.x >= band.y;
+  return overlap ? vec2(max(band.x, chain.x), min(band.y, chain.y))
+                 : (chain.x - chain.y > band.x - band.y ? chain : band);
+}
+
+// One side of a slice's horizon search, as cosines of angles from v: x the highest horizon
+// within R of the samples taken as height field (shells, and solids with their slabs),
+// starting at `low`, the tangent plane's; y and z the top and the bottom of the band of
+// directions hidden by the thin solids' samples (walls thinner than the slab), `low` for both
+// when there is none.
+//
+// Thin solids: a solid whose walls are thinner than the slab T does not extend behind its
+// visible surface, so it hides only the directions between its samples within R that lie on
+// one surface (consecutive samples joined by the slope rule, ssaoSurfaceSlope), the chain;
+// the directions below the chain reach farther than R or pass beneath the wall. A chain
+// that joins P's own surface (a fin standing on the floor P lies on) reaches the tangent
+// plane and is a height field again. Where several chains are found, the band keeps their
+// union when they overlap, else the widest (one band per side; the pass has no per-side
+// list).
+vec3 ssaoHorizonSide(vec2 c, vec2 dir, float exitDistance, vec2 alpha, vec2 beta, vec2 dAlpha,
   vec2 dBeta, vec3 pb, vec3 v, vec2 gradient, float low, float screenRadius, float stepJitter)
 {
   // binary visibility within R, softened between 0.975 R and 1.025 R (on the squared
@@ -156,6 +189,13 @@ float ssaoHorizonSide(vec2 c, vec2 dir, float exitDistance, vec2 alpha, vec2 bet
   float lo = 0.950625 * radius * radius;
   float invLo = 1.0 / (0.975 * radius);
   float horizon = low;
+  // the thin solids' band, and the chain being followed: its top and bottom, and the
+  // previous sample (P at first, on the tangent plane) with its cosine
+  vec2 band = vec2(low);
+  vec2 chain = vec2(low);
+  bool inChain = false;
+  vec3 previousQ = pb;
+  float previousCosine = low;
   for (int step = 0; step < SSAO_STEPS; ++step)
   {
     vec3 q;
@@ -198,9 +238,52 @@ float ssaoHorizonSide(vec2 c, vec2 dir, float exitDistance, vec2 alpha, vec2 bet
       }
     }
     valid = valid && (weight > 0.0 || h > low);
-    horizon = h >= horizon ? h : mix(horizon, h, valid ? thinOccluderCompensation : 0.0);
+#ifdef SSAO_BACK_LAYER
+    // with the second layer every solid's slab ends at its own back face: none is thin
+    bool thin = false;
+#else
+    bool thin = valid && thickness > 0.0 && solidDepth > 0.0 && solidDepth < thickness;
+#endif
+    if (thin)
+    {
+      // joined to the previous sample (any kind, or P) when on one surface with it
+      vec3 step3 = q - previousQ;
+      float dz2 = step3.z * step3.z;
+      float lateral2 = max(dot(step3, step3) - dz2, 0.0);
+      bool joined =
+        dz2 < solidDepth * solidDepth + ssaoSurfaceSlope * ssaoSurfaceSlope * lateral2;
+      if (!inChain)
+      {
+        chain = vec2(h, joined ? min(h, previousCosine) : h);
+      }
+      else if (joined)
+      {
+        chain = vec2(max(chain.x, h), min(chain.y, h));
+      }
+      else
+      {
+        band = ssaoMergeBand(band, chain, low);
+        chain = vec2(h);
+      }
+      inChain = true;
+    }
+    else
+    {
+      if (inChain)
+      {
+        band = ssaoMergeBand(band, chain, low);
+        inChain = false;
+      }
+      horizon = h >= horizon ? h : mix(horizon, h, valid ? thinOccluderCompensation : 0.0);
+    }
+    previousQ = valid ? q : vec3(0.0, 0.0, 1e30);
+    previousCosine = h;
   }
-  return horizon;
+  if (inChain)
+  {
+    band = ssaoMergeBand(band, chain, low);
+  }
+  return vec3(horizon, band);
 }
 #else
 // Visibility bitmask (O. Therrien, Y. Levesque, G. Gilet, "Screen Space Indirect Lighting
@@ -216,13 +299,6 @@ float ssaoHorizonSide(vec2 c, vec2 dir, float exitDistance, vec2 alpha, vec2 bet
 // / 4. The side's visibility is its total times the fraction of sectors no sample hid; with
 // T infinite it is the horizon method's arc (to within a sector).
 
-// Consecutive samples belong to one surface when their depth difference is below the
-// thickness or below this many times their lateral distance (a surface seen up to 85 degrees
-// from face-on); the surface between them hides the directions between their fronts. Larger
-// depth steps are edges in front of farther surfaces, where only the thickness hides. (On the
-// hard cases' spheres and thin walls at 4 x 16, ray-traced RMSE: 6 gave 0.030 / 0.051, 12
-// gives 0.024 / 0.054, and a test on the depth difference alone 0.041 / 0.042.)
-const float ssaoSurfaceSlope = 12.0;
 
 // A(a) for a = arccos(x), a clamped to the tangent plane pi/2 + g (cos = -sin g), beyond
 // which A would fall again.
@@ -311,6 +387,33 @@ float ssaoBitmaskSide(vec2 c, vec2 dir, float exitDistance, vec2 alpha, vec2 bet
 }
 #endif
 
+#ifndef SSAO_BITMASK
+// The inner integral of eq. 10 of the paper from v to the horizon angle h = sign arccos(x)
+// on one side: (cos gamma + 2 h sin gamma - cos(2 h - gamma)) / 4, with cos(2h - gamma) =
+// cos 2h cos gamma + sin 2h sin gamma, cos 2h = 2 x^2 - 1, sin 2h = 2 sin h x.
+float ssaoArc(float x, float sign, float cosGamma, float sinGamma)
+{
+  float h = sign * ssaoFastAcos(x);
+  float sinH = sign * sqrt(max(1.0 - x * x, 0.0));
+  float c2 = (2.0 * x * x - 1.0) * cosGamma + 2.0 * sinH * x * sinGamma;
+  return (cosGamma + 2.0 * h * sinGamma - c2) / 4.0;
+}
+
+// One side's visible measure from ssaoHorizonSide's (horizon, band top, band bottom): the
+// directions above the horizon less those of a band that lies wholly above it; a band that
+// reaches the horizon only raises it. Starting at the tangent plane and taking maxima keeps
+// gamma - pi/2 <= h0 <= 0 <= h1 <= gamma + pi/2.
+float ssaoSideVisibility(vec3 side, float sign, float cosGamma, float sinGamma)
+{
+  if (side.z <= side.x)
+  {
+    return ssaoArc(max(side.x, side.y), sign, cosGamma, sinGamma);
+  }
+  return ssaoArc(side.y, sign, cosGamma, sinGamma) + ssaoArc(side.x, sign, cosGamma, sinGamma) -
+    ssaoArc(side.z, sign, cosGamma, sinGamma);
+}
+#endif
+
 void main()
 {
   ivec2 aoPix;
@@ -381,24 +484,13 @@ void main()
 #else
     // horizons start at the tangent plane: h = gamma + pi/2 on the +dir side (cos h =
     // -sin gamma), gamma - pi/2 on the other (cos h = sin gamma)
-    float cos1 = ssaoHorizonSide(c, dir, ssaoExitDistance(c, dir), alpha, beta, dAlpha, dBeta,
+    vec3 side1 = ssaoHorizonSide(c, dir, ssaoExitDistance(c, dir), alpha, beta, dAlpha, dBeta,
       pb, v, planeGradient, -sinGamma, screenRadius, stepJitter);
-    float cos0 = ssaoHorizonSide(c, -dir, ssaoExitDistance(c, -dir), alpha, beta, -dAlpha,
+    vec3 side0 = ssaoHorizonSide(c, -dir, ssaoExitDistance(c, -dir), alpha, beta, -dAlpha,
       -dBeta, pb, v, planeGradient, sinGamma, screenRadius, stepJitter);
-    // starting at the tangent plane and taking maxima keeps gamma - pi/2 <= h0 <= 0 <= h1 <=
-    // gamma + pi/2; the thickness heuristic relaxes only towards samples above the plane
-    float h1 = ssaoFastAcos(cos1);
-    float h0 = -ssaoFastAcos(cos0);
-
-    // inner integral, eq. 10 of the paper, with cos(2h - gamma) = cos 2h cos gamma +
-    // sin 2h sin gamma, cos 2h = 2 cos^2 h - 1, sin 2h = 2 sin h cos h
-    float sin1 = sqrt(max(1.0 - cos1 * cos1, 0.0));
-    float sin0 = -sqrt(max(1.0 - cos0 * cos0, 0.0));
-    float c1 = (2.0 * cos1 * cos1 - 1.0) * cosGamma + 2.0 * sin1 * cos1 * sinGamma;
-    float c0 = (2.0 * cos0 * cos0 - 1.0) * cosGamma + 2.0 * sin0 * cos0 * sinGamma;
-    float arc0 = (cosGamma + 2.0 * h0 * sinGamma - c0) / 4.0;
-    float arc1 = (cosGamma + 2.0 * h1 * sinGamma - c1) / 4.0;
-    visibility += projectedLength * (arc0 + arc1);
+    visibility += projectedLength *
+      (ssaoSideVisibility(side0, -1.0, cosGamma, sinGamma) +
+        ssaoSideVisibility(side1, 1.0, cosGamma, sinGamma));
 #endif
   }
 
