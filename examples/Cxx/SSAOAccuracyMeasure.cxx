@@ -109,6 +109,7 @@ std::vector<Run> TimeConfigurations(const Scene& scene, const std::vector<Config
       }
       else
       {
+        pass->SetMethodToHemisphere();
         pass->SetKernelSize(config.Kernel);
       }
       if (!config.Default)
@@ -303,9 +304,11 @@ std::vector<ProgressiveRow> MeasureProgressive(const Scene& scene, double radius
     vtkNew<vtkSSAORenderPass> pass;
     pass->SetRadius(radius);
     pass->SetBlur(preset.Blur);
+    pass->HalfResolutionOff();
     ProgressiveRow row;
     if (preset.Slices == 0)
     {
+      pass->SetMethodToHemisphere();
       pass->SetKernelSize(preset.Samples);
       row.Name = "vtkSSAORenderPass kernel " + std::to_string(preset.Samples);
     }

@@ -10,7 +10,7 @@
 // `frames` rounds: a slow drift or a burst of load on this shared machine then hits all of
 // them alike. Each frame ends with glFinish (WaitForCompletion). The table shows the median
 // per configuration and its ratio to vtkSSAOPass with its defaults. A second table times
-// three passes at 0.5 to 4 times the radius (the screen-space footprint of the samples grows
+// the passes below at 0.5 to 4 times the radius (the screen-space footprint of the samples grows
 // with it; the sample counts do not). Prints the tables and writes them as Markdown.
 #include "SSAOScenes.h"
 #include "vtkSSAORenderPass.h"
@@ -116,8 +116,13 @@ int main(int argc, char* argv[])
     pass->SetBlur(blur);
     return vtkSmartPointer<vtkRenderPass>(pass);
   };
+  // the product: nothing set
+  auto defaultPass = []() { return vtkSmartPointer<vtkRenderPass>(vtkSmartPointer<vtkSSAORenderPass>::New()); };
+  // the hemisphere kernel at full resolution
   auto ourPass = [](int kernel, bool blur) {
     auto pass = vtkSmartPointer<vtkSSAORenderPass>::New();
+    pass->SetMethodToHemisphere();
+    pass->HalfResolutionOff();
     pass->SetKernelSize(kernel);
     pass->SetBlur(blur);
     return vtkSmartPointer<vtkRenderPass>(pass);
@@ -125,6 +130,11 @@ int main(int argc, char* argv[])
   auto boxPass = []() {
     auto pass = vtkSmartPointer<vtkSSAORenderPass>::New();
     pass->SetDenoiserToBox();
+    return vtkSmartPointer<vtkRenderPass>(pass);
+  };
+  auto noBlurPass = []() {
+    auto pass = vtkSmartPointer<vtkSSAORenderPass>::New();
+    pass->BlurOff();
     return vtkSmartPointer<vtkRenderPass>(pass);
   };
   // a still view: after 16 refinement frames the AO is reused and its pass skipped
@@ -154,6 +164,7 @@ int main(int argc, char* argv[])
   };
   auto halfPass = [](int kernel) {
     auto pass = vtkSmartPointer<vtkSSAORenderPass>::New();
+    pass->SetMethodToHemisphere();
     pass->SetKernelSize(kernel);
     pass->HalfResolutionOn();
     return vtkSmartPointer<vtkRenderPass>(pass);
@@ -167,18 +178,20 @@ int main(int argc, char* argv[])
     { "plain VTK (no AO)", nullptr, nullptr, {} },
     { "vtkSSAOPass defaults (kernel 32, blur off)", vtkPass(32, false), nullptr, {} },
     { "vtkSSAOPass kernel 32, blur on", vtkPass(32, true), nullptr, {} },
-    { "vtkSSAORenderPass defaults (kernel 16, bilateral denoiser)", ourPass(16, true), nullptr,
-      {} },
-    { "vtkSSAORenderPass kernel 16, box filter", boxPass(), nullptr, {} },
+    { "vtkSSAORenderPass defaults (horizon 2x16, half resolution, bilateral denoiser)",
+      defaultPass(), nullptr, {} },
+    { "vtkSSAORenderPass defaults, box filter", boxPass(), nullptr, {} },
     { "vtkSSAORenderPass defaults, refinement converged (still view)", convergedPass(), nullptr,
       {} },
+    { "vtkSSAORenderPass defaults, blur off", noBlurPass(), nullptr, {} },
+    { "vtkSSAORenderPass kernel 16, blur on", ourPass(16, true), nullptr, {} },
     { "vtkSSAORenderPass kernel 16, blur off", ourPass(16, false), nullptr, {} },
     { "vtkSSAORenderPass kernel 8, blur on", ourPass(8, true), nullptr, {} },
     { "vtkSSAORenderPass kernel 32, blur on", ourPass(32, true), nullptr, {} },
     { "vtkSSAORenderPass horizon 2x3, blur on", horizonPass(2, 3), nullptr, {} },
-    { "vtkSSAORenderPass horizon 3x4 (its default), blur on", horizonPass(3, 4), nullptr, {} },
+    { "vtkSSAORenderPass horizon 3x4, blur on", horizonPass(3, 4), nullptr, {} },
     { "vtkSSAORenderPass horizon 4x8, blur on", horizonPass(4, 8), nullptr, {} },
-    { "vtkSSAORenderPass defaults, half resolution", halfPass(16), nullptr, {} },
+    { "vtkSSAORenderPass kernel 16, half resolution", halfPass(16), nullptr, {} },
     { "vtkSSAORenderPass kernel 32, half resolution", halfPass(32), nullptr, {} },
     { "vtkSSAORenderPass horizon 4x8, half resolution", horizonPass(4, 8, true), nullptr, {} },
     { "vtkSSAORenderPass horizon 4x16, half resolution", horizonPass(4, 16, true), nullptr, {} },
@@ -205,7 +218,8 @@ int main(int argc, char* argv[])
   {
     const std::pair<const char*, vtkSmartPointer<vtkRenderPass>> passes[] = {
       { "vtkSSAOPass defaults (kernel 32)", vtkPass(32, false, scale) },
-      { "vtkSSAORenderPass defaults (kernel 16)", scaled(ourPass(16, true), scale) },
+      { "vtkSSAORenderPass defaults (horizon 2x16, half resolution)", scaled(defaultPass(), scale) },
+      { "vtkSSAORenderPass kernel 16", scaled(ourPass(16, true), scale) },
       { "vtkSSAORenderPass horizon 4x8", scaled(horizonPass(4, 8), scale) },
       { "vtkSSAORenderPass horizon 4x8, half resolution", scaled(horizonPass(4, 8, true), scale) },
     };
@@ -322,8 +336,10 @@ int main(int argc, char* argv[])
          "per pixel; a larger radius spreads them over more pixels (less cache reuse). The "
          "horizon method also caps R's projection at the viewport's size.\n\n"
       << sweep
-      << "\nG-buffer memory at this size: vtkSSAORenderPass 26 bytes/pixel ("
-      << 26.0 * width * height / 1048576.0 << " MiB; 19 bytes/pixel at half resolution, "
+      << "\nG-buffer memory at this size: vtkSSAORenderPass by default (the horizon method at "
+         "half resolution) 23 bytes/pixel ("
+      << 23.0 * width * height / 1048576.0 << " MiB; 30 bytes/pixel at full resolution, 26 with "
+         "the hemisphere kernel, 19 with it at half resolution, "
       << 19.0 * width * height / 1048576.0
       << " MiB), vtkSSAOPass 33 bytes/pixel as allocated (colour RGBA32F, position and normal "
          "RGB16F, AO R8, depth 32F), 35 with its position's mip levels ("

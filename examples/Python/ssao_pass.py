@@ -42,7 +42,6 @@ def main(output):
 
     ssao = vtkssao.vtkSSAORenderPass()
     ssao.SetRadiusFraction(0.08)  # 8 % of the scene's diagonal
-    ssao.SetKernelSize(32)
     ssao.SetIntensity(2.0)
     renderer.SetPass(ssao)
 

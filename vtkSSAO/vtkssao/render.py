@@ -138,7 +138,8 @@ def make_parser():
                      default="default: automatic, see --radius-fraction", first=_positive)
     _add_pass_option(g, ssao, "--radius-fraction", "RadiusFraction",
                      "AO radius as a fraction of the scene's bounding diagonal")
-    _add_pass_option(p, ssao, "--kernel-size", "KernelSize", "AO samples per pixel", int)
+    _add_pass_option(p, ssao, "--kernel-size", "KernelSize",
+                     "hemisphere method: AO samples per pixel", int)
     _add_pass_option(p, ssao, "--bias", "Bias", "depth bias as a fraction of the radius")
     _add_pass_option(p, ssao, "--intensity", "Intensity", "AO exponent")
     p.add_argument("--no-blur", action="store_true",

@@ -342,12 +342,12 @@ def ambient_occlusion(enabled=True, radius=None, radius_fraction=None, kernel_si
     `method` is "hemisphere", "horizon" (GTAO) or "bitmask" (visibility bitmask,
     thickness-limited occluders); `denoiser` is "bilateral" or "box"; `refine` = N > 0 turns
     progressive refinement on with N frames (capture() and screenshot() then render until it
-    has converged), 0 turns it off; `half_resolution` computes the AO for one pixel in 2x2 and
-    upsamples it (faster); `thickness`, a fraction of the radius, is the occluder thickness of
-    the method in use: the bitmask's or the horizon method's solid slabs (0 is off; the default
-    0.25 stands behind the props detected as closed solids only, see
-    vtkSSAORenderPass.SetSolidDetection); it is refused for the hemisphere method. `depth_peeled` (horizon method)
-    ends every slab at the nearest surface behind the visible one, found by drawing the opaque
+    has converged), 0 turns it off; `half_resolution` (on by default) computes the AO for one
+    pixel in 2x2 and upsamples it, False for every pixel; `thickness`, a fraction of the
+    radius, is the occluder thickness of the method in use: the bitmask's or the horizon
+    method's solid slabs (0 is off; the default 0.25 stands behind the props detected as
+    closed solids only, see vtkSSAORenderPass.SetSolidDetection); it is refused for the
+    hemisphere method. `depth_peeled` (horizon method) ends every slab at the nearest surface behind the visible one, found by drawing the opaque
     props a second time (about the cost of one more plain render); `thickness` then caps it,
     and where no slabs are set it turns them on with a cap of DEPTH_PEELED_THICKNESS.
     Returns the vtkSSAORenderPass."""

@@ -6,8 +6,9 @@ occlusion, for users with a display.
 
 Keys (--help lists them with their steps): a AO on/off, m next AO method, o AO factor only /
 composite, + and - radius, b blur on/off, i and I intensity, k next sample count (the
-hemisphere's kernel size, the horizon methods' steps), r reset the camera, q quit (VTK's default). A text line shows the settings of the frame on screen (the
-radius the pass used for it) and the time of the frame before it.
+hemisphere's kernel size, the horizon methods' steps), r reset the camera, q quit (VTK's
+default). A text line shows the settings of the frame on screen (the radius the pass used for
+it) and the time of the frame before it.
 
 For scripted use (tests, screenshots): --keys "a + o" presses those keys in order after the
 first frame (a key that is not one of the keys above, or q, ends the program with exit status
