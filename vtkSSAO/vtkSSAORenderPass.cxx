@@ -524,9 +524,9 @@ void vtkSSAORenderPass::ComputeFrame(const vtkRenderState* s)
   ren->GetActiveCamera()->GetClippingRange(nearFar);
   const double farW = -p32 * nearFar[1] + p33;
   const double slope = std::fabs(p22 * p33 - p23 * p32);
-  frame.FarDepthResolution = slope > 0.0 ? std::ldexp(1.0, -23) * farW * farW / slope : 0.0;
+  const double farResolution = slope > 0.0 ? std::ldexp(1.0, -23) * farW * farW / slope : 0.0;
   const bool frontFirst =
-    frame.FarDepthResolution > SSAO_COARSE_DEPTH * std::fabs(nearFar[1] - nearFar[0]);
+    farResolution > SSAO_COARSE_DEPTH * std::fabs(nearFar[1] - nearFar[0]);
   if (frontFirst != in.FrontFacesFirst)
   {
     in.FrontFacesFirst = frontFirst;

@@ -14,8 +14,9 @@
  * - Hemisphere: the normal-oriented hemisphere kernel of J. Chapman, "SSAO
  *   Tutorial" (2011), after M. Mittring, "Finding next gen: CryEngine 2", SIGGRAPH 2007, with
  *   cosine-distributed Halton (2,3) directions and a slope-scaled depth bias.
- * - Horizon (default): ground-truth AO, J. Jimenez, X.-C. Wu, A. Pesce, A. Jarabo, "Practical Realtime
- *   Strategies for Accurate Indirect Occlusion", SIGGRAPH 2016 course: the cosine-weighted
+ * - Horizon (default): ground-truth AO, J. Jimenez, X.-C. Wu, A. Pesce, A. Jarabo,
+ *   "Practical Realtime Strategies for Accurate Indirect Occlusion", SIGGRAPH 2016 course
+ *   (2 slices x 16 steps at half resolution by default): the cosine-weighted
  *   visibility within the radius integrated analytically over horizon slices, with solid
  *   slabs behind the surfaces of props that are closed solids (decided per prop from the
  *   data by vtkSSAOSurfaceClassifier, or set with the SOLID() key) and thin solids that hide

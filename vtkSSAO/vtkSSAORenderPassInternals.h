@@ -105,8 +105,6 @@ struct vtkSSAOFrame
   bool Accumulate = false;
   // false when refinement has converged on this view: the AO target already holds it
   bool ComputeOcclusion = true;
-  // the depth test's resolution at the far plane, view units (FrontFacesFirst)
-  double FarDepthResolution = 0.0;
 };
 
 /**

@@ -117,7 +117,9 @@ int main(int argc, char* argv[])
     return vtkSmartPointer<vtkRenderPass>(pass);
   };
   // the product: nothing set
-  auto defaultPass = []() { return vtkSmartPointer<vtkRenderPass>(vtkSmartPointer<vtkSSAORenderPass>::New()); };
+  auto defaultPass = []() {
+    return vtkSmartPointer<vtkRenderPass>(vtkSmartPointer<vtkSSAORenderPass>::New());
+  };
   // the hemisphere kernel at full resolution
   auto ourPass = [](int kernel, bool blur) {
     auto pass = vtkSmartPointer<vtkSSAORenderPass>::New();
@@ -218,7 +220,8 @@ int main(int argc, char* argv[])
   {
     const std::pair<const char*, vtkSmartPointer<vtkRenderPass>> passes[] = {
       { "vtkSSAOPass defaults (kernel 32)", vtkPass(32, false, scale) },
-      { "vtkSSAORenderPass defaults (horizon 2x16, half resolution)", scaled(defaultPass(), scale) },
+      { "vtkSSAORenderPass defaults (horizon 2x16, half resolution)",
+        scaled(defaultPass(), scale) },
       { "vtkSSAORenderPass kernel 16", scaled(ourPass(16, true), scale) },
       { "vtkSSAORenderPass horizon 4x8", scaled(horizonPass(4, 8), scale) },
       { "vtkSSAORenderPass horizon 4x8, half resolution", scaled(horizonPass(4, 8, true), scale) },

@@ -150,6 +150,19 @@ bool ssaoSliceSample(int step, vec2 c, vec2 dir, float exitDistance, vec2 alpha,
 // gives 0.024 / 0.054, and a test on the depth difference alone 0.041 / 0.042.)
 const float ssaoSurfaceSlope = 12.0;
 
+// The cosine-weighted measure of one side of a slice from v to the angle a = arccos(x):
+// A(a) = integral_0^a sin(t) cos(t - g) dt = (cos g + 2 a sin g - cos(2 a - g)) / 4 (eq. 10 of
+// the GTAO paper), g = +-gamma the normal's angle towards this side; a is clamped to the
+// tangent plane pi/2 + g (cos = -sin g), beyond which A would fall again. The horizon
+// method's visible arc of a side and the bitmask's sectors both use it.
+float ssaoSideMeasure(float x, float cosG, float sinG, float g)
+{
+  x = max(x, -sinG);
+  float s = sqrt(max(1.0 - x * x, 0.0));
+  float cos2 = (2.0 * x * x - 1.0) * cosG + 2.0 * s * x * sinG; // cos(2 a - g)
+  return (cosG + 2.0 * ssaoFastAcos(x) * sinG - cos2) / 4.0;
+}
+
 #ifndef SSAO_BITMASK
 // The union of two bands of hidden directions (top, bottom cosines) when they overlap, else
 // the wider; an empty band is (low, low).
@@ -300,16 +313,6 @@ vec3 ssaoHorizonSide(vec2 c, vec2 dir, float exitDistance, vec2 alpha, vec2 beta
 // T infinite it is the horizon method's arc (to within a sector).
 
 
-// A(a) for a = arccos(x), a clamped to the tangent plane pi/2 + g (cos = -sin g), beyond
-// which A would fall again.
-float ssaoSideMeasure(float x, float cosG, float sinG, float g)
-{
-  x = max(x, -sinG);
-  float s = sqrt(max(1.0 - x * x, 0.0));
-  float cos2 = (2.0 * x * x - 1.0) * cosG + 2.0 * s * x * sinG; // cos(2 a - g)
-  return (cosG + 2.0 * ssaoFastAcos(x) * sinG - cos2) / 4.0;
-}
-
 // Bits [i0, i1) of a 32-bit mask, 0 <= i0, i1 <= 32 (empty if i1 <= i0).
 uint ssaoSectorBits(int i0, int i1)
 {
@@ -388,29 +391,18 @@ float ssaoBitmaskSide(vec2 c, vec2 dir, float exitDistance, vec2 alpha, vec2 bet
 #endif
 
 #ifndef SSAO_BITMASK
-// The inner integral of eq. 10 of the paper from v to the horizon angle h = sign arccos(x)
-// on one side: (cos gamma + 2 h sin gamma - cos(2 h - gamma)) / 4, with cos(2h - gamma) =
-// cos 2h cos gamma + sin 2h sin gamma, cos 2h = 2 x^2 - 1, sin 2h = 2 sin h x.
-float ssaoArc(float x, float sign, float cosGamma, float sinGamma)
-{
-  float h = sign * ssaoFastAcos(x);
-  float sinH = sign * sqrt(max(1.0 - x * x, 0.0));
-  float c2 = (2.0 * x * x - 1.0) * cosGamma + 2.0 * sinH * x * sinGamma;
-  return (cosGamma + 2.0 * h * sinGamma - c2) / 4.0;
-}
-
 // One side's visible measure from ssaoHorizonSide's (horizon, band top, band bottom): the
 // directions above the horizon less those of a band that lies wholly above it; a band that
 // reaches the horizon only raises it. Starting at the tangent plane and taking maxima keeps
-// gamma - pi/2 <= h0 <= 0 <= h1 <= gamma + pi/2.
-float ssaoSideVisibility(vec3 side, float sign, float cosGamma, float sinGamma)
+// gamma - pi/2 <= h0 <= 0 <= h1 <= gamma + pi/2. cosG, sinG and g as in ssaoSideMeasure.
+float ssaoSideVisibility(vec3 side, float cosG, float sinG, float g)
 {
   if (side.z <= side.x)
   {
-    return ssaoArc(max(side.x, side.y), sign, cosGamma, sinGamma);
+    return ssaoSideMeasure(max(side.x, side.y), cosG, sinG, g);
   }
-  return ssaoArc(side.y, sign, cosGamma, sinGamma) + ssaoArc(side.x, sign, cosGamma, sinGamma) -
-    ssaoArc(side.z, sign, cosGamma, sinGamma);
+  return ssaoSideMeasure(side.y, cosG, sinG, g) + ssaoSideMeasure(side.x, cosG, sinG, g) -
+    ssaoSideMeasure(side.z, cosG, sinG, g);
 }
 #endif
 
@@ -489,8 +481,8 @@ void main()
     vec3 side0 = ssaoHorizonSide(c, -dir, ssaoExitDistance(c, -dir), alpha, beta, -dAlpha,
       -dBeta, pb, v, planeGradient, sinGamma, screenRadius, stepJitter);
     visibility += projectedLength *
-      (ssaoSideVisibility(side0, -1.0, cosGamma, sinGamma) +
-        ssaoSideVisibility(side1, 1.0, cosGamma, sinGamma));
+      (ssaoSideVisibility(side0, cosGamma, -sinGamma, -gamma) +
+        ssaoSideVisibility(side1, cosGamma, sinGamma, gamma));
 #endif
   }
 
