@@ -35,6 +35,18 @@ if (VTKSSAO_BUILD_EXAMPLES)
       VTK::RenderingOpenGL2
       VTK::InteractionStyle)
   vtk_module_autoinit(TARGETS SSAOBenchmark MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
+
+  # Where the default's frame time goes: a stage profile at several sizes, with the floor.
+  add_executable(SSAOProfile Cxx/SSAOProfile.cxx)
+  target_link_libraries(SSAOProfile
+    PRIVATE
+      vtkSSAO::vtkSSAO
+      vtkSSAOScenes
+      VTK::RenderingOpenGL2
+      VTK::InteractionStyle
+      VTK::glew
+      VTK::opengl)
+  vtk_module_autoinit(TARGETS SSAOProfile MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
 endif ()
 
 if (VTKSSAO_BUILD_EXAMPLES AND BUILD_TESTING)
@@ -47,6 +59,10 @@ if (VTKSSAO_BUILD_EXAMPLES AND BUILD_TESTING)
   add_test(NAME vtkSSAOExample-SSAOBenchmark
     COMMAND sh -c "rm -f \"$1\" && \"$0\" --size 160x90 --frames 2 --warmup 1 --report \"$1\" && grep -q 'vtkSSAORenderPass defaults' \"$1\""
             "$<TARGET_FILE:SSAOBenchmark>" "${out}/SSAOBenchmark.md")
+  add_test(NAME vtkSSAOExample-SSAOProfile
+    COMMAND sh -c "rm -f \"$1/profile.md\" && \"$0\" --sizes 160x90 --scenes gyroid --frames 2 --warmup 1 --out \"$1\" && grep -q 'occlusion' \"$1/profile.md\""
+            "$<TARGET_FILE:SSAOProfile>" "${out}")
   set_tests_properties(vtkSSAOExample-SSAODefaultScene vtkSSAOExample-SSAOBenchmark
+    vtkSSAOExample-SSAOProfile
     PROPERTIES FAIL_REGULAR_EXPRESSION "ERR\\|;(\n|^)ERROR: ")
 endif ()

@@ -24,6 +24,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 vtkStandardNewMacro(vtkSSAORenderPass);
@@ -105,6 +106,78 @@ void vtkSSAORenderPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "LastRenderHadOcclusion: " << (this->LastRenderHadOcclusion ? "On" : "Off")
      << "\n";
   os << indent << "MaximumViewportSize: " << this->MaximumViewportSize << "\n";
+  os << indent << "StageTiming: " << (this->StageTiming ? "On" : "Off") << "\n";
+}
+
+//------------------------------------------------------------------------------
+// StageTiming: one stage of Render() bounded by glFinish, timed by the wall clock and by a
+// pair of timestamp queries (ready once glFinish has returned).
+class vtkSSAORenderPass::StageClock
+{
+public:
+  StageClock(vtkSSAORenderPass* pass, int stage)
+    : Internals(pass->StageTiming ? pass->Internals.get() : nullptr)
+    , Stage(stage)
+  {
+    if (!this->Internals)
+    {
+      return;
+    }
+    glFinish();
+    this->Queries = vtkOpenGLRenderTimer::IsSupported();
+    if (this->Queries)
+    {
+      this->Internals->StageTimer.Reset();
+      this->Internals->StageTimer.Start();
+    }
+    this->Start = std::chrono::steady_clock::now();
+  }
+  ~StageClock()
+  {
+    if (!this->Internals)
+    {
+      return;
+    }
+    vtkOpenGLRenderTimer& timer = this->Internals->StageTimer;
+    if (this->Queries)
+    {
+      timer.Stop();
+    }
+    glFinish();
+    const auto stop = std::chrono::steady_clock::now();
+    this->Internals->StageWallTime[this->Stage] =
+      std::chrono::duration<double, std::milli>(stop - this->Start).count();
+    this->Internals->StageGPUTime[this->Stage] =
+      this->Queries && timer.Ready() ? timer.GetElapsedMilliseconds() : -1.0;
+    timer.Reset(); // no query outlives the stage
+  }
+  StageClock(const StageClock&) = delete;
+  void operator=(const StageClock&) = delete;
+
+private:
+  vtkInternals* Internals;
+  int Stage;
+  bool Queries = false;
+  std::chrono::steady_clock::time_point Start;
+};
+
+//------------------------------------------------------------------------------
+double vtkSSAORenderPass::GetStageTime(int stage, bool gpu) const
+{
+  if (stage < 0 || stage >= NumberOfStages)
+  {
+    return -1.0;
+  }
+  return gpu ? this->Internals->StageGPUTime[stage] : this->Internals->StageWallTime[stage];
+}
+
+//------------------------------------------------------------------------------
+const char* vtkSSAORenderPass::GetStageName(int stage)
+{
+  static const char* const names[NumberOfStages] = { "G-buffer draw", "view-z resolve",
+    "second depth layer", "occlusion", "denoise rows", "denoise column", "composite",
+    "after composite" };
+  return stage >= 0 && stage < NumberOfStages ? names[stage] : "unknown";
 }
 
 //------------------------------------------------------------------------------
@@ -326,6 +399,11 @@ void vtkSSAORenderPass::Render(const vtkRenderState* s)
   vtkOpenGLClearErrorMacro();
   this->NumberOfRenderedProps = 0;
   this->LastRenderHadOcclusion = false;
+  if (this->StageTiming)
+  {
+    this->Internals->StageWallTime.fill(-1.0);
+    this->Internals->StageGPUTime.fill(-1.0);
+  }
 
   vtkRenderer* ren = s->GetRenderer();
   vtkOpenGLRenderWindow* renWin = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
@@ -404,35 +482,47 @@ void vtkSSAORenderPass::Render(const vtkRenderState* s)
     vtkOpenGLState::ScopedglDepthFunc depthFuncSaver(ostate);
     vtkOpenGLState::ScopedglDepthMask depthMaskSaver(ostate);
 
-    this->RenderGBuffer(s);
+    {
+      StageClock clock(this, GBufferStage);
+      this->RenderGBuffer(s);
+    }
 
     ostate->vtkglDisable(GL_BLEND);
     ostate->vtkglDisable(GL_DEPTH_TEST);
     if (this->NeedsViewZResolve(s))
     {
+      StageClock clock(this, ViewZResolveStage);
       this->RenderViewZResolve(renWin);
     }
     // (without slabs, HorizonThickness 0, the AO shader reads nothing of it)
     if (frame.ComputeOcclusion && this->Internals->BackFBO && this->HorizonThickness > 0.0)
     {
+      StageClock clock(this, BackLayerStage);
       this->RenderBackLayer(s);
     }
     if (frame.ComputeOcclusion)
     {
+      StageClock clock(this, OcclusionStage);
       this->RenderOcclusion(renWin);
     }
     bool rowsDenoised = false;
-    bool columnDenoised = false;
+    bool upsampleReady = false;
     if (this->Blur)
     {
+      StageClock clock(this, DenoiseRowsStage);
       rowsDenoised = this->RenderDenoiseRows(renWin);
-      columnDenoised = rowsDenoised && frame.AOScale > 1 && this->RenderDenoiseColumn(renWin);
+    }
+    if (frame.AOScale > 1)
+    {
+      StageClock clock(this, DenoiseColumnStage);
+      upsampleReady = this->RenderDenoiseColumn(renWin, rowsDenoised);
     }
 
     ostate->vtkglViewport(x, y, w, h);
     ostate->vtkglScissor(x, y, w, h);
     ostate->vtkglEnable(GL_SCISSOR_TEST);
-    this->RenderComposite(renWin, ren, rowsDenoised, columnDenoised);
+    StageClock clock(this, CompositeStage);
+    this->RenderComposite(renWin, ren, rowsDenoised, upsampleReady);
   }
   {
     vtkOpenGLState::ScopedglViewport viewportSaver(ostate);
@@ -441,6 +531,7 @@ void vtkSSAORenderPass::Render(const vtkRenderState* s)
     ostate->vtkglViewport(x, y, w, h);
     ostate->vtkglScissor(x, y, w, h);
     ostate->vtkglEnable(GL_SCISSOR_TEST);
+    StageClock clock(this, AfterCompositeStage);
     this->RenderAfterComposite(s);
   }
 

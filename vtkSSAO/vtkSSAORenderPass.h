@@ -500,6 +500,48 @@ public:
   ///@}
 
   /**
+   * The stages of a frame, in the order Render() runs them (GetStageTime, GetStageName).
+   */
+  enum Stages
+  {
+    GBufferStage = 0,   ///< the delegate's opaque draw into the G-buffer (with its clear)
+    ViewZResolveStage,  ///< view z for props not drawn by polydata mappers (when needed)
+    BackLayerStage,     ///< DepthPeeledThickness: the second depth layer's draw
+    OcclusionStage,     ///< the AO estimator
+    DenoiseRowsStage,   ///< the denoiser's horizontal half
+    DenoiseColumnStage, ///< HalfResolution: its vertical half, packed for the upsampling
+    CompositeStage,     ///< upsampling, the vertical half at full resolution, composite
+    AfterCompositeStage, ///< the delegate's translucent, volume, overlay and post passes
+    NumberOfStages
+  };
+
+  ///@{
+  /**
+   * Profiling: time each stage of every frame. Default off. While on, every stage is bounded
+   * by glFinish and timed twice: by the wall clock, and by OpenGL timestamp queries
+   * (vtkOpenGLRenderTimer). The glFinish calls serialise the pipeline, so frames take longer
+   * than without: use it for a stage profile, not for frame rates. Not a compile-time setting:
+   * switching it builds nothing.
+   */
+  vtkSetMacro(StageTiming, bool);
+  vtkGetMacro(StageTiming, bool);
+  vtkBooleanMacro(StageTiming, bool);
+  ///@}
+
+  /**
+   * Milliseconds `stage` (Stages) took in the last frame rendered with StageTiming on: by the
+   * wall clock, or with `gpu` by the timestamp queries (which on a CPU rasteriser such as
+   * llvmpipe leave out the vertex work done before rasterisation). -1 when the stage did not
+   * run in that frame, when the queries are not supported, or for a stage out of range.
+   */
+  double GetStageTime(int stage, bool gpu = false) const;
+
+  /**
+   * Name of a stage (Stages) for reports, e.g. "occlusion"; "unknown" out of range.
+   */
+  static const char* GetStageName(int stage);
+
+  /**
    * Diagnostic: how many times this pass has built one of its own shader programs since it was
    * created. Changing radius, bias or intensity does not change it.
    */
@@ -559,6 +601,7 @@ protected:
   int GraphicsResourceCreationCount = 0;
   bool LastRenderHadOcclusion = false;
   int MaximumViewportSize = 0;
+  bool StageTiming = false;
 
 private:
   vtkSSAORenderPass(const vtkSSAORenderPass&) = delete;
@@ -572,6 +615,7 @@ private:
   void ComputeFrame(const vtkRenderState* s);
   bool UpdateRefinement(const vtkRenderState* s);
   void ClearViewport(vtkOpenGLRenderWindow* renWin, vtkRenderer* ren);
+  class StageClock; // StageTiming: times one stage of Render() while in scope
   // vtkSSAORenderPassResources.cxx: the targets
   bool UpdateGraphicsResources(vtkOpenGLRenderWindow* renWin, int width, int height);
   bool ResizeTargets(vtkOpenGLRenderWindow* renWin);
@@ -589,10 +633,10 @@ private:
   void RenderOcclusion(vtkOpenGLRenderWindow* renWin);
   std::string DenoiserSettings() const;
   bool RenderDenoiseRows(vtkOpenGLRenderWindow* renWin);
-  bool RenderDenoiseColumn(vtkOpenGLRenderWindow* renWin);
+  bool RenderDenoiseColumn(vtkOpenGLRenderWindow* renWin, bool rowsDenoised);
   void SetDenoiseUniforms(vtkShaderProgram* program);
   void RenderComposite(
-    vtkOpenGLRenderWindow* renWin, vtkRenderer* ren, bool rowsDenoised, bool columnDenoised);
+    vtkOpenGLRenderWindow* renWin, vtkRenderer* ren, bool rowsDenoised, bool upsampleReady);
 };
 
 #endif

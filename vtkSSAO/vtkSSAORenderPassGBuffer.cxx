@@ -228,6 +228,7 @@ void vtkSSAORenderPass::RenderGBuffer(const vtkRenderState* s)
 
   this->PreRender(&gbufferState);
   in.RenderingGBuffer = true;
+  in.DrewSolid = in.DrewDeepSolid = in.DrewThinSolid = false;
   // the peeling test's sampler needs a texture on a unit even where it is off
   if (this->DepthPeeledThickness)
   {
@@ -551,8 +552,13 @@ bool vtkSSAORenderPass::SetShaderParameters(
     // slabs read it, and the face order of solids where the depth buffer is coarse
     const bool slabs =
       (this->Method == Horizon && this->HorizonThickness > 0.0) || in.FrontFacesFirst;
-    program->SetUniformf(
-      "ssaoSolidDepth", slabs ? in.SolidDepth(mapper, prop, this->SolidDetection) : 0.f);
+    const float depth = slabs ? in.SolidDepth(mapper, prop, this->SolidDetection) : 0.f;
+    program->SetUniformf("ssaoSolidDepth", depth);
+    // (compared as the occlusion shader compares it with its uniform `thickness`)
+    const float thickness = static_cast<float>(this->HorizonThickness * in.Frame.Radius);
+    in.DrewSolid = in.DrewSolid || depth > 0.f;
+    in.DrewDeepSolid = in.DrewDeepSolid || (depth > 0.f && depth >= thickness);
+    in.DrewThinSolid = in.DrewThinSolid || (depth > 0.f && depth < thickness);
   }
   if (in.RenderingGBuffer && in.GBufferFBO)
   {

@@ -17,6 +17,7 @@
 #include "vtkOpaquePass.h"
 #include "vtkOpenGLFramebufferObject.h"
 #include "vtkOpenGLQuadHelper.h"
+#include "vtkOpenGLRenderTimer.h"
 #include "vtkRenderPass.h"
 #include "vtkSequencePass.h"
 #include "vtkShaderProgram.h"
@@ -27,6 +28,7 @@
 
 #include <glm/glm.hpp>
 
+#include <array>
 #include <cstdint>
 #include <list>
 #include <memory>
@@ -147,7 +149,9 @@ struct vtkSSAOTargets
   vtkSmartPointer<vtkTextureObject> Noise;
   vtkSmartPointer<vtkTextureObject> Specular;   // AmbientDiffuseOnly: specular light
   vtkSmartPointer<vtkTextureObject> AOHistory;  // progressive refinement: previous mean AO
-  vtkSmartPointer<vtkTextureObject> AODenoised; // HalfResolution: denoised AO to upsample
+  // HalfResolution: the AO to upsample (denoised when Blur is on), with its G-buffer pixel's
+  // view z and encoded normal, so that each of the upsampling's taps is one fetch
+  vtkSmartPointer<vtkTextureObject> AODenoised;
   vtkSmartPointer<vtkTextureObject> BackZ;      // DepthPeeledThickness: second layer's view z
   vtkSmartPointer<vtkTextureObject> BackDepth;  // and its depth buffer
   vtkSmartPointer<vtkOpenGLFramebufferObject> GBufferFBO;
@@ -207,6 +211,12 @@ public:
   // depth layer
   bool RenderingGBuffer = false;
   bool RenderingBackLayer = false;
+  // what the G-buffer draw found behind the props' surfaces (SetShaderParameters): a solid,
+  // a solid at least as deep as the slabs (HorizonThickness R), one shallower; the occlusion
+  // shader compiles only the code they need
+  bool DrewSolid = false;
+  bool DrewDeepSolid = false;
+  bool DrewThinSolid = false;
 
   // SolidDetection: the classification of every dataset drawn, valid while the dataset lives
   // and its MTime is unchanged (vtkSSAORenderPassGBuffer.cxx, SolidDepth)
@@ -222,6 +232,12 @@ public:
   // The depth of solid behind `prop`'s surface in view units for the G-buffer: 0 for a
   // shell, SSAO_UNLIMITED_SOLID_DEPTH for a solid without an estimated thickness.
   float SolidDepth(vtkAbstractMapper* mapper, vtkProp* prop, bool detect);
+
+  // StageTiming: the last timed frame's milliseconds per stage (-1: did not run), by the
+  // wall clock and by timestamp queries
+  std::array<double, vtkSSAORenderPass::NumberOfStages> StageWallTime;
+  std::array<double, vtkSSAORenderPass::NumberOfStages> StageGPUTime;
+  vtkOpenGLRenderTimer StageTimer;
 
   vtkNew<vtkCameraPass> SelectionCamera; // camera, then the selector's own prop rendering
   vtkNew<vtkOpaquePass> BackLayerOpaque; // the second depth layer's draw of the opaque props

@@ -124,12 +124,19 @@ void vtkSSAORenderPass::RenderOcclusion(vtkOpenGLRenderWindow* renWin)
   vtkOpenGLState* ostate = renWin->GetState();
 
   // compile-time settings of the chosen estimator; the program is rebuilt when they change
+  // (a few programs per stage are kept, so a switch back builds nothing)
   const bool horizon = this->Method == Horizon || this->Method == VisibilityBitmask;
+  const bool backLayer = horizon && in.BackFBO;
+  // the horizon method's code for solids, only as far as the G-buffer draw found them
+  const bool solids = this->Method == Horizon && this->HorizonThickness > 0.0 && in.DrewSolid;
   const std::string settings = Define("SSAO_SCALE", frame.AOScale) +
     (horizon ? Define("SSAO_SLICES", this->HorizonSlices) + Define("SSAO_STEPS", this->HorizonSteps)
              : Define("SSAO_KERNEL_SIZE", this->KernelSize)) +
     (this->Method == VisibilityBitmask ? Define("SSAO_BITMASK", 1) : std::string()) +
-    (horizon && in.BackFBO ? Define("SSAO_BACK_LAYER", 1) : std::string());
+    (backLayer ? Define("SSAO_BACK_LAYER", 1) : std::string()) +
+    (solids ? Define("SSAO_SOLIDS", 1) : std::string()) +
+    (solids && (backLayer || in.DrewDeepSolid) ? Define("SSAO_SLABS", 1) : std::string()) +
+    (solids && !backLayer && in.DrewThinSolid ? Define("SSAO_THIN_SOLIDS", 1) : std::string());
   const bool rebuild = in.Occlusion.Settings != settings;
   const bool ready = in.ReadyStage(renWin, in.Occlusion,
     horizon ? vtkSSAOHorizonFS : vtkSSAOHemisphereFS, settings, this->ShaderBuildCount);
@@ -280,9 +287,10 @@ bool vtkSSAORenderPass::RenderDenoiseRows(vtkOpenGLRenderWindow* renWin)
 }
 
 //------------------------------------------------------------------------------
-// The denoiser's vertical half as a pass of its own (HalfResolution). False when it did not
-// run.
-bool vtkSSAORenderPass::RenderDenoiseColumn(vtkOpenGLRenderWindow* renWin)
+// HalfResolution: the denoiser's vertical half as a pass of its own (when the rows were
+// denoised), its result packed with each AO pixel's view z and normal for the composite's
+// upsampling. False when it did not run (the composite then cannot upsample).
+bool vtkSSAORenderPass::RenderDenoiseColumn(vtkOpenGLRenderWindow* renWin, bool rowsDenoised)
 {
   vtkInternals& in = *this->Internals;
   vtkOpenGLState* ostate = renWin->GetState();
@@ -293,8 +301,8 @@ bool vtkSSAORenderPass::RenderDenoiseColumn(vtkOpenGLRenderWindow* renWin)
   if (!in.ReadyStage(renWin, in.DenoiseColumn, vtkSSAODenoiseColumnFS, this->DenoiserSettings(),
         this->ShaderBuildCount))
   {
-    vtkErrorMacro(<< "Could not build the denoiser's column shader; the occlusion is not "
-                     "blurred.");
+    vtkErrorMacro(<< "Could not build the denoiser's column shader; the occlusion cannot be "
+                     "upsampled.");
     return false;
   }
 
@@ -306,6 +314,7 @@ bool vtkSSAORenderPass::RenderDenoiseColumn(vtkOpenGLRenderWindow* renWin)
   in.Normal->Activate();
   program->SetUniformi("aoTex", in.AO->GetTextureUnit());
   program->SetUniformi("blurTex", in.BlurSums->GetTextureUnit());
+  program->SetUniformi("blur", rowsDenoised ? 1 : 0);
   this->SetDenoiseUniforms(program);
   in.DenoiseColumn.Quad->Render();
   in.Normal->Deactivate();
@@ -331,9 +340,9 @@ void vtkSSAORenderPass::SetDenoiseUniforms(vtkShaderProgram* program)
 
 //------------------------------------------------------------------------------
 // rowsDenoised: the denoiser's horizontal half ran (the composite finishes it at full
-// resolution); columnDenoised: at half resolution, its vertical half ran too.
+// resolution); upsampleReady: at half resolution, the column pass packed the AO to upsample.
 void vtkSSAORenderPass::RenderComposite(
-  vtkOpenGLRenderWindow* renWin, vtkRenderer* ren, bool rowsDenoised, bool columnDenoised)
+  vtkOpenGLRenderWindow* renWin, vtkRenderer* ren, bool rowsDenoised, bool upsampleReady)
 {
   vtkInternals& in = *this->Internals;
   vtkOpenGLState* ostate = renWin->GetState();
@@ -341,7 +350,7 @@ void vtkSSAORenderPass::RenderComposite(
   const bool specular = this->CompositeMode == AmbientDiffuseOnly && in.Specular;
   const std::string settings = Define("SSAO_OUTPUT_MODE", this->OutputMode) +
     Define("SSAO_COMPOSITE_MODE", specular ? 1 : 0) + this->DenoiserSettings();
-  const bool ready =
+  const bool ready = (in.Frame.AOScale == 1 || upsampleReady) &&
     in.ReadyStage(renWin, in.Composite, vtkSSAOCompositeFS, settings, this->ShaderBuildCount);
 
   // a renderer that does not erase, or a transparent layer, keeps what lies under its
@@ -370,8 +379,8 @@ void vtkSSAORenderPass::RenderComposite(
 
   vtkShaderProgram* program = in.Composite.Quad->Program;
   // the denoiser's vertical half runs here, unless the first half could not run; at half
-  // resolution it ran in its own pass, and the composite upsamples its result
-  vtkTextureObject* ao = columnDenoised ? in.AODenoised.GetPointer() : in.AO.GetPointer();
+  // resolution it ran in its own pass, and the composite upsamples its packed result
+  vtkTextureObject* ao = in.Frame.AOScale > 1 ? in.AODenoised.GetPointer() : in.AO.GetPointer();
   in.Color->Activate();
   ao->Activate();
   in.BlurSums->Activate();

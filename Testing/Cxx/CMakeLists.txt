@@ -54,6 +54,7 @@ vtk_add_test_cxx(vtkSSAOCxxTests tests
   TestSSAORenderPassFlatPlane.cxx,NO_VALID
   TestSSAORenderPassMisuse.cxx,NO_VALID
   TestSSAORenderPassShaderCache.cxx,NO_VALID
+  TestSSAORenderPassStages.cxx,NO_VALID
   TestSSAORenderPassStress.cxx,NO_VALID
   TestSSAORenderPassWithPasses.cxx,NO_VALID
   TestSSAORenderPassParameters.cxx,NO_VALID

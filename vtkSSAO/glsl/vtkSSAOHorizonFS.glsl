@@ -41,6 +41,13 @@
 // second depth layer, so T only caps it: a solid's slab is its own depth, a wall's its
 // thickness.
 //
+// What the frame's props hold decides what is compiled (vtkSSAORenderPass, as the G-buffer
+// draw finds it): SSAO_SOLIDS when any solid was drawn (the sub-pixel coverage weighting),
+// SSAO_SLABS when any solid has slabs (walls at least T thick, or any solid with
+// SSAO_BACK_LAYER), SSAO_THIN_SOLIDS when any solid's walls are thinner than T (without
+// SSAO_BACK_LAYER). Code that no pixel of the frame can take is left out: a scene of shells
+// pays for none of it.
+//
 // Visibility bitmask (SSAO_BITMASK, ssaoBitmaskSide): the same slices and samples, but each
 // sample hides only the directions it covers as a surface of finite thickness, recorded in 32
 // sectors per side of a slice instead of one horizon angle.
@@ -222,11 +229,14 @@ vec3 ssaoHorizonSide(vec2 c, vec2 dir, float exitDistance, vec2 alpha, vec2 beta
     float weight = clamp((hi - d2) * invRange, 0.0, 1.0);
     // a solid thinner than a texel's footprint (pins, wires) is drawn only where it covers
     // the texel's centre, so the texel overstates it: it occludes by the fraction it covers
+#ifdef SSAO_SOLIDS
     float footprint = 2.0 * (projMatrix[2][3] * q.z + projMatrix[3][3]) /
       (float(size.x) * projMatrix[0][0]);
     weight *= solidDepth > 0.0 ? min(solidDepth / max(footprint, 1e-30), 1.0) : 1.0;
+#endif
     float cosine = dot(delta, v) * inversesqrt(max(d2, 1e-30));
     float h = valid && weight > 0.0 ? max(mix(low, cosine, weight), low) : low;
+#ifdef SSAO_SLABS
     if (valid && weight < 1.0 && thickness > 0.0 && solidDepth > 0.0)
     {
       // |delta + s e|^2 = (0.975 R)^2: s = -b -+ sqrt(b^2 - d2 + lo), b = delta . e; the first
@@ -250,12 +260,12 @@ vec3 ssaoHorizonSide(vec2 c, vec2 dir, float exitDistance, vec2 alpha, vec2 beta
         h = max(h, dot(delta + s0 * e, v) * invLo);
       }
     }
+#endif
     valid = valid && (weight > 0.0 || h > low);
-#ifdef SSAO_BACK_LAYER
-    // with the second layer every solid's slab ends at its own back face: none is thin
-    bool thin = false;
-#else
+#ifdef SSAO_THIN_SOLIDS
     bool thin = valid && thickness > 0.0 && solidDepth > 0.0 && solidDepth < thickness;
+#else
+    bool thin = false;
 #endif
     if (thin)
     {
