@@ -506,23 +506,23 @@ void vtkSSAORenderPass::Render(const vtkRenderState* s)
       this->RenderOcclusion(renWin);
     }
     bool rowsDenoised = false;
-    bool upsampleReady = false;
+    bool columnDenoised = false;
     if (this->Blur)
     {
       StageClock clock(this, DenoiseRowsStage);
       rowsDenoised = this->RenderDenoiseRows(renWin);
     }
-    if (frame.AOScale > 1)
+    if (rowsDenoised && frame.AOScale > 1)
     {
       StageClock clock(this, DenoiseColumnStage);
-      upsampleReady = this->RenderDenoiseColumn(renWin, rowsDenoised);
+      columnDenoised = this->RenderDenoiseColumn(renWin);
     }
 
     ostate->vtkglViewport(x, y, w, h);
     ostate->vtkglScissor(x, y, w, h);
     ostate->vtkglEnable(GL_SCISSOR_TEST);
     StageClock clock(this, CompositeStage);
-    this->RenderComposite(renWin, ren, rowsDenoised, upsampleReady);
+    this->RenderComposite(renWin, ren, rowsDenoised, columnDenoised);
   }
   {
     vtkOpenGLState::ScopedglViewport viewportSaver(ostate);

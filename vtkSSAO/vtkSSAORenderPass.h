@@ -509,7 +509,7 @@ public:
     BackLayerStage,     ///< DepthPeeledThickness: the second depth layer's draw
     OcclusionStage,     ///< the AO estimator
     DenoiseRowsStage,   ///< the denoiser's horizontal half
-    DenoiseColumnStage, ///< HalfResolution: its vertical half, packed for the upsampling
+    DenoiseColumnStage, ///< its vertical half (HalfResolution; else inside the composite)
     CompositeStage,     ///< upsampling, the vertical half at full resolution, composite
     AfterCompositeStage, ///< the delegate's translucent, volume, overlay and post passes
     NumberOfStages
@@ -633,10 +633,10 @@ private:
   void RenderOcclusion(vtkOpenGLRenderWindow* renWin);
   std::string DenoiserSettings() const;
   bool RenderDenoiseRows(vtkOpenGLRenderWindow* renWin);
-  bool RenderDenoiseColumn(vtkOpenGLRenderWindow* renWin, bool rowsDenoised);
+  bool RenderDenoiseColumn(vtkOpenGLRenderWindow* renWin);
   void SetDenoiseUniforms(vtkShaderProgram* program);
   void RenderComposite(
-    vtkOpenGLRenderWindow* renWin, vtkRenderer* ren, bool rowsDenoised, bool upsampleReady);
+    vtkOpenGLRenderWindow* renWin, vtkRenderer* ren, bool rowsDenoised, bool columnDenoised);
 };
 
 #endif

@@ -149,9 +149,7 @@ struct vtkSSAOTargets
   vtkSmartPointer<vtkTextureObject> Noise;
   vtkSmartPointer<vtkTextureObject> Specular;   // AmbientDiffuseOnly: specular light
   vtkSmartPointer<vtkTextureObject> AOHistory;  // progressive refinement: previous mean AO
-  // HalfResolution: the AO to upsample (denoised when Blur is on), with its G-buffer pixel's
-  // view z and encoded normal, so that each of the upsampling's taps is one fetch
-  vtkSmartPointer<vtkTextureObject> AODenoised;
+  vtkSmartPointer<vtkTextureObject> AODenoised; // HalfResolution: denoised AO to upsample
   vtkSmartPointer<vtkTextureObject> BackZ;      // DepthPeeledThickness: second layer's view z
   vtkSmartPointer<vtkTextureObject> BackDepth;  // and its depth buffer
   vtkSmartPointer<vtkOpenGLFramebufferObject> GBufferFBO;

@@ -30,7 +30,7 @@ enum class Need
   Always,         // the G-buffer, the AO and denoiser targets, the noise tile
   Specular,       // CompositeMode AmbientDiffuseOnly
   Refinement,     // ProgressiveRefinement
-  HalfResolution, // HalfResolution: the packed AO the composite upsamples
+  HalfResolution, // HalfResolution: the denoised AO the composite upsamples
   BackLayer       // DepthPeeledThickness with the horizon method: the second depth layer
 };
 constexpr Need Groups[] = { Need::Always, Need::Specular, Need::Refinement, Need::HalfResolution,
@@ -65,7 +65,7 @@ const TextureSpec Textures[] = {
   { &In::Noise,      Need::Always,         Grid::NoiseTile, GL_RG32F,   GL_RG,   2, VTK_FLOAT },
   { &In::Specular,   Need::Specular,       Grid::GBuffer,   GL_RGBA8,   GL_RGBA, 4, VTK_UNSIGNED_CHAR },
   { &In::AOHistory,  Need::Refinement,     Grid::AO,        GL_R32F,    GL_RED,  1, VTK_FLOAT },
-  { &In::AODenoised, Need::HalfResolution, Grid::AO,        GL_RGBA32F, GL_RGBA, 4, VTK_FLOAT },
+  { &In::AODenoised, Need::HalfResolution, Grid::AO,        GL_R16F,    GL_RED,  1, VTK_FLOAT },
   { &In::BackZ,      Need::BackLayer,      Grid::GBuffer,   GL_R32F,    GL_RED,  1, VTK_FLOAT },
   { &In::BackDepth,  Need::BackLayer,      Grid::GBuffer,   0,          0,       1, VTK_FLOAT },
 };

@@ -287,10 +287,9 @@ bool vtkSSAORenderPass::RenderDenoiseRows(vtkOpenGLRenderWindow* renWin)
 }
 
 //------------------------------------------------------------------------------
-// HalfResolution: the denoiser's vertical half as a pass of its own (when the rows were
-// denoised), its result packed with each AO pixel's view z and normal for the composite's
-// upsampling. False when it did not run (the composite then cannot upsample).
-bool vtkSSAORenderPass::RenderDenoiseColumn(vtkOpenGLRenderWindow* renWin, bool rowsDenoised)
+// The denoiser's vertical half as a pass of its own (HalfResolution). False when it did not
+// run.
+bool vtkSSAORenderPass::RenderDenoiseColumn(vtkOpenGLRenderWindow* renWin)
 {
   vtkInternals& in = *this->Internals;
   vtkOpenGLState* ostate = renWin->GetState();
@@ -301,8 +300,8 @@ bool vtkSSAORenderPass::RenderDenoiseColumn(vtkOpenGLRenderWindow* renWin, bool 
   if (!in.ReadyStage(renWin, in.DenoiseColumn, vtkSSAODenoiseColumnFS, this->DenoiserSettings(),
         this->ShaderBuildCount))
   {
-    vtkErrorMacro(<< "Could not build the denoiser's column shader; the occlusion cannot be "
-                     "upsampled.");
+    vtkErrorMacro(<< "Could not build the denoiser's column shader; the occlusion is not "
+                     "blurred.");
     return false;
   }
 
@@ -314,7 +313,6 @@ bool vtkSSAORenderPass::RenderDenoiseColumn(vtkOpenGLRenderWindow* renWin, bool 
   in.Normal->Activate();
   program->SetUniformi("aoTex", in.AO->GetTextureUnit());
   program->SetUniformi("blurTex", in.BlurSums->GetTextureUnit());
-  program->SetUniformi("blur", rowsDenoised ? 1 : 0);
   this->SetDenoiseUniforms(program);
   in.DenoiseColumn.Quad->Render();
   in.Normal->Deactivate();
@@ -340,9 +338,9 @@ void vtkSSAORenderPass::SetDenoiseUniforms(vtkShaderProgram* program)
 
 //------------------------------------------------------------------------------
 // rowsDenoised: the denoiser's horizontal half ran (the composite finishes it at full
-// resolution); upsampleReady: at half resolution, the column pass packed the AO to upsample.
+// resolution); columnDenoised: at half resolution, its vertical half ran too.
 void vtkSSAORenderPass::RenderComposite(
-  vtkOpenGLRenderWindow* renWin, vtkRenderer* ren, bool rowsDenoised, bool upsampleReady)
+  vtkOpenGLRenderWindow* renWin, vtkRenderer* ren, bool rowsDenoised, bool columnDenoised)
 {
   vtkInternals& in = *this->Internals;
   vtkOpenGLState* ostate = renWin->GetState();
@@ -350,7 +348,7 @@ void vtkSSAORenderPass::RenderComposite(
   const bool specular = this->CompositeMode == AmbientDiffuseOnly && in.Specular;
   const std::string settings = Define("SSAO_OUTPUT_MODE", this->OutputMode) +
     Define("SSAO_COMPOSITE_MODE", specular ? 1 : 0) + this->DenoiserSettings();
-  const bool ready = (in.Frame.AOScale == 1 || upsampleReady) &&
+  const bool ready =
     in.ReadyStage(renWin, in.Composite, vtkSSAOCompositeFS, settings, this->ShaderBuildCount);
 
   // a renderer that does not erase, or a transparent layer, keeps what lies under its
@@ -379,8 +377,8 @@ void vtkSSAORenderPass::RenderComposite(
 
   vtkShaderProgram* program = in.Composite.Quad->Program;
   // the denoiser's vertical half runs here, unless the first half could not run; at half
-  // resolution it ran in its own pass, and the composite upsamples its packed result
-  vtkTextureObject* ao = in.Frame.AOScale > 1 ? in.AODenoised.GetPointer() : in.AO.GetPointer();
+  // resolution it ran in its own pass, and the composite upsamples its result
+  vtkTextureObject* ao = columnDenoised ? in.AODenoised.GetPointer() : in.AO.GetPointer();
   in.Color->Activate();
   ao->Activate();
   in.BlurSums->Activate();

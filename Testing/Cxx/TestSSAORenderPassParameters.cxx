@@ -195,11 +195,10 @@ int TestSSAORenderPassParameters(int, char*[])
     { "hemisphere method", [&] { ssao->SetMethodToHemisphere(); }, 1 },
     { "kernel size", [&] { ssao->SetKernelSize(32); }, 1 },
     { "output mode", [&] { ssao->SetOutputModeToAmbientOcclusion(); }, 1 },
-    // (the AO targets change size; occlusion and composite rebuild, and the column pass,
-    // which packs the AO for the upsampling even with the blur off, is built)
-    { "half resolution", [&] { ssao->HalfResolutionOn(); }, 3 },
-    // (the row pass; the column pass exists, whether it denoises is a uniform)
-    { "blur on at half resolution (denoiser's row pass)", [&] { ssao->BlurOn(); }, 1 },
+    // (the AO targets change size; occlusion and composite rebuild, the blur is off)
+    { "half resolution", [&] { ssao->HalfResolutionOn(); }, 2 },
+    { "blur on at half resolution (denoiser's row and column passes)", [&] { ssao->BlurOn(); },
+      2 },
   };
   for (const Change& change : changes)
   {

@@ -123,9 +123,9 @@ int TestSSAORenderPassStages(int, char*[])
   CheckStages(window, ssao, halfResolution, "default (half resolution)");
   ssao->BlurOff();
   CheckStages(window, ssao,
-    { Pass::GBufferStage, Pass::OcclusionStage, Pass::DenoiseColumnStage, Pass::CompositeStage,
+    { Pass::GBufferStage, Pass::OcclusionStage, Pass::CompositeStage,
       Pass::AfterCompositeStage },
-    "blur off at half resolution (the column pass packs the AO)");
+    "blur off at half resolution");
   ssao->BlurOn();
   ssao->HalfResolutionOff();
   CheckStages(window, ssao,

@@ -10,8 +10,7 @@
 //   (colour - specular) * mix(aoColor, 1, f) + specular. Ambient occlusion attenuates light
 //   arriving from the environment; a highlight is the reflection of one light's direct beam.
 // At half resolution (SSAO_SCALE 2) the factor is upsampled from the half-resolution AO
-// instead (denoised by the column pass when Blur is on, and packed by it with its view z and
-// normal).
+// instead (denoised by the column pass when Blur is on).
 // SSAO_OUTPUT_MODE 1 shows f in gray instead. Background pixels keep the background colour,
 // and the opaque scene's depth is restored, so translucent geometry, volumes and later passes
 // depth-test against it.
@@ -31,8 +30,7 @@ in vec2 texCoord;
 
 uniform sampler2D colorTex;
 uniform sampler2D aoTex;   // the factor (R), -1 on background: raw at SSAO_SCALE 1; at
-                           // SSAO_SCALE 2 the column pass's (factor, view z, encoded normal),
-                           // denoised unless Blur is off
+                           // SSAO_SCALE 2 denoised by the column pass, raw when Blur is off
 uniform int blur;          // 1: finish the denoiser (vertical half), 0: raw factor
 uniform float intensity;   // exponent of the factor
 uniform vec3 aoColor;      // what fully occluded light turns into (black: none of it)
@@ -67,11 +65,10 @@ float ssaoUpsample(ivec2 pix, vec3 p, vec2 e)
     for (int i = 0; i <= odd.x; ++i)
     {
       ivec2 a = min(base + ivec2(i, j), last);
-      vec4 tap = texelFetch(aoTex, a, 0); // factor, view z and encoded normal of G-buffer pixel g
-      float ao = tap.r;
+      float ao = texelFetch(aoTex, a, 0).r;
       ivec2 g = ssaoGBufferPixel(a);
-      float distance = abs(dot(n, ssaoViewPosition(vec2(g) + 0.5, tap.g) - p));
-      float w = ssaoEdgeWeight(distance, hasNormal, e, tap.ba);
+      float distance = abs(dot(n, ssaoViewPosition(vec2(g) + 0.5, ssaoSceneZ(g)) - p));
+      float w = ssaoEdgeWeight(distance, hasNormal, e, texelFetch(normalTex, g, 0).rg);
       // (background: ao < 0, its distance possibly not a number; both selects drop it)
       bool valid = ao >= 0.0;
       acc += valid && w > 0.0 ? vec2(w * ao, w) : vec2(0.0);
