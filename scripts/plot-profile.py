@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: BSD-3-Clause
 """Plots the stage profile of SSAOProfile: milliseconds per frame against megapixels for
-plain VTK, VTK's vtkSSAOPass, vtkSSAORenderPass's default and the floor (a null full-screen
+plain VTK (in VTK's default, multisampled window and in a single-sample one), VTK's vtkSSAOPass, vtkSSAORenderPass's default and the floor (a null full-screen
 pass), one panel per scene, written to DIR/scaling.png.
 
 usage: /usr/bin/python3 scripts/plot-profile.py DIR   (reads DIR/profile.csv)
@@ -15,6 +15,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 SERIES = [("plain_ms", "plain VTK", "gray", "x"),
+          ("plain_single_sample_ms", "plain VTK, single-sample window", "silver", "+"),
           ("vtkssaopass_ms", "vtkSSAOPass (kernel 32)", "tab:red", "s"),
           ("default_ms", "vtkSSAORenderPass default", "tab:blue", "o"),
           ("floor_ms", "floor (null full-screen pass)", "black", "v")]

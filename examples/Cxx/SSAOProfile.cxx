@@ -199,8 +199,11 @@ struct SceneSpec
   std::function<void(vtkRenderer*)> Build;
 };
 
+// A window as VTK makes it (multisampled where the context allows), or with
+// `singleSample` none: the passes draw their geometry into single-sample targets of their
+// own, so the G-buffer draw compares with a single-sample plain frame.
 vtkSmartPointer<vtkRenderWindow> MakeWindow(
-  const SceneSpec& scene, vtkRenderPass* pass, int w, int h)
+  const SceneSpec& scene, vtkRenderPass* pass, int w, int h, bool singleSample = false)
 {
   vtkNew<vtkRenderer> renderer;
   renderer->SetBackground(0.32, 0.34, 0.43);
@@ -212,6 +215,10 @@ vtkSmartPointer<vtkRenderWindow> MakeWindow(
   renderer->SetPass(pass);
   auto window = vtkSmartPointer<vtkRenderWindow>::New();
   window->SetOffScreenRendering(1);
+  if (singleSample)
+  {
+    window->SetMultiSamples(0);
+  }
   window->SetSize(w, h);
   window->AddRenderer(renderer);
   return window;
@@ -234,6 +241,7 @@ struct Row
   int Width = 0;
   int Height = 0;
   double Plain = 0.0;
+  double PlainSingle = 0.0; // plain VTK in a single-sample window
   double VTK = 0.0;
   double Default = 0.0;
   double Floor = 0.0;
@@ -258,6 +266,7 @@ Row Measure(const SceneSpec& scene, int w, int h, int frames, int warmup)
   vtkPass->SetDelegatePass(steps);
 
   auto plainWindow = MakeWindow(scene, nullptr, w, h);
+  auto plainSingleWindow = MakeWindow(scene, nullptr, w, h, true);
   auto oursWindow = MakeWindow(scene, ours, w, h);
   auto profiledWindow = MakeWindow(scene, profiled, w, h);
   auto floorWindow = MakeWindow(SceneSpec{ "floor", nullptr }, floor, w, h);
@@ -267,8 +276,8 @@ Row Measure(const SceneSpec& scene, int w, int h, int frames, int warmup)
   vtkPass->SetBias(0.01 * radius / 0.5); // VTK's default bias relative to its radius
   auto vtkWindow = MakeWindow(scene, vtkPass, w, h);
 
-  vtkRenderWindow* windows[] = { plainWindow, vtkWindow, oursWindow, profiledWindow,
-    floorWindow };
+  vtkRenderWindow* windows[] = { plainWindow, plainSingleWindow, vtkWindow, oursWindow,
+    profiledWindow, floorWindow };
   for (vtkRenderWindow* window : windows)
   {
     for (int f = 0; f < warmup; ++f)
@@ -276,12 +285,13 @@ Row Measure(const SceneSpec& scene, int w, int h, int frames, int warmup)
       TimeFrame(window);
     }
   }
-  std::vector<double> plain, vtk, def, prof, flo;
+  std::vector<double> plain, plainSingle, vtk, def, prof, flo;
   std::vector<double> wall[vtkSSAORenderPass::NumberOfStages];
   std::vector<double> gpu[vtkSSAORenderPass::NumberOfStages];
   for (int f = 0; f < frames; ++f)
   {
     plain.push_back(TimeFrame(plainWindow));
+    plainSingle.push_back(TimeFrame(plainSingleWindow));
     vtk.push_back(TimeFrame(vtkWindow));
     def.push_back(TimeFrame(oursWindow));
     prof.push_back(TimeFrame(profiledWindow));
@@ -294,6 +304,7 @@ Row Measure(const SceneSpec& scene, int w, int h, int frames, int warmup)
     flo.push_back(floor->LastMilliseconds);
   }
   row.Plain = Median(plain);
+  row.PlainSingle = Median(plainSingle);
   row.VTK = Median(vtk);
   row.Default = Median(def);
   row.Profiled = Median(prof);
@@ -314,6 +325,14 @@ std::string Cell(double ms)
     return "-";
   }
   std::snprintf(text, sizeof(text), "%.1f", ms);
+  return text;
+}
+
+// A difference of two medians: signed (noise can make a small cost negative).
+std::string Difference(double ms)
+{
+  char text[32];
+  std::snprintf(text, sizeof(text), "%+.1f", ms);
   return text;
 }
 }
@@ -401,8 +420,8 @@ int main(int argc, char* argv[])
 
   const int stages = vtkSSAORenderPass::NumberOfStages;
   std::ofstream csv(out + "/profile.csv");
-  csv << "scene,width,height,megapixels,plain_ms,vtkssaopass_ms,default_ms,floor_ms,"
-         "profiled_ms";
+  csv << "scene,width,height,megapixels,plain_ms,plain_single_sample_ms,vtkssaopass_ms,"
+         "default_ms,floor_ms,profiled_ms";
   for (int s = 0; s < stages; ++s)
   {
     csv << ",wall_" << s << ",gpu_" << s;
@@ -411,8 +430,8 @@ int main(int argc, char* argv[])
   for (const Row& r : rows)
   {
     csv << r.Scene << "," << r.Width << "," << r.Height << "," << r.Width * r.Height / 1.0e6
-        << "," << r.Plain << "," << r.VTK << "," << r.Default << "," << r.Floor << ","
-        << r.Profiled;
+        << "," << r.Plain << "," << r.PlainSingle << "," << r.VTK << "," << r.Default << ","
+        << r.Floor << "," << r.Profiled;
     for (int s = 0; s < stages; ++s)
     {
       csv << "," << r.Wall[s] << "," << r.GPU[s];
@@ -425,31 +444,44 @@ int main(int argc, char* argv[])
      << "Mesa llvmpipe on 2 cores (a CPU rasteriser: every geometry draw costs about a plain "
         "render; on a GPU the draw is cheap). Medians over "
      << frames << " round-robin frames after " << warmup
-     << " warm-up frames, each frame ended with glFinish. *Overhead* is frame minus plain VTK. "
+     << " warm-up frames, each frame ended with glFinish. Windows as VTK makes them "
+        "(multisampled: 8 samples on this context), as users get them; both AO passes draw "
+        "their geometry into single-sample targets of their own and write only the composite "
+        "into the window, so at small sizes they can be faster than plain VTK (a negative "
+        "overhead; no ratio is given then). *Overhead* is frame minus plain VTK. "
         "The floor is a null full-screen pass that reads depth and a normal per pixel and "
         "writes one channel; the overhead is also given as a multiple of it. vtkSSAOPass has "
         "its defaults (kernel 32, blur off) and the default's radius.\n\n"
      << "## Frame time and AO overhead\n\n"
-     << "| scene | size | plain ms | vtkSSAOPass ms (overhead) | default ms (overhead) | "
-        "overhead ratio to vtkSSAOPass | floor ms | default overhead / floor |\n"
-     << "|---|---|---:|---:|---:|---:|---:|---:|\n";
+     << "| scene | size | plain ms | plain, single-sample window, ms | vtkSSAOPass ms "
+        "(overhead) | default ms (overhead) | overhead ratio to vtkSSAOPass | floor ms | "
+        "default overhead / floor |\n"
+     << "|---|---|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const Row& r : rows)
   {
     char line[512];
     const double vo = r.VTK - r.Plain;
     const double dov = r.Default - r.Plain;
+    // (a ratio of overheads only where vtkSSAOPass's is positive: in a multisampled window a
+    // pass can be faster than plain VTK, which draws its geometry multisampled)
+    char ratio[32] = "-";
+    if (vo > 0.0)
+    {
+      std::snprintf(ratio, sizeof(ratio), "%.2f", dov / vo);
+    }
     std::snprintf(line, sizeof(line),
-      "| %s | %dx%d | %.1f | %.1f (%.1f) | %.1f (%.1f) | %.2f | %.2f | %.1f |\n",
-      r.Scene.c_str(), r.Width, r.Height, r.Plain, r.VTK, vo, r.Default, dov,
-      vo > 0 ? dov / vo : 0.0, r.Floor, r.Floor > 0 ? dov / r.Floor : 0.0);
+      "| %s | %dx%d | %.1f | %.1f | %.1f (%+.1f) | %.1f (%+.1f) | %s | %.2f | %+.1f |\n",
+      r.Scene.c_str(), r.Width, r.Height, r.Plain, r.PlainSingle, r.VTK, vo, r.Default, dov,
+      ratio, r.Floor, r.Floor > 0 ? dov / r.Floor : 0.0);
     md << line;
   }
   md << "\n## The default's stages\n\n"
      << "Milliseconds per stage with StageTiming on (each stage bounded by glFinish): wall "
         "clock, and in parentheses the timestamp queries, which on llvmpipe leave out the "
         "vertex work done before rasterisation. A dash: the stage did not run. *G-buffer "
-        "extra* is the G-buffer draw minus the plain VTK frame: the cost of the G-buffer's "
-        "targets inside the geometry draw.\n\n"
+        "extra* is the G-buffer draw minus the plain frame in a single-sample window (both "
+        "draw the same geometry into single-sample targets): the cost of the G-buffer's "
+        "targets and hooks inside the geometry draw.\n\n"
      << "| scene | size |";
   for (int s = 0; s < stages; ++s)
   {
@@ -473,7 +505,7 @@ int main(int argc, char* argv[])
       }
       md << " |";
     }
-    md << " " << Cell(r.Wall[vtkSSAORenderPass::GBufferStage] - r.Plain) << " | "
+    md << " " << Difference(r.Wall[vtkSSAORenderPass::GBufferStage] - r.PlainSingle) << " | "
        << Cell(r.Profiled) << " |\n";
   }
   md << "\n![ms per frame against megapixels](scaling.png)\n\n"
