@@ -43,9 +43,13 @@ int TestSSAORenderPassShaderCache(int, char*[])
   constexpr int Frames = 1000;
   // Each program variant holds about 2 MiB of compiled code on llvmpipe. Kept for ever (as
   // before the bounded cache), the 16 variants after the first 4 added 26.7 MiB here; with
-  // at most 4 kept per stage and the others' GL programs released, 7.6 MiB (what the
-  // allocator keeps of the freed code). The bound lies between the two.
-  constexpr double MaxGrowthMiB = 12.0;
+  // at most 4 kept per stage and the others' GL programs released, 5-7.6 MiB on an idle
+  // machine (what the allocator keeps of the freed code), and 9.9-12.4 MiB on Debian 13
+  // (Mesa 25) while another test runs beside it, as the suite runs them two at a time. The
+  // bound was 12 and is raised to 16 for that: still well below the 26.7 MiB of a cache that
+  // keeps every variant, and far below a leak of the released programs (about 2 MiB for
+  // each of the sweep's 80 rebuilds).
+  constexpr double MaxGrowthMiB = 16.0;
 
   vtkNew<vtkRenderer> renderer;
   SSAOScenes::AddSpheresOnPlane(renderer);
@@ -63,9 +67,20 @@ int TestSSAORenderPassShaderCache(int, char*[])
     window->Render();
     if (frame == 4 * FramesPerVariant - 1)
     {
-      afterFirst = ResidentMiB(); // the first 4 variants: the cache is full
+      // the first 4 variants: the cache is full (measured once the GL work, and with it the
+      // driver's deferred release of what the frames freed, is done)
+      window->WaitForCompletion();
+      afterFirst = ResidentMiB();
     }
   }
+  // the same quiescent point after the sweep: a few more frames of its last (cached)
+  // variant, then all GL work done, so that a loaded machine (the suite runs two tests at a
+  // time) does not leave released programs still held by the driver at the reading
+  for (int frame = 0; frame < FramesPerVariant; ++frame)
+  {
+    window->Render();
+  }
+  window->WaitForCompletion();
   const double after = ResidentMiB();
   std::printf("resident memory: %.1f MiB after the first 4 variants, %.1f MiB after %d frames "
               "of %d variants (growth %.1f MiB, bound %.1f)\n",
