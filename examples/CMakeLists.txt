@@ -62,6 +62,11 @@ if (VTKSSAO_BUILD_EXAMPLES AND BUILD_TESTING)
   add_test(NAME vtkSSAOExample-SSAOProfile
     COMMAND sh -c "rm -f \"$1/profile.md\" && \"$0\" --sizes 160x90 --scenes gyroid --frames 2 --warmup 1 --out \"$1\" && grep -q 'occlusion' \"$1/profile.md\""
             "$<TARGET_FILE:SSAOProfile>" "${out}")
+  # Malformed, empty, zero, huge and unknown arguments: an error message and a failing exit
+  # status, no report.
+  add_test(NAME vtkSSAOExample-SSAOProfileBadArguments
+    COMMAND sh -c "for args in '--sizes 12x' '--sizes 0x10' '--sizes 20000x20000' '--sizes 64x48x2' '--sizes ,' '--scenes nosuch' '--scenes ,' '--frames'; do rm -f \"$1/bad/profile.md\"; mkdir -p \"$1/bad\"; if \"$0\" $args --out \"$1/bad\" 2>\"$1/bad/err\"; then echo \"accepted: $args\"; exit 1; fi; grep -q -e error -e usage \"$1/bad/err\" || { echo \"no message: $args\"; exit 1; }; test ! -e \"$1/bad/profile.md\" || { echo \"report written: $args\"; exit 1; }; done"
+            "$<TARGET_FILE:SSAOProfile>" "${out}")
   set_tests_properties(vtkSSAOExample-SSAODefaultScene vtkSSAOExample-SSAOBenchmark
     vtkSSAOExample-SSAOProfile
     PROPERTIES FAIL_REGULAR_EXPRESSION "ERR\\|;(\n|^)ERROR: ")

@@ -159,20 +159,31 @@ protected:
         tex->SetMinificationFilter(vtkTextureObject::Nearest);
         tex->SetMagnificationFilter(vtkTextureObject::Nearest);
       }
-      this->Depth->AllocateDepth(w, h, vtkTextureObject::Float32);
       this->Normal->SetInternalFormat(GL_RG16F);
       this->Normal->SetFormat(GL_RG);
       this->Normal->SetDataType(GL_FLOAT);
-      this->Normal->Allocate2D(w, h, 2, VTK_FLOAT);
       this->Output->SetInternalFormat(GL_R16F);
       this->Output->SetFormat(GL_RED);
       this->Output->SetDataType(GL_FLOAT);
-      this->Output->Allocate2D(w, h, 1, VTK_FLOAT);
-      this->Target->SetContext(renWin);
-      renWin->GetState()->PushFramebufferBindings();
-      this->Target->Bind();
-      this->Target->AddColorAttachment(0, this->Output);
-      renWin->GetState()->PopFramebufferBindings();
+      const bool allocated = this->Depth->AllocateDepth(w, h, vtkTextureObject::Float32) &&
+        this->Normal->Allocate2D(w, h, 2, VTK_FLOAT) &&
+        this->Output->Allocate2D(w, h, 1, VTK_FLOAT);
+      bool complete = false;
+      if (allocated)
+      {
+        this->Target->SetContext(renWin);
+        renWin->GetState()->PushFramebufferBindings();
+        this->Target->Bind();
+        this->Target->AddColorAttachment(0, this->Output);
+        complete = this->Target->CheckFrameBufferStatus(GL_FRAMEBUFFER) != 0;
+        renWin->GetState()->PopFramebufferBindings();
+      }
+      if (!complete)
+      {
+        std::fprintf(stderr, "error: the floor's %dx%d targets could not be made\n", w, h);
+        this->Width = 0;
+        return false;
+      }
       this->Width = w;
       this->Height = h;
     }
@@ -392,19 +403,30 @@ int main(int argc, char* argv[])
     }
     scenes.push_back(*it);
   }
+  // (the largest texture llvmpipe and most GPUs make; the pass checks its context's limit)
+  constexpr int MaxSize = 16384;
   std::vector<std::pair<int, int>> sizeList;
   for (const std::string& item : Split(sizes))
   {
     int w = 0;
     int h = 0;
-    if (std::sscanf(item.c_str(), "%dx%d", &w, &h) != 2 || w < 1 || h < 1)
+    char rest = '\0';
+    if (std::sscanf(item.c_str(), "%dx%d%c", &w, &h, &rest) != 2 || w < 1 || h < 1 ||
+      w > MaxSize || h > MaxSize)
     {
-      std::fprintf(stderr, "error: --sizes wants WIDTHxHEIGHT[,...], got '%s'\n", item.c_str());
+      std::fprintf(stderr,
+        "error: --sizes wants WIDTHxHEIGHT[,...], each side 1 to %d, got '%s'\n", MaxSize,
+        item.c_str());
       return EXIT_FAILURE;
     }
     sizeList.emplace_back(w, h);
   }
 
+  if (scenes.empty() || sizeList.empty())
+  {
+    std::fprintf(stderr, "error: --scenes and --sizes each want at least one item\n");
+    return EXIT_FAILURE;
+  }
   std::vector<Row> rows;
   for (const SceneSpec& scene : scenes)
   {
