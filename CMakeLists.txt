@@ -61,6 +61,14 @@ endif ()
 
 if (VTKSSAO_WRAP_PYTHON)
   vtk_module_python_default_destination(VTKSSAO_PYTHON_DESTINATION)
+  # Where VTK's own Python modules are (VTK's package says, relative to its prefix): the
+  # interpreter's site folder for Debian's VTK, a folder of its own for a VTK built elsewhere
+  # (the OSMesa build of scripts/test-osmesa.sh). The tests and the installed tools put it on
+  # PYTHONPATH after vtkssao's own folder.
+  set(VTKSSAO_VTK_PYTHONPATH "${VTK_PYTHONPATH}")
+  if (VTKSSAO_VTK_PYTHONPATH AND NOT IS_ABSOLUTE "${VTKSSAO_VTK_PYTHONPATH}")
+    set(VTKSSAO_VTK_PYTHONPATH "${VTK_PREFIX_PATH}/${VTKSSAO_VTK_PYTHONPATH}")
+  endif ()
 endif ()
 
 vtk_module_find_modules(vtkssao_module_files "${CMAKE_CURRENT_SOURCE_DIR}/vtkSSAO")

@@ -7,11 +7,12 @@ VTKSSAO_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 VTKSSAO_BUILD="${VTKSSAO_BUILD:-${VTKSSAO_ROOT}/build}"
 
 # Debian 12 packages: compiler and build tools, VTK 9.1 (C++, Python), GLM, Embree (the
-# ray-traced AO reference), headless X with Mesa's llvmpipe, numpy for the Python tests.
+# ray-traced AO reference), EGL (rendering with no X server), headless X with Mesa's
+# llvmpipe, numpy for the Python tests.
 VTKSSAO_PACKAGES=(
   cmake g++ ninja-build
   libvtk9-dev vtk9 python3-vtk9 libpython3-dev python3-numpy python3-matplotlib
-  libglm-dev libembree-dev
+  libglm-dev libembree-dev libegl-dev
   xvfb xauth libgl1-mesa-dri
 )
 
@@ -51,4 +52,16 @@ vtkssao_headless() {
   else
     xvfb-run -a -s "-screen 0 1280x1024x24" "$@"
   fi
+}
+
+# The Debian mirror the host's apt sources use (deb822 or one-line format); empty when none.
+vtkssao_debian_mirror() {
+  local mirror=""
+  if [ -f /etc/apt/sources.list.d/debian.sources ]; then
+    mirror=$(awk '/^URIs:/ { print $2; exit }' /etc/apt/sources.list.d/debian.sources)
+  fi
+  if [ -z "$mirror" ] && [ -f /etc/apt/sources.list ]; then
+    mirror=$(awk '$1 == "deb" && $2 !~ /security/ { print $2; exit }' /etc/apt/sources.list)
+  fi
+  echo "$mirror"
 }

@@ -32,14 +32,8 @@ if ! command -v debootstrap > /dev/null; then
   DEBIAN_FRONTEND=noninteractive apt-get install -y -qq debootstrap > /dev/null
 fi
 
-# the host's Debian mirror, from its apt sources (deb822 or one-line format)
-mirror=""
-if [ -f /etc/apt/sources.list.d/debian.sources ]; then
-  mirror=$(awk '/^URIs:/ { print $2; exit }' /etc/apt/sources.list.d/debian.sources)
-fi
-if [ -z "$mirror" ] && [ -f /etc/apt/sources.list ]; then
-  mirror=$(awk '$1 == "deb" && $2 !~ /security/ { print $2; exit }' /etc/apt/sources.list)
-fi
+# the host's Debian mirror, from its apt sources
+mirror=$(source "$SRC/scripts/common.sh" && vtkssao_debian_mirror)
 if [ -z "$mirror" ]; then
   echo "error: no Debian mirror found in the host's apt sources" >&2
   exit 1

@@ -1,10 +1,32 @@
 # SPDX-License-Identifier: BSD-3-Clause
 # The vtkSSAO module: the public classes vtkSSAORenderPass, whose implementation is split by
-# kind of GL work (see vtkSSAORenderPassInternals.h), and vtkSSAOSurfaceClassifier (what lies
-# behind a prop's surface), and the shaders.
+# kind of GL work (see vtkSSAORenderPassInternals.h), vtkSSAOSurfaceClassifier (what lies
+# behind a prop's surface) and vtkSSAOHeadlessRenderWindow (rendering with no X server), and
+# the shaders.
 set(classes
   vtkSSAORenderPass
   vtkSSAOSurfaceClassifier)
+
+# vtkSSAOHeadlessRenderWindow (an EGL surfaceless context) only where VTK renders through X11:
+# a VTK built with OSMesa or EGL renders without a display by itself. VTK's configuration
+# header says which.
+set(VTKSSAO_HEADLESS_WINDOW OFF)
+get_target_property(_vtkssao_gl_includes VTK::RenderingOpenGL2 INTERFACE_INCLUDE_DIRECTORIES)
+foreach (_vtkssao_dir IN LISTS _vtkssao_gl_includes)
+  if (EXISTS "${_vtkssao_dir}/vtkRenderingOpenGLConfigure.h")
+    file(STRINGS "${_vtkssao_dir}/vtkRenderingOpenGLConfigure.h" _vtkssao_use_x
+      REGEX "^#define VTK_USE_X$")
+    if (_vtkssao_use_x)
+      set(VTKSSAO_HEADLESS_WINDOW ON)
+    endif ()
+  endif ()
+endforeach ()
+if (VTKSSAO_HEADLESS_WINDOW)
+  find_package(OpenGL REQUIRED COMPONENTS EGL)
+  list(APPEND classes vtkSSAOHeadlessRenderWindow)
+endif ()
+# the tests (Testing/Python) read it
+set_property(GLOBAL PROPERTY vtkssao_headless_window "${VTKSSAO_HEADLESS_WINDOW}")
 
 set(private_sources
   vtkSSAORenderPassGBuffer.cxx
@@ -61,6 +83,9 @@ vtk_module_add_module(vtkSSAO::vtkSSAO
 vtk_module_link(vtkSSAO::vtkSSAO
   PRIVATE
     glm::glm)
+if (VTKSSAO_HEADLESS_WINDOW)
+  vtk_module_link(vtkSSAO::vtkSSAO PRIVATE OpenGL::EGL)
+endif ()
 
 if (VTKSSAO_WRAP_PYTHON)
   vtk_module_add_python_package(vtkSSAO::vtkSSAO

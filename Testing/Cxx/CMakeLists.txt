@@ -58,7 +58,14 @@ vtk_add_test_cxx(vtkSSAOCxxTests tests
   TestSSAORenderPassStress.cxx,NO_VALID
   TestSSAORenderPassWithPasses.cxx,NO_VALID
   TestSSAORenderPassParameters.cxx,NO_VALID
+  TestSSAORenderWindowClass.cxx,NO_VALID
   TestSSAOSurfaceClassifier.cxx,NO_VALID)
+# vtkSSAOHeadlessRenderWindow against the X window: only where the class is (X11 builds of VTK)
+get_property(_vtkssao_headless GLOBAL PROPERTY vtkssao_headless_window)
+if (_vtkssao_headless)
+  vtk_add_test_cxx(vtkSSAOCxxTests tests
+    TestSSAOHeadlessRenderWindow.cxx,NO_VALID)
+endif ()
 # in the driver, registered below as variants only
 list(APPEND tests TestSSAORenderPassSolids.cxx)
 vtk_test_cxx_executable(vtkSSAOCxxTests tests

@@ -1,13 +1,13 @@
 # SPDX-License-Identifier: BSD-3-Clause
-# Python tests, run with VTK's own interpreter (/usr/bin/python3 on Debian) and the build
-# tree's vtkssao package.
+# Python tests, run with VTK's own interpreter (/usr/bin/python3 on Debian), the build
+# tree's vtkssao package and the Python modules of the VTK it was built against.
 find_program(VTKSSAO_PYTHON_EXECUTABLE NAMES python3
   PATHS /usr/bin NO_DEFAULT_PATH)
 set(baselines "${CMAKE_CURRENT_SOURCE_DIR}/../Data/Baseline")
 set(out "${CMAKE_BINARY_DIR}/Testing/Temporary")
 set(samples "${CMAKE_BINARY_DIR}/Testing/Data/samples")
 set(python_env
-  "PYTHONPATH=${CMAKE_BINARY_DIR}/${VTKSSAO_PYTHON_DESTINATION}:${CMAKE_CURRENT_SOURCE_DIR}")
+  "PYTHONPATH=${CMAKE_BINARY_DIR}/${VTKSSAO_PYTHON_DESTINATION}:${CMAKE_CURRENT_SOURCE_DIR}:${VTKSSAO_VTK_PYTHONPATH}")
 set(vtk_fail_regex "(\n|^)ERROR: ;ERR\\|;Traceback")
 
 # the sample inputs (data/make_sample_data.py), made once for the tests that need them
@@ -36,6 +36,18 @@ vtkssao_python_test(TestSSAORenderHostileFiles "${out}")
 # 500 mutated small PLY, STL and OBJ files: no crash, hang or blank success (about 1.5 minutes)
 vtkssao_python_test(TestSSAORenderFuzz "${out}")
 set_tests_properties(vtkSSAOPython-TestSSAORenderFuzz PROPERTIES TIMEOUT 300)
+# With a VTK built for X11 only: the CLI's tests once more with no X display (DISPLAY empty),
+# rendering through EGL (vtkSSAOHeadlessRenderWindow) against the same baselines.
+get_property(_vtkssao_headless GLOBAL PROPERTY vtkssao_headless_window)
+if (_vtkssao_headless)
+  add_test(NAME "vtkSSAOPython-TestSSAORender-egl"
+    COMMAND "${VTKSSAO_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestSSAORender.py"
+            "${samples}" "${baselines}" "${out}/egl")
+  set_tests_properties("vtkSSAOPython-TestSSAORender-egl" PROPERTIES
+    ENVIRONMENT "${python_env};DISPLAY=;VTKSSAO_EXPECTED_RENDER_WINDOW=vtkSSAOHeadlessRenderWindow"
+    FAIL_REGULAR_EXPRESSION "${vtk_fail_regex}"
+    FIXTURES_REQUIRED samples)
+endif ()
 # the default scene of the Python package and of the C++ examples agree (no rendering)
 vtkssao_python_test(TestSSAOScenes "$<TARGET_FILE:SSAODefaultScene>" "${out}")
 set_tests_properties(vtkSSAOPython-TestSSAORender vtkSSAOPython-TestSSAORenderErrors
@@ -47,6 +59,7 @@ set_property(TEST vtkSSAOPython-TestSSAORenderErrors PROPERTY FAIL_REGULAR_EXPRE
 add_test(NAME vtkSSAOInstall-FindPackageConsumer
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/../Install/TestInstall.sh" "${CMAKE_BINARY_DIR}"
           "${CMAKE_SOURCE_DIR}" "${CMAKE_BINARY_DIR}/Testing/Install"
-          "${VTKSSAO_PYTHON_DESTINATION}" "${baselines}/TestSSAOInstall-consumer.png")
+          "${VTKSSAO_PYTHON_DESTINATION}" "${baselines}/TestSSAOInstall-consumer.png"
+          "${VTKSSAO_VTK_PYTHONPATH}")
 set_tests_properties(vtkSSAOInstall-FindPackageConsumer PROPERTIES
   FAIL_REGULAR_EXPRESSION "${vtk_fail_regex}")

@@ -128,7 +128,8 @@ def check_options(out_dir):
 
 
 def main(samples, baselines, out_dir):
-    failures = check_help() + check_options(out_dir)
+    os.makedirs(out_dir, exist_ok=True)
+    failures = ssao_testing.check_window_class() + check_help() + check_options(out_dir)
     background = np.array([0.32, 0.34, 0.43]) * 255
     view = ("--elevation", "-60", "--azimuth", "20")
     for ext in ("ply", "stl", "obj", "vtp", "vtu", "vtk", "pdb"):

@@ -17,9 +17,12 @@ is wrong, and leave an existing output file byte for byte as it was.
   exit 2 and no image. The fallback is the pass's real one for a missing delegate: a child
   replaces simple.ambient_occlusion by one that also sets the pass's delegate to None (a
   G-buffer too large to allocate would need gigabytes under llvmpipe).
-- no display: the CLI, the viewer and simple started with `env -u DISPLAY -u XAUTHORITY`, and
-  with DISPLAY naming a display with no server, exit with a message saying to use xvfb-run or
-  an EGL/OSMesa VTK (only with an X11 build of VTK).
+- no display (only with an X11 build of VTK): the CLI, the viewer's scripted mode and simple
+  started with `env -u DISPLAY -u XAUTHORITY`, and with DISPLAY naming a display with no
+  server, render through EGL (vtkSSAOHeadlessRenderWindow) the same pixels as with the display;
+  a missing file is still said as such; the interactive viewer exits saying it needs a display.
+  Where EGL cannot help either (glvnd finds no vendor library), all of them exit with a message
+  saying to use xvfb-run or an EGL/OSMesa VTK.
 
 usage: TestSSAOViewerHostile.py OUTPUT_DIR
 """
@@ -33,6 +36,7 @@ import time
 
 from vtkmodules.vtkRenderingCore import vtkRenderWindow
 
+import vtkssao
 from vtkssao import scenes, simple
 
 import ssao_testing
@@ -87,6 +91,7 @@ try:
 except simple.DisplayError as error:
     print(f"DisplayError: {error}")
     sys.exit(3)
+print("window", simple.get_view().window.GetClassName())
 """
 
 
@@ -212,7 +217,8 @@ def simple_cases(c, limit):
     c.expect("simple: every bad size refused by render, capture and screenshot",
              code == 0 and len(refused) == 33 and not any(l.startswith("accepted")
                                                             for l in lines),
-             f"exit {code}, {len(refused)} of 33 refused")
+             f"exit {code}, {len(refused)} of 33 refused"
+             + (f"; stderr ends: {stderr.strip()[-300:]}" if code != 0 else ""))
     for size, message in (("(0, 0)", "size 0x0 outside 1x1"),
                           ("(-5, 10)", "size -5x10 outside"),
                           ("(1.5, 2)", "is not (width, height) in whole pixels"),
@@ -255,19 +261,55 @@ def no_display_cases(c):
         return
     dead = next(n for n in range(973, 1100) if not os.path.exists(f"/tmp/.X11-unix/X{n}")
                 and not os.path.exists(f"/tmp/.X{n}-lock"))
+    headless = hasattr(vtkssao, "vtkSSAOHeadlessRenderWindow")
+    c.expect("an X11 build of VTK has vtkssao.vtkSSAOHeadlessRenderWindow", headless)
+    # the same images rendered with the X display, to compare the headless ones with
+    x_render = os.path.join(c.out_dir, "TestSSAOViewerHostile-x-render.png")
+    x_viewer = os.path.join(c.out_dir, "TestSSAOViewerHostile-x-viewer.png")
+    render_args = ["--size", "160x120"]
+    viewer_args = ["--keys", "o +"]
+    c.succeeds("with the display: render", [*RENDER, *render_args, "-o", x_render], x_render)
+    c.succeeds("with the display: viewer --screenshot",
+               [*VIEWER, *viewer_args, "--screenshot", x_viewer], x_viewer)
     for env, said in ((NO_DISPLAY, "DISPLAY is not set"),
                       ([*NO_DISPLAY, f"DISPLAY=:{dead}"], f"cannot open the X display ':{dead}'")):
         where = "no DISPLAY" if env == NO_DISPLAY else f"DISPLAY=:{dead}"
+        # with EGL: simple, the CLI and the viewer's scripted mode render, the same pixels
+        for name, command, reference in (
+                ("render", [*RENDER, *render_args, "-o", c.out], x_render),
+                ("viewer --screenshot", [*VIEWER, *viewer_args, "--screenshot", c.out],
+                 x_viewer)):
+            c.succeeds(f"{where}: {name} renders through EGL", [*env, *command])
+            same = False
+            if os.path.exists(c.out) and os.path.exists(reference):
+                image, expected = ssao_testing.read_png(c.out), ssao_testing.read_png(reference)
+                same = image.shape == expected.shape and bool((image == expected).all())
+            c.expect(f"{where}: {name}: the same image as with the display", same)
+        code, stdout, stderr = c.run([*env, sys.executable, "-c", SIMPLE_NO_DISPLAY])
+        c.expect(f"{where}: simple renders with vtkSSAOHeadlessRenderWindow",
+                 code == 0 and "window vtkSSAOHeadlessRenderWindow" in stdout,
+                 f"exit {code}: {(stdout + stderr).strip()[-200:]}")
+        c.fails(f"{where}: render, a missing file: said, not a display error",
+                [*env, *RENDER, "missing.stl", "-o", c.out], "missing.stl")
+        stdout, stderr = c.fails(f"{where}: the interactive viewer needs a display",
+                                 [*env, *VIEWER], said, 2, timeout=60)
+        c.expect(f"{where}: the interactive viewer points to --screenshot",
+                 "--screenshot" in stdout + stderr)
+        # without EGL either (glvnd finds no vendor library): the message says what to do
+        no_egl = [*env, "__EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent/none.json"]
         for name, command, status in (
                 ("render", [*RENDER, "-o", c.out], 2),
                 ("render, a file", [*RENDER, "missing.stl", "-o", c.out], 2),
                 ("viewer --screenshot", [*VIEWER, "--screenshot", c.out], 2),
                 ("viewer", VIEWER, 2),
                 ("simple", [sys.executable, "-c", SIMPLE_NO_DISPLAY], 3)):
-            stdout, stderr = c.fails(f"{where}: {name}", [*env, *command], said, status,
-                                     timeout=60)
-            c.expect(f"{where}: {name} says what to do",
+            stdout, stderr = c.fails(f"{where}, no EGL: {name}", [*no_egl, *command], said,
+                                     status, timeout=60)
+            c.expect(f"{where}, no EGL: {name} says what to do",
                      "xvfb-run" in stdout + stderr and "EGL or OSMesa" in stdout + stderr)
+    for path in (x_render, x_viewer):
+        if os.path.exists(path):
+            os.remove(path)
 
 
 def main(out_dir):

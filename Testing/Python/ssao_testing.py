@@ -58,6 +58,21 @@ def report(failures):
     return 1 if failures else 0
 
 
+def check_window_class():
+    """The failures (a list) of one check: when VTKSSAO_EXPECTED_RENDER_WINDOW is set (the
+    OSMesa suite, the CLI's tests with no display), the window vtkssao.simple renders with is
+    of that class, so that a run meant to render without X cannot fall back to it in silence."""
+    expected = os.environ.get("VTKSSAO_EXPECTED_RENDER_WINDOW")
+    if not expected:
+        return []
+    from vtkssao import simple
+    window = simple.new_render_window()
+    name = window.GetClassName()
+    window.Finalize()
+    print(f"vtkssao.simple renders with {name} (expected {expected})")
+    return [] if name == expected else [f"the render window is {name}, not {expected}"]
+
+
 def run(command, timeout=300):
     """Runs `command` (a list) without input; returns (status, stdout, stderr)."""
     done = subprocess.run(command, capture_output=True, text=True, stdin=subprocess.DEVNULL,

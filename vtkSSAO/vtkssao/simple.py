@@ -32,6 +32,7 @@ from vtkmodules.vtkRenderingCore import (vtkActor, vtkColorTransferFunction, vtk
                                          vtkRenderWindow, vtkRenderer, vtkWindowToImageFilter)
 
 from . import meshcheck
+from . import vtkSSAO as vtkssao_module
 from .vtkSSAO import vtkSSAORenderPass
 
 # Names of the pass's ambient-occlusion estimators and denoisers, in the order of its enum
@@ -114,13 +115,32 @@ def check_display(window):
     x11.XCloseDisplay(display)
 
 
-class View:
-    """The active view: renderer, offscreen-capable window and the AO pass. Raises
-    DisplayError when the window could not render (see check_display)."""
+def new_render_window(interactive=False):
+    """A render window that can render here. VTK's own (vtkRenderWindow()) where it can: with
+    an X display, or on a VTK built with OSMesa or EGL. On a VTK built for X11 only with no X
+    display, unless `interactive` (an event loop needs a display), vtkSSAOHeadlessRenderWindow:
+    an EGL context on Mesa's surfaceless platform, rendering offscreen. Raises DisplayError
+    (see check_display) when neither can render."""
+    window = vtkRenderWindow()
+    try:
+        check_display(window)
+        return window
+    except DisplayError as error:
+        if interactive or not hasattr(vtkssao_module, "vtkSSAOHeadlessRenderWindow"):
+            raise
+        headless = vtkssao_module.vtkSSAOHeadlessRenderWindow()
+        if not headless.CreateContext():
+            raise DisplayError(f"{error} (rendering without a display through EGL failed "
+                               f"too: {headless.GetContextError()})") from None
+        return headless
 
-    def __init__(self):
-        self.window = vtkRenderWindow()
-        check_display(self.window)
+
+class View:
+    """The active view: renderer, offscreen-capable window and the AO pass. The window is
+    new_render_window()'s: it raises DisplayError when no window can render."""
+
+    def __init__(self, interactive=False):
+        self.window = new_render_window(interactive)
         self.renderer = vtkRenderer()
         self.renderer.SetBackground(*BACKGROUND)
         self.window.AddRenderer(self.renderer)
@@ -138,11 +158,12 @@ class View:
 _view = None
 
 
-def get_view():
-    """The active View, made on first use."""
+def get_view(interactive=False):
+    """The active View, made on first use; `interactive`: for an event loop, which needs a
+    display (see new_render_window)."""
     global _view
     if _view is None:
-        _view = View()
+        _view = View(interactive)
     return _view
 
 

@@ -23,6 +23,7 @@ import argparse
 import sys
 
 from vtkmodules.vtkRenderingCore import vtkRenderWindowInteractor, vtkTextActor
+from vtkmodules.vtkRenderingUI import vtkGenericRenderWindowInteractor
 
 from . import simple
 from .render import check_output
@@ -42,9 +43,17 @@ class Viewer:
     """The window, its interactor and the settings line. Every setting it shows or changes is
     read from the pass (and the renderer: AO is on while the pass is the renderer's)."""
 
-    def __init__(self, path=None, size=(1000, 700)):
+    def __init__(self, path=None, size=(1000, 700), interactive=True):
         simple.reset_session()
-        simple.get_view()  # the window first: no X display is said before a file is read
+        # the window first: no X display is said before a file is read. Scripted use
+        # (--screenshot) renders without a display where VTK can (simple.new_render_window).
+        try:
+            simple.get_view(interactive)
+        except simple.DisplayError as error:
+            if interactive:
+                raise simple.DisplayError(f"{error}; the interactive viewer needs a display, "
+                                          "--screenshot FILE.png renders without") from None
+            raise
         if path is None:
             print(f"vtkssao-view: no input file given, showing the built-in default scene "
                   f"({DEFAULT_SCENE})")
@@ -64,7 +73,9 @@ class Viewer:
         self.text.GetTextProperty().SetBackgroundOpacity(0.6)
         self.text.SetDisplayPosition(8, 8)
         self.view.renderer.AddViewProp(self.text)
-        self.interactor = vtkRenderWindowInteractor()
+        # scripted use presses keys through an interactor that needs no window system
+        self.interactor = (vtkRenderWindowInteractor() if interactive
+                           else vtkGenericRenderWindowInteractor())
         self.interactor.SetRenderWindow(self.view.window)
         self.interactor.AddObserver("KeyPressEvent", self.on_key, 1.0)
 
@@ -203,7 +214,7 @@ def main(argv=None):
     if args.screenshot:
         check_output(p, args.screenshot)
     try:
-        viewer = Viewer(args.input)
+        viewer = Viewer(args.input, interactive=not args.screenshot)
     except (OSError, ValueError) as error:
         print(f"vtkssao-view: error: {error}", file=sys.stderr)
         return 2
