@@ -51,6 +51,10 @@ find_package(glm REQUIRED)
 include(GNUInstallDirs)
 # Installed binaries and the Python module find libvtkSSAO relative to themselves.
 set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+# and the VTK they were linked against where it is not in the system's folders (an OSMesa VTK
+# in a prefix of its own): else its libraries' sonames, libGLEW's among them, would resolve to
+# the system's X11 builds
+set(CMAKE_INSTALL_RPATH_USE_LINK_PATH ON)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")

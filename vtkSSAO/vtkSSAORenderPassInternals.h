@@ -136,6 +136,10 @@ struct vtkSSAODelegateSplit
 struct vtkSSAOTargets
 {
   vtkWeakPointer<vtkOpenGLRenderWindow> Context;
+  // Context's GetContextCreationTime() when the pass's objects were made in it (0: none made):
+  // when it changes, the window released its context's objects, the shader cache's programs
+  // with them, without telling the pass (vtkSSAORenderPass::UpdateGraphicsResources)
+  vtkMTimeType ContextTime = 0;
   int Width = 0; // size the targets have now (0: not made yet)
   int Height = 0;
   int AOScale = 1;
@@ -245,6 +249,11 @@ public:
 
   // vtkSSAORenderPassResources.cxx
   void Release(vtkWindow* w);
+  // Drops every GL object and program the pass holds without a GL call, for a context that
+  // released them already or is gone.
+  void Forget();
+  // True when the objects' context released them, or its window is gone (ContextTime).
+  bool Stale() const;
   // Build (when `settings` differ from the stage's) or bind a full-screen program; false
   // when it is unusable.
   bool ReadyStage(vtkOpenGLRenderWindow* renWin, Stage& stage, const char* source,

@@ -291,8 +291,28 @@ vtkSSAORenderPass::vtkInternals::vtkInternals()
 vtkSSAORenderPass::vtkInternals::~vtkInternals() = default;
 
 //------------------------------------------------------------------------------
+bool vtkSSAORenderPass::vtkInternals::Stale() const
+{
+  return this->ContextTime != 0 &&
+    (!this->Context || this->Context->GetContextCreationTime() != this->ContextTime);
+}
+
+//------------------------------------------------------------------------------
 void vtkSSAORenderPass::vtkInternals::Release(vtkWindow* w)
 {
+  if (this->Stale())
+  {
+    this->Forget(); // nothing left to release in a GL context
+    return;
+  }
+  // in the context the objects were made in, whichever window asks
+  vtkOpenGLRenderWindow* owner =
+    this->Context ? this->Context.GetPointer() : vtkOpenGLRenderWindow::SafeDownCast(w);
+  if (owner)
+  {
+    owner->PushContext();
+    w = owner;
+  }
   for (Stage* stage :
     { &this->Resolve, &this->Occlusion, &this->DenoiseRows, &this->DenoiseColumn, &this->Composite })
   {
@@ -302,10 +322,49 @@ void vtkSSAORenderPass::vtkInternals::Release(vtkWindow* w)
   this->AOValid = false;
   this->StageTimer.ReleaseGraphicsResources();
   ReleaseGroup(*this, w, nullptr);
+  if (owner)
+  {
+    owner->PopContext();
+  }
   this->Width = 0;
   this->Height = 0;
   this->AOScale = 1;
   this->Context = nullptr;
+  this->ContextTime = 0;
+}
+
+//------------------------------------------------------------------------------
+void vtkSSAORenderPass::vtkInternals::Forget()
+{
+  // The window released its registered objects when it released its context: the quads'
+  // vertex arrays, the textures' and framebuffers' names (their handles are 0 now); the
+  // programs went with its shader cache. Only the pointers remain to be dropped.
+  for (Stage* stage :
+    { &this->Resolve, &this->Occlusion, &this->DenoiseRows, &this->DenoiseColumn, &this->Composite })
+  {
+    for (Stage::Program& program : stage->Programs)
+    {
+      program.Quad->Program = nullptr;
+    }
+    stage->Programs.clear();
+    stage->Quad = nullptr;
+    stage->Settings.clear();
+  }
+  for (const FramebufferSpec& spec : Framebuffers)
+  {
+    (this->*spec.Member) = nullptr;
+  }
+  for (const TextureSpec& spec : Textures)
+  {
+    (this->*spec.Member) = nullptr;
+  }
+  this->RefinementKey.clear();
+  this->AOValid = false;
+  this->Width = 0;
+  this->Height = 0;
+  this->AOScale = 1;
+  this->Context = nullptr;
+  this->ContextTime = 0;
 }
 
 //------------------------------------------------------------------------------
@@ -387,12 +446,20 @@ bool vtkSSAORenderPass::NeedsBackLayer() const
 bool vtkSSAORenderPass::UpdateGraphicsResources(vtkOpenGLRenderWindow* renWin, int w, int h)
 {
   vtkInternals& in = *this->Internals;
-  if (in.Context && in.Context != renWin)
+  if (in.Stale())
+  {
+    // The window the objects were made in released its context, or is gone, and the pass
+    // was not told (it was on none of the window's renderers then: an OSMesa window, for
+    // one, makes a new context on every resize): the objects went with the context.
+    in.Forget();
+  }
+  else if (in.Context && in.Context != renWin)
   {
     // the pass moved to another window: the old context's objects are of no use here
     in.Release(in.Context);
   }
   in.Context = renWin;
+  in.ContextTime = renWin->GetContextCreationTime();
 
   // what the context allows: textures, renderbuffers and viewports of that size
   GLint limits[4] = { 0, 0, 0, 0 };

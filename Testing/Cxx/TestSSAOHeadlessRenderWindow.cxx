@@ -4,8 +4,10 @@
 // composited and AO only, is read back from an X window (vtkRenderWindow::New()) and from the
 // headless window: the pixels must be equal (the same llvmpipe renders both; 8-bit read-back,
 // so no tolerance). Then: no OpenGL error, and the window's life: Finalize() and render again,
-// a second headless window at the same time, a resize, ReleaseGraphicsResources; each frame
-// is checked against the first one of its size. Built only where the class is (X11 builds).
+// a second headless window at the same time, a resize, ReleaseGraphicsResources, a new
+// context made while the pass's renderer is out of the window (the pass must notice: its
+// programs went with the old context); each frame is checked against the X window's.
+// Built only where the class is (X11 builds).
 #include "SSAOScenes.h"
 #include "vtkSSAOHeadlessRenderWindow.h"
 #include "vtkSSAORenderPass.h"
@@ -105,5 +107,34 @@ int TestSSAOHeadlessRenderWindow(int, char*[])
   SSAOTest::Check(Equal(RenderScene(window, w, h, true), xAO, "after resize and release"),
     "after a resize and ReleaseGraphicsResources, the same pixels");
   SSAOTest::Check(SSAOTest::NoGLError(window, "the last frame"), "no OpenGL error at the end");
+
+  // a new context while the pass's renderer is out of the window (as an OSMesa window makes
+  // one on every resize): the pass is not told, notices, and builds its programs anew
+  vtkNew<vtkRenderer> renderer;
+  SSAOScenes::AddSpheresOnPlane(renderer);
+  SSAOScenes::SetThreeQuarterView(renderer);
+  vtkNew<vtkSSAORenderPass> ssao;
+  renderer->SetPass(ssao);
+  window->SetSize(w, h);
+  window->AddRenderer(renderer);
+  window->Render();
+  // a fresh pass's first frame builds one program per stage it runs; a new context must make
+  // it build them all again (not only those whose settings changed)
+  const int builds = ssao->GetShaderBuildCount();
+  renderer->SetPass(nullptr); // else leaving the window releases the renderer's pass
+  window->RemoveRenderer(renderer);
+  window->Finalize();
+  window->Render();
+  renderer->SetPass(ssao);
+  window->AddRenderer(renderer);
+  window->Render();
+  SSAOTest::Check(Equal(SSAOTest::GrabWindow(window), xComposite, "after an unseen new context"),
+    "a new context made while the renderer was out: the same pixels");
+  std::printf("program builds: %d in the first frame, %d after the new context\n", builds,
+    ssao->GetShaderBuildCount() - builds);
+  SSAOTest::Check(builds > 0 && ssao->GetShaderBuildCount() - builds >= builds,
+    "a new context made while the renderer was out: every program is built anew");
+  SSAOTest::Check(SSAOTest::NoGLError(window, "the new context"), "no OpenGL error after it");
+  window->RemoveRenderer(renderer);
   return SSAOTest::Finish();
 }

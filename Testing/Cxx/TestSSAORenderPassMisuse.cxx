@@ -5,7 +5,8 @@
 // zero-size viewport, a resize on every frame for 200 frames, NaN / Inf / negative
 // parameters, sample counts 0 and huge, switching method, sample counts and output mode on
 // every frame, ReleaseGraphicsResources then rendering again, moving the pass to another
-// renderer and window, destroying the window before the pass. And resources: GPU objects are
+// renderer and window, destroying the window before the pass, resizing or destroying a window
+// while the pass's renderer is not in it. And resources: GPU objects are
 // created once and reused (counted through GetGraphicsResourceCreationCount and
 // GetShaderBuildCount), never per frame or per resize.
 #include "SSAOScenes.h"
@@ -227,18 +228,45 @@ int TestSSAORenderPassMisuse(int, char*[])
     Check(pass->GetGraphicsResourceCreationCount() == created &&
         pass->GetShaderBuildCount() == builds,
       "100 frames: no GPU object created, no shader built");
+    // A resize keeps the context of an X window: nothing is created then. An OSMesa window
+    // makes a new context on every resize, and releases its renderers' objects first: the
+    // pass creates and builds what it needs in each new context, the same each time, and
+    // nothing in a context it has rendered in already.
+    auto* glWindow = vtkOpenGLRenderWindow::SafeDownCast(window);
+    vtkMTimeType context = glWindow->GetContextCreationTime();
+    int newContexts = 0;
+    int perContext[2] = { -1, -1 }; // objects and builds in a new context
     bool ok = true;
+    bool onlyInNewContexts = true;
     for (int i = 0; i < 200; ++i)
     {
+      const int createdBefore = pass->GetGraphicsResourceCreationCount();
+      const int buildsBefore = pass->GetShaderBuildCount();
       window->SetSize(50 + (i * 37) % 251, 40 + (i * 53) % 197);
       window->Render();
       ok = ok && NoGLError(window, "resizing");
+      const int made[2] = { pass->GetGraphicsResourceCreationCount() - createdBefore,
+        pass->GetShaderBuildCount() - buildsBefore };
+      if (glWindow->GetContextCreationTime() == context)
+      {
+        onlyInNewContexts = onlyInNewContexts && made[0] == 0 && made[1] == 0;
+        continue;
+      }
+      context = glWindow->GetContextCreationTime();
+      ++newContexts;
+      for (int k = 0; k < 2; ++k)
+      {
+        perContext[k] = perContext[k] < 0 ? made[k] : perContext[k];
+        onlyInNewContexts = onlyInNewContexts && made[k] == perContext[k];
+      }
     }
-    std::printf("  GPU objects created: %d, shader builds: %d\n",
-      pass->GetGraphicsResourceCreationCount(), pass->GetShaderBuildCount());
-    Check(ok && !observer->GetError() && pass->GetGraphicsResourceCreationCount() == created &&
-        pass->GetShaderBuildCount() == builds,
-      "200 frames, each at a new size: no error, no GPU object created, no shader built");
+    std::printf("  GPU objects created: %d, shader builds: %d, in %d new contexts (%d "
+                "objects and %d builds in each)\n",
+      pass->GetGraphicsResourceCreationCount() - created, pass->GetShaderBuildCount() - builds,
+      newContexts, perContext[0], perContext[1]);
+    Check(ok && !observer->GetError() && onlyInNewContexts,
+      "200 frames, each at a new size: no error, no GPU object created, no shader built, but "
+      "in a new context (the same there each time)");
     window->SetSize(200, 150);
     window->Render();
     Check(Mean(window) > 0.2, "after the resizes: a lit frame");
@@ -358,6 +386,65 @@ int TestSSAORenderPassMisuse(int, char*[])
     ren->SetPass(nullptr);
     pass = nullptr;
     Check(true, "window destroyed before the pass: no crash");
+  }
+
+  {
+    // A resize while the pass is on no renderer of the window (taken off its renderer
+    // before the renderer left the window, which releases a renderer's pass), so that the
+    // pass is not told of what the window does then: an OSMesa window makes a new context
+    // (its objects and its shader cache's programs go with the old one), an X window keeps
+    // its own. The pass must render the same frame at the first size again, and under OSMesa
+    // notice and build its programs anew. A window destroyed unseen is the other such case.
+    vtkSmartPointer<vtkRenderer> ren = SceneRenderer();
+    vtkNew<vtkSSAORenderPass> pass;
+    pass->AddObserver(vtkCommand::ErrorEvent, observer);
+    ren->SetPass(pass);
+    auto window = vtkSmartPointer<vtkRenderWindow>::New();
+    window->SetOffScreenRendering(1);
+    window->SetSize(160, 120);
+    window->AddRenderer(ren);
+    window->Render();
+    const SSAOTest::FloatImage first = SSAOTest::GrabWindow(window);
+    // the fresh pass's first frame builds one program per stage it runs; a new context must
+    // make it build them all again (not only those whose settings changed)
+    const int firstBuilds = pass->GetShaderBuildCount();
+    int builds = firstBuilds;
+    ren->SetPass(nullptr);
+    window->RemoveRenderer(ren);
+    window->SetSize(200, 150);
+    window->Render();
+    window->SetSize(160, 120);
+    ren->SetPass(pass);
+    window->AddRenderer(ren);
+    observer->Clear();
+    window->Render();
+    Check(!observer->GetError() && SSAOTest::GrabWindow(window).RGBA == first.RGBA &&
+        NoGLError(window, "after the unseen resize"),
+      "resized while the renderer was out: the same frame");
+    if (window->IsA("vtkOSOpenGLRenderWindow"))
+    {
+      Check(pass->GetShaderBuildCount() - builds >= firstBuilds,
+        "resized while the renderer was out, OSMesa: every program is built anew");
+    }
+
+    builds = pass->GetShaderBuildCount();
+    ren->SetPass(nullptr);
+    window->RemoveRenderer(ren);
+    window = nullptr;
+    vtkNew<vtkRenderWindow> window2;
+    window2->SetOffScreenRendering(1);
+    window2->SetSize(160, 120);
+    ren->SetPass(pass);
+    window2->AddRenderer(ren);
+    observer->Clear();
+    window2->Render();
+    Check(!observer->GetError() && SSAOTest::GrabWindow(window2).RGBA == first.RGBA &&
+        NoGLError(window2, "after the unseen destruction"),
+      "the window destroyed unseen, the pass in another: the same frame");
+    std::printf("program builds: %d in the first frame, %d in the other window\n", firstBuilds,
+      pass->GetShaderBuildCount() - builds);
+    Check(pass->GetShaderBuildCount() - builds >= firstBuilds,
+      "the window destroyed unseen: every program is built anew in the other");
   }
 
   SharedWindow() = nullptr; // closed here, not during static destruction

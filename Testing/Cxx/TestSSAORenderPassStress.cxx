@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Numeric test: 1000 frames with the runtime parameters changed on every frame, the window
 // resized every 10 frames, the compile-time settings (sample count, output mode) every 50,
-// half resolution switched every 100, and the graphics resources released every 250. Asserts that no OpenGL error is left, that
+// half resolution switched every 100, and the graphics resources released every 250 (an
+// OSMesa window also releases them on every resize, with a new context, which counts as a
+// release). Asserts that no OpenGL error is left, that
 // every frame shows the lit scene, and that GPU objects and shader programs are created only
 // when they have to be: 11 objects after each release, 2 more whenever half resolution needs
 // its target again, one occlusion and one composite program per settings change, at most 4
@@ -12,6 +14,7 @@
 #include "vtkSSAOTestUtilities.h"
 
 #include "vtkNew.h"
+#include "vtkOpenGLRenderWindow.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtk_glew.h"
@@ -32,8 +35,13 @@ int TestSSAORenderPassStress(int, char*[])
   window->SetSize(160, 120);
   window->AddRenderer(ren);
 
+  window->Render(); // the first frame: the pass's objects in the first context
+  auto* glWindow = vtkOpenGLRenderWindow::SafeDownCast(window);
+  vtkMTimeType context = glWindow->GetContextCreationTime();
+
   constexpr int Frames = 1000;
   int releases = 0;
+  int contextReleases = 0;
   int settingsChanges = 0;
   int resolutionSwitches = 0;
   // renders that need the half-resolution targets anew: the first, at the default resolution
@@ -77,8 +85,16 @@ int TestSSAORenderPassStress(int, char*[])
       ++releases;
       allocate = pass->GetHalfResolution();
     }
-    halfAllocations += allocate ? 1 : 0;
     window->Render();
+    if (glWindow->GetContextCreationTime() != context)
+    {
+      // an OSMesa window made a new context for the resize, its renderers' objects released
+      // first: a release the window did (never under X, which keeps its context)
+      context = glWindow->GetContextCreationTime();
+      ++contextReleases;
+      allocate = pass->GetHalfResolution();
+    }
+    halfAllocations += allocate ? 1 : 0;
     window->MakeCurrent();
     glErrors += glGetError() != GL_NO_ERROR ? 1 : 0;
     if (f % 50 == 25)
@@ -95,6 +111,7 @@ int TestSSAORenderPassStress(int, char*[])
   }
   const int objects = pass->GetGraphicsResourceCreationCount();
   const int builds = pass->GetShaderBuildCount();
+  releases += contextReleases;
   // 3 programs at the start (occlusion, blur, composite); a settings change rebuilds the
   // occlusion and composite programs; a release drops them all (and the column program, when
   // at half resolution); a switch of the resolution rebuilds occlusion, blur, composite and,
@@ -102,8 +119,9 @@ int TestSSAORenderPassStress(int, char*[])
   const int maxBuilds =
     3 * (1 + releases) + 2 * settingsChanges + 4 * resolutionSwitches + releases;
   std::printf("%d frames: %d OpenGL errors, %d dark frames, %d GPU objects created (%d "
-              "releases), %d shader builds (at most %d)\n",
-    Frames, glErrors, darkFrames, objects, releases, builds, maxBuilds);
+              "releases, %d of them by the window's new contexts), %d shader builds (at most "
+              "%d)\n",
+    Frames, glErrors, darkFrames, objects, releases, contextReleases, builds, maxBuilds);
   const int expectedObjects = 11 * (1 + releases) + 2 * halfAllocations;
   std::printf("expected GPU objects: %d (%d half-resolution allocations)\n", expectedObjects,
     halfAllocations);

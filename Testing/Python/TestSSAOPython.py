@@ -224,7 +224,11 @@ def main(baseline, output_dir):
     writer.Write()
     if not ssao_testing.matches_baseline(baseline, shaded):
         failures.append(f"strict comparison with the baseline failed; this run's image is {out}")
-    failures += check_simple_refinement() + check_names()
+    expected = os.environ.get("VTKSSAO_EXPECTED_RENDER_WINDOW")
+    print(f"vtkRenderWindow() is {window.GetClassName()}")
+    if expected and window.GetClassName() != expected:
+        failures.append(f"vtkRenderWindow() is {window.GetClassName()}, not {expected}")
+    failures += check_simple_refinement() + check_names() + ssao_testing.check_window_class()
     return ssao_testing.report(failures)
 
 

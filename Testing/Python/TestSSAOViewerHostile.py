@@ -183,7 +183,13 @@ def viewer_cases(c, radius):
         c.expect(f"viewer: --keys '{keys}': the line shows '{want}' and a frame time",
                  want in line and bool(frame_time.search(line)), line)
 
-    # --keys without --screenshot: the keys, the line on stdout, then the event loop
+    # --keys without --screenshot: the keys, the line on stdout, then the event loop; on a
+    # VTK that renders offscreen only (OSMesa, EGL) a refusal that points to --screenshot
+    if vtkRenderWindow().GetClassName() in simple.OFFSCREEN_ONLY_WINDOWS:
+        stdout, stderr = c.fails("viewer: --keys without --screenshot on an offscreen-only VTK",
+                                 [*VIEWER, "--keys", "a +"], "renders offscreen only", 2)
+        c.expect("viewer: the refusal points to --screenshot", "--screenshot" in stdout + stderr)
+        return
     child = subprocess.Popen([*VIEWER, "--keys", "a +"], stdout=subprocess.PIPE,
                              stderr=subprocess.DEVNULL, stdin=subprocess.DEVNULL, text=True)
     # (lines are read by a thread: a select() on the pipe would miss a line that the first

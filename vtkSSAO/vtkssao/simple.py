@@ -85,6 +85,11 @@ FORMATS = {ext: f"{name} ({module})" + (f", {note}" if note else "")
            for ext, (module, name, _, note) in READERS.items()}
 
 
+# The window classes of VTK builds that render offscreen only (OSMesa, EGL): no interactive
+# window there.
+OFFSCREEN_ONLY_WINDOWS = ("vtkOSOpenGLRenderWindow", "vtkEGLRenderWindow")
+
+
 class DisplayError(OSError):
     """No X display to render with, for a VTK that renders through X11."""
 
@@ -122,6 +127,9 @@ def new_render_window(interactive=False):
     an EGL context on Mesa's surfaceless platform, rendering offscreen. Raises DisplayError
     (see check_display) when neither can render."""
     window = vtkRenderWindow()
+    if interactive and window.GetClassName() in OFFSCREEN_ONLY_WINDOWS:
+        raise DisplayError(f"this VTK renders offscreen only ({window.GetClassName()}): an "
+                           "interactive window needs a VTK built for a window system (X11)")
     try:
         check_display(window)
         return window
