@@ -79,7 +79,8 @@ int TestSSAORenderPassStress(int, char*[])
       ++resolutionSwitches;
       allocate = pass->GetHalfResolution();
     }
-    if (f > 0 && f % 250 == 0)
+    const bool released = f > 0 && f % 250 == 0;
+    if (released)
     {
       pass->ReleaseGraphicsResources(window);
       ++releases;
@@ -89,9 +90,10 @@ int TestSSAORenderPassStress(int, char*[])
     if (glWindow->GetContextCreationTime() != context)
     {
       // an OSMesa window made a new context for the resize, its renderers' objects released
-      // first: a release the window did (never under X, which keeps its context)
+      // first: a release the window did (never under X, which keeps its context), one more
+      // unless the test released them in the same frame
       context = glWindow->GetContextCreationTime();
-      ++contextReleases;
+      contextReleases += released ? 0 : 1;
       allocate = pass->GetHalfResolution();
     }
     halfAllocations += allocate ? 1 : 0;
