@@ -143,7 +143,8 @@ else
   mkdir -p "$WORK"
   cd "$WORK"
   if [ ! -d glew-src ]; then
-    apt-get source -qq --download-only glew > /dev/null
+    # (as root into a root-owned folder: apt's sandbox user could not write there)
+    apt-get source -qq -o APT::Sandbox::User=root --download-only glew > /dev/null
     dpkg-source -x --no-check glew_*.dsc glew-src > /dev/null
   fi
   if [ ! -f "$PREFIX/lib/libGLEW.so" ]; then
@@ -155,7 +156,7 @@ else
       { tail -30 "$WORK/glew.log"; exit 1; }
   fi
   if [ ! -d vtk-src ]; then
-    apt-get source -qq --download-only vtk9 > /dev/null
+    apt-get source -qq -o APT::Sandbox::User=root --download-only vtk9 > /dev/null
     # Debian's patches are applied, as in Debian's own build
     dpkg-source -x --no-check vtk9_*.dsc vtk-src > /dev/null
   fi

@@ -94,6 +94,17 @@ vtkSmartPointer<vtkRenderWindow> MakeWindow(vtkRenderer* ren, vtkRenderPass* pas
   return window;
 }
 
+// A 160x120 off-screen window of its own showing `ren`, rendered once.
+vtkSmartPointer<vtkRenderWindow> OwnWindow(vtkRenderer* ren)
+{
+  auto window = vtkSmartPointer<vtkRenderWindow>::New();
+  window->SetOffScreenRendering(1);
+  window->SetSize(160, 120);
+  window->AddRenderer(ren);
+  window->Render();
+  return window;
+}
+
 vtkSmartPointer<vtkRenderer> SceneRenderer()
 {
   auto ren = vtkSmartPointer<vtkRenderer>::New();
@@ -337,11 +348,7 @@ int TestSSAORenderPassMisuse(int, char*[])
     vtkNew<vtkSSAORenderPass> pass;
     pass->AddObserver(vtkCommand::ErrorEvent, observer);
     ren->SetPass(pass);
-    auto window = vtkSmartPointer<vtkRenderWindow>::New();
-    window->SetOffScreenRendering(1);
-    window->SetSize(160, 120);
-    window->AddRenderer(ren);
-    window->Render();
+    vtkSmartPointer<vtkRenderWindow> window = OwnWindow(ren);
     const SSAOTest::FloatImage first = SSAOTest::GrabWindow(window);
     pass->ReleaseGraphicsResources(window);
     window->Render();
@@ -399,11 +406,7 @@ int TestSSAORenderPassMisuse(int, char*[])
     vtkNew<vtkSSAORenderPass> pass;
     pass->AddObserver(vtkCommand::ErrorEvent, observer);
     ren->SetPass(pass);
-    auto window = vtkSmartPointer<vtkRenderWindow>::New();
-    window->SetOffScreenRendering(1);
-    window->SetSize(160, 120);
-    window->AddRenderer(ren);
-    window->Render();
+    vtkSmartPointer<vtkRenderWindow> window = OwnWindow(ren);
     const SSAOTest::FloatImage first = SSAOTest::GrabWindow(window);
     // the fresh pass's first frame builds one program per stage it runs; a new context must
     // make it build them all again (not only those whose settings changed)
