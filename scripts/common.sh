@@ -17,8 +17,13 @@ VTKSSAO_PACKAGES=(
 )
 
 vtkssao_install() {
+  vtkssao_install_packages "${VTKSSAO_PACKAGES[@]}"
+}
+
+# Installs those of the given Debian packages that are missing (root only).
+vtkssao_install_packages() {
   local missing=()
-  for p in "${VTKSSAO_PACKAGES[@]}"; do
+  for p in "$@"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
   done
   if [ "${#missing[@]}" -eq 0 ]; then
@@ -44,14 +49,10 @@ vtkssao_build() {
   cmake --build "${VTKSSAO_BUILD}" -- -j2
 }
 
-# Debian's VTK is an X11 build: render headless under Xvfb with Mesa's llvmpipe. With a VTK
-# built for OSMesa or EGL, set VTKSSAO_NO_XVFB=1 and nothing needs an X server.
+# Debian's VTK is an X11 build: render headless under Xvfb with Mesa's llvmpipe (a VTK built
+# with OSMesa needs no X server: scripts/test-osmesa.sh).
 vtkssao_headless() {
-  if [ -n "${VTKSSAO_NO_XVFB:-}" ]; then
-    "$@"
-  else
-    xvfb-run -a -s "-screen 0 1280x1024x24" "$@"
-  fi
+  xvfb-run -a -s "-screen 0 1280x1024x24" "$@"
 }
 
 # The Debian mirror the host's apt sources use (deb822 or one-line format); empty when none.

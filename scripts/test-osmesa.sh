@@ -21,6 +21,7 @@
 set -euo pipefail
 
 SRC="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+source "$SRC/scripts/common.sh"
 CACHE="${VTKSSAO_OSMESA_CACHE:-/var/tmp/vtkssao-osmesa}"
 BUILD="${VTKSSAO_OSMESA_BUILD:-${SRC}/build-osmesa}"
 STAGE="all"
@@ -47,21 +48,12 @@ packages=(
   libdouble-conversion-dev liblz4-dev liblzma-dev libutfcpp-dev libeigen3-dev libjsoncpp-dev
   libglm-dev libembree-dev
 )
-missing=()
-for p in "${packages[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-done
-if [ "${#missing[@]}" -gt 0 ]; then
-  echo "== installing: ${missing[*]}"
-  export DEBIAN_FRONTEND=noninteractive
-  apt-get update -qq
-  apt-get install -y -qq "${missing[@]}" > /dev/null
-fi
+vtkssao_install_packages "${packages[@]}"
 
 # --- Debian's source packages ------------------------------------------------------------
 # A deb-src entry for the suite the host runs, through the mirror its apt sources use.
 if ! apt-get source --print-uris -qq vtk9 > /dev/null 2>&1; then
-  mirror=$(source "$SRC/scripts/common.sh" && vtkssao_debian_mirror)
+  mirror=$(vtkssao_debian_mirror)
   codename=$(. /etc/os-release && echo "${VERSION_CODENAME}")
   if [ -z "$mirror" ] || [ -z "$codename" ]; then
     echo "error: no Debian mirror or suite found for a deb-src entry" >&2

@@ -318,27 +318,22 @@ void vtkSSAORenderPass::vtkInternals::Release(vtkWindow* w)
   {
     stage->Release(w);
   }
-  this->RefinementKey.clear();
-  this->AOValid = false;
   this->StageTimer.ReleaseGraphicsResources();
   ReleaseGroup(*this, w, nullptr);
   if (owner)
   {
     owner->PopContext();
   }
-  this->Width = 0;
-  this->Height = 0;
-  this->AOScale = 1;
-  this->Context = nullptr;
-  this->ContextTime = 0;
+  this->Forget(); // what is left: the state that described the released objects
 }
 
 //------------------------------------------------------------------------------
 void vtkSSAORenderPass::vtkInternals::Forget()
 {
-  // The window released its registered objects when it released its context: the quads'
-  // vertex arrays, the textures' and framebuffers' names (their handles are 0 now); the
-  // programs went with its shader cache. Only the pointers remain to be dropped.
+  // After Release(), or for a context that is gone: the window released its registered
+  // objects when it released its context (the quads' vertex arrays, the textures' and
+  // framebuffers' names: their handles are 0 now), and the programs went with its shader
+  // cache. Only the pointers remain to be dropped.
   for (Stage* stage :
     { &this->Resolve, &this->Occlusion, &this->DenoiseRows, &this->DenoiseColumn, &this->Composite })
   {
