@@ -10,15 +10,7 @@ project(vtkSSAO
 # CMake package (vtkSSAO_LICENSE) and the Python package (vtkssao.__license__) carry.
 set(VTKSSAO_LICENSE "BSD-3-Clause")
 
-set(CMAKE_CXX_STANDARD 14)
-set(CMAKE_CXX_STANDARD_REQUIRED ON)
-if (NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
-  # Release: VTK's debug-build test driver enables floating-point traps that Mesa trips.
-  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
-endif ()
-
-option(BUILD_SHARED_LIBS "Build shared libraries" ON)
-option(BUILD_TESTING "Build the tests" ON)
+include("${CMAKE_CURRENT_SOURCE_DIR}/cmake/vtkSSAOBuildSettings.cmake")
 option(VTKSSAO_WRAP_PYTHON "Wrap the module for Python (package vtkssao)" ON)
 option(VTKSSAO_BUILD_EXAMPLES "Build the examples and the benchmark" ON)
 
@@ -48,16 +40,12 @@ endif ()
 find_package(VTK 9.1 REQUIRED COMPONENTS ${vtk_components})
 find_package(glm REQUIRED)
 
-include(GNUInstallDirs)
 # Installed binaries and the Python module find libvtkSSAO relative to themselves.
 set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 # and the VTK they were linked against where it is not in the system's folders (an OSMesa VTK
 # in a prefix of its own): else its libraries' sonames, libGLEW's among them, would resolve to
 # the system's X11 builds
 set(CMAKE_INSTALL_RPATH_USE_LINK_PATH ON)
-set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
-set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
-set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
 
 if (BUILD_TESTING)
   include(CTest)

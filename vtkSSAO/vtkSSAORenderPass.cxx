@@ -94,6 +94,10 @@ void vtkSSAORenderPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "HorizonThickness: " << this->HorizonThickness << "\n";
   os << indent << "DepthPeeledThickness: " << (this->DepthPeeledThickness ? "On" : "Off") << "\n";
   os << indent << "SolidDetection: " << (this->SolidDetection ? "On" : "Off") << "\n";
+  os << indent << "DepthOnly: " << (this->DepthOnly ? "On" : "Off") << "\n";
+  os << indent << "SceneBounds: (" << this->SceneBounds[0] << ", " << this->SceneBounds[1]
+     << ", " << this->SceneBounds[2] << ", " << this->SceneBounds[3] << ", "
+     << this->SceneBounds[4] << ", " << this->SceneBounds[5] << ")\n";
   os << indent << "ProgressiveRefinement: " << (this->ProgressiveRefinement ? "On" : "Off")
      << "\n";
   os << indent << "RefinementFrames: " << this->RefinementFrames << "\n";
@@ -303,7 +307,14 @@ void vtkSSAORenderPass::SetRadius(double value)
 double vtkSSAORenderPass::ComputeRadius(vtkRenderer* ren)
 {
   double bounds[6];
-  ren->ComputeVisiblePropBounds(bounds);
+  std::copy(this->SceneBounds, this->SceneBounds + 6, bounds);
+  // (the comparisons are false for NaN: such bounds count as uninitialised)
+  const bool explicitBounds = bounds[0] <= bounds[1] && bounds[2] <= bounds[3] &&
+    bounds[4] <= bounds[5];
+  if (!explicitBounds)
+  {
+    ren->ComputeVisiblePropBounds(bounds);
+  }
   if (!vtkMath::AreBoundsInitialized(bounds))
   {
     return this->Radius; // nothing visible: the value does not matter

@@ -199,8 +199,36 @@ public:
 
   ///@{
   /**
+   * Build the G-buffer from the delegate's depth buffer alone: no shader replacement in the
+   * props' mappers; view z and normals come from depth (as for props not drawn by polydata
+   * mappers), and every surface is a shell (no solid slabs, no second depth layer). For
+   * delegates whose final depth is not drawn by the props in this pass's own framebuffer:
+   * ParaView's IceT compositing of several ranks' images, where each rank draws its piece and
+   * the composited colour and depth are pasted into the framebuffer afterwards. Default off.
+   * Toggling it rebuilds the mappers' shaders (they lose or regain the hooks), not the pass's.
+   */
+  vtkSetMacro(DepthOnly, bool);
+  vtkGetMacro(DepthOnly, bool);
+  vtkBooleanMacro(DepthOnly, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Bounds of the scene (xmin, xmax, ymin, ymax, zmin, zmax, world units) that the automatic
+   * radius and the radius cap use instead of the renderer's visible props. For a renderer that
+   * holds only a piece of the scene: each rank of a distributed render sees its own piece,
+   * and the radius must be that of the whole. Default uninitialised (xmin > xmax): the
+   * renderer's visible props' bounds, recomputed every frame. Bounds with a NaN or with a
+   * minimum above its maximum count as uninitialised.
+   */
+  vtkSetVector6Macro(SceneBounds, double);
+  vtkGetVector6Macro(SceneBounds, double);
+  ///@}
+
+  ///@{
+  /**
    * When on (default), the radius is RadiusFraction times the diagonal of the bounds of the
-   * renderer's visible props, recomputed every frame. Calling SetRadius() turns it off.
+   * renderer's visible props (or SceneBounds), recomputed every frame. Calling SetRadius() turns it off.
    * A uniform: changing it never recompiles.
    */
   vtkSetMacro(AutomaticRadius, bool);
@@ -593,6 +621,8 @@ protected:
   double HorizonThickness = 0.25;
   bool DepthPeeledThickness = false;
   bool SolidDetection = true;
+  bool DepthOnly = false;
+  double SceneBounds[6] = { 1.0, -1.0, 1.0, -1.0, 1.0, -1.0 };
   bool ProgressiveRefinement = false;
   int RefinementFrames = 16;
   int RefinementFrame = 0;

@@ -226,7 +226,11 @@ void vtkSSAORenderPass::RenderGBuffer(const vtkRenderState* s)
   gbufferState.SetPropArrayAndCount(s->GetPropArray(), s->GetPropArrayCount());
   gbufferState.SetFrameBuffer(in.GBufferFBO);
 
-  this->PreRender(&gbufferState);
+  // the mappers' hooks (the pass in the props' RenderPasses() key), unless DepthOnly
+  if (!this->DepthOnly)
+  {
+    this->PreRender(&gbufferState);
+  }
   in.RenderingGBuffer = true;
   in.DrewSolid = in.DrewDeepSolid = in.DrewThinSolid = false;
   // the peeling test's sampler needs a texture on a unit even where it is off
@@ -244,7 +248,10 @@ void vtkSSAORenderPass::RenderGBuffer(const vtkRenderState* s)
   {
     in.Noise->Deactivate();
   }
-  this->PostRender(&gbufferState);
+  if (!this->DepthOnly)
+  {
+    this->PostRender(&gbufferState);
+  }
   // blending of draw buffers 1 and 2 (3) back in line with the state VTK tracks for GL_BLEND
   if (ostate->GetEnumState(GL_BLEND))
   {
@@ -297,9 +304,9 @@ void vtkSSAORenderPass::RenderBackLayer(const vtkRenderState* s)
 //------------------------------------------------------------------------------
 bool vtkSSAORenderPass::NeedsViewZResolve(const vtkRenderState* s) const
 {
-  if (!this->Internals->Split.Steps)
+  if (!this->Internals->Split.Steps || this->DepthOnly)
   {
-    return true; // the whole delegate went into the G-buffer: anything may have
+    return true; // the whole delegate went into the G-buffer (anything may have), or no hooks
   }
   // Opaque props the G-buffer pass drew whose mapper is no polydata mapper wrote depth but
   // no view z. Volumes and 2D props are drawn after the composite.
@@ -327,7 +334,10 @@ void vtkSSAORenderPass::RenderViewZResolve(vtkOpenGLRenderWindow* renWin)
   vtkInternals& in = *this->Internals;
   const vtkSSAOFrame& frame = in.Frame;
   vtkOpenGLState* ostate = renWin->GetState();
-  if (!in.ReadyStage(renWin, in.Resolve, vtkSSAOResolveFS, "", this->ShaderBuildCount))
+  // DepthOnly: every covered pixel, normals rebuilt from depth as well (a setting of its own)
+  const bool normals = this->DepthOnly;
+  if (!in.ReadyStage(renWin, in.Resolve, vtkSSAOResolveFS,
+        normals ? "#define SSAO_RESOLVE_NORMALS\n" : "", this->ShaderBuildCount))
   {
     vtkErrorMacro(<< "Could not build the view-z resolve shader; props not drawn by polydata "
                      "mappers neither cast nor receive occlusion.");
@@ -350,18 +360,31 @@ void vtkSSAORenderPass::RenderViewZResolve(vtkOpenGLRenderWindow* renWin)
   const glm::vec4 viewZNumerator = depthCoefficients(2);
   const glm::vec4 viewZDenominator = depthCoefficients(3);
 
-  vtkSSAODrawInto(ostate, in.ResolveFBO, w, h);
+  vtkSSAODrawInto(ostate, normals ? in.ResolveNormalFBO : in.ResolveFBO, w, h);
   vtkShaderProgram* program = in.Resolve.Quad->Program;
+  if (normals)
+  {
+    in.ResolveNormalFBO->ActivateDrawBuffers(2);
+    program->SetUniform4f("viewXNumerator", glm::value_ptr(depthCoefficients(0)));
+    program->SetUniform4f("viewYNumerator", glm::value_ptr(depthCoefficients(1)));
+    program->SetUniformi("parallelProjection", frame.ProjectionD[3][3] > 0.5 ? 1 : 0);
+  }
   in.Depth->Activate();
-  in.Normal->Activate();
+  if (!normals) // (written, not read, when rebuilt)
+  {
+    in.Normal->Activate();
+    program->SetUniformi("normalTex", in.Normal->GetTextureUnit());
+  }
   program->SetUniformi("depthTex", in.Depth->GetTextureUnit());
-  program->SetUniformi("normalTex", in.Normal->GetTextureUnit());
   const int size[2] = { w, h };
   program->SetUniform2i("size", size);
   program->SetUniform4f("viewZNumerator", glm::value_ptr(viewZNumerator));
   program->SetUniform4f("viewZDenominator", glm::value_ptr(viewZDenominator));
   in.Resolve.Quad->Render();
-  in.Normal->Deactivate();
+  if (!normals)
+  {
+    in.Normal->Deactivate();
+  }
   in.Depth->Deactivate();
   ostate->PopFramebufferBindings();
 }

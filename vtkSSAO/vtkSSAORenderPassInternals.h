@@ -158,6 +158,7 @@ struct vtkSSAOTargets
   vtkSmartPointer<vtkTextureObject> BackDepth;  // and its depth buffer
   vtkSmartPointer<vtkOpenGLFramebufferObject> GBufferFBO;
   vtkSmartPointer<vtkOpenGLFramebufferObject> ResolveFBO; // view z only
+  vtkSmartPointer<vtkOpenGLFramebufferObject> ResolveNormalFBO; // view z, normal: DepthOnly
   vtkSmartPointer<vtkOpenGLFramebufferObject> AOFBO;
   vtkSmartPointer<vtkOpenGLFramebufferObject> BlurFBO;
   vtkSmartPointer<vtkOpenGLFramebufferObject> ColumnFBO; // HalfResolution: AODenoised

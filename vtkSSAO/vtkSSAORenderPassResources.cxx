@@ -31,10 +31,11 @@ enum class Need
   Specular,       // CompositeMode AmbientDiffuseOnly
   Refinement,     // ProgressiveRefinement
   HalfResolution, // HalfResolution: the denoised AO the composite upsamples
-  BackLayer       // DepthPeeledThickness with the horizon method: the second depth layer
+  BackLayer,      // DepthPeeledThickness with the horizon method: the second depth layer
+  DepthOnly       // DepthOnly: the resolve's framebuffer that writes normals as well
 };
 constexpr Need Groups[] = { Need::Always, Need::Specular, Need::Refinement, Need::HalfResolution,
-  Need::BackLayer };
+  Need::BackLayer, Need::DepthOnly };
 
 enum class Grid
 {
@@ -85,6 +86,7 @@ const FramebufferSpec Framebuffers[] = {
   { &In::GBufferFBO, Need::Always, Grid::GBuffer, { &In::Color, &In::Normal, &In::ViewZ,
                                                     &In::Specular }, &In::Depth },
   { &In::ResolveFBO, Need::Always, Grid::GBuffer, { &In::ViewZ }, nullptr },
+  { &In::ResolveNormalFBO, Need::DepthOnly, Grid::GBuffer, { &In::ViewZ, &In::Normal }, nullptr },
   { &In::AOFBO, Need::Always, Grid::AO, { &In::AO }, nullptr },
   { &In::BlurFBO, Need::Always, Grid::AO, { &In::BlurSums }, nullptr },
   { &In::ColumnFBO, Need::HalfResolution, Grid::AO, { &In::AODenoised }, nullptr },
@@ -434,7 +436,8 @@ unsigned int vtkSSAORenderPass::AOFormat() const
 //------------------------------------------------------------------------------
 bool vtkSSAORenderPass::NeedsBackLayer() const
 {
-  return this->DepthPeeledThickness && this->Method == Horizon;
+  // (DepthOnly: no hooks draw the second layer)
+  return this->DepthPeeledThickness && this->Method == Horizon && !this->DepthOnly;
 }
 
 //------------------------------------------------------------------------------
@@ -562,6 +565,9 @@ bool vtkSSAORenderPass::UpdateTargetGroup(vtkOpenGLRenderWindow* renWin, int gro
       break;
     case Need::BackLayer:
       needed = this->NeedsBackLayer();
+      break;
+    case Need::DepthOnly:
+      needed = this->DepthOnly;
       break;
   }
 

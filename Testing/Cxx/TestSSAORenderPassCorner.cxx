@@ -165,12 +165,35 @@ int TestSSAORenderPassCorner(int, char*[])
   ssao->HalfResolutionOn();
   const bool halfHorizonPerspective = CheckCorner(window, renderer, ssao, false);
   const bool halfHorizonParallel = CheckCorner(window, renderer, ssao, true);
+  // DepthOnly: the G-buffer from depth alone (normals rebuilt from it, as after ParaView's IceT
+  // compositing), the default method at half resolution: the same closed form and tolerance
+  std::printf("depth only, half resolution, horizon method:\n");
+  ssao->DepthOnlyOn();
+  const bool depthOnlyPerspective = CheckCorner(window, renderer, ssao, false);
+  const bool depthOnlyParallel = CheckCorner(window, renderer, ssao, true);
+  ssao->DepthOnlyOff();
+  // SceneBounds: a radius fraction of given bounds, not of the renderer's props (a rank's
+  // piece): twice the diagonal, twice the radius
+  ssao->SetRadiusFraction(0.1);
+  ssao->AutomaticRadiusOn();
+  ssao->SetSceneBounds(0.0, 3.0, 0.0, 4.0, 0.0, 0.0); // diagonal 5
+  SSAOTest::RenderFloat(window, renderer, ssao);
+  const double boundsRadiusValue = ssao->GetEffectiveRadius();
+  const bool boundsRadius = std::fabs(boundsRadiusValue - 0.5) < 1e-9;
+  ssao->SetSceneBounds(0.0, 6.0, 0.0, 8.0, 0.0, 0.0); // diagonal 10
+  SSAOTest::RenderFloat(window, renderer, ssao);
+  const bool boundsRadiusTwice = std::fabs(ssao->GetEffectiveRadius() - 1.0) < 1e-9;
+  std::printf("radius from SceneBounds: %g (expected 0.5), %g (expected 1)\n",
+    boundsRadiusValue, ssao->GetEffectiveRadius());
+  ssao->SetSceneBounds(1.0, -1.0, 1.0, -1.0, 1.0, -1.0);
+  ssao->SetRadius(1.0);
   std::printf("half resolution, hemisphere method:\n");
   ssao->SetMethodToHemisphere();
   const bool halfHemispherePerspective = CheckCorner(window, renderer, ssao, false);
   const bool halfHemisphereParallel = CheckCorner(window, renderer, ssao, true);
   return perspective && parallel && horizonPerspective && horizonParallel && bitmaskPerspective &&
-      bitmaskParallel && slabPerspective && slabParallel && halfHorizonPerspective && halfHorizonParallel && halfHemispherePerspective &&
+      bitmaskParallel && slabPerspective && slabParallel && depthOnlyPerspective &&
+      depthOnlyParallel && boundsRadius && boundsRadiusTwice && halfHorizonPerspective && halfHorizonParallel && halfHemispherePerspective &&
       halfHemisphereParallel
     ? EXIT_SUCCESS
     : EXIT_FAILURE;

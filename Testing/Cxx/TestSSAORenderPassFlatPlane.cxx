@@ -83,7 +83,12 @@ bool MeasurePlane(vtkRenderWindow* window, vtkRenderer* renderer, vtkSSAORenderP
     // slice through the normal alone gives up to 1.4 at 60 degrees); the 4x4 blur averages 48
     // slice directions where its tile is whole, not at the plane's edges and the horizon
     // line. So: the mean and the 1st percentile, not every pixel.
-    return count > 9000 && mean >= 0.99 && p1 >= 0.98;
+    // DepthOnly rebuilds the normals from depth: the depth buffer's float resolves about
+    // 2^-24 near 1, a step of 2^-24 z^2 / n in view z, here about 1e-3 between pixels about
+    // 0.02 apart, so each rebuilt normal tilts by up to a few degrees at random; raised for
+    // it (measured on the same planes: mean 0.9982-0.9989, 1st percentile 0.9585-0.9717).
+    const double lowest = ssao->GetDepthOnly() ? 0.95 : 0.98;
+    return count > 9000 && mean >= 0.99 && p1 >= lowest;
   }
   return count > 20000 && minimum >= 0.99;
 }
@@ -279,5 +284,18 @@ int TestSSAORenderPassFlatPlane(int, char*[])
       ok = MeasurePlane(window, renderer, ssao, angle, true, mean) && ok;
     }
   }
+
+  // DepthOnly (the G-buffer from depth alone, normals rebuilt from it, as in ParaView after
+  // IceT compositing): the default method and resolution, the same bounds
+  std::printf("depth only, horizon method, half resolution:\n");
+  ssao->SetMethodToHorizon();
+  ssao->DepthOnlyOn();
+  for (double angle : { 60.0, 75.0 })
+  {
+    double mean = 0.0;
+    ok = MeasurePlane(window, renderer, ssao, angle, false, mean) && ok;
+    ok = MeasurePlane(window, renderer, ssao, angle, true, mean) && ok;
+  }
+  ssao->DepthOnlyOff();
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }

@@ -1,0 +1,97 @@
+# SPDX-License-Identifier: BSD-3-Clause
+# The plugin's tests, run by scripts/test-paraview.sh in the ParaView root. Each pvbatch runs
+# under its own Xvfb (Mesa llvmpipe); under mpiexec every rank starts one. MPI stays on the
+# machine: Open MPI's shared-memory and loopback TCP transports only.
+find_program(VTKSSAO_PVBATCH pvbatch REQUIRED)
+find_program(VTKSSAO_PVPYTHON pvpython REQUIRED)
+find_program(VTKSSAO_MPIEXEC mpiexec REQUIRED)
+find_program(VTKSSAO_XVFB_RUN xvfb-run REQUIRED)
+
+set(plugin "$<TARGET_FILE:vtkSSAOParaView>")
+set(script "${CMAKE_CURRENT_SOURCE_DIR}/ssao_pvbatch.py")
+set(compare "${CMAKE_CURRENT_SOURCE_DIR}/compare_images.py")
+set(out "${CMAKE_BINARY_DIR}/Testing/Temporary")
+set(baselines "${CMAKE_CURRENT_SOURCE_DIR}/../../Testing/Data/Baseline/ParaView")
+file(MAKE_DIRECTORY "${out}")
+set(xvfb "${VTKSSAO_XVFB_RUN}" -a -s "-screen 0 1280x1024x24")
+set(mpi "${VTKSSAO_MPIEXEC}" --allow-run-as-root --oversubscribe
+  --mca btl self,vader,tcp --mca btl_tcp_if_include lo --mca oob_tcp_if_include lo)
+
+# the proxy's defaults and ranges are the pass's
+add_test(NAME ParaView-Properties
+  COMMAND ${xvfb} "${VTKSSAO_PVBATCH}" "${script}" --plugin "${plugin}" --check-properties
+          --output "${out}/unused.png")
+
+# pvbatch, one process: the composited image against its baseline, strictly
+add_test(NAME ParaView-Builtin
+  COMMAND ${xvfb} "${VTKSSAO_PVBATCH}" "${script}" --plugin "${plugin}"
+          --output "${out}/TestSSAOParaViewBuiltin.png")
+set_tests_properties(ParaView-Builtin PROPERTIES FIXTURES_SETUP builtin)
+add_test(NAME ParaView-Builtin-Compare
+  COMMAND "${VTKSSAO_PVPYTHON}" "${compare}" same "${out}/TestSSAOParaViewBuiltin.png"
+          "${baselines}/TestSSAOParaViewBuiltin.png")
+set_tests_properties(ParaView-Builtin-Compare PROPERTIES FIXTURES_REQUIRED builtin)
+
+# pvbatch on 1, 2 and 4 MPI ranks, the source split into one piece per rank: the AO factor
+# (AO-only output) after IceT compositing, and, for comparison, computed per rank
+foreach (ranks IN ITEMS 1 2 4)
+  foreach (placement IN ITEMS Composited PerRank)
+    set(extra)
+    if (placement STREQUAL "PerRank")
+      set(extra --per-rank)
+    endif ()
+    add_test(NAME ParaView-MPI-${ranks}-${placement}
+      COMMAND ${mpi} -n ${ranks} ${xvfb} "${VTKSSAO_PVBATCH}" "${script}" --plugin "${plugin}"
+              --ao-only ${extra} --output "${out}/mpi-${ranks}-${placement}.png")
+    set_tests_properties(ParaView-MPI-${ranks}-${placement} PROPERTIES
+      FIXTURES_SETUP mpi-${ranks}-${placement} PROCESSORS ${ranks})
+  endforeach ()
+endforeach ()
+# N ranks give the AO of one. Tolerance: the mean difference at most 0.001 and at most 1 % of
+# the pixels over 2/255. Measured: mean 0.00015, 0.4 % of the pixels, largest 0.16, along the
+# pieces' boundaries, where the contour filter's triangles of a piece end (the same surface,
+# triangulated per piece). Per-rank AO is far off (next test).
+foreach (ranks IN ITEMS 2 4)
+  add_test(NAME ParaView-MPI-${ranks}-Equals-1
+    COMMAND "${VTKSSAO_PVPYTHON}" "${compare}" same "${out}/mpi-1-Composited.png"
+            "${out}/mpi-${ranks}-Composited.png" --max-mean 0.001 --max-fraction 0.01)
+  set_tests_properties(ParaView-MPI-${ranks}-Equals-1 PROPERTIES
+    FIXTURES_REQUIRED "mpi-1-Composited;mpi-${ranks}-Composited")
+endforeach ()
+# The comparison bites: AO computed per rank misses the occluders on other ranks, seams along
+# the pieces' boundaries (measured on 2 ranks: 2547 pixels over 0.05 against one rank).
+add_test(NAME ParaView-MPI-4-PerRank-Seams
+  COMMAND "${VTKSSAO_PVPYTHON}" "${compare}" differ "${out}/mpi-1-PerRank.png"
+          "${out}/mpi-4-PerRank.png" --min-pixels 500)
+set_tests_properties(ParaView-MPI-4-PerRank-Seams PROPERTIES
+  FIXTURES_REQUIRED "mpi-1-PerRank;mpi-4-PerRank")
+
+# client/server: pvserver on localhost, pvpython renders remotely with vtkSSAO. Its own
+# baseline: the server composites through IceT even on one process, which differs from the
+# builtin image on silhouette pixels only (IceT's background fix-up; measured: 576 pixels over
+# 0.05, the interiors equal)
+find_program(VTKSSAO_PVSERVER pvserver REQUIRED)
+add_test(NAME ParaView-ClientServer
+  COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/client_server.sh" "${VTKSSAO_PVSERVER}"
+          "${VTKSSAO_PVPYTHON}" "${VTKSSAO_XVFB_RUN}" "${script}" "${plugin}"
+          "${out}/TestSSAOParaViewClientServer.png")
+set_tests_properties(ParaView-ClientServer PROPERTIES FIXTURES_SETUP clientserver)
+add_test(NAME ParaView-ClientServer-Compare
+  COMMAND "${VTKSSAO_PVPYTHON}" "${compare}" same "${out}/TestSSAOParaViewClientServer.png"
+          "${baselines}/TestSSAOParaViewClientServer.png")
+set_tests_properties(ParaView-ClientServer-Compare PROPERTIES FIXTURES_REQUIRED clientserver)
+
+# the GUI starts, loads the plugin, shows the scene in the vtkSSAO view, whose properties exist
+find_program(VTKSSAO_PARAVIEW paraview REQUIRED)
+add_test(NAME ParaView-GUI
+  COMMAND ${VTKSSAO_XVFB_RUN} -a -s "-screen 0 1200x1500x24"
+          "${CMAKE_CURRENT_SOURCE_DIR}/gui_check.sh" "${VTKSSAO_PARAVIEW}" "${plugin}"
+          "${out}/gui-check.txt" "${out}/paraview-gui.png")
+
+# the example of examples/ParaView (the plugin through PV_PLUGIN_PATH, as a user loads it)
+add_test(NAME ParaView-Example
+  COMMAND ${xvfb} "${VTKSSAO_PVPYTHON}"
+          "${CMAKE_CURRENT_SOURCE_DIR}/../../examples/ParaView/ssao_screenshot.py"
+          --output "${out}/example.png")
+set_tests_properties(ParaView-Example PROPERTIES
+  ENVIRONMENT "PV_PLUGIN_PATH=$<TARGET_FILE_DIR:vtkSSAOParaView>")

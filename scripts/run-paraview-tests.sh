@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
+# Inside the ParaView root (scripts/test-paraview.sh runs it there): configures and builds the
+# plugin (ParaView/) into ${VTKSSAO_BUILD}/paraview and runs its ctest suite; arguments go to
+# ctest.
+set -euo pipefail
+SRC="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+BUILD="${VTKSSAO_BUILD:-$SRC/build}/paraview"
+mkdir -p "$BUILD"
+echo "== configuring and building the plugin in $BUILD"
+cmake -S "$SRC/ParaView" -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=Release -Wno-dev \
+  > "$BUILD/configure.log" 2>&1 || { cat "$BUILD/configure.log"; exit 1; }
+cmake --build "$BUILD" -- -j2
+cd "$BUILD"
+ctest --output-on-failure "$@"
