@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: BSD-3-Clause
 # Inside the ParaView root (scripts/test-paraview.sh runs it there): configures and builds the
-# plugin (ParaView/) into ${VTKSSAO_BUILD}/paraview and runs its ctest suite; arguments go to
-# ctest.
+# plugin (ParaView/) into ${VTKSSAO_BUILD}/paraview and runs its ctest suite under one Xvfb;
+# arguments go to ctest.
 set -euo pipefail
 SRC="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 BUILD="${VTKSSAO_BUILD:-$SRC/build}/paraview"
@@ -12,4 +12,6 @@ cmake -S "$SRC/ParaView" -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=Release -Wno-de
   > "$BUILD/configure.log" 2>&1 || { cat "$BUILD/configure.log"; exit 1; }
 cmake --build "$BUILD" -- -j2
 cd "$BUILD"
-ctest --output-on-failure "$@"
+# one X display for every test (ParaView/Testing/CMakeLists.txt), tall enough for the GUI's
+# properties panel in the screenshot
+xvfb-run -a -s "-screen 0 1200x1500x24" ctest --output-on-failure "$@"

@@ -8,6 +8,8 @@
 #   bash scripts/test-paraview.sh            # make (or reuse) the root, build, test
 #   bash scripts/test-paraview.sh -R MPI     # the same, arguments go to ctest
 #   bash scripts/test-paraview.sh prepare    # only make the root and install its packages
+#   bash scripts/test-paraview.sh benchmark  # after a test run: the frame times on 1, 2, 4
+#                                            # ranks, written to docs/paraview-benchmark.md
 #
 # The root lives in ${VTKSSAO_PARAVIEW_ROOT:-/var/tmp/vtkssao-paraview}, a folder this script
 # owns: it is reused when present (delete it to start over). The project is bind-mounted
@@ -27,6 +29,14 @@ in_root bash -c 'source /vtkssao/scripts/common.sh &&
 in_root bash -c 'dpkg-query -W -f "   \${Package} \${Version}\n" paraview-dev openmpi-bin cmake'
 if [ "$VTKSSAO_ROOT_STAGE" = "prepare" ]; then
   echo "== root ready after $(( $(date +%s) - VTKSSAO_ROOT_START )) s"
+  exit 0
+fi
+
+if [ "${VTKSSAO_ROOT_ARGS[0]:-}" = "benchmark" ]; then
+  echo "== the ParaView benchmark"
+  in_root bash /vtkssao/scripts/run-paraview-benchmark.sh /build/paraview
+  cp "$ROOT/build/paraview/paraview-benchmark.md" "$SRC/docs/paraview-benchmark.md"
+  echo "== wrote docs/paraview-benchmark.md"
   exit 0
 fi
 

@@ -1,11 +1,11 @@
 # SPDX-License-Identifier: BSD-3-Clause
-# The plugin's tests, run by scripts/test-paraview.sh in the ParaView root. Each pvbatch runs
-# under its own Xvfb (Mesa llvmpipe); under mpiexec every rank starts one. MPI stays on the
-# machine: Open MPI's shared-memory and loopback TCP transports only.
+# The plugin's tests, run by scripts/test-paraview.sh in the ParaView root, on one X display
+# (run-paraview-tests.sh starts a single Xvfb, Mesa llvmpipe, for the whole ctest run: Xvfb
+# servers started per test or per rank race for display numbers). MPI stays on the machine:
+# Open MPI's shared-memory and loopback TCP transports only.
 find_program(VTKSSAO_PVBATCH pvbatch REQUIRED)
 find_program(VTKSSAO_PVPYTHON pvpython REQUIRED)
 find_program(VTKSSAO_MPIEXEC mpiexec REQUIRED)
-find_program(VTKSSAO_XVFB_RUN xvfb-run REQUIRED)
 
 set(plugin "$<TARGET_FILE:vtkSSAOParaView>")
 set(script "${CMAKE_CURRENT_SOURCE_DIR}/ssao_pvbatch.py")
@@ -13,18 +13,17 @@ set(compare "${CMAKE_CURRENT_SOURCE_DIR}/compare_images.py")
 set(out "${CMAKE_BINARY_DIR}/Testing/Temporary")
 set(baselines "${CMAKE_CURRENT_SOURCE_DIR}/../../Testing/Data/Baseline/ParaView")
 file(MAKE_DIRECTORY "${out}")
-set(xvfb "${VTKSSAO_XVFB_RUN}" -a -s "-screen 0 1280x1024x24")
 set(mpi "${VTKSSAO_MPIEXEC}" --allow-run-as-root --oversubscribe
   --mca btl self,vader,tcp --mca btl_tcp_if_include lo --mca oob_tcp_if_include lo)
 
 # the proxy's defaults and ranges are the pass's
 add_test(NAME ParaView-Properties
-  COMMAND ${xvfb} "${VTKSSAO_PVBATCH}" "${script}" --plugin "${plugin}" --check-properties
+  COMMAND "${VTKSSAO_PVBATCH}" "${script}" --plugin "${plugin}" --check-properties
           --output "${out}/unused.png")
 
 # pvbatch, one process: the composited image against its baseline, strictly
 add_test(NAME ParaView-Builtin
-  COMMAND ${xvfb} "${VTKSSAO_PVBATCH}" "${script}" --plugin "${plugin}"
+  COMMAND "${VTKSSAO_PVBATCH}" "${script}" --plugin "${plugin}"
           --output "${out}/TestSSAOParaViewBuiltin.png")
 set_tests_properties(ParaView-Builtin PROPERTIES FIXTURES_SETUP builtin)
 add_test(NAME ParaView-Builtin-Compare
@@ -41,16 +40,17 @@ foreach (ranks IN ITEMS 1 2 4)
       set(extra --per-rank)
     endif ()
     add_test(NAME ParaView-MPI-${ranks}-${placement}
-      COMMAND ${mpi} -n ${ranks} ${xvfb} "${VTKSSAO_PVBATCH}" "${script}" --plugin "${plugin}"
+      COMMAND ${mpi} -n ${ranks} "${VTKSSAO_PVBATCH}" "${script}" --plugin "${plugin}"
               --ao-only ${extra} --output "${out}/mpi-${ranks}-${placement}.png")
     set_tests_properties(ParaView-MPI-${ranks}-${placement} PROPERTIES
       FIXTURES_SETUP mpi-${ranks}-${placement} PROCESSORS ${ranks})
   endforeach ()
 endforeach ()
 # N ranks give the AO of one. Tolerance: the mean difference at most 0.001 and at most 1 % of
-# the pixels over 2/255. Measured: mean 0.00015, 0.4 % of the pixels, largest 0.16, along the
-# pieces' boundaries, where the contour filter's triangles of a piece end (the same surface,
-# triangulated per piece). Per-rank AO is far off (next test).
+# the pixels over 2/255. Measured: mean 0.00011, 0.4 % of the pixels over 2/255 (103 over
+# 0.05, largest 0.16), on silhouette pixels only: IceT composites over a black background that
+# is replaced afterwards, where one process draws over the background directly (the interiors
+# are equal). Per-rank AO is far off (next test).
 foreach (ranks IN ITEMS 2 4)
   add_test(NAME ParaView-MPI-${ranks}-Equals-1
     COMMAND "${VTKSSAO_PVPYTHON}" "${compare}" same "${out}/mpi-1-Composited.png"
@@ -59,7 +59,8 @@ foreach (ranks IN ITEMS 2 4)
     FIXTURES_REQUIRED "mpi-1-Composited;mpi-${ranks}-Composited")
 endforeach ()
 # The comparison bites: AO computed per rank misses the occluders on other ranks, seams along
-# the pieces' boundaries (measured on 2 ranks: 2547 pixels over 0.05 against one rank).
+# the pieces' boundaries (measured on 4 ranks: 5004 pixels over 0.05 against one rank, mean
+# 0.0085).
 add_test(NAME ParaView-MPI-4-PerRank-Seams
   COMMAND "${VTKSSAO_PVPYTHON}" "${compare}" differ "${out}/mpi-1-PerRank.png"
           "${out}/mpi-4-PerRank.png" --min-pixels 500)
@@ -73,7 +74,7 @@ set_tests_properties(ParaView-MPI-4-PerRank-Seams PROPERTIES
 find_program(VTKSSAO_PVSERVER pvserver REQUIRED)
 add_test(NAME ParaView-ClientServer
   COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/client_server.sh" "${VTKSSAO_PVSERVER}"
-          "${VTKSSAO_PVPYTHON}" "${VTKSSAO_XVFB_RUN}" "${script}" "${plugin}"
+          "${VTKSSAO_PVPYTHON}" "${script}" "${plugin}"
           "${out}/TestSSAOParaViewClientServer.png")
 set_tests_properties(ParaView-ClientServer PROPERTIES FIXTURES_SETUP clientserver)
 add_test(NAME ParaView-ClientServer-Compare
@@ -84,14 +85,25 @@ set_tests_properties(ParaView-ClientServer-Compare PROPERTIES FIXTURES_REQUIRED 
 # the GUI starts, loads the plugin, shows the scene in the vtkSSAO view, whose properties exist
 find_program(VTKSSAO_PARAVIEW paraview REQUIRED)
 add_test(NAME ParaView-GUI
-  COMMAND ${VTKSSAO_XVFB_RUN} -a -s "-screen 0 1200x1500x24"
-          "${CMAKE_CURRENT_SOURCE_DIR}/gui_check.sh" "${VTKSSAO_PARAVIEW}" "${plugin}"
+  COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/gui_check.sh" "${VTKSSAO_PARAVIEW}" "${plugin}"
           "${out}/gui-check.txt" "${out}/paraview-gui.png")
+# the same with the plugin given on the GUI's command line (--plugins)
+add_test(NAME ParaView-GUI-PluginsOption
+  COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/gui_check.sh" "${VTKSSAO_PARAVIEW}" "${plugin}"
+          "${out}/gui-check-plugins-option.txt" - --plugins)
 
 # the example of examples/ParaView (the plugin through PV_PLUGIN_PATH, as a user loads it)
 add_test(NAME ParaView-Example
-  COMMAND ${xvfb} "${VTKSSAO_PVPYTHON}"
+  COMMAND "${VTKSSAO_PVPYTHON}"
           "${CMAKE_CURRENT_SOURCE_DIR}/../../examples/ParaView/ssao_screenshot.py"
           --output "${out}/example.png")
 set_tests_properties(ParaView-Example PROPERTIES
   ENVIRONMENT "PV_PLUGIN_PATH=$<TARGET_FILE_DIR:vtkSSAOParaView>")
+
+# several views at once, vtkSSAO's and ParaView's, rendered in turn on 2 ranks (before the
+# AO ran on the ranks that show no image, such a run hung in 2 of 3 tries)
+add_test(NAME ParaView-MPI-2-MultiView
+  COMMAND ${mpi} -n 2 "${VTKSSAO_PVBATCH}" "${CMAKE_CURRENT_SOURCE_DIR}/multi_view.py"
+          "${plugin}")
+set_tests_properties(ParaView-MPI-2-MultiView PROPERTIES
+  PASS_REGULAR_EXPRESSION "multi-view ok" TIMEOUT 120 PROCESSORS 2)

@@ -3,10 +3,20 @@
 # The ParaView GUI with the plugin: starts `paraview` on the current X display with
 # gui_check.py (which loads the plugin, shows the test scene in the vtkSSAO render view and
 # checks its properties), waits for the script's result, optionally takes a screenshot of the
-# whole screen (the README's picture of the properties panel), then closes the GUI.
-#   gui_check.sh <paraview> <plugin> <result file> [<screenshot.png>]
+# whole screen (the README's picture of the properties panel), then closes the GUI. The plugin
+# is loaded by the script (LoadPlugin, as the plugin manager does) or, with "--plugins", by
+# the GUI's own command-line options (--plugin-search-paths, --plugins).
+#   gui_check.sh <paraview> <plugin> <result file> [<screenshot.png> | -] [--plugins]
 set -euo pipefail
-paraview="$1" plugin="$2" result="$3" screenshot="${4:-}"
+paraview="$1" plugin="$2" result="$3" screenshot="${4:-}" how="${5:-}"
+[ "$screenshot" = "-" ] && screenshot=""
+load=(env VTKSSAO_PLUGIN="$plugin")
+options=()
+if [ "$how" = "--plugins" ]; then
+  # (the option takes plugin names, found in the search paths)
+  load=(env)
+  options=(--plugin-search-paths="$(dirname "$plugin")" --plugins=vtkSSAOParaView)
+fi
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 rm -f "$result"
 # a home of its own, whose settings skip the first start's welcome dialog (a modal dialog
@@ -14,8 +24,8 @@ rm -f "$result"
 home="$(mktemp -d)"
 mkdir -p "$home/.config/ParaView"
 printf '[General]\nGeneralSettings.ShowWelcomeDialog=false\n' > "$home/.config/ParaView/ParaView5.11.0.ini"
-HOME="$home" VTKSSAO_PLUGIN="$plugin" VTKSSAO_GUI_CHECK_OUTPUT="$result" \
-  "$paraview" --script="$here/gui_check.py" > "$result.log" 2>&1 &
+HOME="$home" VTKSSAO_GUI_CHECK_OUTPUT="$result" "${load[@]}" \
+  "$paraview" "${options[@]}" --script="$here/gui_check.py" > "$result.log" 2>&1 &
 gui=$!
 trap 'kill $gui 2> /dev/null || true; wait $gui 2> /dev/null || true; rm -rf "$home"' EXIT
 for _ in $(seq 1 120); do

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkSSAOPVRenderView.h"
 
+#include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
 #include "vtkPVSynchronizedRenderer.h"
 
@@ -32,7 +33,7 @@ void vtkSSAOPVRenderView::PlacePass()
     sync->SetUseDepthBuffer(false);
     sync->SetRenderPass(this->Pass);
   }
-  else if (this->AmbientOcclusion)
+  else if (this->AmbientOcclusion && this->DisplaysCompositedImage())
   {
     // after compositing, on what IceT composited (or, on one rank, on what the renderer
     // drew): depth alone, the same way on any number of ranks; the synchronized renderers
@@ -48,6 +49,17 @@ void vtkSSAOPVRenderView::PlacePass()
     sync->SetImageProcessingPass(nullptr);
     sync->SetUseDepthBuffer(false);
   }
+}
+
+//------------------------------------------------------------------------------
+// Only the ranks that show IceT's result need the AO of it: the root (which a pvbatch script
+// and a pvserver's client get their image from), and every rank of a tile or CAVE display.
+// The others only take part in the compositing, which needs no pass of theirs.
+bool vtkSSAOPVRenderView::DisplaysCompositedImage()
+{
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+  return !controller || controller->GetLocalProcessId() == 0 || this->InTileDisplayMode() ||
+    this->InCaveDisplayMode();
 }
 
 //------------------------------------------------------------------------------

@@ -11,7 +11,8 @@
  * G-buffer from depth alone (vtkSSAORenderPass::DepthOnly: normals and view z from depth,
  * every surface a shell), on one rank as on many, and takes its automatic radius from the
  * view's geometry bounds, which the view gathers over all ranks
- * (vtkSSAORenderPass::SetSceneBounds), not from the local piece.
+ * (vtkSSAORenderPass::SetSceneBounds), not from the local piece. Only the ranks that show the
+ * composited image run it (the root; every rank of a tile or CAVE display).
  *
  * The AO settings a user tunes are forwarded to the pass under names prefixed "AO" (the
  * superclass already has Radius, KernelSize, Bias and Blur for VTK's own vtkSSAOPass); their
@@ -120,6 +121,7 @@ protected:
   }
 
   void PlacePass();
+  bool DisplaysCompositedImage();
 
   bool AmbientOcclusion = true;
   bool AOPerRank = false;
