@@ -21,6 +21,11 @@ add_test(NAME ParaView-Properties
   COMMAND "${VTKSSAO_PVBATCH}" "${script}" --plugin "${plugin}" --check-properties
           --output "${out}/unused.png")
 
+# every AO property out of range at once: clamped or refused with warnings, the AO still drawn
+add_test(NAME ParaView-HostileSettings
+  COMMAND "${VTKSSAO_PVBATCH}" "${script}" --plugin "${plugin}" --hostile
+          --output "${out}/hostile.png")
+
 # pvbatch, one process: the composited image against its baseline, strictly
 add_test(NAME ParaView-Builtin
   COMMAND "${VTKSSAO_PVBATCH}" "${script}" --plugin "${plugin}"

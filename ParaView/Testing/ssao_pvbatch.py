@@ -29,6 +29,9 @@ def main():
     parser.add_argument("--server", help="host:port of a pvserver to render on")
     parser.add_argument("--check-properties", action="store_true",
                         help="check the view's AO properties against the pass's defaults")
+    parser.add_argument("--hostile", action="store_true",
+                        help="set every AO property out of range first: the pass must clamp "
+                             "(with warnings) and still render the AO")
     args = parser.parse_args()
 
     if args.server:
@@ -50,6 +53,17 @@ def main():
     view.AmbientOcclusion = 0 if args.no_ao else 1
     view.AOOutputMode = 1 if args.ao_only else 0
     view.AOPerRank = 1 if args.per_rank else 0
+    if args.hostile:
+        # out of range, negative, NaN and huge: the pass clamps or refuses each, with a warning
+        view.AOMethod = 9
+        view.AORadiusFraction = -1.0
+        view.AORadius = float("nan")
+        view.AOIntensity = 1e9
+        view.AOBias = -3.0
+        view.AOHorizonSlices = 1000
+        view.AOHorizonSteps = -5
+        view.AOKernelSize = 0
+        view.AOOutputMode = 7
     # ParaView's remote-rendering threshold would render small data on the client: always
     # render where the data is, so that the compositing path is the one tested
     view.RemoteRenderThreshold = 0
@@ -70,10 +84,32 @@ def main():
     Render(view)
     SaveScreenshot(args.output, view, ImageResolution=args.size)
     print("wrote", args.output, "ranks:", servermanager.ActiveConnection.GetNumberOfDataPartitions())
+    if args.hostile and not check_rendered(args.output, view.Background):
+        Delete(view)
+        return 1
     # the view goes while its window can still be made current (at the interpreter's exit the
     # window's display is closed before the proxies are deleted)
     Delete(view)
     return 0
+
+
+def check_rendered(path, background):
+    """The image shows the scene, shaded (not black, not one colour), and no NaN-black holes."""
+    import numpy
+    from paraview.vtk.util.numpy_support import vtk_to_numpy
+    from vtkmodules.vtkIOImage import vtkPNGReader
+    reader = vtkPNGReader()
+    reader.SetFileName(path)
+    reader.Update()
+    rgb = vtk_to_numpy(reader.GetOutput().GetPointData().GetScalars())[:, :3] / 255.0
+    covered = numpy.abs(rgb - numpy.array(background)).max(axis=1) > 0.02
+    shade = rgb[covered].mean(axis=1)
+    ok = covered.mean() > 0.1 and shade.mean() > 0.2 and shade.std() > 0.02 and \
+        (shade < 0.01).mean() < 0.01
+    print("hostile settings: %.1f %% of the pixels covered, mean %.3f, spread %.3f, black %.2f %%: %s"
+          % (100 * covered.mean(), shade.mean(), shade.std(), 100 * (shade < 0.01).mean(),
+             "ok" if ok else "FAILED"))
+    return ok
 
 
 def check_properties(view):
