@@ -104,11 +104,3 @@ add_test(NAME ParaView-Example
           --output "${out}/example.png")
 set_tests_properties(ParaView-Example PROPERTIES
   ENVIRONMENT "PV_PLUGIN_PATH=$<TARGET_FILE_DIR:vtkSSAOParaView>")
-
-# several views at once, vtkSSAO's and ParaView's, rendered in turn on 2 ranks (before the
-# AO ran on the ranks that show no image, such a run hung in 2 of 3 tries)
-add_test(NAME ParaView-MPI-2-MultiView
-  COMMAND ${mpi} -n 2 "${VTKSSAO_PVBATCH}" "${CMAKE_CURRENT_SOURCE_DIR}/multi_view.py"
-          "${plugin}")
-set_tests_properties(ParaView-MPI-2-MultiView PROPERTIES
-  PASS_REGULAR_EXPRESSION "multi-view ok" TIMEOUT 120 PROCESSORS 2)

@@ -185,6 +185,15 @@ int TestSSAORenderPassCorner(int, char*[])
   const bool boundsRadiusTwice = std::fabs(ssao->GetEffectiveRadius() - 1.0) < 1e-9;
   std::printf("radius from SceneBounds: %g (expected 0.5), %g (expected 1)\n",
     boundsRadiusValue, ssao->GetEffectiveRadius());
+  // NaN bounds count as uninitialised: the renderer's props' bounds again, as with none
+  ssao->SetSceneBounds(1.0, -1.0, 1.0, -1.0, 1.0, -1.0);
+  SSAOTest::RenderFloat(window, renderer, ssao);
+  const double propsRadius = ssao->GetEffectiveRadius();
+  ssao->SetSceneBounds(0.0, std::nan(""), 0.0, 8.0, 0.0, 0.0);
+  SSAOTest::RenderFloat(window, renderer, ssao);
+  const bool nanBounds = ssao->GetEffectiveRadius() == propsRadius && propsRadius != 1.0;
+  std::printf("radius with NaN bounds: %g (the props' bounds give %g)\n",
+    ssao->GetEffectiveRadius(), propsRadius);
   ssao->SetSceneBounds(1.0, -1.0, 1.0, -1.0, 1.0, -1.0);
   ssao->SetRadius(1.0);
   std::printf("half resolution, hemisphere method:\n");
@@ -193,7 +202,7 @@ int TestSSAORenderPassCorner(int, char*[])
   const bool halfHemisphereParallel = CheckCorner(window, renderer, ssao, true);
   return perspective && parallel && horizonPerspective && horizonParallel && bitmaskPerspective &&
       bitmaskParallel && slabPerspective && slabParallel && depthOnlyPerspective &&
-      depthOnlyParallel && boundsRadius && boundsRadiusTwice && halfHorizonPerspective && halfHorizonParallel && halfHemispherePerspective &&
+      depthOnlyParallel && boundsRadius && boundsRadiusTwice && nanBounds && halfHorizonPerspective && halfHorizonParallel && halfHemispherePerspective &&
       halfHemisphereParallel
     ? EXIT_SUCCESS
     : EXIT_FAILURE;

@@ -34,6 +34,19 @@ bool ssaoIsFar(float z)
   return z < -1.0e38;
 }
 
+// Of the position differences towards a pixel's forward and backward neighbour along one axis,
+// the one towards the neighbour closer in depth (not across a depth discontinuity); a
+// neighbour without a surface (background) is never used, and with neither the difference is
+// zero. Shared by the normals rebuilt from depth in the AO shaders and in the resolve stage.
+vec3 ssaoCloserDifference(vec3 forward, bool hasForward, vec3 backward, bool hasBackward)
+{
+  if (!hasForward)
+  {
+    return hasBackward ? backward : vec3(0.0);
+  }
+  return !hasBackward || abs(forward.z) < abs(backward.z) ? forward : backward;
+}
+
 vec2 ssaoSignNotZero(vec2 v)
 {
   return vec2(v.x >= 0.0 ? 1.0 : -1.0, v.y >= 0.0 ? 1.0 : -1.0);

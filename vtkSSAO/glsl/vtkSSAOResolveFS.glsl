@@ -45,19 +45,13 @@ vec3 resolvedPosition(ivec2 pix, float d)
   return vec3(dot(viewXNumerator, q), dot(viewYNumerator, q), dot(viewZNumerator, q)) / w;
 }
 
-// difference of positions towards the neighbour closer in depth, of forward f and backward b;
-// a background neighbour is never used (with both background the difference is zero)
+// difference of positions along one axis at p (ssaoCloserDifference), forward f, backward b
 vec3 resolvedDifference(ivec2 f, ivec2 b, vec3 p)
 {
   float df = texelFetch(depthTex, f, 0).r;
   float db = texelFetch(depthTex, b, 0).r;
-  vec3 forward = df < 1.0 ? resolvedPosition(f, df) - p : vec3(0.0);
-  vec3 backward = db < 1.0 ? p - resolvedPosition(b, db) : vec3(0.0);
-  if (!(df < 1.0))
-  {
-    return backward;
-  }
-  return !(db < 1.0) || abs(forward.z) < abs(backward.z) ? forward : backward;
+  return ssaoCloserDifference(
+    resolvedPosition(f, df) - p, df < 1.0, p - resolvedPosition(b, db), db < 1.0);
 }
 #endif
 

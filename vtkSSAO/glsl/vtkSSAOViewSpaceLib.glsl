@@ -105,11 +105,7 @@ vec3 ssaoDifference(ivec2 forward, ivec2 backward, vec3 p)
   float zb = ssaoSceneZ(backward);
   vec3 df = ssaoViewPosition(vec2(forward) + 0.5, zf) - p;
   vec3 db = p - ssaoViewPosition(vec2(backward) + 0.5, zb);
-  if (ssaoIsFar(zf))
-  {
-    return ssaoIsFar(zb) ? vec3(0.0) : db;
-  }
-  return ssaoIsFar(zb) || abs(df.z) < abs(db.z) ? df : db;
+  return ssaoCloserDifference(df, !ssaoIsFar(zf), db, !ssaoIsFar(zb));
 }
 
 // Normal from the G-buffer's positions, for pixels whose mapper did not provide one: the
