@@ -80,6 +80,32 @@ if (VTKSSAO_BUILD_EXAMPLES)
       VTK::RenderingOpenGL2)
   vtk_module_autoinit(TARGETS SSAOAccuracyBenchmark
     MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
+  # Convergence of the ray-traced refinement to this reference, on the same scenes
+  # (examples/Cxx/SSAOConvergenceBenchmark.cxx).
+  add_executable(SSAOConvergenceBenchmark
+    "${_ssao_accuracy_dir}/SSAOAccuracy.h"
+    "${_ssao_accuracy_dir}/SSAOConvergenceBenchmark.cxx"
+    "${_ssao_accuracy_dir}/SSAOAccuracyMeasure.cxx"
+    "${_ssao_accuracy_dir}/SSAOAccuracyPresets.cxx")
+  target_link_libraries(SSAOConvergenceBenchmark
+    PRIVATE
+      vtkSSAO::vtkSSAO
+      vtkSSAOReference
+      vtkSSAOScenes
+      VTK::FiltersCore
+      VTK::IOImage
+      VTK::InteractionStyle
+      VTK::RenderingOpenGL2)
+  vtk_module_autoinit(TARGETS SSAOConvergenceBenchmark
+    MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
+  if (BUILD_TESTING)
+    # smoke run on one small scene (no convergence is asserted here: the tests do that)
+    add_test(NAME vtkSSAOExample-SSAOConvergenceBenchmark
+      COMMAND sh -c "rm -rf \"$1\" && \"$0\" --size 96x64 --frames 4 --scenes thin-walled --out \"$1\" && grep -q 'thin-walled,4,' \"$1/convergence.csv\""
+              "$<TARGET_FILE:SSAOConvergenceBenchmark>" "${CMAKE_BINARY_DIR}/Testing/Temporary/convergence")
+    set_tests_properties(vtkSSAOExample-SSAOConvergenceBenchmark PROPERTIES
+      FAIL_REGULAR_EXPRESSION "ERR\\|;(\n|^)ERROR: ")
+  endif ()
   if (BUILD_TESTING)
     # smoke run on one small scene (no timing or accuracy is asserted here)
     add_test(NAME vtkSSAOExample-SSAOAccuracyBenchmark

@@ -31,7 +31,8 @@ set_property(GLOBAL PROPERTY vtkssao_headless_window "${VTKSSAO_HEADLESS_WINDOW}
 set(private_sources
   vtkSSAORenderPassGBuffer.cxx
   vtkSSAORenderPassResources.cxx
-  vtkSSAORenderPassStages.cxx)
+  vtkSSAORenderPassStages.cxx
+  vtkSSAORenderPassTracer.cxx)
 
 set(private_headers
   vtkSSAORenderPassInternals.h
@@ -54,7 +55,10 @@ set(shaders
   vtkSSAOHorizonFS
   vtkSSAODenoiseRowFS
   vtkSSAODenoiseColumnFS
-  vtkSSAOCompositeFS)
+  vtkSSAOCompositeFS
+  vtkSSAOTraceLib
+  vtkSSAOTracePrimaryFS
+  vtkSSAOTraceFS)
 
 set(shader_sources)
 set(shader_headers)

@@ -7,6 +7,7 @@
 #include "vtkSSAORenderPassInternals.h"
 #include "vtkSSAOSharedConstants.h"
 
+#include "vtkActor2D.h"
 #include "vtkCamera.h"
 #include "vtkInformationIntegerKey.h"
 #include "vtkMath.h"
@@ -47,6 +48,21 @@ glm::dmat4 ProjectionMatrix(vtkRenderer* ren)
     for (int j = 0; j < 4; ++j)
     {
       m[j][i] = proj->GetElement(i, j); // VTK is row-major, GLM column-major
+    }
+  }
+  return m;
+}
+
+// The camera's world -> view transform, in GLM's layout.
+glm::dmat4 ViewMatrix(vtkRenderer* ren)
+{
+  vtkMatrix4x4* view = ren->GetActiveCamera()->GetViewTransformMatrix();
+  glm::dmat4 m;
+  for (int i = 0; i < 4; ++i)
+  {
+    for (int j = 0; j < 4; ++j)
+    {
+      m[j][i] = view->GetElement(i, j);
     }
   }
   return m;
@@ -102,6 +118,10 @@ void vtkSSAORenderPass::PrintSelf(ostream& os, vtkIndent indent)
      << "\n";
   os << indent << "RefinementFrames: " << this->RefinementFrames << "\n";
   os << indent << "RefinementFrame: " << this->RefinementFrame << "\n";
+  os << indent << "RefinementMethod: "
+     << (this->RefinementMethod == RayTracedRefinement ? "RayTraced" : "Estimator") << "\n";
+  os << indent << "RefinementRaysPerFrame: " << this->RefinementRaysPerFrame << "\n";
+  os << indent << "TracedFrames: " << this->TracedFrames << "\n";
   os << indent << "OutputMode: "
      << (this->OutputMode == AmbientOcclusion ? "AmbientOcclusion" : "Composite") << "\n";
   os << indent << "ShaderBuildCount: " << this->ShaderBuildCount << "\n";
@@ -179,8 +199,8 @@ double vtkSSAORenderPass::GetStageTime(int stage, bool gpu) const
 const char* vtkSSAORenderPass::GetStageName(int stage)
 {
   static const char* const names[NumberOfStages] = { "G-buffer draw", "view-z resolve",
-    "second depth layer", "occlusion", "denoise rows", "denoise column", "composite",
-    "after composite" };
+    "second depth layer", "occlusion", "denoise rows", "denoise column", "ray tracing",
+    "composite", "after composite" };
   return stage >= 0 && stage < NumberOfStages ? names[stage] : "unknown";
 }
 
@@ -234,6 +254,8 @@ vtkSSAOCheckedSetMacro(ThinOccluderCompensation, double);
 vtkSSAOCheckedSetMacro(OccluderThickness, double);
 vtkSSAOCheckedSetMacro(HorizonThickness, double);
 vtkSSAOCheckedSetMacro(RefinementFrames, int);
+vtkSSAOCheckedSetMacro(RefinementMethod, int);
+vtkSSAOCheckedSetMacro(RefinementRaysPerFrame, int);
 
 void vtkSSAORenderPass::SetCompositeMode(int value)
 {
@@ -348,6 +370,7 @@ double vtkSSAORenderPass::ComputeRadius(vtkRenderer* ren)
 bool vtkSSAORenderPass::UpdateRefinement(const vtkRenderState* s)
 {
   vtkInternals& in = *this->Internals;
+  this->TracedFrames = 0;
   if (!this->ProgressiveRefinement || !in.AOHistory)
   {
     in.RefinementKey.clear();
@@ -368,11 +391,16 @@ bool vtkSSAORenderPass::UpdateRefinement(const vtkRenderState* s)
       static_cast<double>(this->Method), static_cast<double>(this->KernelSize),
       static_cast<double>(this->HorizonSlices), static_cast<double>(this->HorizonSteps),
       this->ThinOccluderCompensation, this->OccluderThickness, this->HorizonThickness,
-      static_cast<double>(in.BackFBO != nullptr), static_cast<double>(in.AOScale) });
+      static_cast<double>(in.BackFBO != nullptr), static_cast<double>(in.AOScale),
+      static_cast<double>(this->RefinementMethod) });
   std::vector<std::uintptr_t> props;
   for (int i = 0; i < s->GetPropArrayCount(); ++i)
   {
     vtkProp* prop = s->GetPropArray()[i];
+    if (vtkActor2D::SafeDownCast(prop))
+    {
+      continue; // drawn over the composited image: a new text or legend changes no AO
+    }
     props.push_back(reinterpret_cast<std::uintptr_t>(prop));
     props.push_back(prop->GetVisibility() ? prop->GetRedrawMTime() : 0);
   }
@@ -392,6 +420,17 @@ bool vtkSSAORenderPass::UpdateRefinement(const vtkRenderState* s)
     in.RefinementProps = std::move(props);
     this->RefinementFrame = 1;
     return true;
+  }
+  // Ray traced: the first render of the view showed the estimator, whose AO stays as the
+  // fallback of the pixels the tracer does not hold; the still frames after it add rays.
+  if (this->RefinementMethod == RayTracedRefinement && in.TraceSumsFBO &&
+    this->UpdateTraceScene(s))
+  {
+    const int traced = this->RefinementFrame - 1; // in the sums before this frame
+    in.Frame.RayTrace = traced < this->RefinementFrames;
+    this->RefinementFrame += in.Frame.RayTrace ? 1 : 0;
+    this->TracedFrames = this->RefinementFrame - 1;
+    return false;
   }
   if (this->RefinementFrame >= this->RefinementFrames)
   {
@@ -529,6 +568,12 @@ void vtkSSAORenderPass::Render(const vtkRenderState* s)
       columnDenoised = this->RenderDenoiseColumn(renWin);
     }
 
+    if (frame.RayTrace)
+    {
+      StageClock clock(this, RayTraceStage);
+      this->RenderRayTrace(renWin);
+    }
+
     ostate->vtkglViewport(x, y, w, h);
     ostate->vtkglScissor(x, y, w, h);
     ostate->vtkglEnable(GL_SCISSOR_TEST);
@@ -600,6 +645,7 @@ void vtkSSAORenderPass::ComputeFrame(const vtkRenderState* s)
   this->EffectiveRadius = this->ComputeRadius(ren);
   frame.Radius = this->EffectiveRadius;
   frame.ProjectionD = ProjectionMatrix(ren);
+  frame.ViewD = ViewMatrix(ren);
   frame.Projection = glm::mat4(frame.ProjectionD);
   // view z from window coordinates for unlit mappers (vtkSSAOMapperViewZ.glsl)
   const glm::dmat4& proj = frame.ProjectionD; // proj[column][row]
@@ -634,8 +680,11 @@ void vtkSSAORenderPass::ComputeFrame(const vtkRenderState* s)
     in.FrontFacesFirst = frontFirst;
     in.ShaderStageTime.Modified(); // the mappers' G-buffer shaders change
   }
-  // false when progressive refinement has converged on this view: the AO target holds it
+  // false when progressive refinement has converged on this view (the AO target holds it),
+  // or refines it by ray tracing
+  frame.RayTrace = false;
   frame.ComputeOcclusion = this->UpdateRefinement(s);
+  frame.TracedFrames = this->TracedFrames;
   // progressive refinement: frame j = k - 1 of the still view, its mean with the previous ones
   frame.RefinementIndex = this->ProgressiveRefinement ? this->RefinementFrame - 1 : 0;
   frame.Accumulate = frame.RefinementIndex > 0 && in.AOHistory;

@@ -481,10 +481,94 @@ public:
   vtkBooleanMacro(ProgressiveRefinement, bool);
   ///@}
 
+  /**
+   * How progressive refinement refines a still view (RefinementMethod).
+   */
+  enum RefinementMethods
+  {
+    /// More sample rotations of the estimator, averaged: removes the estimator's noise, not
+    /// its error (what one depth layer does not show stays unseen).
+    EstimatorRefinement = 0,
+    /// Rays against the opaque props' triangles, RefinementRaysPerFrame per pixel and still
+    /// frame: the mean converges to the ray-traced AO of the real geometry (binary visibility
+    /// within R, cosine-weighted; the definition of the benchmark's reference). The first
+    /// render of a view shows the estimator; every render of the same view after it adds
+    /// rays. Needs every visible opaque prop to be a vtkActor whose mapper draws vtkPolyData
+    /// (or a composite dataset of them) as surfaces; a view with another kind of opaque prop
+    /// (volumes, glyph mappers, impostors, wireframes) is refined with the estimator instead.
+    /// Pixels that show no triangle (lines, points) keep the estimator's AO.
+    RayTracedRefinement = 1
+  };
+
+  ///@{
+  /**
+   * What progressive refinement does with a still view, see RefinementMethods. Default
+   * RayTracedRefinement, range [EstimatorRefinement, RayTracedRefinement]. Switching it
+   * restarts the refinement; it builds the tracer's programs on its first still frame.
+   */
+  virtual void SetRefinementMethod(int method);
+  vtkGetMacro(RefinementMethod, int);
+  virtual int GetRefinementMethodMinValue() { return EstimatorRefinement; }
+  virtual int GetRefinementMethodMaxValue() { return RayTracedRefinement; }
+  void SetRefinementMethodToEstimator() { this->SetRefinementMethod(EstimatorRefinement); }
+  void SetRefinementMethodToRayTraced() { this->SetRefinementMethod(RayTracedRefinement); }
+  ///@}
+
+  ///@{
+  /**
+   * Ray-traced refinement: visibility rays per pixel in each still frame. More rays make each
+   * frame slower and the convergence faster in frames (the error falls with the total number
+   * of rays). Default 4, range [1, 64]. A uniform: changing it compiles nothing (the sums
+   * already made are kept).
+   */
+  virtual void SetRefinementRaysPerFrame(int rays);
+  vtkGetMacro(RefinementRaysPerFrame, int);
+  virtual int GetRefinementRaysPerFrameMinValue() { return 1; }
+  virtual int GetRefinementRaysPerFrameMaxValue() { return 64; }
+  ///@}
+
+  /**
+   * Ray-traced refinement: still frames whose rays the last render's AO holds (0 when it
+   * showed the estimator: the view had just changed, or the refinement is not ray traced).
+   */
+  int GetRayTracedFrames() const { return this->TracedFrames; }
+
+  /**
+   * Ray-traced refinement: an estimate of the remaining error of the last render's AO, the
+   * root mean square over the traced pixels of the standard error of each pixel's mean,
+   * sqrt(s^2 / n) with s^2 the variance of its n frames' values. The frames' directions are
+   * stratified (a low-discrepancy sequence), so the true error is usually smaller. -1 before
+   * two traced frames. Reads the sums back from the GPU: for a progress report, not for every
+   * frame.
+   */
+  double GetRefinementError();
+
+  /**
+   * Diagnostic: how many times the ray-traced refinement gathered the props' triangles and
+   * built their hierarchy. It does so on the first still frame after a change of the props or
+   * their data, and never again while they stay unchanged.
+   */
+  int GetRayTracingSceneBuildCount() const;
+
+  /**
+   * Ray-traced refinement: triangles the last build held (0 before the first).
+   */
+  vtkIdType GetRayTracedTriangles() const;
+
+  /**
+   * Ray-traced refinement: GPU memory of the triangles and their hierarchy, in bytes (48 per
+   * triangle and 32 per node of the hierarchy; 0 when none is built). The per-pixel targets
+   * take 32 bytes per pixel on top (primary hits RGBA32F, their normals RGBA16F, the sums
+   * RG32F), allocated while the refinement is on.
+   */
+  vtkIdType GetRayTracingSceneBytes() const;
+
   ///@{
   /**
    * Number of frames progressive refinement accumulates before it is converged; renders of
-   * the same view after that reuse the converged AO and skip its passes. Default 16, range
+   * the same view after that reuse the converged AO and skip its passes. With the estimator
+   * the frames are counted from the first render of the view; ray traced, the still frames
+   * after it (each adds RefinementRaysPerFrame rays per pixel). Default 256, range
    * [1, 4096]. Changing it does not restart the accumulation, nor recompile anything.
    */
   virtual void SetRefinementFrames(int frames);
@@ -495,7 +579,8 @@ public:
 
   /**
    * Frames in the AO of the last render: 1 after any change of the view (and always without
-   * progressive refinement), up to RefinementFrames while it stays still.
+   * progressive refinement), up to RefinementFrames while it stays still (ray traced: up to
+   * RefinementFrames + 1, the first render and the traced still frames).
    */
   vtkGetMacro(RefinementFrame, int);
 
@@ -506,7 +591,9 @@ public:
    */
   bool GetConverged() const
   {
-    return this->ProgressiveRefinement && this->RefinementFrame >= this->RefinementFrames;
+    return this->ProgressiveRefinement &&
+      (this->TracedFrames > 0 ? this->TracedFrames >= this->RefinementFrames
+                              : this->RefinementFrame >= this->RefinementFrames);
   }
 
   /**
@@ -538,6 +625,7 @@ public:
     OcclusionStage,     ///< the AO estimator
     DenoiseRowsStage,   ///< the denoiser's horizontal half
     DenoiseColumnStage, ///< its vertical half (HalfResolution; else inside the composite)
+    RayTraceStage,      ///< ray-traced refinement: primary hits (first still frame) and rays
     CompositeStage,     ///< upsampling, the vertical half at full resolution, composite
     AfterCompositeStage, ///< the delegate's translucent, volume, overlay and post passes
     NumberOfStages
@@ -624,8 +712,11 @@ protected:
   bool DepthOnly = false;
   double SceneBounds[6] = { 1.0, -1.0, 1.0, -1.0, 1.0, -1.0 };
   bool ProgressiveRefinement = false;
-  int RefinementFrames = 16;
+  int RefinementFrames = 256;
   int RefinementFrame = 0;
+  int RefinementMethod = RayTracedRefinement;
+  int RefinementRaysPerFrame = 4;
+  int TracedFrames = 0;
   int OutputMode = Composite;
   int ShaderBuildCount = 0;
   int GraphicsResourceCreationCount = 0;
@@ -667,6 +758,10 @@ private:
   void SetDenoiseUniforms(vtkShaderProgram* program);
   void RenderComposite(
     vtkOpenGLRenderWindow* renWin, vtkRenderer* ren, bool rowsDenoised, bool columnDenoised);
+  // vtkSSAORenderPassTracer.cxx: the ray-traced refinement
+  bool UpdateTraceScene(const vtkRenderState* s);
+  void RenderRayTrace(vtkOpenGLRenderWindow* renWin);
+  bool RenderTracePrimary(vtkOpenGLRenderWindow* renWin);
 };
 
 #endif

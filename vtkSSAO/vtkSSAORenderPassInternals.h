@@ -6,7 +6,9 @@
 // - vtkSSAORenderPassGBuffer.cxx: everything that runs inside the delegate's draws (shader
 //   hooks, G-buffer, second depth layer), the view-z resolve and the after-composite steps;
 // - vtkSSAORenderPassStages.cxx: the pass's own full-screen stages (occlusion, denoiser,
-//   composite) and their sample patterns.
+//   composite) and their sample patterns;
+// - vtkSSAORenderPassTracer.cxx: the ray-traced refinement (the triangles and their
+//   hierarchy, the primary-hit and visibility-ray stages, the error estimate).
 #ifndef vtkSSAORenderPassInternals_h
 #define vtkSSAORenderPassInternals_h
 
@@ -15,6 +17,7 @@
 #include "vtkCameraPass.h"
 #include "vtkNew.h"
 #include "vtkOpaquePass.h"
+#include "vtkOpenGLBufferObject.h"
 #include "vtkOpenGLFramebufferObject.h"
 #include "vtkOpenGLQuadHelper.h"
 #include "vtkOpenGLRenderTimer.h"
@@ -37,6 +40,7 @@
 #include <vector>
 
 class vtkAbstractMapper;
+
 class vtkDataObject;
 class vtkOpenGLRenderWindow;
 class vtkOpenGLState;
@@ -97,6 +101,7 @@ struct vtkSSAOFrame
   int AOWidth = 0; // the AO targets' size
   int AOHeight = 0;
   double Radius = 1.0;                      // the effective radius, world units
+  glm::dmat4 ViewD = glm::dmat4(1.0);       // world -> view, double precision
   glm::dmat4 ProjectionD = glm::dmat4(1.0); // view -> clip, double precision
   glm::mat4 Projection = glm::mat4(1.f);    // the same, for the shaders
   // coefficients of ssaoFragCoordToViewZ (vtkSSAOMapperViewZ.glsl)
@@ -107,6 +112,28 @@ struct vtkSSAOFrame
   bool Accumulate = false;
   // false when refinement has converged on this view: the AO target already holds it
   bool ComputeOcclusion = true;
+  // ray-traced refinement: this still frame adds visibility rays (RayTrace), and the sums
+  // hold TracedFrames frames after it (0: the estimator's AO is shown)
+  bool RayTrace = false;
+  int TracedFrames = 0;
+};
+
+/**
+ * Ray-traced refinement: the triangles of the opaque props and their bounding-volume
+ * hierarchy, in two buffer textures (vtkSSAOTraceLib.glsl), and what they were built from.
+ */
+struct vtkSSAOTraceScene
+{
+  std::vector<std::uintptr_t> Key; // props, their data and the data's MTimes
+  std::vector<double> Matrices;    // the props' matrices
+  bool Traceable = false;          // every opaque prop of the view is held
+  std::size_t Triangles = 0;
+  glm::dvec3 Origin = glm::dvec3(0.0); // the scene's centre: the triangles are relative to it
+  double Diagonal = 0.0;
+  vtkSmartPointer<vtkOpenGLBufferObject> NodeBuffer;
+  vtkSmartPointer<vtkOpenGLBufferObject> TriangleBuffer;
+  vtkSmartPointer<vtkTextureObject> Nodes;
+  vtkSmartPointer<vtkTextureObject> TriangleTexels;
 };
 
 /**
@@ -156,6 +183,9 @@ struct vtkSSAOTargets
   vtkSmartPointer<vtkTextureObject> AODenoised; // HalfResolution: denoised AO to upsample
   vtkSmartPointer<vtkTextureObject> BackZ;      // DepthPeeledThickness: second layer's view z
   vtkSmartPointer<vtkTextureObject> BackDepth;  // and its depth buffer
+  vtkSmartPointer<vtkTextureObject> TraceOrigin; // ray-traced refinement: primary hits
+  vtkSmartPointer<vtkTextureObject> TraceNormal; // and their normals
+  vtkSmartPointer<vtkTextureObject> TraceSums;   // sums of the frames' visibility, and squares
   vtkSmartPointer<vtkOpenGLFramebufferObject> GBufferFBO;
   vtkSmartPointer<vtkOpenGLFramebufferObject> ResolveFBO; // view z only
   vtkSmartPointer<vtkOpenGLFramebufferObject> ResolveNormalFBO; // view z, normal: DepthOnly
@@ -163,6 +193,8 @@ struct vtkSSAOTargets
   vtkSmartPointer<vtkOpenGLFramebufferObject> BlurFBO;
   vtkSmartPointer<vtkOpenGLFramebufferObject> ColumnFBO; // HalfResolution: AODenoised
   vtkSmartPointer<vtkOpenGLFramebufferObject> BackFBO;   // DepthPeeledThickness
+  vtkSmartPointer<vtkOpenGLFramebufferObject> TracePrimaryFBO; // TraceOrigin, TraceNormal
+  vtkSmartPointer<vtkOpenGLFramebufferObject> TraceSumsFBO;
 
 };
 
@@ -192,6 +224,11 @@ public:
   Stage DenoiseRows;
   Stage DenoiseColumn;
   Stage Composite;
+  Stage TracePrimary;
+  Stage Trace;
+  vtkSSAOTraceScene TraceScene;
+  int TraceSceneBuilds = 0; // how many times the hierarchy was built (tests read it)
+  int TraceRays = 0;        // rays per pixel in the sums (the sequence's next index)
 
   vtkSSAOFrame Frame;
   vtkSSAODelegateSplit Split;
@@ -255,6 +292,8 @@ public:
   void Forget();
   // True when the objects' context released them, or its window is gone (ContextTime).
   bool Stale() const;
+  // vtkSSAORenderPassTracer.cxx: the hierarchy's buffers given back (Release) or dropped.
+  void ReleaseTraceScene(vtkWindow* w);
   // Build (when `settings` differ from the stage's) or bind a full-screen program; false
   // when it is unusable.
   bool ReadyStage(vtkOpenGLRenderWindow* renWin, Stage& stage, const char* source,

@@ -32,10 +32,11 @@ enum class Need
   Refinement,     // ProgressiveRefinement
   HalfResolution, // HalfResolution: the denoised AO the composite upsamples
   BackLayer,      // DepthPeeledThickness with the horizon method: the second depth layer
-  DepthOnly       // DepthOnly: the resolve's framebuffer that writes normals as well
+  DepthOnly,      // DepthOnly: the resolve's framebuffer that writes normals as well
+  RayTrace        // ProgressiveRefinement with RayTracedRefinement: primary hits and sums
 };
 constexpr Need Groups[] = { Need::Always, Need::Specular, Need::Refinement, Need::HalfResolution,
-  Need::BackLayer, Need::DepthOnly };
+  Need::BackLayer, Need::DepthOnly, Need::RayTrace };
 
 enum class Grid
 {
@@ -69,6 +70,9 @@ const TextureSpec Textures[] = {
   { &In::AODenoised, Need::HalfResolution, Grid::AO,        GL_R16F,    GL_RED,  1, VTK_FLOAT },
   { &In::BackZ,      Need::BackLayer,      Grid::GBuffer,   GL_R32F,    GL_RED,  1, VTK_FLOAT },
   { &In::BackDepth,  Need::BackLayer,      Grid::GBuffer,   0,          0,       1, VTK_FLOAT },
+  { &In::TraceOrigin, Need::RayTrace,      Grid::GBuffer,   GL_RGBA32F, GL_RGBA, 4, VTK_FLOAT },
+  { &In::TraceNormal, Need::RayTrace,      Grid::GBuffer,   GL_RGBA16F, GL_RGBA, 4, VTK_FLOAT },
+  { &In::TraceSums,  Need::RayTrace,       Grid::GBuffer,   GL_RG32F,   GL_RG,   2, VTK_FLOAT },
 };
 // clang-format on
 
@@ -91,6 +95,9 @@ const FramebufferSpec Framebuffers[] = {
   { &In::BlurFBO, Need::Always, Grid::AO, { &In::BlurSums }, nullptr },
   { &In::ColumnFBO, Need::HalfResolution, Grid::AO, { &In::AODenoised }, nullptr },
   { &In::BackFBO, Need::BackLayer, Grid::GBuffer, { &In::BackZ }, &In::BackDepth },
+  { &In::TracePrimaryFBO, Need::RayTrace, Grid::GBuffer, { &In::TraceOrigin, &In::TraceNormal },
+    nullptr },
+  { &In::TraceSumsFBO, Need::RayTrace, Grid::GBuffer, { &In::TraceSums }, nullptr },
 };
 
 // Rotation vectors of the noise tile: SSAO_NOISE_SIZE^2 angles evenly spread over the circle,
@@ -316,10 +323,12 @@ void vtkSSAORenderPass::vtkInternals::Release(vtkWindow* w)
     w = owner;
   }
   for (Stage* stage :
-    { &this->Resolve, &this->Occlusion, &this->DenoiseRows, &this->DenoiseColumn, &this->Composite })
+    { &this->Resolve, &this->Occlusion, &this->DenoiseRows, &this->DenoiseColumn, &this->Composite,
+      &this->TracePrimary, &this->Trace })
   {
     stage->Release(w);
   }
+  this->ReleaseTraceScene(w);
   this->StageTimer.ReleaseGraphicsResources();
   ReleaseGroup(*this, w, nullptr);
   if (owner)
@@ -337,7 +346,8 @@ void vtkSSAORenderPass::vtkInternals::Forget()
   // framebuffers' names: their handles are 0 now), and the programs went with its shader
   // cache. Only the pointers remain to be dropped.
   for (Stage* stage :
-    { &this->Resolve, &this->Occlusion, &this->DenoiseRows, &this->DenoiseColumn, &this->Composite })
+    { &this->Resolve, &this->Occlusion, &this->DenoiseRows, &this->DenoiseColumn, &this->Composite,
+      &this->TracePrimary, &this->Trace })
   {
     for (Stage::Program& program : stage->Programs)
     {
@@ -356,6 +366,7 @@ void vtkSSAORenderPass::vtkInternals::Forget()
     (this->*spec.Member) = nullptr;
   }
   this->RefinementKey.clear();
+  this->TraceScene = vtkSSAOTraceScene();
   this->AOValid = false;
   this->Width = 0;
   this->Height = 0;
@@ -569,6 +580,9 @@ bool vtkSSAORenderPass::UpdateTargetGroup(vtkOpenGLRenderWindow* renWin, int gro
     case Need::DepthOnly:
       needed = this->DepthOnly;
       break;
+    case Need::RayTrace:
+      needed = this->ProgressiveRefinement && this->RefinementMethod == RayTracedRefinement;
+      break;
   }
 
   vtkOpenGLState* ostate = renWin->GetState();
@@ -698,6 +712,11 @@ bool vtkSSAORenderPass::UpdateTargetGroup(vtkOpenGLRenderWindow* renWin, int gro
                       << (desc ? desc : "unknown") << "); rendering without ambient occlusion.");
       }
       break;
+    case Need::RayTrace:
+      // without them the refinement rotates the estimator's samples instead
+      vtkWarningMacro(<< "Could not allocate the ray-traced refinement's targets (" << w << "x"
+                      << h << "); refining with the estimator instead.");
+      break;
     case Need::BackLayer:
       // without it the slabs keep their constant depth, so a failure only warns
       vtkWarningMacro(<< "Could not allocate the second depth layer (" << w << "x" << h << ", "
@@ -706,5 +725,5 @@ bool vtkSSAORenderPass::UpdateTargetGroup(vtkOpenGLRenderWindow* renWin, int gro
       break;
   }
   ReleaseGroup(in, renWin, &group);
-  return group == Need::Refinement || group == Need::BackLayer;
+  return group == Need::Refinement || group == Need::BackLayer || group == Need::RayTrace;
 }

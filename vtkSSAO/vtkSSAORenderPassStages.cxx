@@ -22,6 +22,7 @@
 #include "vtkSSAOHorizonFS.h"
 #include "vtkSSAOOutputLib.h"
 #include "vtkSSAOSharedConstantsGLSL.h"
+#include "vtkSSAOTraceLib.h"
 #include "vtkSSAOViewSpaceLib.h"
 
 #include <glm/gtc/type_ptr.hpp>
@@ -113,6 +114,7 @@ std::string vtkSSAOPrepareShader(const char* source, const std::string& settings
   vtkShaderProgram::Substitute(fs, "//VTK::SSAO::ViewSpace", vtkSSAOViewSpaceLib);
   vtkShaderProgram::Substitute(fs, "//VTK::SSAO::Output", vtkSSAOOutputLib);
   vtkShaderProgram::Substitute(fs, "//VTK::SSAO::Denoise", vtkSSAODenoiseLib);
+  vtkShaderProgram::Substitute(fs, "//VTK::SSAO::Trace", vtkSSAOTraceLib);
   return fs;
 }
 
@@ -346,8 +348,11 @@ void vtkSSAORenderPass::RenderComposite(
   vtkOpenGLState* ostate = renWin->GetState();
 
   const bool specular = this->CompositeMode == AmbientDiffuseOnly && in.Specular;
+  // ray-traced refinement: the traced mean where the tracer holds the pixel
+  const bool traced = in.Frame.TracedFrames > 0 && in.TraceSums;
   const std::string settings = Define("SSAO_OUTPUT_MODE", this->OutputMode) +
-    Define("SSAO_COMPOSITE_MODE", specular ? 1 : 0) + this->DenoiserSettings();
+    Define("SSAO_COMPOSITE_MODE", specular ? 1 : 0) + this->DenoiserSettings() +
+    (traced ? Define("SSAO_TRACED", 1) : std::string());
   const bool ready =
     in.ReadyStage(renWin, in.Composite, vtkSSAOCompositeFS, settings, this->ShaderBuildCount);
 
@@ -390,6 +395,14 @@ void vtkSSAORenderPass::RenderComposite(
     in.Specular->Activate();
     program->SetUniformi("specularTex", in.Specular->GetTextureUnit());
   }
+  if (traced)
+  {
+    in.TraceOrigin->Activate();
+    in.TraceSums->Activate();
+    program->SetUniformi("originTex", in.TraceOrigin->GetTextureUnit());
+    program->SetUniformi("tracedTex", in.TraceSums->GetTextureUnit());
+    program->SetUniformf("tracedFrames", static_cast<float>(in.Frame.TracedFrames));
+  }
   program->SetUniformi("colorTex", in.Color->GetTextureUnit());
   program->SetUniformi("aoTex", ao->GetTextureUnit());
   program->SetUniformi("blurTex", in.BlurSums->GetTextureUnit());
@@ -402,6 +415,11 @@ void vtkSSAORenderPass::RenderComposite(
   program->SetUniform3f("aoColor", aoColor);
   this->SetDenoiseUniforms(program);
   in.Composite.Quad->Render();
+  if (traced)
+  {
+    in.TraceSums->Deactivate();
+    in.TraceOrigin->Deactivate();
+  }
   if (specular)
   {
     in.Specular->Deactivate();

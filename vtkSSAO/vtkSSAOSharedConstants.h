@@ -39,4 +39,12 @@
 #define SSAO_COARSE_DEPTH 1.0e-4
 #define SSAO_FRONT_FACE_STEPS 4.0
 
+// Ray-traced refinement: the depth of the traversal stack of the bounding-volume hierarchy
+// (vtkSSAOTraceLib.glsl). The builder stops splitting at SSAO_TRACE_STACK - 1 levels, so a
+// traversal, which pushes at most one node per level, never overflows it.
+#define SSAO_TRACE_STACK 48
+
+// Ray-traced refinement: at most this many triangles per leaf of the hierarchy.
+#define SSAO_TRACE_LEAF_SIZE 4
+
 #endif

@@ -43,6 +43,7 @@ vtk_add_test_cxx(vtkSSAOCxxTests tests
   TestSSAORenderPassIsosurface.cxx
   TestSSAORenderPassMappers.cxx
   TestSSAORenderPassParallel.cxx
+  TestSSAORenderPassConverge.cxx
   TestSSAORenderPassProgressive.cxx
   TestSSAORenderPassResize.cxx
   TestSSAORenderPassSpheres.cxx

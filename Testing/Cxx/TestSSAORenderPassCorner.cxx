@@ -37,14 +37,7 @@ constexpr double HalfResolutionHorizonTolerance = 0.075;
 bool CheckCorner(vtkRenderWindow* window, vtkRenderer* renderer, vtkSSAORenderPass* ssao,
   bool parallel)
 {
-  vtkCamera* camera = renderer->GetActiveCamera();
-  camera->SetFocalPoint(1.0, 0.0, 0.4);
-  camera->SetPosition(6.0, -0.8, 3.5);
-  camera->SetViewUp(0, 0, 1);
-  camera->SetParallelProjection(parallel);
-  camera->SetParallelScale(1.8);
-  camera->SetViewAngle(40);
-  renderer->ResetCameraClippingRange();
+  SSAOScenes::SetCornerView(renderer, parallel);
 
   const SSAOTest::FloatImage image = SSAOTest::RenderFloat(window, renderer, ssao);
   if (!SSAOTest::AllFiniteInUnitRange(image))

@@ -118,6 +118,7 @@ void CheckHalfResolution(
   // refinement at half resolution: restarts on the switch, converges in RefinementFrames
   // renders (each RenderFloat is one render with the pass)
   ssao->ProgressiveRefinementOn();
+  ssao->SetRefinementMethodToEstimator();
   ssao->SetRefinementFrames(8);
   SSAOTest::RenderFloat(window, renderer, ssao);
   SSAOTest::RenderFloat(window, renderer, ssao);

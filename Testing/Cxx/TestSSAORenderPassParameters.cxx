@@ -68,8 +68,11 @@ int TestSSAORenderPassParameters(int, char*[])
   Check(ssao->GetSolidClassificationCount() == 0, "no dataset classified before a render");
   Check(!ssao->GetDepthPeeledThickness(), "DepthPeeledThickness defaults to off");
   Check(ssao->GetHalfResolution(), "HalfResolution defaults to on");
-  Check(!ssao->GetProgressiveRefinement() && ssao->GetRefinementFrames() == 16,
-    "ProgressiveRefinement defaults to off, RefinementFrames to 16");
+  Check(!ssao->GetProgressiveRefinement() && ssao->GetRefinementFrames() == 256 &&
+      ssao->GetRefinementMethod() == vtkSSAORenderPass::RayTracedRefinement &&
+      ssao->GetRefinementRaysPerFrame() == 4,
+    "ProgressiveRefinement defaults to off, RefinementFrames to 256, RefinementMethod to "
+    "RayTracedRefinement, RefinementRaysPerFrame to 4");
   Check(vtkRenderStepsPass::SafeDownCast(ssao->GetDelegatePass()) != nullptr,
     "the default delegate is a vtkRenderStepsPass");
 
@@ -131,6 +134,12 @@ int TestSSAORenderPassParameters(int, char*[])
       [&] { return ssao->GetHorizonThickness() == 100.0; } },
     { "RefinementFrames 0 -> 1", [&] { ssao->SetRefinementFrames(0); },
       [&] { return ssao->GetRefinementFrames() == 1; } },
+    { "RefinementMethod 7 -> RayTraced", [&] { ssao->SetRefinementMethod(7); },
+      [&] { return ssao->GetRefinementMethod() == vtkSSAORenderPass::RayTracedRefinement; } },
+    { "RefinementRaysPerFrame 0 -> 1", [&] { ssao->SetRefinementRaysPerFrame(0); },
+      [&] { return ssao->GetRefinementRaysPerFrame() == 1; } },
+    { "RefinementRaysPerFrame 1e6 -> 64", [&] { ssao->SetRefinementRaysPerFrame(1000000); },
+      [&] { return ssao->GetRefinementRaysPerFrame() == 64; } },
   };
   for (const Case& c : cases)
   {

@@ -145,8 +145,13 @@ int TestSSAORenderPassProgressive(int argc, char* argv[])
   window->AddRenderer(renderer);
 
   // off by default: every frame is the first
-  Check(!ssao->GetProgressiveRefinement() && ssao->GetRefinementFrames() == 16,
-    "ProgressiveRefinement defaults to off, RefinementFrames to 16");
+  Check(!ssao->GetProgressiveRefinement() && ssao->GetRefinementFrames() == 256 &&
+      ssao->GetRefinementMethod() == vtkSSAORenderPass::RayTracedRefinement,
+    "ProgressiveRefinement defaults to off, RefinementFrames to 256, RefinementMethod to "
+    "RayTracedRefinement");
+  // this test: the refinement by the estimator's rotations (TestSSAORenderPassConverge: the
+  // ray-traced one)
+  ssao->SetRefinementMethodToEstimator();
   const SSAOTest::FloatImage first = SSAOTest::RenderFloat(window, renderer, ssao);
   const SSAOTest::FloatImage second = SSAOTest::RenderFloat(window, renderer, ssao);
   Check(ssao->GetRefinementFrame() == 1 && !ssao->GetConverged() && Identical(first, second),

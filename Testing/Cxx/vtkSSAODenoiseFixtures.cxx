@@ -154,8 +154,10 @@ FloatImage RenderNoiseFreeAO(
   const bool blur = ssao->GetBlur();
   const bool refinement = ssao->GetProgressiveRefinement();
   const int frames = ssao->GetRefinementFrames();
+  const int method = ssao->GetRefinementMethod();
   ssao->BlurOff();
   ssao->ProgressiveRefinementOn();
+  ssao->SetRefinementMethodToEstimator(); // the estimator's own expectation
   ssao->SetRefinementFrames(64);
   ssao->ResetRefinement();
   FloatImage limit;
@@ -166,6 +168,7 @@ FloatImage RenderNoiseFreeAO(
   ssao->SetBlur(blur);
   ssao->SetProgressiveRefinement(refinement);
   ssao->SetRefinementFrames(frames);
+  ssao->SetRefinementMethod(method);
   return limit;
 }
 

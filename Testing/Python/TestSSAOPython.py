@@ -10,6 +10,7 @@ usage: TestSSAOPython.py BASELINE.png OUTPUT_DIR
 """
 import os
 import sys
+import tempfile
 
 import numpy as np
 import vtk
@@ -78,10 +79,11 @@ def check_simple_refinement():
     simple.show(surface)
     ssao = simple.ambient_occlusion(denoiser="box", refine=8)
     simple.capture((120, 90))
-    if not (ssao.GetConverged() and ssao.GetRefinementFrame() == 8
+    # (ray traced: the first render of the view, then 8 still frames of rays)
+    if not (ssao.GetConverged() and ssao.GetRayTracedFrames() == 8
             and ssao.GetDenoiser() == vtkssao.vtkSSAORenderPass.BoxDenoiser):
-        failures.append(f"simple: refine=8 gave frame {ssao.GetRefinementFrame()}, converged "
-                        f"{ssao.GetConverged()}, denoiser {ssao.GetDenoiser()}")
+        failures.append(f"simple: refine=8 gave {ssao.GetRayTracedFrames()} traced frames, "
+                        f"converged {ssao.GetConverged()}, denoiser {ssao.GetDenoiser()}")
     simple.ambient_occlusion(refine=0, denoiser="bilateral")
     simple.capture()
     if ssao.GetProgressiveRefinement() or ssao.GetRefinementFrame() != 1:
@@ -173,6 +175,59 @@ def check_simple_refinement():
     return failures
 
 
+def check_converge():
+    """The ray-traced refinement from Python: simple.screenshot(converge=N) renders until the AO
+    holds N frames of rays, and is no longer the estimator's; bad values are refused; the
+    CLI's --converge; the viewer refines a still view when idle and shows the frame count."""
+    from vtkssao import render as cli, scenes, simple, viewer
+    failures = []
+    simple.reset_session()
+    surface, _ = scenes.gyroid(n=24)
+    simple.show(surface)
+    ssao = simple.ambient_occlusion(ao_only=True)
+    estimate = simple.capture((96, 72))
+    out = os.path.join(tempfile.mkdtemp(prefix="vtkssao-converge-"), "converged.png")
+    simple.screenshot(out, (96, 72), converge=6)
+    converged = simple.capture((96, 72))
+    print(f"simple: converge=6: {ssao.GetRayTracedFrames()} traced frames, converged "
+          f"{ssao.GetConverged()}, error estimate {ssao.GetRefinementError():.4f}")
+    if not (os.path.exists(out) and ssao.GetConverged() and ssao.GetRayTracedFrames() == 6
+            and ssao.GetRefinementMethod() == vtkssao.vtkSSAORenderPass.RayTracedRefinement):
+        failures.append(f"simple: converge=6 gave {ssao.GetRayTracedFrames()} traced frames")
+    elif not 0.0 < ssao.GetRefinementError() < 0.2:
+        failures.append(f"simple: the error estimate {ssao.GetRefinementError()} is not in (0, 0.2)")
+    elif abs(mean_level(converged) - mean_level(estimate)) < 1e-3:
+        failures.append("simple: the converged image is the estimator's")
+    for bad in (0, -3, 2.5, "many"):
+        try:
+            simple.capture((96, 72), converge=bad)
+            failures.append(f"simple: converge={bad!r} was accepted")
+        except ValueError as error:
+            print(f"refused converge={bad!r}: {error}")
+    simple.reset_session()
+    # the CLI, in process: --converge N on the default scene
+    status = cli.main(["-o", out, "--size", "64x48", "--converge", "3"])
+    ssao = simple.get_view().ssao
+    if status != 0 or ssao.GetRayTracedFrames() != 3 or not ssao.GetConverged():
+        failures.append(f"vtkssao-render --converge 3: exit {status}, "
+                        f"{ssao.GetRayTracedFrames()} traced frames")
+    simple.reset_session()
+    # the viewer: idle() refines the still view, the settings line counts the frames
+    view = viewer.Viewer(None, size=(96, 72), interactive=False, refine=True)
+    view.view.window.SetOffScreenRendering(1)
+    view.view.ssao.SetRefinementFrames(5)
+    view.play([])
+    steps = 0
+    while view.idle() and steps < 20:
+        steps += 1
+    line = view.text.GetInput()
+    print(f"viewer: {steps} idle frames: {line}")
+    if not (view.view.ssao.GetConverged() and "refined 5/5" in line and not view.idle()):
+        failures.append(f"viewer: idle refinement ended after {steps} frames: {line}")
+    simple.reset_session()
+    return failures
+
+
 def check_names():
     """simple.METHODS and DENOISERS name every value of the pass's Method and Denoiser."""
     from vtkssao import simple
@@ -228,7 +283,8 @@ def main(baseline, output_dir):
     print(f"vtkRenderWindow() is {window.GetClassName()}")
     if expected and window.GetClassName() != expected:
         failures.append(f"vtkRenderWindow() is {window.GetClassName()}, not {expected}")
-    failures += check_simple_refinement() + check_names() + ssao_testing.check_window_class()
+    failures += (check_simple_refinement() + check_converge() + check_names()
+                 + ssao_testing.check_window_class())
     return ssao_testing.report(failures)
 
 

@@ -92,6 +92,20 @@ std::vector<std::string> SplitList(const std::string& list);
 
 // ---- SSAOAccuracyMeasure.cxx
 
+/// Median of the values (0 when there are none).
+double Median(std::vector<double> v);
+
+/// Reads the window's image into run.AO (the gray level / 255) and run.Covered (not the
+/// magenta background); renders once (vtkWindowToImageFilter).
+void Grab(Run& run);
+
+/// The scene's renderer as every configuration sees it: magenta background, white actors lit
+/// by ambient light only (their colour is the AO factor), the scene's projection.
+vtkSmartPointer<vtkRenderer> MakeSceneRenderer(const Scene& scene);
+
+/// The radius every pass and the reference use: 10 % of the scene's bounding diagonal.
+double BenchmarkRadius(vtkRenderer* renderer);
+
 /// RMSE and mean signed error of `ao` against the reference `ref` over the pixels where `mask`
 /// and `covered` hold. With per-pixel standard errors `noise` (an estimate's own noise,
 /// independent of its error, adds its square to the expected squared error), the mean squared

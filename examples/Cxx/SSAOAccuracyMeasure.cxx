@@ -17,9 +17,8 @@
 #include <chrono>
 #include <cstdio>
 
-namespace
+namespace SSAOAccuracy
 {
-using namespace SSAOAccuracy;
 
 double Median(std::vector<double> v)
 {
@@ -60,6 +59,14 @@ vtkSmartPointer<vtkRenderer> MakeSceneRenderer(const Scene& scene)
   renderer->ResetCameraClippingRange();
   return renderer;
 }
+
+double BenchmarkRadius(vtkRenderer* renderer)
+{
+  double b[6];
+  renderer->ComputeVisiblePropBounds(b);
+  return 0.1 * std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
+                   (b[5] - b[4]) * (b[5] - b[4]));
+}
 }
 
 namespace SSAOAccuracy
@@ -73,10 +80,7 @@ std::vector<Run> TimeConfigurations(const Scene& scene, const std::vector<Config
   {
     Run& run = runs[c];
     run.Renderer = MakeSceneRenderer(scene);
-    double b[6];
-    run.Renderer->ComputeVisiblePropBounds(b);
-    radius = 0.1 * std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
-                     (b[5] - b[4]) * (b[5] - b[4]));
+    radius = BenchmarkRadius(run.Renderer);
     const Config& config = configs[c];
     if (config.Family == "vtkSSAOPass")
     {
@@ -323,6 +327,7 @@ std::vector<ProgressiveRow> MeasureProgressive(const Scene& scene, double radius
     row.Name += preset.Blur ? ", blur" : ", no blur";
     pass->SetOutputModeToAmbientOcclusion();
     pass->ProgressiveRefinementOn();
+    pass->SetRefinementMethodToEstimator();
     pass->SetRefinementFrames(64);
     run.Renderer->SetPass(pass);
     run.Window = vtkSmartPointer<vtkRenderWindow>::New();

@@ -139,10 +139,12 @@ int main(int argc, char* argv[])
     pass->BlurOff();
     return vtkSmartPointer<vtkRenderPass>(pass);
   };
-  // a still view: after 16 refinement frames the AO is reused and its pass skipped
+  // a still view: once refinement has converged the AO is reused and its passes skipped (16
+  // still frames of rays here: the cost of a converged frame does not depend on how many)
   auto convergedPass = []() {
     auto pass = vtkSmartPointer<vtkSSAORenderPass>::New();
     pass->ProgressiveRefinementOn();
+    pass->SetRefinementFrames(16);
     return vtkSmartPointer<vtkRenderPass>(pass);
   };
   auto horizonPass = [](int slices, int steps, bool half = false, bool bitmask = false) {

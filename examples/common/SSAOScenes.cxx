@@ -173,6 +173,18 @@ void AddCorner(vtkRenderer* ren, double size)
   AddQuad(ren, wo, w1, w2, color);
 }
 
+void SetCornerView(vtkRenderer* ren, bool parallel)
+{
+  vtkCamera* camera = ren->GetActiveCamera();
+  camera->SetFocalPoint(1.0, 0.0, 0.4);
+  camera->SetPosition(6.0, -0.8, 3.5);
+  camera->SetViewUp(0, 0, 1);
+  camera->SetParallelProjection(parallel);
+  camera->SetParallelScale(1.8);
+  camera->SetViewAngle(40);
+  ren->ResetCameraClippingRange();
+}
+
 namespace
 {
 vtkActor* AddPolyData(vtkRenderer* ren, vtkAlgorithmOutput* port, const double color[3])

@@ -24,6 +24,10 @@ vtkActor* AddPlane(vtkRenderer* ren, double halfWidth);
 /// both for y in [-size/2, size/2].
 void AddCorner(vtkRenderer* ren, double size);
 
+/// The numeric tests' view of AddCorner(ren, 4): the floor line y = 0 from the wall to 2.5
+/// in view, perspective (40 degrees) or parallel; the clipping range reset.
+void SetCornerView(vtkRenderer* ren, bool parallel);
+
 /// A molecule-like cluster of 60 spheres of three sizes, packed around the origin
 /// (deterministic positions from a golden-angle spiral). Spans about [-4, 4]^3.
 void AddMolecule(vtkRenderer* ren);

@@ -11,6 +11,9 @@
 //   arriving from the environment; a highlight is the reflection of one light's direct beam.
 // At half resolution (SSAO_SCALE 2) the factor is upsampled from the half-resolution AO
 // instead (denoised by the column pass when Blur is on).
+// With SSAO_TRACED (ray-traced refinement of a still view) the factor of a pixel the tracer
+// holds is the mean of its traced visibility instead (vtkSSAOTraceFS.glsl), the estimator's
+// elsewhere.
 // SSAO_OUTPUT_MODE 1 shows f in gray instead. Background pixels keep the background colour,
 // and the opaque scene's depth is restored, so translucent geometry, volumes and later passes
 // depth-test against it.
@@ -36,6 +39,11 @@ uniform float intensity;   // exponent of the factor
 uniform vec3 aoColor;      // what fully occluded light turns into (black: none of it)
 #if SSAO_COMPOSITE_MODE == 1
 uniform sampler2D specularTex;
+#endif
+#ifdef SSAO_TRACED
+uniform sampler2D originTex; // w: 1 where the tracer holds the pixel's surface
+uniform sampler2D tracedTex; // sum of the traced frames' visibility (R)
+uniform float tracedFrames;
 #endif
 // 1 when the renderer does not erase, or is a transparent layer: its background pixels keep
 // what lies under them
@@ -96,16 +104,27 @@ void main()
     gl_FragDepth = d;
     return;
   }
-#if SSAO_SCALE == 1
-  float ao = texelFetch(aoTex, pix, 0).r;
-  if (blur != 0 && ao >= 0.0)
+  float ao = 1.0;
+#ifdef SSAO_TRACED
+  bool traced = texelFetch(originTex, pix, 0).w > 0.5;
+  if (traced)
   {
-    ao = ssaoDenoiseColumn(pix, ao); // the denoiser's vertical half
+    ao = texelFetch(tracedTex, pix, 0).r / tracedFrames;
   }
-#else
-  float ao = ssaoUpsample(pix, ssaoViewPosition(vec2(pix) + 0.5, ssaoSceneZ(pix)),
-    texelFetch(normalTex, pix, 0).rg);
+  else
 #endif
+  {
+#if SSAO_SCALE == 1
+    ao = texelFetch(aoTex, pix, 0).r;
+    if (blur != 0 && ao >= 0.0)
+    {
+      ao = ssaoDenoiseColumn(pix, ao); // the denoiser's vertical half
+    }
+#else
+    ao = ssaoUpsample(pix, ssaoViewPosition(vec2(pix) + 0.5, ssaoSceneZ(pix)),
+      texelFetch(normalTex, pix, 0).rg);
+#endif
+  }
   // the horizon estimator's raw values may exceed 1 (see vtkSSAOHorizonFS.glsl)
   float f = clamp(ao, 0.0, 1.0);
   f = intensity != 1.0 ? pow(f, intensity) : f;

@@ -144,6 +144,12 @@ def make_parser():
     _add_pass_option(p, ssao, "--intensity", "Intensity", "AO exponent")
     p.add_argument("--no-blur", action="store_true",
                    help=f"do not blur the AO (blur {'on' if ssao.GetBlur() else 'off'})")
+    p.add_argument("--converge", nargs="?", metavar="N", const=True,
+                   type=_in_range(ssao.GetRefinementFramesMinValue(),
+                                  ssao.GetRefinementFramesMaxValue(), int),
+                   help="refine the still view until its AO converges to the ray-traced AO "
+                        "of the real geometry: N frames of rays against the triangles "
+                        f"({ssao.GetRefinementFrames()}); slower, for final images")
     p.add_argument("--azimuth", type=_finite, default=0.0, help="camera azimuth, degrees")
     p.add_argument("--elevation", type=_finite, default=0.0, help="camera elevation, degrees")
     p.add_argument("--zoom", type=_positive, default=1.0, help="camera zoom factor")
@@ -229,10 +235,10 @@ def main(argv=None):
         intensity=args.intensity, blur=False if args.no_blur else None,
         ao_only=True if args.ao_only else None, method=args.method)
     try:
-        image = simple.capture(args.size)
+        image = simple.capture(args.size, args.converge)
         if args.side_by_side:
             simple.ambient_occlusion(enabled=True)
-            image = _side_by_side(image, simple.capture(args.size))
+            image = _side_by_side(image, simple.capture(args.size, args.converge))
     except ValueError as error:  # a size beyond the OpenGL context's limit
         print(f"vtkssao-render: error: {error}; '{args.output}' not written", file=sys.stderr)
         return 2
@@ -256,6 +262,10 @@ def main(argv=None):
         "ambient occlusion factor" if args.ao_only else
         "without | with ambient occlusion" if args.side_by_side else "with ambient occlusion")
     radius = "" if args.no_ao else f", radius {ssao.GetEffectiveRadius():.4g}"
+    if args.converge and not args.no_ao:
+        radius += (f", refined by {ssao.GetRayTracedFrames()} frames of rays"
+                   if ssao.GetRayTracedFrames() else
+                   f", refined by {ssao.GetRefinementFrame()} estimator frames")
     print(f"vtkssao-render: wrote {os.path.abspath(args.output)} ({args.size[0]}x{args.size[1]}, "
           f"{what}{radius})")
     return 0

@@ -491,10 +491,32 @@ def maximum_size():
     return ssao.GetMaximumViewportSize()
 
 
-def render(size=None):
+def _converge(converge):
+    """Applies render()'s `converge`: True turns progressive refinement on with the pass's
+    RefinementFrames, a number N > 0 with N still frames (as ambient_occlusion(refine=N));
+    False and None leave the pass as it is."""
+    if converge is None or converge is False:
+        return
+    try:
+        frames = int(converge)
+    except (TypeError, ValueError):
+        frames = None
+    if converge is not True and (isinstance(converge, bool) or frames != converge or frames < 1):
+        raise ValueError(f"converge wants True or a number of frames >= 1, not {converge!r}")
+    ssao = get_view().ssao
+    ssao.ProgressiveRefinementOn()
+    if converge is not True:
+        ssao.SetRefinementFrames(frames)
+
+
+def render(size=None, converge=None):
     """Renders the active view (offscreen) at `size` = (width, height); with progressive
-    refinement on, until the AO has converged. Raises ValueError, before anything is resized
-    or rendered at that size, for a size check_size() refuses or one beyond maximum_size()."""
+    refinement on, until the AO has converged. `converge` (True, or a number of still frames)
+    turns refinement on first: the ray-traced refinement then renders the view until its AO
+    holds that many frames of rays against the real geometry (vtkSSAORenderPass
+    RayTracedRefinement). Raises ValueError, before anything is resized or rendered at that
+    size, for a size check_size() refuses or one beyond maximum_size(), or a bad `converge`."""
+    _converge(converge)
     view = get_view()
     if size is not None:
         w, h = check_size(size)
@@ -514,10 +536,10 @@ def render(size=None):
     return view.window
 
 
-def capture(size=None):
-    """Renders and returns the image as a vtkImageData (ValueError for a size render()
-    refuses)."""
-    window = render(size)
+def capture(size=None, converge=None):
+    """Renders (see render() for `converge`) and returns the image as a vtkImageData
+    (ValueError for a size or `converge` render() refuses)."""
+    window = render(size, converge)
     grab = vtkWindowToImageFilter()
     grab.SetInput(window)
     grab.SetInputBufferTypeToRGB()
@@ -566,7 +588,8 @@ def write_png(image, path):
     return path
 
 
-def screenshot(path, size=None):
-    """Renders the active view and writes it to a PNG file (ValueError for a size render()
+def screenshot(path, size=None, converge=None):
+    """Renders the active view (see render() for `converge`: True for the converged,
+    ray-traced AO) and writes it to a PNG file (ValueError for a size or `converge` render()
     refuses: the file is then left as it was)."""
-    return write_png(capture(size), path)
+    return write_png(capture(size, converge), path)

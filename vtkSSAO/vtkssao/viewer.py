@@ -10,6 +10,11 @@ hemisphere's kernel size, the horizon methods' steps), r reset the camera, q qui
 default). A text line shows the settings of the frame on screen (the radius the pass used for
 it) and the time of the frame before it.
 
+While the view is still, the window refines it when idle (progressive refinement, ray traced
+against the real geometry: vtkSSAORenderPass RayTracedRefinement) up to the pass's
+RefinementFrames, and the text line shows how many frames of rays the image holds; any
+interaction shows the interactive estimator again at once.
+
 For scripted use (tests, screenshots): --keys "a + o" presses those keys in order after the
 first frame (a key that is not one of the keys above, or q, ends the program with exit status
 2 before anything is shown); --screenshot FILE.png then writes the window and exits without an
@@ -43,7 +48,8 @@ class Viewer:
     """The window, its interactor and the settings line. Every setting it shows or changes is
     read from the pass (and the renderer: AO is on while the pass is the renderer's)."""
 
-    def __init__(self, path=None, size=(1000, 700), interactive=True):
+    def __init__(self, path=None, size=(1000, 700), interactive=True, refine=None):
+        """`refine`: refine the still view when idle (see idle()); None: when interactive."""
         simple.reset_session()
         # the window first: no X display is said before a file is read. Scripted use
         # (--screenshot) renders without a display where VTK can (simple.new_render_window).
@@ -78,6 +84,9 @@ class Viewer:
                            else vtkGenericRenderWindowInteractor())
         self.interactor.SetRenderWindow(self.view.window)
         self.interactor.AddObserver("KeyPressEvent", self.on_key, 1.0)
+        self.refine = interactive if refine is None else bool(refine)
+        self.view.ssao.SetProgressiveRefinement(self.refine)
+        self.interactor.AddObserver("TimerEvent", self.on_timer)
 
     @property
     def ao(self):
@@ -103,10 +112,13 @@ class Viewer:
         radius = f"radius {self.radius():.3g}" + (" (auto)" if ssao.GetAutomaticRadius() else "")
         seconds = self.view.renderer.GetLastRenderTimeInSeconds()
         ms = f"{1000.0 * seconds:.1f} ms" if seconds >= 0.0 else "no frame yet"
+        refined = ""
+        if self.ao and ssao.GetProgressiveRefinement() and ssao.GetRayTracedFrames() > 0:
+            refined = f"refined {ssao.GetRayTracedFrames()}/{ssao.GetRefinementFrames()} | "
         self.text.SetInput(
             f"AO {'on' if self.ao else 'off'} | {simple.METHODS[ssao.GetMethod()]} | {radius} | "
             f"intensity {ssao.GetIntensity():.2f} | {_samples(ssao)} | "
-            f"blur {'on' if ssao.GetBlur() else 'off'} | {mode} | {ms}")
+            f"blur {'on' if ssao.GetBlur() else 'off'} | {mode} | {refined}{ms}")
 
     def press(self, key):
         """Applies `key` (one of KEYS) to the pass, renderer or camera; False for another key.
@@ -162,14 +174,31 @@ class Viewer:
         self.frame()
         return self.text.GetInput()
 
+    def idle(self):
+        """One more refinement frame of the still view, with its settings line; False when
+        there is nothing to refine (AO or refinement off, or converged). The text is not a
+        prop of the AO: changing it does not restart the refinement."""
+        ssao = self.view.ssao
+        if not (self.ao and ssao.GetProgressiveRefinement() and not ssao.GetConverged()):
+            return False
+        self.view.window.Render()
+        self.update_text()
+        return True
+
     def on_key(self, caller, event):
         if self.press(caller.GetKeySym()):
             self.frame()
+
+    def on_timer(self, caller, event):
+        if self.idle() and self.view.ssao.GetConverged():
+            self.view.window.Render()  # the settings line of the converged frame
 
     def start(self, keys=()):
         """Opens the window, presses `keys` (see play()) and runs the event loop; with keys,
         first prints the settings line they lead to."""
         self.interactor.Initialize()
+        if self.refine:
+            self.interactor.CreateRepeatingTimer(10)  # idle(): refine between events
         line = self.play(keys)
         if keys:
             print(f"vtkssao-view: pressed '{' '.join(keys)}': {line}", flush=True)
