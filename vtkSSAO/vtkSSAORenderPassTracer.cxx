@@ -17,7 +17,6 @@
 #include "vtkCellArray.h"
 #include "vtkCompositeDataIterator.h"
 #include "vtkCompositeDataSet.h"
-#include "vtkCompositePolyDataMapper2.h"
 #include "vtkDataSetMapper.h"
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
@@ -70,7 +69,9 @@ bool TracedData(vtkActor* actor, std::vector<vtkPolyData*>& data)
   // mappers): not their subclasses that draw something else (sphere and stick impostors,
   // point gaussians)
   const std::string name = mapper->GetClassName();
-  if (name != "vtkOpenGLPolyDataMapper" && !vtkCompositePolyDataMapper2::SafeDownCast(mapper) &&
+  // (by name: vtkCompositePolyDataMapper2 is deprecated from VTK 9.3 on, where
+  // vtkCompositePolyDataMapper takes its place)
+  if (name != "vtkOpenGLPolyDataMapper" && !mapper->IsA("vtkCompositePolyDataMapper2") &&
     !mapper->IsA("vtkCompositePolyDataMapper"))
   {
     return false;

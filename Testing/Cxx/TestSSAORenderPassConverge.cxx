@@ -13,15 +13,18 @@
 // the closed form at each pixel's own floor point). Also: the refinement restarts on a change
 // of the camera, a prop, its data or the window's size, and rebuilds the triangles' hierarchy
 // only for a change of the props or their data; still frames after convergence change
-// nothing; the mean does not drift over 1000 still frames; the error estimate falls; a view
-// with an opaque prop the tracer cannot hold (sphere impostors) is refined by the estimator
-// instead; no GL error; and a converged frame of the gyroid scene against its baseline.
+// nothing; the leaves of a composite dataset are traced; the mean does not drift over 1000
+// still frames; the error estimate falls; a view with an opaque prop the tracer cannot hold
+// (sphere impostors) is refined by the estimator instead; no GL error; and a converged frame
+// of the gyroid scene against its baseline.
 #include "SSAOScenes.h"
 #include "vtkSSAORenderPass.h"
 #include "vtkSSAOTestUtilities.h"
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
+#include "vtkCompositePolyDataMapper.h"
+#include "vtkMultiBlockDataSet.h"
 #include "vtkNew.h"
 #include "vtkOpenGLSphereMapper.h"
 #include "vtkPlaneSource.h"
@@ -370,6 +373,35 @@ void CheckRestarts(vtkRenderWindow* window, vtkSSAORenderPass* ssao)
   Check(SSAOTest::NoGLError(window, "ray-traced refinement"), "no GL error");
 }
 
+// A composite dataset: every leaf's triangles are traced.
+void CheckComposite(vtkRenderWindow* window, vtkSSAORenderPass* ssao)
+{
+  vtkNew<vtkRenderer> renderer;
+  renderer->SetBackground(1.0, 0.0, 1.0);
+  vtkNew<vtkMultiBlockDataSet> blocks;
+  blocks->SetNumberOfBlocks(2);
+  for (unsigned int b = 0; b < 2; ++b)
+  {
+    vtkNew<vtkPlaneSource> plane;
+    plane->SetResolution(b + 1, b + 1); // 2 and 8 triangles
+    plane->SetCenter(0.0, 0.0, 0.5 * b);
+    plane->Update();
+    blocks->SetBlock(b, plane->GetOutput());
+  }
+  vtkNew<vtkCompositePolyDataMapper> mapper;
+  mapper->SetInputDataObject(blocks);
+  vtkNew<vtkActor> actor;
+  actor->SetMapper(mapper);
+  renderer->AddActor(actor);
+  SSAOScenes::SetThreeQuarterView(renderer);
+  InWindow inWindow(window, renderer);
+  Converge(window, renderer, ssao, 2);
+  std::printf("composite dataset: %d traced frames, %lld triangles\n", ssao->GetRayTracedFrames(),
+    static_cast<long long>(ssao->GetRayTracedTriangles()));
+  Check(ssao->GetRayTracedFrames() == 2 && ssao->GetRayTracedTriangles() == 10,
+    "the leaves of a composite dataset are traced");
+}
+
 void CheckDrift(vtkSSAORenderPass* ssao)
 {
   vtkNew<vtkRenderer> renderer;
@@ -416,6 +448,7 @@ int TestSSAORenderPassConverge(int argc, char* argv[])
   CheckCorner(window, ssao);
   CheckCeiling(window, ssao);
   CheckRestarts(window, ssao);
+  CheckComposite(window, ssao);
   CheckDrift(ssao);
   ssao->ReleaseGraphicsResources(window);
 

@@ -201,15 +201,17 @@ void WriteReport(const std::vector<SceneResult>& results, const Options& options
         "visibility within R, cosine-weighted, standard error < 0.005 per pixel) over the "
         "pixels covered in both and not on a silhouette, read back in 8 bits. Still frames "
         "n = 0 is the first render of the view: the interactive estimator. The reference's "
-        "own noise (the RMS of its standard errors) is part of every RMSE below; it is given "
-        "per scene.\n\n";
+        "noise is part of every RMSE below; the last column gives the RMS of the standard "
+        "errors it states per pixel (binomial, from its sample counts), an upper bound: its "
+        "directions are stratified too, so its true error is smaller, as the RMSEs below it "
+        "show.\n\n";
   md << "## RMSE after n still frames\n\n| scene |";
   for (int n : results.front().Frames)
   {
     md << " " << n << " |";
   }
-  md << " falls monotonically over n >= 1 | <= 0.02 at 64, <= 0.01 at 256 | reference noise "
-        "|\n|---|";
+  md << " falls monotonically over n >= 1 | <= 0.02 at 64, <= 0.01 at 256 | reference's "
+        "stated error |\n|---|";
   for (std::size_t k = 0; k < results.front().Frames.size(); ++k)
   {
     md << "---:|";
