@@ -47,6 +47,14 @@ MUTATIONS=(
   "half resolution: shading point off its block|$S/vtkSSAOViewSpaceLib.glsl|s/return min(a \* SSAO_SCALE, size - ivec2(1));/return min(a * SSAO_SCALE + (SSAO_SCALE - 1), size - ivec2(1));/"
   "half resolution: column pass does not denoise|$S/vtkSSAODenoiseColumnFS.glsl|s/ao >= 0.0 ? ssaoDenoiseColumn(a, ao) : ao/ao/"
   "half resolution: no fallback to the closest point|$S/vtkSSAOCompositeFS.glsl|s/acc.y > 0.0 ? acc.x \/ acc.y : nearest/acc.y > 0.0 ? acc.x \/ acc.y : 1.0/"
+  "trace: triangles not widened|$S/vtkSSAOTraceLib.glsl|s/const float ssaoEdgeTolerance = 1e-5;/const float ssaoEdgeTolerance = 0.0;/"
+  "trace: the first triangle of a leaf only|$S/vtkSSAOTraceLib.glsl|s/for (int k = first; k < first + count; ++k)/for (int k = first; k < first + 1; ++k)/"
+  "trace: the farther child never visited|$S/vtkSSAOTraceLib.glsl|s/stack\[top++\] = tl <= tr ? first + 1 : first;/top = top;/"
+  "trace: rays reach 2 R|$S/vtkSSAOTraceFS.glsl|s/open += ssaoTrace(o, d, radius,/open += ssaoTrace(o, d, 2.0 * radius,/"
+  "trace: rays start on the surface|$S/vtkSSAOTraceFS.glsl|s/vec3 o = origin.xyz + rayOffset \* n;/vec3 o = origin.xyz;/"
+  "trace: the same directions every frame|$S/vtkSSAOTraceFS.glsl|s/fract(rotation + sequenceStart + ssaoR2 \* float(i))/fract(rotation + ssaoR2 * float(i))/"
+  "trace: normal not turned to the viewer|$S/vtkSSAOTracePrimaryFS.glsl|s/n = dot(n, d) > 0.0 ? -n : n;/n = n;/"
+  "trace: mean over one frame too many|$S/vtkSSAOCompositeFS.glsl|s/ao = texelFetch(tracedTex, pix, 0).r \/ tracedFrames;/ao = texelFetch(tracedTex, pix, 0).r \/ (tracedFrames + 1.0);/"
 )
 
 restore() { git checkout -- "$S"/*.glsl; }

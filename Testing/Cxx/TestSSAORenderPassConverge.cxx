@@ -26,6 +26,7 @@
 #include "vtkCompositePolyDataMapper.h"
 #include "vtkMultiBlockDataSet.h"
 #include "vtkNew.h"
+#include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLSphereMapper.h"
 #include "vtkPlaneSource.h"
 #include "vtkPolyDataMapper.h"
@@ -341,18 +342,26 @@ void CheckRestarts(vtkRenderWindow* window, vtkSSAORenderPass* ssao)
   Check(stillFrames(1) == 0 && stillFrames(1) == 1 &&
       ssao->GetRayTracingSceneBuildCount() == builds + 3 && ssao->GetRayTracedTriangles() == 4 + 8,
     "a change of a prop's data restarts, with a new hierarchy");
+  // An OSMesa window makes a new context on every resize, an X window never (as in
+  // TestSSAORenderPassStress): the pass's objects go with the old context, and the hierarchy
+  // is made again in the new one.
+  auto* glWindow = vtkOpenGLRenderWindow::SafeDownCast(window);
+  const vtkMTimeType context = glWindow->GetContextCreationTime();
   window->SetSize(window->GetSize()[0] - 20, window->GetSize()[1]);
-  Check(stillFrames(1) == 0 && stillFrames(1) == 1 &&
-      ssao->GetRayTracingSceneBuildCount() == builds + 3,
-    "resizing restarts, without a new hierarchy");
+  const bool restarted = stillFrames(1) == 0;
+  const int newContext = glWindow->GetContextCreationTime() != context ? 1 : 0;
+  Check(restarted && stillFrames(1) == 1 &&
+      ssao->GetRayTracingSceneBuildCount() == builds + 3 + newContext,
+    "resizing restarts, without a new hierarchy (unless in a new context)");
   window->SetSize(window->GetSize()[0] + 20, window->GetSize()[1]);
   ssao->ReleaseGraphicsResources(window);
   Check(stillFrames(1) == 0 && stillFrames(1) == 1 &&
-      ssao->GetRayTracingSceneBuildCount() == builds + 4,
+      ssao->GetRayTracingSceneBuildCount() == builds + 4 + newContext,
     "after ReleaseGraphicsResources the hierarchy is made again");
   actor->VisibilityOff();
   Check(stillFrames(1) == 0 && stillFrames(1) == 1 &&
-      ssao->GetRayTracingSceneBuildCount() == builds + 5 && ssao->GetRayTracedTriangles() == 4,
+      ssao->GetRayTracingSceneBuildCount() == builds + 5 + newContext &&
+      ssao->GetRayTracedTriangles() == 4,
     "hiding a prop takes its triangles out");
   actor->VisibilityOn();
 
