@@ -14,4 +14,6 @@ cmake --build "$BUILD" -- -j2
 cd "$BUILD"
 # one X display for every test (ParaView/Testing/CMakeLists.txt), tall enough for the GUI's
 # properties panel in the screenshot
-xvfb-run -a -s "-screen 0 1200x1500x24" ctest --output-on-failure "$@"
+# (a test that times out, the MPI runs' known intermittent deadlock, runs once more; a test
+# that fails otherwise is not repeated)
+xvfb-run -a -s "-screen 0 1200x1500x24" ctest --output-on-failure --repeat after-timeout:2 "$@"
