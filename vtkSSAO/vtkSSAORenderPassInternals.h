@@ -17,7 +17,6 @@
 #include "vtkCameraPass.h"
 #include "vtkNew.h"
 #include "vtkOpaquePass.h"
-#include "vtkOpenGLBufferObject.h"
 #include "vtkOpenGLFramebufferObject.h"
 #include "vtkOpenGLQuadHelper.h"
 #include "vtkOpenGLRenderTimer.h"
@@ -120,7 +119,7 @@ struct vtkSSAOFrame
 
 /**
  * Ray-traced refinement: the triangles of the opaque props and their bounding-volume
- * hierarchy, in two buffer textures (vtkSSAOTraceLib.glsl), and what they were built from.
+ * hierarchy, in two RGBA32F textures (vtkSSAOTraceLib.glsl), and what they were built from.
  */
 struct vtkSSAOTraceScene
 {
@@ -130,8 +129,6 @@ struct vtkSSAOTraceScene
   std::size_t Triangles = 0;
   glm::dvec3 Origin = glm::dvec3(0.0); // the scene's centre: the triangles are relative to it
   double Diagonal = 0.0;
-  vtkSmartPointer<vtkOpenGLBufferObject> NodeBuffer;
-  vtkSmartPointer<vtkOpenGLBufferObject> TriangleBuffer;
   vtkSmartPointer<vtkTextureObject> Nodes;
   vtkSmartPointer<vtkTextureObject> TriangleTexels;
 };

@@ -4,7 +4,7 @@
 // triangles, so that the mean converges to the ray-traced AO of the real geometry, which no
 // number of frames of a screen-space estimator reaches. The triangles (world coordinates) and
 // a bounding-volume hierarchy over them are built on the CPU when the props or their data
-// change, and live in two buffer textures (vtkSSAOTraceLib.glsl); two full-screen stages find
+// change, and live in two textures (vtkSSAOTraceLib.glsl); two full-screen stages find
 // each pixel's surface point once per still view (vtkSSAOTracePrimaryFS.glsl) and add rays in
 // every still frame (vtkSSAOTraceFS.glsl).
 #include "vtkSSAORenderPass.h"
@@ -20,7 +20,6 @@
 #include "vtkDataSetMapper.h"
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
-#include "vtkOpenGLBufferObject.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLState.h"
 #include "vtkPolyData.h"
@@ -306,14 +305,6 @@ void vtkSSAORenderPass::vtkInternals::ReleaseTraceScene(vtkWindow* w)
       tex->ReleaseGraphicsResources(w);
     }
   }
-  for (vtkOpenGLBufferObject* buffer :
-    { scene.NodeBuffer.GetPointer(), scene.TriangleBuffer.GetPointer() })
-  {
-    if (buffer)
-    {
-      buffer->ReleaseGraphicsResources();
-    }
-  }
   scene = vtkSSAOTraceScene();
 }
 
@@ -331,8 +322,8 @@ vtkIdType vtkSSAORenderPass::GetRayTracedTriangles() const
 vtkIdType vtkSSAORenderPass::GetRayTracingSceneBytes() const
 {
   const vtkSSAOTraceScene& scene = this->Internals->TraceScene;
-  return static_cast<vtkIdType>(scene.Nodes ? 16 * (scene.Nodes->GetWidth() +
-                                                     scene.TriangleTexels->GetWidth())
+  return static_cast<vtkIdType>(scene.Nodes ? 16 * (scene.Nodes->GetTuples() +
+                                                     scene.TriangleTexels->GetTuples())
                                             : 0);
 }
 
@@ -425,11 +416,14 @@ bool vtkSSAORenderPass::UpdateTraceScene(const vtkRenderState* s)
     }
   }
   scene.Triangles = vertices.size() / 3;
-  // (indices are stored as floats in the node texels: exact below 2^24)
-  GLint maxTexels = 0;
-  glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &maxTexels);
+  // (indices are stored as floats in the node texels: exact below 2^24; the textures have
+  // at most GL_MAX_TEXTURE_SIZE rows)
+  GLint maxRows = 0;
+  glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxRows);
+  const std::size_t maxTexels = static_cast<std::size_t>(std::max(0, maxRows))
+    << SSAO_TRACE_TEXTURE_WIDTH_LOG2;
   if (scene.Triangles == 0 || 3 * scene.Triangles >= (1u << 24) ||
-    3 * scene.Triangles > static_cast<std::size_t>(maxTexels))
+    3 * scene.Triangles > maxTexels)
   {
     if (scene.Triangles > 0)
     {
@@ -462,17 +456,19 @@ bool vtkSSAORenderPass::UpdateTraceScene(const vtkRenderState* s)
   std::vector<float> texels;
   HierarchyBuilder(triangles).Build(nodes, texels);
 
-  auto upload = [&](const std::vector<float>& values, vtkSmartPointer<vtkOpenGLBufferObject>& buffer,
-                  vtkSmartPointer<vtkTextureObject>& tex) {
-    buffer = vtkSmartPointer<vtkOpenGLBufferObject>::New();
+  // rows of 2^SSAO_TRACE_TEXTURE_WIDTH_LOG2 RGBA32F texels, the last one padded
+  const int width = 1 << SSAO_TRACE_TEXTURE_WIDTH_LOG2;
+  auto upload = [&](std::vector<float>& values, vtkSmartPointer<vtkTextureObject>& tex) {
+    const std::size_t texels = values.size() / 4;
+    const unsigned int rows = static_cast<unsigned int>((texels + width - 1) / width);
+    values.resize(4 * static_cast<std::size_t>(rows) * width, 0.f);
     tex = vtkSmartPointer<vtkTextureObject>::New();
     tex->SetContext(renWin);
-    return buffer->Upload(values, vtkOpenGLBufferObject::TextureBuffer) &&
-      tex->CreateTextureBuffer(
-        static_cast<unsigned int>(values.size() / 4), 4, VTK_FLOAT, buffer);
+    tex->SetMinificationFilter(vtkTextureObject::Nearest);
+    tex->SetMagnificationFilter(vtkTextureObject::Nearest);
+    return tex->Create2DFromRaw(width, rows, 4, VTK_FLOAT, values.data());
   };
-  if (!upload(nodes, scene.NodeBuffer, scene.Nodes) ||
-    !upload(texels, scene.TriangleBuffer, scene.TriangleTexels))
+  if (!upload(nodes, scene.Nodes) || !upload(texels, scene.TriangleTexels))
   {
     vtkWarningMacro(<< "Could not upload the ray-traced refinement's " << scene.Triangles
                     << " triangles; refining with the estimator instead.");

@@ -47,4 +47,10 @@
 // Ray-traced refinement: at most this many triangles per leaf of the hierarchy.
 #define SSAO_TRACE_LEAF_SIZE 4
 
+// Ray-traced refinement: the triangles and the hierarchy are 2D textures of this many texels
+// per row (texel i at (i mod width, i / width)): textures, unlike buffer objects, are released
+// by the window with its context (an OSMesa window makes a new one on every resize), so the
+// pass never deletes a name in a context that did not make it. A power of two, 2^12.
+#define SSAO_TRACE_TEXTURE_WIDTH_LOG2 12
+
 #endif

@@ -2,7 +2,8 @@
 //=========================================================================
 // vtkSSAO: rays against the opaque props' triangles, for the ray-traced refinement. The
 // triangles (world coordinates relative to the scene's centre) and a bounding-volume hierarchy
-// over them live in two buffer textures, built on the CPU (vtkSSAORenderPassTracer.cxx):
+// over them live in two RGBA32F textures, built on the CPU (vtkSSAORenderPassTracer.cxx),
+// texel i of each at (i mod 2^SSAO_TRACE_TEXTURE_WIDTH_LOG2, i / 2^...):
 // - bvhNodes, 2 texels per node: (box min, a) and (box max, count). A leaf has count > 0
 //   triangles from index a on; an inner node has count 0 and its two children at a, a + 1.
 //   Indices are stored as floats, exact below 2^24.
@@ -12,8 +13,15 @@
 // (any hit, the visibility rays of the AO).
 //=========================================================================
 
-uniform samplerBuffer bvhNodes;
-uniform samplerBuffer bvhTriangles;
+uniform sampler2D bvhNodes;
+uniform sampler2D bvhTriangles;
+
+// Texel i of one of the two textures.
+vec4 ssaoTexel(sampler2D tex, int i)
+{
+  const int mask = (1 << SSAO_TRACE_TEXTURE_WIDTH_LOG2) - 1;
+  return texelFetch(tex, ivec2(i & mask, i >> SSAO_TRACE_TEXTURE_WIDTH_LOG2), 0);
+}
 
 // Entry distance of the segment o + t d, t in [0, tmax], into the box [lo, hi] (the slab
 // test, with invD = 1 / d), or -1 when it misses the box.
@@ -37,9 +45,9 @@ const float ssaoEdgeTolerance = 1e-5;
 // (Moller and Trumbore, "Fast, Minimum Storage Ray/Triangle Intersection", JGT 2(1), 1997).
 float ssaoHitTriangle(int i, vec3 o, vec3 d, float tmax)
 {
-  vec3 v0 = texelFetch(bvhTriangles, 3 * i).xyz;
-  vec3 e1 = texelFetch(bvhTriangles, 3 * i + 1).xyz;
-  vec3 e2 = texelFetch(bvhTriangles, 3 * i + 2).xyz;
+  vec3 v0 = ssaoTexel(bvhTriangles, 3 * i).xyz;
+  vec3 e1 = ssaoTexel(bvhTriangles, 3 * i + 1).xyz;
+  vec3 e2 = ssaoTexel(bvhTriangles, 3 * i + 2).xyz;
   vec3 p = cross(d, e2);
   float det = dot(e1, p);
   if (det == 0.0)
@@ -62,7 +70,7 @@ float ssaoHitTriangle(int i, vec3 o, vec3 d, float tmax)
 vec3 ssaoTriangleNormal(int i)
 {
   return normalize(
-    cross(texelFetch(bvhTriangles, 3 * i + 1).xyz, texelFetch(bvhTriangles, 3 * i + 2).xyz));
+    cross(ssaoTexel(bvhTriangles, 3 * i + 1).xyz, ssaoTexel(bvhTriangles, 3 * i + 2).xyz));
 }
 
 // The first triangle o + t d meets for t in (0, tmax]: its distance, or -1 when none; the
@@ -76,7 +84,7 @@ float ssaoTrace(vec3 o, vec3 d, float tmax, bool closest, out int hit)
   vec3 invD = 1.0 / safe;
   float best = tmax;
   hit = -1;
-  if (ssaoEnterBox(texelFetch(bvhNodes, 0).xyz, texelFetch(bvhNodes, 1).xyz, o, invD, best) < 0.0)
+  if (ssaoEnterBox(ssaoTexel(bvhNodes, 0).xyz, ssaoTexel(bvhNodes, 1).xyz, o, invD, best) < 0.0)
   {
     return -1.0;
   }
@@ -85,8 +93,8 @@ float ssaoTrace(vec3 o, vec3 d, float tmax, bool closest, out int hit)
   int node = 0;
   while (node >= 0)
   {
-    vec4 lo = texelFetch(bvhNodes, 2 * node);
-    vec4 hi = texelFetch(bvhNodes, 2 * node + 1);
+    vec4 lo = ssaoTexel(bvhNodes, 2 * node);
+    vec4 hi = ssaoTexel(bvhNodes, 2 * node + 1);
     int count = int(hi.w);
     int first = int(lo.w);
     int next = -1;
@@ -108,10 +116,10 @@ float ssaoTrace(vec3 o, vec3 d, float tmax, bool closest, out int hit)
     }
     else
     {
-      float tl = ssaoEnterBox(texelFetch(bvhNodes, 2 * first).xyz,
-        texelFetch(bvhNodes, 2 * first + 1).xyz, o, invD, best);
-      float tr = ssaoEnterBox(texelFetch(bvhNodes, 2 * first + 2).xyz,
-        texelFetch(bvhNodes, 2 * first + 3).xyz, o, invD, best);
+      float tl = ssaoEnterBox(ssaoTexel(bvhNodes, 2 * first).xyz,
+        ssaoTexel(bvhNodes, 2 * first + 1).xyz, o, invD, best);
+      float tr = ssaoEnterBox(ssaoTexel(bvhNodes, 2 * first + 2).xyz,
+        ssaoTexel(bvhNodes, 2 * first + 3).xyz, o, invD, best);
       if (tl >= 0.0 && tr >= 0.0)
       {
         // the nearer child next, the other one later (the builder bounds the depth, so the
