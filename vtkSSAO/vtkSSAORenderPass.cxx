@@ -37,35 +37,31 @@ namespace
 // on one thread).
 vtkSSAORenderPass* ActivePass = nullptr;
 
-// Projection matrix (view to clip) of the renderer's camera for its tile, in GLM's layout.
-glm::dmat4 ProjectionMatrix(vtkRenderer* ren)
+// A VTK matrix (row-major) in GLM's layout (column-major).
+glm::dmat4 ToGLM(vtkMatrix4x4* matrix)
 {
-  vtkMatrix4x4* proj =
-    ren->GetActiveCamera()->GetProjectionTransformMatrix(ren->GetTiledAspectRatio(), -1, 1);
   glm::dmat4 m;
   for (int i = 0; i < 4; ++i)
   {
     for (int j = 0; j < 4; ++j)
     {
-      m[j][i] = proj->GetElement(i, j); // VTK is row-major, GLM column-major
+      m[j][i] = matrix->GetElement(i, j);
     }
   }
   return m;
 }
 
-// The camera's world -> view transform, in GLM's layout.
+// Projection matrix (view to clip) of the renderer's camera for its tile.
+glm::dmat4 ProjectionMatrix(vtkRenderer* ren)
+{
+  return ToGLM(
+    ren->GetActiveCamera()->GetProjectionTransformMatrix(ren->GetTiledAspectRatio(), -1, 1));
+}
+
+// The camera's world -> view transform.
 glm::dmat4 ViewMatrix(vtkRenderer* ren)
 {
-  vtkMatrix4x4* view = ren->GetActiveCamera()->GetViewTransformMatrix();
-  glm::dmat4 m;
-  for (int i = 0; i < 4; ++i)
-  {
-    for (int j = 0; j < 4; ++j)
-    {
-      m[j][i] = view->GetElement(i, j);
-    }
-  }
-  return m;
+  return ToGLM(ren->GetActiveCamera()->GetViewTransformMatrix());
 }
 }
 

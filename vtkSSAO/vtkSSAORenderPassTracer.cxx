@@ -13,7 +13,6 @@
 
 #include "vtkActor.h"
 #include "vtkActor2D.h"
-#include "vtkCamera.h"
 #include "vtkCellArray.h"
 #include "vtkCompositeDataIterator.h"
 #include "vtkCompositeDataSet.h"
