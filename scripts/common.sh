@@ -61,9 +61,31 @@ vtkssao_build() {
 }
 
 # Debian's VTK is an X11 build: render headless under Xvfb with Mesa's llvmpipe (a VTK built
-# with OSMesa needs no X server: scripts/test-osmesa.sh).
+# with OSMesa needs no X server: scripts/test-osmesa.sh). -noreset: by default Xvfb resets
+# itself whenever its last client disconnects, and a client that connects during that reset is
+# dropped before its setup is answered (VTK: "bad X server connection", then abort). Tests
+# run one after another open and close the display all the time, so that window is hit.
+# VTKSSAO_XVFB_SCREEN sets the screen (the ParaView GUI's screenshot needs a tall one).
 vtkssao_headless() {
-  xvfb-run -a -s "-screen 0 1280x1024x24" "$@"
+  xvfb-run -a -s "-noreset -screen 0 ${VTKSSAO_XVFB_SCREEN:-1280x1024x24}" "$@"
+}
+
+# ctest under one Xvfb (arguments go to ctest), its output also in the log file given first.
+# If a client was refused all the same ("bad X server connection"), the tests that failed, and
+# only they, run once more: that says nothing about the code under test, and a test that failed
+# for another reason fails again (llvmpipe renders deterministically).
+vtkssao_headless_ctest() {
+  local log="$1"
+  shift
+  mkdir -p "$(dirname "$log")"
+  local status=0
+  vtkssao_headless ctest --output-on-failure "$@" 2>&1 | tee "$log" || status=${PIPESTATUS[0]}
+  if [ "$status" -ne 0 ] && grep -q "bad X server connection" "$log"; then
+    echo "== the X server refused a connection; running the failed tests once more"
+    status=0
+    vtkssao_headless ctest --output-on-failure --rerun-failed || status=$?
+  fi
+  return "$status"
 }
 
 # The Debian mirror the host's apt sources use (deb822 or one-line format); empty when none.

@@ -10,13 +10,13 @@ BUILD="${VTKSSAO_BUILD:-$SRC/build}/paraview"
 OUT="${1:-$BUILD}"
 plugin="$BUILD/lib/paraview-5.11/plugins/vtkSSAOParaView/vtkSSAOParaView.so"
 [ -f "$plugin" ] || { echo "error: build the plugin first (scripts/test-paraview.sh)" >&2; exit 1; }
+source "$SRC/scripts/common.sh"
 json="$BUILD/paraview-benchmark.jsonl"
 rm -f "$json"
 for ranks in 1 2 4; do
-  xvfb-run -a -s "-screen 0 1280x1024x24" \
-    mpiexec --allow-run-as-root --oversubscribe -n "$ranks" \
-    --mca btl self,vader,tcp --mca btl_tcp_if_include lo --mca oob_tcp_if_include lo \
-    pvbatch "$SRC/ParaView/Benchmark/pv_benchmark.py" --plugin "$plugin" --json "$json" 2>&1 |
+  vtkssao_headless mpiexec --allow-run-as-root --oversubscribe -n "$ranks" \
+  --mca btl self,vader,tcp --mca btl_tcp_if_include lo --mca oob_tcp_if_include lo \
+  pvbatch "$SRC/ParaView/Benchmark/pv_benchmark.py" --plugin "$plugin" --json "$json" 2>&1 |
     grep -v hwloc
 done
 python3 "$SRC/ParaView/Benchmark/report.py" "$json" "$OUT/paraview-benchmark.md"

@@ -13,7 +13,9 @@ cmake -S "$SRC/ParaView" -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=Release -Wno-de
 cmake --build "$BUILD" -- -j2
 cd "$BUILD"
 # one X display for every test (ParaView/Testing/CMakeLists.txt), tall enough for the GUI's
-# properties panel in the screenshot
-# (a test that times out, the MPI runs' known intermittent deadlock, runs once more; a test
-# that fails otherwise is not repeated)
-xvfb-run -a -s "-screen 0 1200x1500x24" ctest --output-on-failure --repeat after-timeout:2 "$@"
+# properties panel in the screenshot (scripts/common.sh: the display, a refused client)
+# (a test that times out, the MPI runs' known intermittent deadlock, runs up to twice more; a
+# test that fails otherwise is not repeated)
+source "$SRC/scripts/common.sh"
+VTKSSAO_XVFB_SCREEN=1200x1500x24 vtkssao_headless_ctest "$BUILD/Testing/ctest-output.log" \
+  --repeat after-timeout:3 "$@"

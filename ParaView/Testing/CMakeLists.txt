@@ -47,12 +47,13 @@ foreach (ranks IN ITEMS 1 2 4)
     add_test(NAME ParaView-MPI-${ranks}-${placement}
       COMMAND ${mpi} -n ${ranks} "${VTKSSAO_PVBATCH}" "${script}" --plugin "${plugin}"
               --ao-only ${extra} --output "${out}/mpi-${ranks}-${placement}.png")
-    # A run takes 3-9 s. Now and then (seen once in about 30 runs of these tests, more often
-    # with several views alive) two ranks deadlock: rank 0 in IceT's MPI_Comm_dup inside its
-    # render, rank 1 waiting for the next RMI (docs/findings.md). The timeout ends such a run,
-    # and run-paraview-tests.sh runs a test that timed out (only those) once more.
+    # A run takes 3-9 s. Now and then (seen in about one of 30 runs of these tests, on 2 and
+    # on 4 ranks, more often with several views alive) two ranks deadlock: rank 0 in IceT's
+    # MPI_Comm_dup inside its render, rank 1 waiting for the next RMI (docs/findings.md). The
+    # timeout, over 6 times the slowest run, ends such a run, and run-paraview-tests.sh runs a
+    # test that timed out (only those) up to twice more.
     set_tests_properties(ParaView-MPI-${ranks}-${placement} PROPERTIES
-      FIXTURES_SETUP mpi-${ranks}-${placement} PROCESSORS ${ranks} TIMEOUT 180)
+      FIXTURES_SETUP mpi-${ranks}-${placement} PROCESSORS ${ranks} TIMEOUT 60)
   endforeach ()
 endforeach ()
 # N ranks give the AO of one. Tolerance: the mean difference at most 0.001 and at most 1 % of
