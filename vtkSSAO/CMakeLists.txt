@@ -55,6 +55,7 @@ set(shaders
   vtkSSAOHorizonFS
   vtkSSAODenoiseRowFS
   vtkSSAODenoiseColumnFS
+  vtkSSAOUpsampleFS
   vtkSSAOCompositeFS
   vtkSSAOTraceLib
   vtkSSAOTracePrimaryFS

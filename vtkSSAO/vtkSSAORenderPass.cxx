@@ -195,7 +195,7 @@ double vtkSSAORenderPass::GetStageTime(int stage, bool gpu) const
 const char* vtkSSAORenderPass::GetStageName(int stage)
 {
   static const char* const names[NumberOfStages] = { "G-buffer draw", "view-z resolve",
-    "second depth layer", "occlusion", "denoise rows", "denoise column", "ray tracing",
+    "second depth layer", "occlusion", "denoise rows", "denoise column", "upsampling", "ray tracing",
     "composite", "after composite" };
   return stage >= 0 && stage < NumberOfStages ? names[stage] : "unknown";
 }
@@ -563,6 +563,12 @@ void vtkSSAORenderPass::Render(const vtkRenderState* s)
       StageClock clock(this, DenoiseColumnStage);
       columnDenoised = this->RenderDenoiseColumn(renWin);
     }
+    bool upsampled = false;
+    if (frame.AOScale > 1)
+    {
+      StageClock clock(this, UpsampleStage);
+      upsampled = this->RenderUpsample(renWin, columnDenoised);
+    }
 
     if (frame.RayTrace)
     {
@@ -574,7 +580,7 @@ void vtkSSAORenderPass::Render(const vtkRenderState* s)
     ostate->vtkglScissor(x, y, w, h);
     ostate->vtkglEnable(GL_SCISSOR_TEST);
     StageClock clock(this, CompositeStage);
-    this->RenderComposite(renWin, ren, rowsDenoised, columnDenoised);
+    this->RenderComposite(renWin, ren, rowsDenoised, columnDenoised, upsampled);
   }
   {
     vtkOpenGLState::ScopedglViewport viewportSaver(ostate);

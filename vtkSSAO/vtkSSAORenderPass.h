@@ -625,8 +625,9 @@ public:
     OcclusionStage,     ///< the AO estimator
     DenoiseRowsStage,   ///< the denoiser's horizontal half
     DenoiseColumnStage, ///< its vertical half (HalfResolution; else inside the composite)
+    UpsampleStage,      ///< HalfResolution: joint-bilateral upsampling to 2x2 blocks
     RayTraceStage,      ///< ray-traced refinement: primary hits (first still frame) and rays
-    CompositeStage,     ///< upsampling, the vertical half at full resolution, composite
+    CompositeStage,     ///< the vertical half at full resolution, composite
     AfterCompositeStage, ///< the delegate's translucent, volume, overlay and post passes
     NumberOfStages
   };
@@ -755,9 +756,10 @@ private:
   std::string DenoiserSettings() const;
   bool RenderDenoiseRows(vtkOpenGLRenderWindow* renWin);
   bool RenderDenoiseColumn(vtkOpenGLRenderWindow* renWin);
+  bool RenderUpsample(vtkOpenGLRenderWindow* renWin, bool columnDenoised);
   void SetDenoiseUniforms(vtkShaderProgram* program);
-  void RenderComposite(
-    vtkOpenGLRenderWindow* renWin, vtkRenderer* ren, bool rowsDenoised, bool columnDenoised);
+  void RenderComposite(vtkOpenGLRenderWindow* renWin, vtkRenderer* ren, bool rowsDenoised,
+    bool columnDenoised, bool upsampled);
   // vtkSSAORenderPassTracer.cxx: the ray-traced refinement
   bool UpdateTraceScene(const vtkRenderState* s);
   void RenderRayTrace(vtkOpenGLRenderWindow* renWin);

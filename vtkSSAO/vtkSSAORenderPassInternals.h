@@ -178,6 +178,7 @@ struct vtkSSAOTargets
   vtkSmartPointer<vtkTextureObject> Specular;   // AmbientDiffuseOnly: specular light
   vtkSmartPointer<vtkTextureObject> AOHistory;  // progressive refinement: previous mean AO
   vtkSmartPointer<vtkTextureObject> AODenoised; // HalfResolution: denoised AO to upsample
+  vtkSmartPointer<vtkTextureObject> AOUpsampled; // and its factors of 2x2 G-buffer pixels
   vtkSmartPointer<vtkTextureObject> BackZ;      // DepthPeeledThickness: second layer's view z
   vtkSmartPointer<vtkTextureObject> BackDepth;  // and its depth buffer
   vtkSmartPointer<vtkTextureObject> TraceOrigin; // ray-traced refinement: primary hits
@@ -189,6 +190,7 @@ struct vtkSSAOTargets
   vtkSmartPointer<vtkOpenGLFramebufferObject> AOFBO;
   vtkSmartPointer<vtkOpenGLFramebufferObject> BlurFBO;
   vtkSmartPointer<vtkOpenGLFramebufferObject> ColumnFBO; // HalfResolution: AODenoised
+  vtkSmartPointer<vtkOpenGLFramebufferObject> UpsampleFBO; // and AOUpsampled
   vtkSmartPointer<vtkOpenGLFramebufferObject> BackFBO;   // DepthPeeledThickness
   vtkSmartPointer<vtkOpenGLFramebufferObject> TracePrimaryFBO; // TraceOrigin, TraceNormal
   vtkSmartPointer<vtkOpenGLFramebufferObject> TraceSumsFBO;
@@ -220,6 +222,7 @@ public:
   Stage Occlusion;
   Stage DenoiseRows;
   Stage DenoiseColumn;
+  Stage Upsample;
   Stage Composite;
   Stage TracePrimary;
   Stage Trace;

@@ -30,7 +30,7 @@ enum class Need
   Always,         // the G-buffer, the AO and denoiser targets, the noise tile
   Specular,       // CompositeMode AmbientDiffuseOnly
   Refinement,     // ProgressiveRefinement
-  HalfResolution, // HalfResolution: the denoised AO the composite upsamples
+  HalfResolution, // HalfResolution: the denoised AO, and its upsampling
   BackLayer,      // DepthPeeledThickness with the horizon method: the second depth layer
   DepthOnly,      // DepthOnly: the resolve's framebuffer that writes normals as well
   RayTrace        // ProgressiveRefinement with RayTracedRefinement: primary hits and sums
@@ -68,6 +68,7 @@ const TextureSpec Textures[] = {
   { &In::Specular,   Need::Specular,       Grid::GBuffer,   GL_RGBA8,   GL_RGBA, 4, VTK_UNSIGNED_CHAR },
   { &In::AOHistory,  Need::Refinement,     Grid::AO,        GL_R32F,    GL_RED,  1, VTK_FLOAT },
   { &In::AODenoised, Need::HalfResolution, Grid::AO,        GL_R16F,    GL_RED,  1, VTK_FLOAT },
+  { &In::AOUpsampled, Need::HalfResolution, Grid::AO,       GL_RGBA16F, GL_RGBA, 4, VTK_FLOAT },
   { &In::BackZ,      Need::BackLayer,      Grid::GBuffer,   GL_R32F,    GL_RED,  1, VTK_FLOAT },
   { &In::BackDepth,  Need::BackLayer,      Grid::GBuffer,   0,          0,       1, VTK_FLOAT },
   { &In::TraceOrigin, Need::RayTrace,      Grid::GBuffer,   GL_RGBA32F, GL_RGBA, 4, VTK_FLOAT },
@@ -94,6 +95,7 @@ const FramebufferSpec Framebuffers[] = {
   { &In::AOFBO, Need::Always, Grid::AO, { &In::AO }, nullptr },
   { &In::BlurFBO, Need::Always, Grid::AO, { &In::BlurSums }, nullptr },
   { &In::ColumnFBO, Need::HalfResolution, Grid::AO, { &In::AODenoised }, nullptr },
+  { &In::UpsampleFBO, Need::HalfResolution, Grid::AO, { &In::AOUpsampled }, nullptr },
   { &In::BackFBO, Need::BackLayer, Grid::GBuffer, { &In::BackZ }, &In::BackDepth },
   { &In::TracePrimaryFBO, Need::RayTrace, Grid::GBuffer, { &In::TraceOrigin, &In::TraceNormal },
     nullptr },
@@ -323,8 +325,8 @@ void vtkSSAORenderPass::vtkInternals::Release(vtkWindow* w)
     w = owner;
   }
   for (Stage* stage :
-    { &this->Resolve, &this->Occlusion, &this->DenoiseRows, &this->DenoiseColumn, &this->Composite,
-      &this->TracePrimary, &this->Trace })
+    { &this->Resolve, &this->Occlusion, &this->DenoiseRows, &this->DenoiseColumn, &this->Upsample,
+      &this->Composite, &this->TracePrimary, &this->Trace })
   {
     stage->Release(w);
   }
@@ -346,8 +348,8 @@ void vtkSSAORenderPass::vtkInternals::Forget()
   // framebuffers' names: their handles are 0 now), and the programs went with its shader
   // cache. Only the pointers remain to be dropped.
   for (Stage* stage :
-    { &this->Resolve, &this->Occlusion, &this->DenoiseRows, &this->DenoiseColumn, &this->Composite,
-      &this->TracePrimary, &this->Trace })
+    { &this->Resolve, &this->Occlusion, &this->DenoiseRows, &this->DenoiseColumn, &this->Upsample,
+      &this->Composite, &this->TracePrimary, &this->Trace })
   {
     for (Stage::Program& program : stage->Programs)
     {

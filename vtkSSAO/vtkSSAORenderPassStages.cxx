@@ -16,6 +16,7 @@
 #include "vtkSSAOCommonLib.h"
 #include "vtkSSAOCompositeFS.h"
 #include "vtkSSAODenoiseColumnFS.h"
+#include "vtkSSAOUpsampleFS.h"
 #include "vtkSSAODenoiseLib.h"
 #include "vtkSSAODenoiseRowFS.h"
 #include "vtkSSAOHemisphereFS.h"
@@ -326,6 +327,41 @@ bool vtkSSAORenderPass::RenderDenoiseColumn(vtkOpenGLRenderWindow* renWin)
 }
 
 //------------------------------------------------------------------------------
+// HalfResolution: the factors of the 2x2 G-buffer pixels of every AO pixel, upsampled from the
+// denoised AO (or the raw one when the denoiser did not run). False when it did not run.
+bool vtkSSAORenderPass::RenderUpsample(vtkOpenGLRenderWindow* renWin, bool columnDenoised)
+{
+  vtkInternals& in = *this->Internals;
+  vtkOpenGLState* ostate = renWin->GetState();
+  if (!in.UpsampleFBO)
+  {
+    return false;
+  }
+  if (!in.ReadyStage(renWin, in.Upsample, vtkSSAOUpsampleFS, this->DenoiserSettings(),
+        this->ShaderBuildCount))
+  {
+    vtkErrorMacro(<< "Could not build the upsampling shader; the occlusion is shown at half "
+                     "resolution without it.");
+    return false;
+  }
+
+  vtkSSAODrawInto(ostate, in.UpsampleFBO, in.Frame.AOWidth, in.Frame.AOHeight);
+  vtkShaderProgram* program = in.Upsample.Quad->Program;
+  vtkTextureObject* ao = columnDenoised ? in.AODenoised.GetPointer() : in.AO.GetPointer();
+  ao->Activate();
+  in.ViewZ->Activate();
+  in.Normal->Activate();
+  program->SetUniformi("aoTex", ao->GetTextureUnit());
+  this->SetDenoiseUniforms(program);
+  in.Upsample.Quad->Render();
+  in.Normal->Deactivate();
+  in.ViewZ->Deactivate();
+  ao->Deactivate();
+  ostate->PopFramebufferBindings();
+  return true;
+}
+
+//------------------------------------------------------------------------------
 void vtkSSAORenderPass::SetDenoiseUniforms(vtkShaderProgram* program)
 {
   vtkInternals& in = *this->Internals;
@@ -340,9 +376,10 @@ void vtkSSAORenderPass::SetDenoiseUniforms(vtkShaderProgram* program)
 
 //------------------------------------------------------------------------------
 // rowsDenoised: the denoiser's horizontal half ran (the composite finishes it at full
-// resolution); columnDenoised: at half resolution, its vertical half ran too.
-void vtkSSAORenderPass::RenderComposite(
-  vtkOpenGLRenderWindow* renWin, vtkRenderer* ren, bool rowsDenoised, bool columnDenoised)
+// resolution); columnDenoised: at half resolution, its vertical half ran too; upsampled: at
+// half resolution, the upsampling ran.
+void vtkSSAORenderPass::RenderComposite(vtkOpenGLRenderWindow* renWin, vtkRenderer* ren,
+  bool rowsDenoised, bool columnDenoised, bool upsampled)
 {
   vtkInternals& in = *this->Internals;
   vtkOpenGLState* ostate = renWin->GetState();
@@ -382,8 +419,9 @@ void vtkSSAORenderPass::RenderComposite(
 
   vtkShaderProgram* program = in.Composite.Quad->Program;
   // the denoiser's vertical half runs here, unless the first half could not run; at half
-  // resolution it ran in its own pass, and the composite upsamples its result
-  vtkTextureObject* ao = columnDenoised ? in.AODenoised.GetPointer() : in.AO.GetPointer();
+  // resolution it ran in its own pass, and the upsampling pass's result is composited
+  vtkTextureObject* ao = upsampled ? in.AOUpsampled.GetPointer()
+                                   : (columnDenoised ? in.AODenoised.GetPointer() : in.AO.GetPointer());
   in.Color->Activate();
   ao->Activate();
   in.BlurSums->Activate();
@@ -408,6 +446,7 @@ void vtkSSAORenderPass::RenderComposite(
   program->SetUniformi("blurTex", in.BlurSums->GetTextureUnit());
   program->SetUniformi("depthTex", in.Depth->GetTextureUnit());
   program->SetUniformi("blur", rowsDenoised ? 1 : 0);
+  program->SetUniformi("upsampled", upsampled ? 1 : 0);
   program->SetUniformi("keepBackground", keepBackground ? 1 : 0);
   program->SetUniformf("intensity", static_cast<float>(this->Intensity));
   const float aoColor[3] = { static_cast<float>(this->AOColor[0]),

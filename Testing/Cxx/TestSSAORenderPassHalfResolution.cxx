@@ -95,8 +95,8 @@ void CheckHalfResolution(
   const int resources = ssao->GetGraphicsResourceCreationCount();
   ssao->HalfResolutionOn();
   const SSAOTest::FloatImage half = SSAOTest::RenderFloat(window, renderer, ssao);
-  Check(ssao->GetGraphicsResourceCreationCount() == resources + 2,
-    "half resolution adds one target and one framebuffer");
+  Check(ssao->GetGraphicsResourceCreationCount() == resources + 4,
+    "half resolution adds two targets and two framebuffers (denoised, upsampled)");
   Check(SSAOTest::AllFiniteInUnitRange(half), "half-resolution AO finite and in [0, 1]");
   Check(SameCoverage(full, half), "half resolution covers exactly the full-resolution pixels");
 

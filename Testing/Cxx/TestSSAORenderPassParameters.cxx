@@ -204,8 +204,9 @@ int TestSSAORenderPassParameters(int, char*[])
     { "hemisphere method", [&] { ssao->SetMethodToHemisphere(); }, 1 },
     { "kernel size", [&] { ssao->SetKernelSize(32); }, 1 },
     { "output mode", [&] { ssao->SetOutputModeToAmbientOcclusion(); }, 1 },
-    // (the AO targets change size; occlusion and composite rebuild, the blur is off)
-    { "half resolution", [&] { ssao->HalfResolutionOn(); }, 2 },
+    // (the AO targets change size; occlusion and composite rebuild, the blur is off, and the
+    // upsampling pass is built)
+    { "half resolution", [&] { ssao->HalfResolutionOn(); }, 3 },
     { "blur on at half resolution (denoiser's row and column passes)", [&] { ssao->BlurOn(); },
       2 },
   };

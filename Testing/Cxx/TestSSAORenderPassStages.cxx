@@ -118,12 +118,12 @@ int TestSSAORenderPassStages(int, char*[])
   Check(ssao->GetStageTime(Pass::OcclusionStage) == -1.0, "no profile before the first frame");
   ssao->StageTimingOn();
   const std::set<int> halfResolution = { Pass::GBufferStage, Pass::OcclusionStage,
-    Pass::DenoiseRowsStage, Pass::DenoiseColumnStage, Pass::CompositeStage,
+    Pass::DenoiseRowsStage, Pass::DenoiseColumnStage, Pass::UpsampleStage, Pass::CompositeStage,
     Pass::AfterCompositeStage };
   CheckStages(window, ssao, halfResolution, "default (half resolution)");
   ssao->BlurOff();
   CheckStages(window, ssao,
-    { Pass::GBufferStage, Pass::OcclusionStage, Pass::CompositeStage,
+    { Pass::GBufferStage, Pass::OcclusionStage, Pass::UpsampleStage, Pass::CompositeStage,
       Pass::AfterCompositeStage },
     "blur off at half resolution");
   ssao->BlurOn();

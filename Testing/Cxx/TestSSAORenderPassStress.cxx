@@ -5,9 +5,9 @@
 // OSMesa window also releases them on every resize, with a new context, which counts as a
 // release). Asserts that no OpenGL error is left, that
 // every frame shows the lit scene, and that GPU objects and shader programs are created only
-// when they have to be: 11 objects after each release, 2 more whenever half resolution needs
-// its target again, one occlusion and one composite program per settings change, at most 4
-// programs per switch of the resolution. scripts/check-memory.sh runs this test (and the misuse test)
+// when they have to be: 11 objects after each release, 4 more whenever half resolution needs
+// its targets again (denoised and upsampled AO, their framebuffers), one occlusion and one
+// composite program per settings change, at most 5 programs per switch of the resolution. scripts/check-memory.sh runs this test (and the misuse test)
 // under AddressSanitizer / LeakSanitizer.
 #include "SSAOScenes.h"
 #include "vtkSSAORenderPass.h"
@@ -114,17 +114,17 @@ int TestSSAORenderPassStress(int, char*[])
   const int objects = pass->GetGraphicsResourceCreationCount();
   const int builds = pass->GetShaderBuildCount();
   releases += contextReleases;
-  // 3 programs at the start (occlusion, blur, composite); a settings change rebuilds the
-  // occlusion and composite programs; a release drops them all (and the column program, when
-  // at half resolution); a switch of the resolution rebuilds occlusion, blur, composite and,
-  // when on, builds the column program
+  // 3 programs at the start (occlusion, blur, composite), 5 at half resolution (with the
+  // column and upsampling programs), as many again after each release; a settings change
+  // rebuilds the occlusion and composite programs; a switch of the resolution rebuilds occlusion, blur,
+  // composite and, when on, builds the column and upsampling programs
   const int maxBuilds =
-    3 * (1 + releases) + 2 * settingsChanges + 4 * resolutionSwitches + releases;
+    5 * (1 + releases) + 2 * settingsChanges + 5 * resolutionSwitches;
   std::printf("%d frames: %d OpenGL errors, %d dark frames, %d GPU objects created (%d "
               "releases, %d of them by the window's new contexts), %d shader builds (at most "
               "%d)\n",
     Frames, glErrors, darkFrames, objects, releases, contextReleases, builds, maxBuilds);
-  const int expectedObjects = 11 * (1 + releases) + 2 * halfAllocations;
+  const int expectedObjects = 11 * (1 + releases) + 4 * halfAllocations;
   std::printf("expected GPU objects: %d (%d half-resolution allocations)\n", expectedObjects,
     halfAllocations);
   const bool ok =

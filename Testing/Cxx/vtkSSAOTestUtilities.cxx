@@ -8,6 +8,7 @@
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPNGReader.h"
+#include "vtkPNGWriter.h"
 #include "vtkRegressionTestImage.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
@@ -123,7 +124,16 @@ int CompareWithBaseline(int argc, char* argv[], vtkRenderWindow* window)
       return EXIT_SUCCESS;
     }
   }
-  std::printf("Strict comparison FAILED against all %zu baseline(s).\n", baselines.size());
+  // VTK writes the image only when its own comparison fails: the one the strict comparison
+  // rejected goes beside it, to be inspected (TESTING.md)
+  const std::string written = std::string(testing->GetTempDirectory()) + "/" +
+    vtksys::SystemTools::GetFilenameWithoutLastExtension(valid) + "-strict.png";
+  vtkNew<vtkPNGWriter> writer;
+  writer->SetFileName(written.c_str());
+  writer->SetInputData(actual);
+  writer->Write();
+  std::printf("Strict comparison FAILED against all %zu baseline(s); the image: %s\n",
+    baselines.size(), written.c_str());
   return EXIT_FAILURE;
 }
 

@@ -9,8 +9,8 @@
 //   highlights (their own G-buffer target) are added back unchanged:
 //   (colour - specular) * mix(aoColor, 1, f) + specular. Ambient occlusion attenuates light
 //   arriving from the environment; a highlight is the reflection of one light's direct beam.
-// At half resolution (SSAO_SCALE 2) the factor is upsampled from the half-resolution AO
-// instead (denoised by the column pass when Blur is on).
+// At half resolution (SSAO_SCALE 2) the factor comes from the upsampling pass instead
+// (vtkSSAOUpsampleFS.glsl).
 // With SSAO_TRACED (ray-traced refinement of a still view) the factor of a pixel the tracer
 // holds is the mean of its traced visibility instead (vtkSSAOTraceFS.glsl), the estimator's
 // elsewhere.
@@ -32,8 +32,9 @@ in vec2 texCoord;
 //VTK::SSAO::Denoise
 
 uniform sampler2D colorTex;
-uniform sampler2D aoTex;   // the factor (R), -1 on background: raw at SSAO_SCALE 1; at
-                           // SSAO_SCALE 2 denoised by the column pass, raw when Blur is off
+uniform sampler2D aoTex;   // SSAO_SCALE 1: the raw factor (R), -1 on background; SSAO_SCALE
+                           // 2: the upsampled factors of 2x2 blocks (RGBA), or the AO pixels'
+uniform int upsampled;     // SSAO_SCALE 2: 1 when aoTex is the upsampling pass's
 uniform int blur;          // 1: finish the denoiser (vertical half), 0: raw factor
 uniform float intensity;   // exponent of the factor
 uniform vec3 aoColor;      // what fully occluded light turns into (black: none of it)
@@ -48,45 +49,6 @@ uniform float tracedFrames;
 // 1 when the renderer does not erase, or is a transparent layer: its background pixels keep
 // what lies under them
 uniform int keepBackground;
-
-// Joint-bilateral upsampling (Kopf, Cohen, Lischinski, Uyttendaele, "Joint Bilateral
-// Upsampling", SIGGRAPH 2007) of AO computed at half resolution (SSAO_SCALE 2) to G-buffer
-// pixel pix (position p, encoded normal e): AO pixel a holds the occlusion of G-buffer pixel
-// 2a, so pix lies on that lattice (its own value), or halfway between two or four of its
-// points. Each of those counts with its bilinear weight (equal: they are equidistant from
-// pix) times the denoiser's edge-stopping weight (ssaoEdgeWeight: distance from pix's tangent
-// plane, agreement of the normals), so that AO does not cross silhouettes or creases. When none agrees (pix is on a thin feature that no lattice
-// point hit), the lattice point closest to pix's tangent plane is taken; with only background
-// around, pix is left unoccluded.
-float ssaoUpsample(ivec2 pix, vec3 p, vec2 e)
-{
-  bool hasNormal = ssaoHasNormal(e);
-  vec3 n = hasNormal ? ssaoDecodeNormal(e) : ssaoViewDirection(p);
-  ivec2 base = pix / SSAO_SCALE;
-  ivec2 odd = pix - base * SSAO_SCALE; // 0 on the lattice, 1 halfway (SSAO_SCALE 2)
-  ivec2 last = ssaoAOSize() - ivec2(1);
-  vec2 acc = vec2(0.0);
-  float nearest = 1.0;
-  float nearestDistance = 3.0e38;
-  for (int j = 0; j <= odd.y; ++j)
-  {
-    for (int i = 0; i <= odd.x; ++i)
-    {
-      ivec2 a = min(base + ivec2(i, j), last);
-      float ao = texelFetch(aoTex, a, 0).r;
-      ivec2 g = ssaoGBufferPixel(a);
-      float distance = abs(dot(n, ssaoViewPosition(vec2(g) + 0.5, ssaoSceneZ(g)) - p));
-      float w = ssaoEdgeWeight(distance, hasNormal, e, texelFetch(normalTex, g, 0).rg);
-      // (background: ao < 0, its distance possibly not a number; both selects drop it)
-      bool valid = ao >= 0.0;
-      acc += valid && w > 0.0 ? vec2(w * ao, w) : vec2(0.0);
-      bool closer = valid && distance < nearestDistance;
-      nearest = closer ? ao : nearest;
-      nearestDistance = closer ? distance : nearestDistance;
-    }
-  }
-  return acc.y > 0.0 ? acc.x / acc.y : nearest;
-}
 
 void main()
 {
@@ -121,8 +83,13 @@ void main()
       ao = ssaoDenoiseColumn(pix, ao); // the denoiser's vertical half
     }
 #else
-    ao = ssaoUpsample(pix, ssaoViewPosition(vec2(pix) + 0.5, ssaoSceneZ(pix)),
-      texelFetch(normalTex, pix, 0).rg);
+    // the upsampling pass's factors of the four pixels of a 2x2 block, one per channel
+    // (vtkSSAOUpsampleFS.glsl); without it, the AO pixel's own (nearest) factor
+    ivec2 a = pix / SSAO_SCALE;
+    ivec2 odd = pix - a * SSAO_SCALE;
+    vec4 block = texelFetch(aoTex, a, 0);
+    ao = upsampled != 0 ? dot(block, vec4(equal(ivec4(0, 1, 2, 3), ivec4(odd.x + 2 * odd.y))))
+                        : (block.r >= 0.0 ? block.r : 1.0);
 #endif
   }
   // the horizon estimator's raw values may exceed 1 (see vtkSSAOHorizonFS.glsl)
