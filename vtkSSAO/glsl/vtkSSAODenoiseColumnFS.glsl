@@ -3,8 +3,8 @@
 //=========================================================================
 // vtkSSAO: vertical half of the denoiser as a pass of its own, for AO targets at half
 // resolution (SSAO_SCALE 2). At full resolution the composite runs this half itself; at half
-// resolution the composite upsamples, and each of its pixels reads up to four AO pixels, so
-// the denoised factor is formed once per AO pixel here. Background stays -1.
+// resolution the upsampling pass reads each AO pixel for up to four G-buffer pixels, so the
+// denoised factor is formed once per AO pixel here. Background stays -1.
 //=========================================================================
 
 //VTK::SSAO::Settings
