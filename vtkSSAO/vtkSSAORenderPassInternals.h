@@ -226,6 +226,12 @@ public:
   Stage Composite;
   Stage TracePrimary;
   Stage Trace;
+  // every stage above, for what is done to all of them (release, forget)
+  std::array<Stage*, 8> AllStages()
+  {
+    return { &this->Resolve, &this->Occlusion, &this->DenoiseRows, &this->DenoiseColumn,
+      &this->Upsample, &this->Composite, &this->TracePrimary, &this->Trace };
+  }
   vtkSSAOTraceScene TraceScene;
   int TraceSceneBuilds = 0; // how many times the hierarchy was built (tests read it)
   int TraceRays = 0;        // rays per pixel in the sums (the sequence's next index)

@@ -324,9 +324,7 @@ void vtkSSAORenderPass::vtkInternals::Release(vtkWindow* w)
     owner->PushContext();
     w = owner;
   }
-  for (Stage* stage :
-    { &this->Resolve, &this->Occlusion, &this->DenoiseRows, &this->DenoiseColumn, &this->Upsample,
-      &this->Composite, &this->TracePrimary, &this->Trace })
+  for (Stage* stage : this->AllStages())
   {
     stage->Release(w);
   }
@@ -347,9 +345,7 @@ void vtkSSAORenderPass::vtkInternals::Forget()
   // objects when it released its context (the quads' vertex arrays, the textures' and
   // framebuffers' names: their handles are 0 now), and the programs went with its shader
   // cache. Only the pointers remain to be dropped.
-  for (Stage* stage :
-    { &this->Resolve, &this->Occlusion, &this->DenoiseRows, &this->DenoiseColumn, &this->Upsample,
-      &this->Composite, &this->TracePrimary, &this->Trace })
+  for (Stage* stage : this->AllStages())
   {
     for (Stage::Program& program : stage->Programs)
     {

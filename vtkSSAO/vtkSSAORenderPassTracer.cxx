@@ -416,18 +416,19 @@ bool vtkSSAORenderPass::UpdateTraceScene(const vtkRenderState* s)
   }
   scene.Triangles = vertices.size() / 3;
   // (indices are stored as floats in the node texels: exact below 2^24; the textures have
-  // at most GL_MAX_TEXTURE_SIZE rows)
+  // at most GL_MAX_TEXTURE_SIZE rows, and the larger one is the hierarchy's: 2 texels for
+  // each of at most 2 T - 1 nodes, against 3 per triangle)
   GLint maxRows = 0;
   glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxRows);
   const std::size_t maxTexels = static_cast<std::size_t>(std::max(0, maxRows))
     << SSAO_TRACE_TEXTURE_WIDTH_LOG2;
   if (scene.Triangles == 0 || 3 * scene.Triangles >= (1u << 24) ||
-    3 * scene.Triangles > maxTexels)
+    4 * scene.Triangles > maxTexels)
   {
     if (scene.Triangles > 0)
     {
       vtkWarningMacro(<< "The ray-traced refinement holds at most "
-                      << std::min<std::size_t>((1u << 24) / 3, maxTexels / 3)
+                      << std::min<std::size_t>((1u << 24) / 3, maxTexels / 4)
                       << " triangles here, the view has " << scene.Triangles
                       << "; refining with the estimator instead.");
     }
