@@ -27,6 +27,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 vtkStandardNewMacro(vtkSSAORenderPass);
 vtkInformationKeyMacro(vtkSSAORenderPass, SOLID, Integer);
@@ -96,6 +97,8 @@ void vtkSSAORenderPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Blur: " << (this->Blur ? "On" : "Off") << "\n";
   os << indent << "Denoiser: " << (this->Denoiser == BoxDenoiser ? "Box" : "Bilateral") << "\n";
   os << indent << "HalfResolution: " << (this->HalfResolution ? "On" : "Off") << "\n";
+  os << indent << "AdaptiveResolution: " << (this->AdaptiveResolution ? "On" : "Off") << "\n";
+  os << indent << "ProjectedRadius: " << this->ProjectedRadius << "\n";
   os << indent << "CompositeMode: "
      << (this->CompositeMode == AmbientDiffuseOnly ? "AmbientDiffuseOnly" : "MultiplyColor")
      << "\n";
@@ -322,8 +325,9 @@ void vtkSSAORenderPass::SetRadius(double value)
 }
 
 //------------------------------------------------------------------------------
-double vtkSSAORenderPass::ComputeRadius(vtkRenderer* ren)
+double vtkSSAORenderPass::ComputeRadius(vtkRenderer* ren, double centre[3])
 {
+  std::fill(centre, centre + 3, std::numeric_limits<double>::quiet_NaN());
   double bounds[6];
   std::copy(this->SceneBounds, this->SceneBounds + 6, bounds);
   // (the comparisons are false for NaN: such bounds count as uninitialised)
@@ -336,6 +340,10 @@ double vtkSSAORenderPass::ComputeRadius(vtkRenderer* ren)
   if (!vtkMath::AreBoundsInitialized(bounds))
   {
     return this->Radius; // nothing visible: the value does not matter
+  }
+  for (int i = 0; i < 3; ++i)
+  {
+    centre[i] = 0.5 * (bounds[2 * i] + bounds[2 * i + 1]);
   }
   const double dx = bounds[1] - bounds[0];
   const double dy = bounds[3] - bounds[2];
@@ -360,6 +368,40 @@ double vtkSSAORenderPass::ComputeRadius(vtkRenderer* ren)
     radius = diagonal;
   }
   return radius;
+}
+
+//------------------------------------------------------------------------------
+// The AO grid's scale for this frame (HalfResolution, AdaptiveResolution), from R's
+// projection at the depth of the scene's centre; sets ProjectedRadius.
+int vtkSSAORenderPass::ChooseAOScale(vtkRenderer* ren, int width, const double centre[3])
+{
+  this->ProjectedRadius = 0.0;
+  if (std::isfinite(centre[0]) && std::isfinite(centre[1]) && std::isfinite(centre[2]))
+  {
+    const glm::dvec4 c = ViewMatrix(ren) * glm::dvec4(centre[0], centre[1], centre[2], 1.0);
+    const glm::dmat4 proj = ProjectionMatrix(ren);
+    // clip w: -z in perspective, 1 in parallel (as the occlusion shader's screenRadius)
+    const double w = proj[2][3] * c.z + proj[3][3];
+    const double r = this->EffectiveRadius * 0.5 * width * proj[0][0] / w;
+    this->ProjectedRadius = w > 0.0 && std::isfinite(r) ? std::fabs(r) : 0.0;
+  }
+  if (!this->HalfResolution)
+  {
+    return 1;
+  }
+  if (!this->AdaptiveResolution)
+  {
+    return 2;
+  }
+  const double enter = 4.0 * SSAO_AO_PIXELS_PER_RADIUS;
+  const double threshold =
+    this->Internals->AOScale == 4 ? SSAO_RESOLUTION_HYSTERESIS * enter : enter;
+  return this->ProjectedRadius >= threshold ? 4 : 2;
+}
+
+int vtkSSAORenderPass::GetAOScale() const
+{
+  return this->Internals->AOScale;
 }
 
 //------------------------------------------------------------------------------
@@ -503,7 +545,11 @@ void vtkSSAORenderPass::Render(const vtkRenderState* s)
     return; // an empty viewport shows nothing
   }
 
-  if (!this->UpdateGraphicsResources(renWin, w, h))
+  // R and the AO grid's scale first: the targets' size depends on them
+  double centre[3];
+  this->EffectiveRadius = this->ComputeRadius(ren, centre);
+  const int scale = this->ChooseAOScale(ren, w, centre);
+  if (!this->UpdateGraphicsResources(renWin, w, h, scale))
   {
     this->DelegatePass->Render(s);
     this->NumberOfRenderedProps = this->DelegatePass->GetNumberOfRenderedProps();
@@ -644,8 +690,7 @@ void vtkSSAORenderPass::ComputeFrame(const vtkRenderState* s)
   frame.AOScale = in.AOScale;
   frame.AOWidth = (in.Width + in.AOScale - 1) / in.AOScale;
   frame.AOHeight = (in.Height + in.AOScale - 1) / in.AOScale;
-  this->EffectiveRadius = this->ComputeRadius(ren);
-  frame.Radius = this->EffectiveRadius;
+  frame.Radius = this->EffectiveRadius; // (Render computed it)
   frame.ProjectionD = ProjectionMatrix(ren);
   frame.ViewD = ViewMatrix(ren);
   frame.Projection = glm::mat4(frame.ProjectionD);

@@ -375,6 +375,36 @@ public:
 
   ///@{
   /**
+   * With HalfResolution on, coarsen the AO grid to a quarter of the viewport's resolution
+   * along each axis (one shading point per 4x4 pixels) when the radius R is large on screen:
+   * when R projects, at the depth of the centre of the scene's bounds, to at least
+   * SSAO_AO_PIXELS_PER_RADIUS (vtkSSAOSharedConstants.h) quarter-grid pixels, so that the AO,
+   * which varies over distances of the order of R, is sampled as finely relative to R as at
+   * half resolution in a smaller window (large windows, close-ups). It switches back to half
+   * resolution below SSAO_RESOLUTION_HYSTERESIS of that, so that a zoom does not toggle it
+   * from frame to frame. Default on. A change of the scale resizes the AO targets and uses
+   * the AO shaders compiled for it. GetAOScale() tells which grid the last frame used.
+   */
+  vtkSetMacro(AdaptiveResolution, bool);
+  vtkGetMacro(AdaptiveResolution, bool);
+  vtkBooleanMacro(AdaptiveResolution, bool);
+  ///@}
+
+  /**
+   * Viewport pixels per AO pixel along each axis in the last frame: 1 (HalfResolution off),
+   * 2 (half resolution) or 4 (quarter resolution, AdaptiveResolution).
+   */
+  int GetAOScale() const;
+
+  /**
+   * R's projection, in viewport pixels, at the depth of the centre of the scene's bounds in
+   * the last frame (what AdaptiveResolution compares); 0 when that centre is not in front of
+   * the camera or nothing is visible.
+   */
+  vtkGetMacro(ProjectedRadius, double);
+
+  ///@{
+  /**
    * Which light the occlusion attenuates, see CompositeModes. Default MultiplyColor, range
    * [MultiplyColor, AmbientDiffuseOnly]. Compile-time: rebuilds the composite shader, and
    * the delegate's mappers rebuild theirs once (the G-buffer gains or loses a target).
@@ -703,6 +733,8 @@ protected:
   bool Blur = true;
   int Denoiser = BilateralDenoiser;
   bool HalfResolution = true;
+  bool AdaptiveResolution = true;
+  double ProjectedRadius = 0.0;
   int CompositeMode = MultiplyColor;
   double AOColor[3] = { 0.0, 0.0, 0.0 };
   double ThinOccluderCompensation = 0.0;
@@ -733,13 +765,14 @@ private:
   std::unique_ptr<vtkInternals> Internals;
 
   // vtkSSAORenderPass.cxx: the frame's constants and the refinement state
-  double ComputeRadius(vtkRenderer* ren);
+  double ComputeRadius(vtkRenderer* ren, double centre[3]);
+  int ChooseAOScale(vtkRenderer* ren, int width, const double centre[3]);
   void ComputeFrame(const vtkRenderState* s);
   bool UpdateRefinement(const vtkRenderState* s);
   void ClearViewport(vtkOpenGLRenderWindow* renWin, vtkRenderer* ren);
   class StageClock; // StageTiming: times one stage of Render() while in scope
   // vtkSSAORenderPassResources.cxx: the targets
-  bool UpdateGraphicsResources(vtkOpenGLRenderWindow* renWin, int width, int height);
+  bool UpdateGraphicsResources(vtkOpenGLRenderWindow* renWin, int width, int height, int scale);
   bool ResizeTargets(vtkOpenGLRenderWindow* renWin);
   bool UpdateTargetGroup(vtkOpenGLRenderWindow* renWin, int group);
   unsigned int AOFormat() const; // of the raw AO target: R32F while refining, else R16F

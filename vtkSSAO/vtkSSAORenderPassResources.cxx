@@ -41,7 +41,8 @@ constexpr Need Groups[] = { Need::Always, Need::Specular, Need::Refinement, Need
 enum class Grid
 {
   GBuffer,  // the viewport's pixels
-  AO,       // the AO targets' pixels (a quarter of them with HalfResolution)
+  AO,       // the AO targets' pixels (a quarter or a sixteenth of them with HalfResolution)
+  Half,     // half the viewport's pixels along each axis (the upsampling's 2x2 blocks)
   NoiseTile // SSAO_NOISE_SIZE^2, never resized
 };
 
@@ -68,7 +69,7 @@ const TextureSpec Textures[] = {
   { &In::Specular,   Need::Specular,       Grid::GBuffer,   GL_RGBA8,   GL_RGBA, 4, VTK_UNSIGNED_CHAR },
   { &In::AOHistory,  Need::Refinement,     Grid::AO,        GL_R32F,    GL_RED,  1, VTK_FLOAT },
   { &In::AODenoised, Need::HalfResolution, Grid::AO,        GL_R16F,    GL_RED,  1, VTK_FLOAT },
-  { &In::AOUpsampled, Need::HalfResolution, Grid::AO,       GL_RGBA16F, GL_RGBA, 4, VTK_FLOAT },
+  { &In::AOUpsampled, Need::HalfResolution, Grid::Half,     GL_RGBA16F, GL_RGBA, 4, VTK_FLOAT },
   { &In::BackZ,      Need::BackLayer,      Grid::GBuffer,   GL_R32F,    GL_RED,  1, VTK_FLOAT },
   { &In::BackDepth,  Need::BackLayer,      Grid::GBuffer,   0,          0,       1, VTK_FLOAT },
   { &In::TraceOrigin, Need::RayTrace,      Grid::GBuffer,   GL_RGBA32F, GL_RGBA, 4, VTK_FLOAT },
@@ -95,7 +96,7 @@ const FramebufferSpec Framebuffers[] = {
   { &In::AOFBO, Need::Always, Grid::AO, { &In::AO }, nullptr },
   { &In::BlurFBO, Need::Always, Grid::AO, { &In::BlurSums }, nullptr },
   { &In::ColumnFBO, Need::HalfResolution, Grid::AO, { &In::AODenoised }, nullptr },
-  { &In::UpsampleFBO, Need::HalfResolution, Grid::AO, { &In::AOUpsampled }, nullptr },
+  { &In::UpsampleFBO, Need::HalfResolution, Grid::Half, { &In::AOUpsampled }, nullptr },
   { &In::BackFBO, Need::BackLayer, Grid::GBuffer, { &In::BackZ }, &In::BackDepth },
   { &In::TracePrimaryFBO, Need::RayTrace, Grid::GBuffer, { &In::TraceOrigin, &In::TraceNormal },
     nullptr },
@@ -131,6 +132,10 @@ void GridSize(const In& in, Grid grid, int& w, int& h)
     case Grid::AO:
       w = (in.Width + in.AOScale - 1) / in.AOScale;
       h = (in.Height + in.AOScale - 1) / in.AOScale;
+      break;
+    case Grid::Half:
+      w = (in.Width + 1) / 2;
+      h = (in.Height + 1) / 2;
       break;
     case Grid::NoiseTile:
       w = h = SSAO_NOISE_SIZE;
@@ -450,7 +455,8 @@ bool vtkSSAORenderPass::NeedsBackLayer() const
 }
 
 //------------------------------------------------------------------------------
-bool vtkSSAORenderPass::UpdateGraphicsResources(vtkOpenGLRenderWindow* renWin, int w, int h)
+bool vtkSSAORenderPass::UpdateGraphicsResources(
+  vtkOpenGLRenderWindow* renWin, int w, int h, int scale)
 {
   vtkInternals& in = *this->Internals;
   if (in.Stale())
@@ -483,7 +489,6 @@ bool vtkSSAORenderPass::UpdateGraphicsResources(vtkOpenGLRenderWindow* renWin, i
     return false;
   }
 
-  const int scale = this->HalfResolution ? 2 : 1;
   if (in.Width != w || in.Height != h || in.AOScale != scale)
   {
     in.Width = w;

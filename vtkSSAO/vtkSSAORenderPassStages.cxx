@@ -345,7 +345,8 @@ bool vtkSSAORenderPass::RenderUpsample(vtkOpenGLRenderWindow* renWin, bool colum
     return false;
   }
 
-  vtkSSAODrawInto(ostate, in.UpsampleFBO, in.Frame.AOWidth, in.Frame.AOHeight);
+  // on the half-resolution grid, 2x2 pixels per invocation, at either scale
+  vtkSSAODrawInto(ostate, in.UpsampleFBO, (in.Frame.Width + 1) / 2, (in.Frame.Height + 1) / 2);
   vtkShaderProgram* program = in.Upsample.Quad->Program;
   vtkTextureObject* ao = columnDenoised ? in.AODenoised.GetPointer() : in.AO.GetPointer();
   ao->Activate();

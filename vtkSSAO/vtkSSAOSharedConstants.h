@@ -26,6 +26,16 @@
 // then HorizonThickness x R deep. A shell writes 0.
 #define SSAO_UNLIMITED_SOLID_DEPTH 1.0e30
 
+// AdaptiveResolution: the quarter-resolution AO grid is used when R projects to at least this
+// many of its pixels (4 viewport pixels each) at the depth of the scene's centre, and left
+// again below SSAO_RESOLUTION_HYSTERESIS times as many. AO varies over distances of the order
+// of R (its gradient is bounded by about 1/R away from creases and contacts), so the error of
+// interpolating it from a lattice grows with the lattice spacing relative to R: this keeps
+// the spacing at or below 1/SSAO_AO_PIXELS_PER_RADIUS of R (docs/findings.md, "Adaptive
+// resolution", measures the error against the spacing).
+#define SSAO_AO_PIXELS_PER_RADIUS 32.0
+#define SSAO_RESOLUTION_HYSTERESIS 0.8
+
 // Tangent-plane distance, as a fraction of R, at which the bilateral denoiser's and the
 // upsampling's depth weight reaches zero (vtkSSAODenoiseLib.glsl, tau).
 #define SSAO_DENOISE_TOLERANCE 0.1

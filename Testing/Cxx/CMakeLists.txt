@@ -45,6 +45,7 @@ vtk_add_test_cxx(vtkSSAOCxxTests tests
   TestSSAORenderPassParallel.cxx
   TestSSAORenderPassConverge.cxx
   TestSSAORenderPassProgressive.cxx
+  TestSSAORenderPassQuarterResolution.cxx
   TestSSAORenderPassResize.cxx
   TestSSAORenderPassSpheres.cxx
   TestSSAORenderPassTranslucent.cxx

@@ -49,22 +49,7 @@
 namespace
 {
 using SSAOTest::Check;
-
-bool SameCoverage(const SSAOTest::FloatImage& a, const SSAOTest::FloatImage& b)
-{
-  for (int y = 0; y < a.Height; ++y)
-  {
-    for (int x = 0; x < a.Width; ++x)
-    {
-      if (SSAOTest::IsMagentaBackground(a.At(x, y)) != SSAOTest::IsMagentaBackground(b.At(x, y)))
-      {
-        std::printf("  coverage differs at pixel (%d, %d)\n", x, y);
-        return false;
-      }
-    }
-  }
-  return true;
-}
+using SSAOTest::SameCoverage;
 
 void CheckHalfResolution(
   vtkRenderWindow* window, vtkRenderer* renderer, bool horizon, const std::string& name)

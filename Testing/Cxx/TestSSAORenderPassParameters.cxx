@@ -68,6 +68,9 @@ int TestSSAORenderPassParameters(int, char*[])
   Check(ssao->GetSolidClassificationCount() == 0, "no dataset classified before a render");
   Check(!ssao->GetDepthPeeledThickness(), "DepthPeeledThickness defaults to off");
   Check(ssao->GetHalfResolution(), "HalfResolution defaults to on");
+  Check(ssao->GetAdaptiveResolution(), "AdaptiveResolution defaults to on");
+  Check(ssao->GetAOScale() == 1 && ssao->GetProjectedRadius() == 0.0,
+    "no AO grid and no projected radius before a render");
   Check(!ssao->GetProgressiveRefinement() && ssao->GetRefinementFrames() == 256 &&
       ssao->GetRefinementMethod() == vtkSSAORenderPass::RayTracedRefinement &&
       ssao->GetRefinementRaysPerFrame() == 4,

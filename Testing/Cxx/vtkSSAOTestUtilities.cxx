@@ -239,6 +239,22 @@ FloatImage GrabWindow(vtkRenderWindow* window, int scale)
   return result;
 }
 
+bool SameCoverage(const FloatImage& a, const FloatImage& b)
+{
+  for (int y = 0; y < a.Height; ++y)
+  {
+    for (int x = 0; x < a.Width; ++x)
+    {
+      if (IsMagentaBackground(a.At(x, y)) != IsMagentaBackground(b.At(x, y)))
+      {
+        std::printf("  coverage differs at pixel (%d, %d)\n", x, y);
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
 bool AllFiniteInUnitRange(const FloatImage& image)
 {
   for (int y = 0; y < image.Height; ++y)

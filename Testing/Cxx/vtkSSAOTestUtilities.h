@@ -74,6 +74,10 @@ FloatImage GrabWindow(vtkRenderWindow* window, int scale = 1);
 /// first offender. Returns true when all are.
 bool AllFiniteInUnitRange(const FloatImage& image);
 
+/// True when `a` and `b` (of one size) have the magenta background at the same pixels; prints
+/// the first pixel where they do not.
+bool SameCoverage(const FloatImage& a, const FloatImage& b);
+
 /// One assertion of a numeric test: prints "ok" or "FAILED" and what it checks (flushed, so
 /// that it shows even if a later case aborts), and counts the failures for Finish().
 void Check(bool condition, const std::string& what);

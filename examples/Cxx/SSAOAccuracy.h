@@ -57,6 +57,8 @@ struct Config
   bool Peeled = false;  // horizon method: DepthPeeledThickness (slabs end at the layer behind)
   bool AllSolid = false; // horizon method: SolidDetection off (every prop solid)
   bool Default = false;  // vtkSSAORenderPass with nothing set (only the radius and the AO output)
+  bool DefaultsBut = false; // vtkSSAORenderPass with the defaults but for the settings below
+  bool Adaptive = true;  // vtkSSAORenderPass: AdaptiveResolution (false: half resolution stays half)
   std::string Label() const
   {
     return this->Steps ? std::to_string(this->Kernel) + "x" + std::to_string(this->Steps)

@@ -97,9 +97,10 @@ std::vector<Run> TimeConfigurations(const Scene& scene, const std::vector<Config
     {
       vtkNew<vtkSSAORenderPass> pass;
       pass->SetRadius(radius);
-      if (config.Default)
+      if (config.Default || config.DefaultsBut)
       {
-        // nothing else: the defaults
+        // nothing else: the defaults (but AdaptiveResolution, for DefaultsBut)
+        pass->SetAdaptiveResolution(config.Adaptive);
       }
       else if (config.Steps)
       {
@@ -116,7 +117,7 @@ std::vector<Run> TimeConfigurations(const Scene& scene, const std::vector<Config
         pass->SetMethodToHemisphere();
         pass->SetKernelSize(config.Kernel);
       }
-      if (!config.Default)
+      if (!config.Default && !config.DefaultsBut)
       {
         pass->SetBlur(config.Blur);
         if (config.Box)
@@ -124,6 +125,7 @@ std::vector<Run> TimeConfigurations(const Scene& scene, const std::vector<Config
           pass->SetDenoiserToBox();
         }
         pass->SetHalfResolution(config.Half);
+        pass->SetAdaptiveResolution(config.Adaptive);
       }
       pass->SetOutputModeToAmbientOcclusion();
       run.Pass = pass;
@@ -138,6 +140,12 @@ std::vector<Run> TimeConfigurations(const Scene& scene, const std::vector<Config
     {
       run.Window->Render();
       run.Window->WaitForCompletion();
+    }
+    if (config.Default)
+    {
+      auto* ours = static_cast<vtkSSAORenderPass*>(run.Pass.GetPointer());
+      std::printf("  default: R projects to %.1f pixels, AO grid 1/%d\n",
+        ours->GetProjectedRadius(), ours->GetAOScale());
     }
     Grab(run);
   }

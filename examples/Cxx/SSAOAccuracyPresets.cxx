@@ -127,6 +127,15 @@ std::vector<Config> MakeConfigs(const std::string& only)
     c.AllSolid = true;
     configs.push_back(c);
   }
+  // the default with the AO grid kept at half resolution, against which the default's
+  // automatic choice of a quarter-resolution grid (large windows, close-ups) is measured
+  {
+    Config c{ "vtkSSAORenderPass default, AdaptiveResolution off", "vtkSSAORenderPass default half",
+      0, true };
+    c.DefaultsBut = true;
+    c.Adaptive = false;
+    configs.push_back(c);
+  }
   // the product: nothing set
   {
     Config c{ "vtkSSAORenderPass default (nothing set)", "vtkSSAORenderPass default", 0, true };

@@ -9,8 +9,8 @@
 //   highlights (their own G-buffer target) are added back unchanged:
 //   (colour - specular) * mix(aoColor, 1, f) + specular. Ambient occlusion attenuates light
 //   arriving from the environment; a highlight is the reflection of one light's direct beam.
-// At half resolution (SSAO_SCALE 2) the factor comes from the upsampling pass instead
-// (vtkSSAOUpsampleFS.glsl).
+// At half or quarter resolution (SSAO_SCALE 2 or 4) the factor comes from the upsampling pass
+// instead (vtkSSAOUpsampleFS.glsl).
 // With SSAO_TRACED (ray-traced refinement of a still view) the factor of a pixel the tracer
 // holds is the mean of its traced visibility instead (vtkSSAOTraceFS.glsl), the estimator's
 // elsewhere.
@@ -33,8 +33,9 @@ in vec2 texCoord;
 
 uniform sampler2D colorTex;
 uniform sampler2D aoTex;   // SSAO_SCALE 1: the raw factor (R), -1 on background; SSAO_SCALE
-                           // 2: the upsampled factors of 2x2 blocks (RGBA), or the AO pixels'
-uniform int upsampled;     // SSAO_SCALE 2: 1 when aoTex is the upsampling pass's
+                           // 2 or 4: the upsampled factors of 2x2 blocks (RGBA), or the AO
+                           // pixels'
+uniform int upsampled;     // SSAO_SCALE 2 or 4: 1 when aoTex is the upsampling pass's
 uniform int blur;          // 1: finish the denoiser (vertical half), 0: raw factor
 uniform float intensity;   // exponent of the factor
 uniform vec3 aoColor;      // what fully occluded light turns into (black: none of it)
@@ -83,11 +84,12 @@ void main()
       ao = ssaoDenoiseColumn(pix, ao); // the denoiser's vertical half
     }
 #else
-    // the upsampling pass's factors of the four pixels of a 2x2 block, one per channel
-    // (vtkSSAOUpsampleFS.glsl); without it, the AO pixel's own (nearest) factor
-    ivec2 a = pix / SSAO_SCALE;
-    ivec2 odd = pix - a * SSAO_SCALE;
-    vec4 block = texelFetch(aoTex, a, 0);
+    // the upsampling pass's factors of the four pixels of a 2x2 block, one per channel, on
+    // the half-resolution grid whatever the scale (vtkSSAOUpsampleFS.glsl); without it, the
+    // AO pixel's own (nearest) factor
+    ivec2 a = pix / 2;
+    ivec2 odd = pix - a * 2;
+    vec4 block = texelFetch(aoTex, upsampled != 0 ? a : pix / SSAO_SCALE, 0);
     ao = upsampled != 0 ? dot(block, vec4(equal(ivec4(0, 1, 2, 3), ivec4(odd.x + 2 * odd.y))))
                         : (block.r >= 0.0 ? block.r : 1.0);
 #endif
