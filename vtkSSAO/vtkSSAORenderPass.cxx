@@ -108,6 +108,7 @@ void vtkSSAORenderPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "OccluderThickness: " << this->OccluderThickness << "\n";
   os << indent << "HorizonThickness: " << this->HorizonThickness << "\n";
   os << indent << "DepthPeeledThickness: " << (this->DepthPeeledThickness ? "On" : "Off") << "\n";
+  os << indent << "BackFaceDepth: " << (this->BackFaceDepth ? "On" : "Off") << "\n";
   os << indent << "SolidDetection: " << (this->SolidDetection ? "On" : "Off") << "\n";
   os << indent << "DepthOnly: " << (this->DepthOnly ? "On" : "Off") << "\n";
   os << indent << "SceneBounds: (" << this->SceneBounds[0] << ", " << this->SceneBounds[1]
@@ -276,6 +277,17 @@ void vtkSSAORenderPass::SetDepthPeeledThickness(bool peel)
   {
     this->DepthPeeledThickness = peel;
     // the mappers' G-buffer shaders gain (or lose) the peeling test
+    this->Internals->ShaderStageTime.Modified();
+    this->Modified();
+  }
+}
+
+void vtkSSAORenderPass::SetBackFaceDepth(bool measure)
+{
+  if (measure != this->BackFaceDepth)
+  {
+    this->BackFaceDepth = measure;
+    // the mappers' G-buffer shaders gain (or lose) the hidden side's image writes
     this->Internals->ShaderStageTime.Modified();
     this->Modified();
   }

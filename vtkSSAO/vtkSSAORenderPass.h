@@ -485,6 +485,26 @@ public:
 
   ///@{
   /**
+   * Horizon method with solid slabs (HorizonThickness > 0): measure the depth of solid behind
+   * every pixel of a closed solid in the G-buffer's own draw, from the solid's hidden side
+   * (its back faces, for VTK's outward winding). Every hidden-side fragment leaves its depth at
+   * its pixel through an image atomic, whether or not it passes the depth test, and the nearest
+   * is where the solid under the visible surface ends. A slab then ends there, capped at
+   * SSAO_MEASURED_SLAB_CAP radii; a solid's walls thinner than HorizonThickness keep the
+   * thin-solid rule, and where nothing was measured the slab keeps its assumed depth. Unlike
+   * DepthPeeledThickness it needs no second draw: it costs the depth test's early rejection
+   * of the solids' fragments, an atomic per hidden fragment and 4 bytes per pixel. Needs
+   * image load/store (OpenGL 4.2, or ARB_shader_image_load_store; Mesa's llvmpipe has it);
+   * without it the slabs keep their assumed depth. DepthPeeledThickness, when on, measures
+   * instead. Default on. Compile-time: the mappers' and the AO shaders are rebuilt once.
+   */
+  virtual void SetBackFaceDepth(bool measure);
+  vtkGetMacro(BackFaceDepth, bool);
+  vtkBooleanMacro(BackFaceDepth, bool);
+  ///@}
+
+  ///@{
+  /**
    * VisibilityBitmask method: the thickness assumed for every surface seen in the depth
    * buffer, as a fraction of the effective radius (so it follows the scene's size with the
    * automatic radius). A sample hides the directions between its front and its back, the
@@ -741,6 +761,7 @@ protected:
   double OccluderThickness = 0.5;
   double HorizonThickness = 0.25;
   bool DepthPeeledThickness = false;
+  bool BackFaceDepth = true;
   bool SolidDetection = true;
   bool DepthOnly = false;
   double SceneBounds[6] = { 1.0, -1.0, 1.0, -1.0, 1.0, -1.0 };
@@ -777,6 +798,10 @@ private:
   bool UpdateTargetGroup(vtkOpenGLRenderWindow* renWin, int group);
   unsigned int AOFormat() const; // of the raw AO target: R32F while refining, else R16F
   bool NeedsBackLayer() const;   // DepthPeeledThickness with the horizon method
+  bool NeedsBackFaces() const;   // BackFaceDepth with the horizon method, where supported
+  void BeginBackFaces();         // clears and binds the hidden sides' target
+  int RecordedSide(vtkAbstractMapper* mapper, vtkProp* prop); // which side records, 0 none
+  bool HiddenSideNeverShows(vtkAbstractMapper* mapper, vtkProp* prop) const;
   // vtkSSAORenderPassGBuffer.cxx: inside the delegate's draws
   void UpdateDelegateSplit();
   void RenderGBuffer(const vtkRenderState* s);

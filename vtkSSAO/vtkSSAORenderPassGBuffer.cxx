@@ -37,9 +37,13 @@
 
 #include <cctype>
 #include <cmath>
+#include <cstring>
 
 namespace
 {
+// BackFaceDepth: the image unit of the hidden sides' target (VTK binds no images).
+constexpr GLuint SSAO_BACK_FACES_IMAGE_UNIT = 0;
+
 // Clears the G-buffer's normal and view-z targets to "no G-buffer data" and "infinitely far",
 // and the specular target (when there is one) to none, then leaves only the colour target
 // active: clears and background quads of the delegate do not write the others, and a shader
@@ -233,6 +237,10 @@ void vtkSSAORenderPass::RenderGBuffer(const vtkRenderState* s)
   }
   in.RenderingGBuffer = true;
   in.DrewSolid = in.DrewDeepSolid = in.DrewThinSolid = false;
+  if (in.BackFaces)
+  {
+    this->BeginBackFaces();
+  }
   // the peeling test's sampler needs a texture on a unit even where it is off
   if (this->DepthPeeledThickness)
   {
@@ -248,6 +256,12 @@ void vtkSSAORenderPass::RenderGBuffer(const vtkRenderState* s)
   {
     in.Noise->Deactivate();
   }
+  if (in.BackFaces)
+  {
+    // the image's writes visible to the occlusion shader's texture fetches
+    glBindImageTexture(SSAO_BACK_FACES_IMAGE_UNIT, 0, 0, GL_FALSE, 0, GL_READ_WRITE, GL_R32UI);
+    glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
+  }
   if (!this->DepthOnly)
   {
     this->PostRender(&gbufferState);
@@ -259,6 +273,25 @@ void vtkSSAORenderPass::RenderGBuffer(const vtkRenderState* s)
   }
 
   ostate->PopFramebufferBindings();
+}
+
+//------------------------------------------------------------------------------
+// BackFaceDepth: the hidden sides' target cleared to "nothing drawn" and bound as the image
+// the mappers' G-buffer shaders write (vtkSSAOMapperGBuffer.glsl).
+void vtkSSAORenderPass::BeginBackFaces()
+{
+  vtkInternals& in = *this->Internals;
+  vtkOpenGLState* ostate = in.Context->GetState();
+  ostate->PushFramebufferBindings();
+  in.BackFacesFBO->Bind();
+  in.BackFacesFBO->ActivateDrawBuffers(1);
+  const float nothing = static_cast<float>(SSAO_NO_HIDDEN_SIDE);
+  GLuint bits[4] = { 0, 0, 0, 0 };
+  std::memcpy(&bits[0], &nothing, sizeof(nothing));
+  glClearBufferuiv(GL_COLOR, 0, bits);
+  ostate->PopFramebufferBindings();
+  glBindImageTexture(SSAO_BACK_FACES_IMAGE_UNIT, in.BackFaces->GetHandle(), 0, GL_FALSE, 0,
+    GL_READ_WRITE, GL_R32UI);
 }
 
 //------------------------------------------------------------------------------
@@ -414,16 +447,27 @@ int vtkSSAORenderPass::GetSolidClassificationCount() const
 
 //------------------------------------------------------------------------------
 float vtkSSAORenderPass::vtkInternals::SolidDepth(
-  vtkAbstractMapper* mapper, vtkProp* prop, bool detect)
+  vtkAbstractMapper* mapper, vtkProp* prop, bool detect, int* hiddenFacing)
 {
   const float unlimited = static_cast<float>(SSAO_UNLIMITED_SOLID_DEPTH);
+  int facingDummy = 0;
+  int& facing = hiddenFacing ? *hiddenFacing : facingDummy;
+  facing = 0;
+  // a matrix that mirrors (negative determinant) turns the winding seen on screen round
+  vtkProp3D* prop3D = vtkProp3D::SafeDownCast(prop);
+  const double determinant = prop3D ? prop3D->GetMatrix()->Determinant() : 1.0;
+  const int mirrored = determinant < 0.0 ? -1 : 1;
   vtkInformation* keys = prop ? prop->GetPropertyKeys() : nullptr;
   if (keys && keys->Has(vtkSSAORenderPass::SOLID()))
   {
-    return keys->Get(vtkSSAORenderPass::SOLID()) != 0 ? unlimited : 0.f;
+    // (a keyed solid is taken as wound the VTK way, outward)
+    const bool solid = keys->Get(vtkSSAORenderPass::SOLID()) != 0;
+    facing = solid ? mirrored : 0;
+    return solid ? unlimited : 0.f;
   }
   if (!detect)
   {
+    facing = mirrored;
     return unlimited;
   }
   // surfaces only: wireframe and points show no solid
@@ -462,6 +506,7 @@ float vtkSSAORenderPass::vtkInternals::SolidDepth(
     vtkNew<vtkSSAOSurfaceClassifier> classifier;
     entry.Solid = classifier->Classify(data);
     entry.Thickness = classifier->GetThickness();
+    entry.Orientation = classifier->GetOrientation();
     entry.Data = data;
     entry.MTime = data->GetMTime();
     ++this->SolidClassifications;
@@ -472,13 +517,61 @@ float vtkSSAORenderPass::vtkInternals::SolidDepth(
   }
   // data units to view (= world) units: the prop's matrix scales by the cube root of its
   // determinant on average
-  double scale = 1.0;
-  if (vtkProp3D* prop3D = vtkProp3D::SafeDownCast(prop))
-  {
-    scale = std::cbrt(std::fabs(prop3D->GetMatrix()->Determinant()));
-  }
+  const double scale = prop3D ? std::cbrt(std::fabs(determinant)) : 1.0;
+  facing = entry.Orientation * mirrored;
   const double depth = entry.Thickness * scale;
   return std::isfinite(depth) && depth > 0.0 ? static_cast<float>(std::min<double>(depth, unlimited)) : 0.f;
+}
+
+//------------------------------------------------------------------------------
+// BackFaceDepth: which side of the prop's polygons records its depth in the G-buffer's draw
+// (vtkInternals::SolidDepth's hidden facing): only solids at least as deep as the slabs
+// (HorizonThickness R); thinner ones keep the thin-solid rule, which reads their estimated
+// walls, and shells have no hidden side. 0: none.
+int vtkSSAORenderPass::RecordedSide(vtkAbstractMapper* mapper, vtkProp* prop)
+{
+  vtkInternals& in = *this->Internals;
+  if (this->Method != Horizon || !(this->HorizonThickness > 0.0))
+  {
+    return 0;
+  }
+  int facing = 0;
+  const float depth = in.SolidDepth(mapper, prop, this->SolidDetection, &facing);
+  const float thickness = static_cast<float>(this->HorizonThickness * in.Frame.Radius);
+  return depth > 0.f && depth >= thickness ? facing : 0;
+}
+
+//------------------------------------------------------------------------------
+// BackFaceDepth: whether a solid's hidden side cannot be seen in this frame, so that its
+// fragments may be discarded once their depth is recorded. A ray from an eye outside a
+// closed, consistently wound surface crosses it first where it enters it (its visible side).
+// The eye is outside when the prop's bounds lie wholly beyond the near plane, which also
+// keeps that plane from cutting the surface open; clipping planes could cut it open too.
+bool vtkSSAORenderPass::HiddenSideNeverShows(vtkAbstractMapper* mapper, vtkProp* prop) const
+{
+  const vtkInternals& in = *this->Internals;
+  if (!prop || (mapper && mapper->GetNumberOfClippingPlanes() > 0))
+  {
+    return false;
+  }
+  const double* b = prop->GetBounds();
+  if (!b || !(b[0] <= b[1]) || !(b[2] <= b[3]) || !(b[4] <= b[5]))
+  {
+    return false;
+  }
+  // view z of each corner against the near plane's (the projection's z = -near): clip z / w
+  // at the corner must lie inside (-1, 1], i.e. beyond the near plane, with a margin
+  const glm::dmat4 viewProjection = in.Frame.ProjectionD * in.Frame.ViewD;
+  for (int i = 0; i < 8; ++i)
+  {
+    const glm::dvec4 corner(b[i & 1], b[2 + ((i >> 1) & 1)], b[4 + ((i >> 2) & 1)], 1.0);
+    const glm::dvec4 clip = viewProjection * corner;
+    if (!(clip.w > 0.0) || !(clip.z > -clip.w * (1.0 - 1e-6)))
+    {
+      return false;
+    }
+  }
+  return true;
 }
 
 //------------------------------------------------------------------------------
@@ -487,16 +580,19 @@ bool vtkSSAORenderPass::PreReplaceShaderValues(std::string&, std::string&,
 {
   if (vtkOpenGLPolyDataMapper::SafeDownCast(mapper))
   {
-    // mark the place after lighting, where the normal is final; filled in Post
+    // mark the place after lighting, where the normal is final, and the one after clipping,
+    // before the colour and the lighting (BackFaceDepth's record); filled in Post
     vtkShaderProgram::Substitute(fragmentShader, "//VTK::Light::Impl",
       "//VTK::Light::Impl\n  //VTK::SSAO::GBuffer::Impl\n", false);
+    vtkShaderProgram::Substitute(fragmentShader, "//VTK::Clip::Impl",
+      "//VTK::Clip::Impl\n  //VTK::SSAO::HiddenSide::Impl\n", false);
   }
   return true;
 }
 
 //------------------------------------------------------------------------------
 bool vtkSSAORenderPass::PostReplaceShaderValues(std::string&, std::string&,
-  std::string& fragmentShader, vtkAbstractMapper* mapper, vtkProp*)
+  std::string& fragmentShader, vtkAbstractMapper* mapper, vtkProp* prop)
 {
   if (!vtkOpenGLPolyDataMapper::SafeDownCast(mapper) ||
     fragmentShader.find("//VTK::SSAO::GBuffer::Impl") == std::string::npos)
@@ -507,6 +603,19 @@ bool vtkSSAORenderPass::PostReplaceShaderValues(std::string&, std::string&,
   if (this->DepthPeeledThickness)
   {
     gbuffer = "#define SSAO_PEEL\n" + gbuffer;
+  }
+  const bool recordSide = this->Internals->BackFaces && this->RecordedSide(mapper, prop) != 0 &&
+    fragmentShader.find("//VTK::SSAO::HiddenSide::Impl") != std::string::npos;
+  if (recordSide)
+  {
+    // BackFaceDepth: the hidden sides' image (the extension's directive before any code).
+    // Only in the shaders of the props that record their hidden side: a shader that writes an
+    // image runs for every fragment, the depth test's early rejection lost.
+    gbuffer = "#define SSAO_BACK_FACES\n" + gbuffer;
+    vtkShaderProgram::Substitute(fragmentShader, "//VTK::System::Dec",
+      "//VTK::System::Dec\n#extension GL_ARB_shader_image_load_store : require\n"
+      "#extension GL_ARB_shader_bit_encoding : require\n",
+      false);
   }
   // coarse depth: back faces of solids yield to front faces, unless the mapper writes its own
   // depth (impostors: front-facing quads whose depth is the surface's)
@@ -536,6 +645,11 @@ bool vtkSSAORenderPass::PostReplaceShaderValues(std::string&, std::string&,
     write += phong ? "\n  ssaoWriteSpecular(specular);" : "\n  ssaoWriteSpecular(vec3(0.0));";
   }
   vtkShaderProgram::Substitute(fragmentShader, "//VTK::SSAO::GBuffer::Impl", write, false);
+  vtkShaderProgram::Substitute(fragmentShader, "//VTK::SSAO::HiddenSide::Impl",
+    recordSide
+      ? std::string("ssaoRecordHiddenSide(") + (hasPosition ? "vertexVC.z" : "ssaoFragmentViewZ()") + ");"
+      : std::string(),
+    false);
   return true;
 }
 
@@ -575,10 +689,24 @@ bool vtkSSAORenderPass::SetShaderParameters(
     // slabs read it, and the face order of solids where the depth buffer is coarse
     const bool slabs =
       (this->Method == Horizon && this->HorizonThickness > 0.0) || in.FrontFacesFirst;
-    const float depth = slabs ? in.SolidDepth(mapper, prop, this->SolidDetection) : 0.f;
+    const float depth = slabs ? in.SolidDepth(mapper, prop, this->SolidDetection, nullptr) : 0.f;
     program->SetUniformf("ssaoSolidDepth", depth);
     // (compared as the occlusion shader compares it with its uniform `thickness`)
     const float thickness = static_cast<float>(this->HorizonThickness * in.Frame.Radius);
+    const int side = in.BackFaces ? this->RecordedSide(mapper, prop) : 0;
+    if (program->IsUniformUsed("ssaoHiddenFacing"))
+    {
+      // 2 x: the hidden side can never show, and is discarded once recorded
+      program->SetUniformi(
+        "ssaoHiddenFacing", side * (this->HiddenSideNeverShows(mapper, prop) ? 2 : 1));
+      program->SetUniformi("ssaoBackFaces", SSAO_BACK_FACES_IMAGE_UNIT);
+    }
+    else if (side != 0)
+    {
+      // the prop became a deep solid after its shader was made (its data or the radius
+      // changed): the mappers' shaders are made again for the next frame
+      in.ShaderStageTime.Modified();
+    }
     in.DrewSolid = in.DrewSolid || depth > 0.f;
     in.DrewDeepSolid = in.DrewDeepSolid || (depth > 0.f && depth >= thickness);
     in.DrewThinSolid = in.DrewThinSolid || (depth > 0.f && depth < thickness);

@@ -181,6 +181,7 @@ struct vtkSSAOTargets
   vtkSmartPointer<vtkTextureObject> AOUpsampled; // and its factors of 2x2 G-buffer pixels
   vtkSmartPointer<vtkTextureObject> BackZ;      // DepthPeeledThickness: second layer's view z
   vtkSmartPointer<vtkTextureObject> BackDepth;  // and its depth buffer
+  vtkSmartPointer<vtkTextureObject> BackFaces;  // BackFaceDepth: nearest hidden side, R32UI
   vtkSmartPointer<vtkTextureObject> TraceOrigin; // ray-traced refinement: primary hits
   vtkSmartPointer<vtkTextureObject> TraceNormal; // and their normals
   vtkSmartPointer<vtkTextureObject> TraceSums;   // sums of the frames' visibility, and squares
@@ -192,6 +193,7 @@ struct vtkSSAOTargets
   vtkSmartPointer<vtkOpenGLFramebufferObject> ColumnFBO; // HalfResolution: AODenoised
   vtkSmartPointer<vtkOpenGLFramebufferObject> UpsampleFBO; // and AOUpsampled
   vtkSmartPointer<vtkOpenGLFramebufferObject> BackFBO;   // DepthPeeledThickness
+  vtkSmartPointer<vtkOpenGLFramebufferObject> BackFacesFBO; // BackFaceDepth: its clear
   vtkSmartPointer<vtkOpenGLFramebufferObject> TracePrimaryFBO; // TraceOrigin, TraceNormal
   vtkSmartPointer<vtkOpenGLFramebufferObject> TraceSumsFBO;
 
@@ -249,6 +251,8 @@ public:
   // the depth buffer is too coarse for the clipping range: in the G-buffer draw the back
   // faces of solids yield to front faces a few depth steps behind them (ComputeFrame)
   bool FrontFacesFirst = false;
+  // the context has image load/store (BackFaceDepth), asked once per context
+  bool ImageLoadStore = false;
 
   std::vector<float> Kernel;
   int KernelFrame = 0; // refinement frame the kernel was generated for
@@ -272,12 +276,16 @@ public:
     vtkMTimeType MTime = 0;
     bool Solid = false;
     double Thickness = 0.0; // data units
+    int Orientation = 0;    // vtkSSAOSurfaceClassifier::GetOrientation()
   };
   std::unordered_map<const vtkDataObject*, SolidEntry> Solids;
   int SolidClassifications = 0; // how many datasets were classified (tests read the cache)
   // The depth of solid behind `prop`'s surface in view units for the G-buffer: 0 for a
   // shell, SSAO_UNLIMITED_SOLID_DEPTH for a solid without an estimated thickness.
-  float SolidDepth(vtkAbstractMapper* mapper, vtkProp* prop, bool detect);
+  // `hiddenFacing` (when not null) receives which side of the prop's polygons is hidden
+  // behind its visible side: 1 the back-facing one, -1 the front-facing one (a solid wound
+  // inward, or mirrored by the prop's matrix), 0 none known (a shell).
+  float SolidDepth(vtkAbstractMapper* mapper, vtkProp* prop, bool detect, int* hiddenFacing);
 
   // StageTiming: the last timed frame's milliseconds per stage (-1: did not run), by the
   // wall clock and by timestamp queries
@@ -305,6 +313,9 @@ public:
   bool ReadyStage(vtkOpenGLRenderWindow* renWin, Stage& stage, const char* source,
     const std::string& settings, int& buildCount);
 };
+
+/// Whether the current context lists the OpenGL extension `name`.
+bool vtkSSAOHasExtension(const char* name);
 
 /// Enables or disables blending of draw buffers [first, last] of the bound framebuffer
 /// (VTK's state tracks GL_BLEND for all of them at once).

@@ -15,6 +15,7 @@
 #include "vtk_glew.h"
 
 #include <algorithm>
+#include <cstring>
 #include <iterator>
 #include <vector>
 
@@ -32,11 +33,12 @@ enum class Need
   Refinement,     // ProgressiveRefinement
   HalfResolution, // HalfResolution: the denoised AO, and its upsampling
   BackLayer,      // DepthPeeledThickness with the horizon method: the second depth layer
+  BackFaces,      // BackFaceDepth with the horizon method: the hidden sides' nearest depth
   DepthOnly,      // DepthOnly: the resolve's framebuffer that writes normals as well
   RayTrace        // ProgressiveRefinement with RayTracedRefinement: primary hits and sums
 };
 constexpr Need Groups[] = { Need::Always, Need::Specular, Need::Refinement, Need::HalfResolution,
-  Need::BackLayer, Need::DepthOnly, Need::RayTrace };
+  Need::BackLayer, Need::BackFaces, Need::DepthOnly, Need::RayTrace };
 
 enum class Grid
 {
@@ -72,6 +74,7 @@ const TextureSpec Textures[] = {
   { &In::AOUpsampled, Need::HalfResolution, Grid::Half,     GL_RGBA16F, GL_RGBA, 4, VTK_FLOAT },
   { &In::BackZ,      Need::BackLayer,      Grid::GBuffer,   GL_R32F,    GL_RED,  1, VTK_FLOAT },
   { &In::BackDepth,  Need::BackLayer,      Grid::GBuffer,   0,          0,       1, VTK_FLOAT },
+  { &In::BackFaces,  Need::BackFaces,      Grid::GBuffer,   GL_R32UI,   GL_RED_INTEGER, 1, VTK_UNSIGNED_INT },
   { &In::TraceOrigin, Need::RayTrace,      Grid::GBuffer,   GL_RGBA32F, GL_RGBA, 4, VTK_FLOAT },
   { &In::TraceNormal, Need::RayTrace,      Grid::GBuffer,   GL_RGBA16F, GL_RGBA, 4, VTK_FLOAT },
   { &In::TraceSums,  Need::RayTrace,       Grid::GBuffer,   GL_RG32F,   GL_RG,   2, VTK_FLOAT },
@@ -98,6 +101,7 @@ const FramebufferSpec Framebuffers[] = {
   { &In::ColumnFBO, Need::HalfResolution, Grid::AO, { &In::AODenoised }, nullptr },
   { &In::UpsampleFBO, Need::HalfResolution, Grid::Half, { &In::AOUpsampled }, nullptr },
   { &In::BackFBO, Need::BackLayer, Grid::GBuffer, { &In::BackZ }, &In::BackDepth },
+  { &In::BackFacesFBO, Need::BackFaces, Grid::GBuffer, { &In::BackFaces }, nullptr },
   { &In::TracePrimaryFBO, Need::RayTrace, Grid::GBuffer, { &In::TraceOrigin, &In::TraceNormal },
     nullptr },
   { &In::TraceSumsFBO, Need::RayTrace, Grid::GBuffer, { &In::TraceSums }, nullptr },
@@ -180,7 +184,9 @@ vtkSmartPointer<vtkTextureObject> NewTexture(
     const bool solidDepth = spec.Member == &In::ViewZ && f.SolidDepth;
     tex->SetInternalFormat(solidDepth ? GL_RG32F : (spec.InternalFormat ? spec.InternalFormat : f.AO));
     tex->SetFormat(solidDepth ? GL_RG : spec.Format);
-    tex->SetDataType(spec.Type == VTK_FLOAT ? GL_FLOAT : GL_UNSIGNED_BYTE);
+    tex->SetDataType(spec.Type == VTK_FLOAT ? GL_FLOAT
+        : spec.Type == VTK_UNSIGNED_INT     ? GL_UNSIGNED_INT
+                                            : GL_UNSIGNED_BYTE);
     ok = tex->Allocate2D(w, h, solidDepth ? 2 : spec.Components, spec.Type);
   }
   return ok ? tex : nullptr;
@@ -455,6 +461,31 @@ bool vtkSSAORenderPass::NeedsBackLayer() const
 }
 
 //------------------------------------------------------------------------------
+bool vtkSSAOHasExtension(const char* name)
+{
+  GLint count = 0;
+  glGetIntegerv(GL_NUM_EXTENSIONS, &count);
+  for (GLint i = 0; i < count; ++i)
+  {
+    const char* ext = reinterpret_cast<const char*>(glGetStringi(GL_EXTENSIONS, static_cast<GLuint>(i)));
+    if (ext && std::strcmp(ext, name) == 0)
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+//------------------------------------------------------------------------------
+bool vtkSSAORenderPass::NeedsBackFaces() const
+{
+  // (the second depth layer measures instead; DepthOnly has no hooks; without slabs nothing
+  // reads the depth)
+  return this->BackFaceDepth && this->Method == Horizon && this->HorizonThickness > 0.0 &&
+    !this->DepthOnly && !this->DepthPeeledThickness && this->Internals->ImageLoadStore;
+}
+
+//------------------------------------------------------------------------------
 bool vtkSSAORenderPass::UpdateGraphicsResources(
   vtkOpenGLRenderWindow* renWin, int w, int h, int scale)
 {
@@ -470,6 +501,12 @@ bool vtkSSAORenderPass::UpdateGraphicsResources(
   {
     // the pass moved to another window: the old context's objects are of no use here
     in.Release(in.Context);
+  }
+  if (in.Context != renWin || in.ContextTime != renWin->GetContextCreationTime())
+  {
+    // BackFaceDepth writes an image from the mappers' fragment shaders, floats as their bits
+    in.ImageLoadStore = vtkSSAOHasExtension("GL_ARB_shader_image_load_store") &&
+      vtkSSAOHasExtension("GL_ARB_shader_bit_encoding");
   }
   in.Context = renWin;
   in.ContextTime = renWin->GetContextCreationTime();
@@ -580,6 +617,9 @@ bool vtkSSAORenderPass::UpdateTargetGroup(vtkOpenGLRenderWindow* renWin, int gro
     case Need::BackLayer:
       needed = this->NeedsBackLayer();
       break;
+    case Need::BackFaces:
+      needed = this->NeedsBackFaces();
+      break;
     case Need::DepthOnly:
       needed = this->DepthOnly;
       break;
@@ -658,6 +698,11 @@ bool vtkSSAORenderPass::UpdateTargetGroup(vtkOpenGLRenderWindow* renWin, int gro
     }
   }
   ostate->PopFramebufferBindings();
+  if (group == Need::BackFaces && (made || (!needed && in.BackFaces)))
+  {
+    // the mappers' G-buffer shaders write the hidden sides' image only while it exists
+    in.ShaderStageTime.Modified();
+  }
   if (!needed)
   {
     ReleaseGroup(in, renWin, &group);
@@ -720,6 +765,11 @@ bool vtkSSAORenderPass::UpdateTargetGroup(vtkOpenGLRenderWindow* renWin, int gro
       vtkWarningMacro(<< "Could not allocate the ray-traced refinement's targets (" << w << "x"
                       << h << "); refining with the estimator instead.");
       break;
+    case Need::BackFaces:
+      vtkWarningMacro(<< "Could not allocate the hidden sides' depth target (" << w << "x" << h
+                      << ", " << (desc && allocated ? desc : "no texture")
+                      << "); the solid slabs keep their assumed depth.");
+      break;
     case Need::BackLayer:
       // without it the slabs keep their constant depth, so a failure only warns
       vtkWarningMacro(<< "Could not allocate the second depth layer (" << w << "x" << h << ", "
@@ -728,5 +778,6 @@ bool vtkSSAORenderPass::UpdateTargetGroup(vtkOpenGLRenderWindow* renWin, int gro
       break;
   }
   ReleaseGroup(in, renWin, &group);
-  return group == Need::Refinement || group == Need::BackLayer || group == Need::RayTrace;
+  return group == Need::Refinement || group == Need::BackLayer || group == Need::BackFaces ||
+    group == Need::RayTrace;
 }

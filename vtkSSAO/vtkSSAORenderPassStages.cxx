@@ -130,6 +130,8 @@ void vtkSSAORenderPass::RenderOcclusion(vtkOpenGLRenderWindow* renWin)
   // (a few programs per stage are kept, so a switch back builds nothing)
   const bool horizon = this->Method == Horizon || this->Method == VisibilityBitmask;
   const bool backLayer = horizon && in.BackFBO;
+  // BackFaceDepth: the solids' slabs end at their measured hidden side
+  const bool backFaces = this->Method == Horizon && in.BackFaces;
   // the horizon method's code for solids, only as far as the G-buffer draw found them
   const bool solids = this->Method == Horizon && this->HorizonThickness > 0.0 && in.DrewSolid;
   const std::string settings = Define("SSAO_SCALE", frame.AOScale) +
@@ -137,6 +139,9 @@ void vtkSSAORenderPass::RenderOcclusion(vtkOpenGLRenderWindow* renWin)
              : Define("SSAO_KERNEL_SIZE", this->KernelSize)) +
     (this->Method == VisibilityBitmask ? Define("SSAO_BITMASK", 1) : std::string()) +
     (backLayer ? Define("SSAO_BACK_LAYER", 1) : std::string()) +
+    (backFaces && solids && in.DrewDeepSolid
+        ? "#extension GL_ARB_shader_bit_encoding : require\n" + Define("SSAO_BACK_FACES", 1)
+        : std::string()) +
     (solids ? Define("SSAO_SOLIDS", 1) : std::string()) +
     (solids && (backLayer || in.DrewDeepSolid) ? Define("SSAO_SLABS", 1) : std::string()) +
     (solids && !backLayer && in.DrewThinSolid ? Define("SSAO_THIN_SOLIDS", 1) : std::string());
@@ -189,6 +194,12 @@ void vtkSSAORenderPass::RenderOcclusion(vtkOpenGLRenderWindow* renWin)
     in.BackZ->Activate();
     program->SetUniformi("backZTex", in.BackZ->GetTextureUnit());
   }
+  const bool backFacesRead = program->IsUniformUsed("backFacesTex");
+  if (backFacesRead)
+  {
+    in.BackFaces->Activate();
+    program->SetUniformi("backFacesTex", in.BackFaces->GetTextureUnit());
+  }
   program->SetUniformi("depthTex", in.Depth->GetTextureUnit());
   program->SetUniformi("viewZTex", in.ViewZ->GetTextureUnit());
   program->SetUniformi("normalTex", in.Normal->GetTextureUnit());
@@ -239,6 +250,10 @@ void vtkSSAORenderPass::RenderOcclusion(vtkOpenGLRenderWindow* renWin)
   if (horizon && in.BackFBO)
   {
     in.BackZ->Deactivate();
+  }
+  if (backFacesRead)
+  {
+    in.BackFaces->Deactivate();
   }
   if (accumulate)
   {

@@ -133,16 +133,19 @@ bool vtkSSAOSurfaceClassifier::Classify(vtkDataObject* data)
   }
   this->Solid = !this->Blocks.empty();
   this->Thickness = 0.0;
+  this->Orientation = this->Blocks.empty() ? 0 : this->Blocks.front().Orientation;
   bool first = true;
   for (const Block& b : this->Blocks)
   {
     this->Solid = this->Solid && b.Solid;
     this->Thickness = first ? b.Thickness : std::min(this->Thickness, b.Thickness);
+    this->Orientation = b.Orientation == this->Orientation ? this->Orientation : 0;
     first = false;
   }
   if (!this->Solid)
   {
     this->Thickness = 0.0;
+    this->Orientation = 0;
   }
   return this->Solid;
 }
@@ -150,7 +153,7 @@ bool vtkSSAOSurfaceClassifier::Classify(vtkDataObject* data)
 //------------------------------------------------------------------------------
 vtkSSAOSurfaceClassifier::Block vtkSSAOSurfaceClassifier::ClassifyPolyData(vtkPolyData* pd)
 {
-  const Block shell = { false, 0.0 };
+  const Block shell = { false, 0.0, 0 };
   if (!pd || !pd->GetPoints() || pd->GetNumberOfPoints() < 3)
   {
     return shell;
@@ -310,7 +313,7 @@ vtkSSAOSurfaceClassifier::Block vtkSSAOSurfaceClassifier::ClassifyPolyData(vtkPo
     return shell;
   }
   std::nth_element(depths.begin(), depths.begin() + depths.size() / 2, depths.end());
-  return { true, depths[depths.size() / 2] };
+  return { true, depths[depths.size() / 2], volume6 > 0.0 ? 1 : -1 };
 }
 
 //------------------------------------------------------------------------------
@@ -331,6 +334,7 @@ void vtkSSAOSurfaceClassifier::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Solid: " << this->Solid << "\n";
   os << indent << "Thickness: " << this->Thickness << "\n";
+  os << indent << "Orientation: " << this->Orientation << "\n";
   os << indent << "BoundaryEdges: " << this->BoundaryEdges << "\n";
   os << indent << "NonManifoldEdges: " << this->NonManifoldEdges << "\n";
   os << indent << "InconsistentEdges: " << this->InconsistentEdges << "\n";

@@ -70,6 +70,15 @@ public:
    */
   vtkGetMacro(Thickness, double);
 
+  /**
+   * Winding of a solid's polygons: +1 when they are counter-clockwise seen from outside (the
+   * enclosed volume is positive, VTK's convention: the visible side is front-facing), -1 when
+   * seen from inside (every normal points in), 0 for a shell or when the solid blocks of a
+   * composite dataset disagree. vtkSSAORenderPass reads it to tell, per fragment, the hidden
+   * side of a solid from its visible side.
+   */
+  vtkGetMacro(Orientation, int);
+
   ///@{
   /**
    * Totals over the blocks of the last Classify(): edges used by one polygon only (boundary),
@@ -106,6 +115,7 @@ protected:
 
   bool Solid = false;
   double Thickness = 0.0;
+  int Orientation = 0;
   long long BoundaryEdges = 0;
   long long NonManifoldEdges = 0;
   long long InconsistentEdges = 0;
@@ -120,6 +130,7 @@ private:
   {
     bool Solid;
     double Thickness;
+    int Orientation; // +1 outward, -1 inward, 0 shell
   };
   std::vector<Block> Blocks;
   Block ClassifyPolyData(vtkPolyData* polyData);

@@ -14,7 +14,13 @@
 //  - composite: the four in one vtkMultiBlockDataSet (vtkCompositePolyDataMapper2): one
 //    block is not solid, so the prop is a shell, I == I0;
 //  - override: SOLID() = 0 on the closed sphere and SOLID() = 1 on the sphere with the hole
-//    give exactly the image of the two swapped without keys.
+//    give exactly the image of the two swapped without keys;
+//  - measured: the slabs of a closed sphere end at its hidden side, measured in the G-buffer's
+//    draw (BackFaceDepth, the default): the image differs from the assumed slabs' (BackFaceDepth
+//    off) on >= 100 pixels; the same sphere wound inward (its hidden side front-facing) gives
+//    the same image to within 2e-3 (rasterisation's rounding), and so does the sphere mirrored in its data and mirrored back by
+//    its actor's matrix (the winding seen on screen turned twice), to within 1e-4 (the
+//    matrices' rounding); the pass reads the winding, so a sign error in either rule shows.
 #include "vtkSSAORenderPass.h"
 #include "vtkSSAOSolidFixtures.h"
 #include "vtkSSAOTestUtilities.h"
@@ -33,7 +39,10 @@
 #include "vtkProperty.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
+#include "vtkReverseSense.h"
 #include "vtkSphereSource.h"
+#include "vtkTransform.h"
+#include "vtkTransformPolyDataFilter.h"
 
 #include <algorithm>
 #include <cmath>
@@ -133,6 +142,64 @@ Renders RenderThree(vtkRenderWindow* window, vtkRenderer* ren, vtkSSAORenderPass
   return r;
 }
 
+// Largest absolute difference of the two images' AO.
+float MaxDifference(const SSAOTest::FloatImage& a, const SSAOTest::FloatImage& b)
+{
+  const Difference d = Compare(a, b);
+  return std::max(d.MaxDarker, d.MaxBrighter);
+}
+
+// BackFaceDepth: the closed sphere on the plane, as it is, wound inward, and mirrored twice.
+void CheckMeasured(vtkRenderWindow* window, vtkRenderer* ren, vtkSSAORenderPass* pass)
+{
+  SSAOScenes::AddPlane(ren, 4.0);
+  vtkActor* sphere = AddMesh(ren, Fix::ClosedSphere(), 0.0);
+  SetView(ren);
+  const SSAOTest::FloatImage measured = SSAOTest::RenderFloat(window, ren, pass);
+  Check(SSAOTest::AllFiniteInUnitRange(measured), "measured: finite, in [0, 1]");
+  pass->SetBackFaceDepth(false);
+  const SSAOTest::FloatImage assumed = SSAOTest::RenderFloat(window, ren, pass);
+  pass->SetBackFaceDepth(true);
+  const Difference d = Compare(measured, assumed);
+  std::printf("measured against assumed slabs: %ld darker, max darker %.5f, max brighter %.5f\n",
+    d.Darker, d.MaxDarker, d.MaxBrighter);
+  Check(d.Darker >= 100 && d.MaxDarker >= 0.05,
+    "measured: the sphere's slabs reach its hidden side, deeper than the assumed ones");
+
+  // wound inward, normals too (what VTK shades like the original): the hidden side is the
+  // front-facing one
+  vtkNew<vtkReverseSense> reverse;
+  reverse->SetInputData(Fix::ClosedSphere());
+  reverse->ReverseCellsOn();
+  reverse->ReverseNormalsOn();
+  reverse->Update();
+  vtkSmartPointer<vtkPolyData> original =
+    vtkPolyData::SafeDownCast(sphere->GetMapper()->GetInputDataObject(0, 0));
+  vtkPolyDataMapper::SafeDownCast(sphere->GetMapper())->SetInputData(reverse->GetOutput());
+  const SSAOTest::FloatImage inward = SSAOTest::RenderFloat(window, ren, pass);
+  std::printf("inward-wound against outward: max difference %.6f\n", MaxDifference(inward, measured));
+  // (not bit for bit: the reversed triangles are interpolated from their vertices in another
+  // order, which moves depth and normals by float rounding, 0.0005 here; a hidden side taken
+  // for the visible one would measure no depth and differ as the assumed slabs do, by 0.4)
+  Check(MaxDifference(inward, measured) <= 2e-3f, "measured: an inward-wound solid, the same image");
+
+  // mirrored in x by the data (wound inward as the classifier sees it) and back by the actor
+  vtkNew<vtkTransform> mirror;
+  mirror->Scale(-1.0, 1.0, 1.0);
+  vtkNew<vtkTransformPolyDataFilter> mirrored;
+  mirrored->SetInputData(original);
+  mirrored->SetTransform(mirror);
+  mirrored->Update();
+  vtkPolyDataMapper::SafeDownCast(sphere->GetMapper())->SetInputData(mirrored->GetOutput());
+  sphere->SetScale(-1.0, 1.0, 1.0);
+  const SSAOTest::FloatImage twice = SSAOTest::RenderFloat(window, ren, pass);
+  std::printf("mirrored twice against the original: max difference %.6f\n", MaxDifference(twice, measured));
+  Check(MaxDifference(twice, measured) <= 1e-4f,
+    "measured: mirrored by the data and by the actor's matrix, the same image");
+  sphere->SetScale(1.0, 1.0, 1.0);
+  vtkPolyDataMapper::SafeDownCast(sphere->GetMapper())->SetInputData(original);
+}
+
 void CheckShell(const Renders& r, const std::string& what)
 {
   const Difference d = Compare(r.Default, r.NoSlabs);
@@ -158,7 +225,11 @@ int TestSSAORenderPassSolids(int argc, char* argv[])
   pass->SetOutputModeToAmbientOcclusion();
   pass->SetMethodToHorizon();
 
-  if (variant == "override")
+  if (variant == "measured")
+  {
+    CheckMeasured(window, ren, pass);
+  }
+  else if (variant == "override")
   {
     SSAOScenes::AddPlane(ren, 4.0);
     AddMesh(ren, Fix::ClosedSphere(), -1.5, 0);

@@ -4,7 +4,8 @@
 // shells, with the offending edges counted; coincident points (split normals), triangle
 // strips, inward winding and pinched closed sheets stay solid; vertices and lines are shells;
 // a composite dataset is answered per block and is solid only when every block is. The wall
-// thickness: a sphere's diameter, a thin box's thickness.
+// thickness: a sphere's diameter, a thin box's thickness. The winding: outward +1, inward -1,
+// a shell or blocks that disagree 0.
 #include "vtkSSAOSolidFixtures.h"
 #include "vtkSSAOSurfaceClassifier.h"
 #include "vtkSSAOTestUtilities.h"
@@ -57,9 +58,11 @@ int TestSSAOSurfaceClassifier(int, char*[])
       c->GetNonManifoldEdges() == 0 && c->GetInconsistentEdges() == 0,
     "closed mesh: solid");
   Check(std::fabs(c->GetThickness() - 2.0) < 0.03, "closed sphere: thickness 2 (diameter)");
+  Check(c->GetOrientation() == 1, "closed sphere: wound outward (orientation +1)");
 
   // open: the dome's equator is a boundary of 32 edges
   Check(!Classify(Fix::OpenDome(), "open dome", c) && c->GetBoundaryEdges() == 32 &&
+      c->GetOrientation() == 0 &&
       c->GetThickness() == 0.0,
     "open mesh: shell, 32 boundary edges, thickness 0");
   // a hole: the south pole's fan of 32 triangles removed leaves a ring of 32 boundary edges
@@ -83,6 +86,14 @@ int TestSSAOSurfaceClassifier(int, char*[])
   reverse->ReverseCellsOn();
   Check(Classify(Output(reverse), "inward-wound sphere", c) && std::fabs(c->GetThickness() - 2.0) < 0.03,
     "inward winding: solid, thickness 2");
+  Check(c->GetOrientation() == -1, "inward winding: orientation -1");
+  vtkNew<vtkMultiBlockDataSet> bothWindings;
+  bothWindings->SetNumberOfBlocks(2);
+  bothWindings->SetBlock(0, Fix::ClosedSphere());
+  bothWindings->SetBlock(1, Output(reverse));
+  Check(Classify(bothWindings, "composite: outward and inward sphere", c) &&
+      c->GetOrientation() == 0,
+    "composite of an outward and an inward solid: solid, orientation 0 (they disagree)");
   vtkNew<vtkTriangleFilter> triangles;
   triangles->SetInputData(Fix::ClosedSphere());
   vtkNew<vtkStripper> strips;
@@ -149,6 +160,7 @@ int TestSSAOSurfaceClassifier(int, char*[])
   Check(!all && c->GetNumberOfBlocks() == 4 && c->GetBlockSolid(0) && !c->GetBlockSolid(1) &&
       !c->GetBlockSolid(2) && !c->GetBlockSolid(3),
     "composite of closed, open, hole, non-manifold: blocks solid, shell, shell, shell");
+  Check(c->GetOrientation() == 0, "composite with shells: orientation 0");
   Check(c->GetBoundaryEdges() == 32 + 32 + 2 && c->GetNonManifoldEdges() == 1,
     "composite: the blocks' edge counts summed");
   vtkNew<vtkMultiBlockDataSet> twoSolids;

@@ -59,6 +59,7 @@ struct Config
   bool Default = false;  // vtkSSAORenderPass with nothing set (only the radius and the AO output)
   bool DefaultsBut = false; // vtkSSAORenderPass with the defaults but for the settings below
   bool Adaptive = true;  // vtkSSAORenderPass: AdaptiveResolution (false: half resolution stays half)
+  bool BackFaces = true; // horizon method: BackFaceDepth (false: slabs of the assumed depth)
   std::string Label() const
   {
     return this->Steps ? std::to_string(this->Kernel) + "x" + std::to_string(this->Steps)

@@ -99,8 +99,10 @@ std::vector<Run> TimeConfigurations(const Scene& scene, const std::vector<Config
       pass->SetRadius(radius);
       if (config.Default || config.DefaultsBut)
       {
-        // nothing else: the defaults (but AdaptiveResolution, for DefaultsBut)
+        // nothing else: the defaults (but AdaptiveResolution and BackFaceDepth, for
+        // DefaultsBut)
         pass->SetAdaptiveResolution(config.Adaptive);
+        pass->SetBackFaceDepth(config.BackFaces);
       }
       else if (config.Steps)
       {
@@ -110,6 +112,7 @@ std::vector<Run> TimeConfigurations(const Scene& scene, const std::vector<Config
         pass->SetHorizonSteps(config.Steps);
         pass->SetHorizonThickness(config.Slabs);
         pass->SetDepthPeeledThickness(config.Peeled);
+        pass->SetBackFaceDepth(config.BackFaces);
         pass->SetSolidDetection(!config.AllSolid);
       }
       else

@@ -115,6 +115,7 @@ std::vector<Config> MakeConfigs(const std::string& only)
     c.Half = half;
     c.Slabs = preset.Thickness;
     c.Peeled = preset.Peeled;
+    c.BackFaces = false; // slabs of the depth named (or peeled), not measured from back faces
     configs.push_back(c);
   }
   // every prop solid, the slabs' behaviour before the per-prop rule (SolidDetection off)
@@ -125,6 +126,7 @@ std::vector<Config> MakeConfigs(const std::string& only)
     c.Half = true;
     c.Slabs = 0.5;
     c.AllSolid = true;
+    c.BackFaces = false;
     configs.push_back(c);
   }
   // the default with the AO grid kept at half resolution, against which the default's
@@ -134,6 +136,15 @@ std::vector<Config> MakeConfigs(const std::string& only)
       0, true };
     c.DefaultsBut = true;
     c.Adaptive = false;
+    configs.push_back(c);
+  }
+  // the default with the slabs' depth assumed (HorizonThickness R) instead of measured from
+  // the solids' back faces
+  {
+    Config c{ "vtkSSAORenderPass default, BackFaceDepth off", "vtkSSAORenderPass default assumed",
+      0, true };
+    c.DefaultsBut = true;
+    c.BackFaces = false;
     configs.push_back(c);
   }
   // the product: nothing set
