@@ -147,6 +147,10 @@ bool ParseArguments(int argc, char* argv[])
       Settings.HorizonMethod = true;
       Settings.HorizonThickness = std::atof(argv[++i]);
     }
+    else if (std::string(argv[i]) == "--assumed-slabs")
+    {
+      Settings.BackFaceDepth = 0;
+    }
     else if (std::string(argv[i]) == "--depth-peeled")
     {
       Settings.HorizonMethod = true;
@@ -162,7 +166,7 @@ bool ParseArguments(int argc, char* argv[])
       std::fprintf(stderr,
         "usage: %s [--images DIR] [--half-resolution | --full-resolution] [--hemisphere | "
         "--horizon] [--horizon-preset SxN] [--thin-occluder-compensation c] "
-        "[--horizon-thickness T] [--depth-peeled] [--bitmask T] [--every-prop-solid]\n",
+        "[--horizon-thickness T] [--depth-peeled] [--assumed-slabs] [--bitmask T] [--every-prop-solid]\n",
         argv[0]);
       return false;
     }
@@ -193,10 +197,13 @@ void PrintSettings()
       Settings.HorizonSlices > 0 ? Settings.HorizonSteps : defaults->GetHorizonSteps(),
       Settings.ThinOccluderCompensation >= 0.0 ? Settings.ThinOccluderCompensation
                                                : defaults->GetThinOccluderCompensation());
-    std::printf(", horizon thickness %g%s",
+    std::printf(", horizon thickness %g%s%s",
       Settings.HorizonThickness >= 0.0 ? Settings.HorizonThickness
                                        : defaults->GetHorizonThickness(),
-      Settings.DepthPeeled ? ", depth-peeled" : "");
+      Settings.DepthPeeled ? ", depth-peeled" : "",
+      (Settings.BackFaceDepth < 0 ? defaults->GetBackFaceDepth() : Settings.BackFaceDepth != 0)
+        ? ", measured from back faces"
+        : ", assumed");
   }
   std::printf("\n");
 }
@@ -224,6 +231,10 @@ SSAOTest::FloatImage RenderAlone(vtkRenderer* ren, vtkSSAORenderPass* pass)
   if (Settings.SolidDetection >= 0)
   {
     pass->SetSolidDetection(Settings.SolidDetection != 0);
+  }
+  if (Settings.BackFaceDepth >= 0)
+  {
+    pass->SetBackFaceDepth(Settings.BackFaceDepth != 0);
   }
   if (Settings.Hemisphere)
   {

@@ -49,6 +49,9 @@ struct CaseSettings
   double HorizonThickness = -1.0;
   /// with --depth-peeled: DepthPeeledThickness (the slabs end at the second depth layer)
   bool DepthPeeled = false;
+  /// with --assumed-slabs: BackFaceDepth off (the slabs HorizonThickness deep, not measured
+  /// from the solids' hidden sides; -1: the default)
+  int BackFaceDepth = -1;
 };
 
 /// The settings of the run; the cases that choose their own method set them within a

@@ -182,6 +182,7 @@ int main(int argc, char* argv[])
       Settings.HorizonMethod = true;
       Settings.OccluderThickness = -1.0;
       Settings.DepthPeeled = false;
+      Settings.BackFaceDepth = 0; // slabs of the depth named
       Settings.HorizonSlices = 3;
       Settings.HorizonSteps = 4;
       Variant v;
@@ -233,6 +234,7 @@ int main(int argc, char* argv[])
       v.Name = "unit scale, horizon method, slabs 0.5 on every prop";
       Settings.HorizonThickness = 0.5;
       Settings.SolidDetection = 0; // constant slabs on the walls too (detected: none)
+      Settings.BackFaceDepth = 0;  // constant: assumed 0.5 R deep, not measured
       constantWalls = RunVariant("thin walls", SSAOScenes::AddThinWalled, v);
       Settings.SolidDetection = -1;
       v.Name = "unit scale, horizon method, depth-peeled slabs 2";
@@ -256,6 +258,43 @@ int main(int argc, char* argv[])
     Check(plainMolecule.Compared() && molecule.Compared() &&
         molecule.RMSE <= 0.8 * plainMolecule.RMSE,
       what);
+  }
+
+  // 4e. The slabs measured from the solids' hidden sides in the G-buffer's own draw
+  // (BackFaceDepth, the default): on the molecule each atom's slab ends at its back, as with
+  // the second depth layer, without a second draw. At the default settings the error must be
+  // at most 0.9 x that of the same pass with the slabs assumed HorizonThickness deep
+  // (BackFaceDepth off; on the benchmark at 640x360 0.0525 against 0.0652), and stay
+  // invariant at 1e-6 scale (unit RMSE + 0.01, as in 1.).
+  {
+    Measure assumed, measured, scaled;
+    {
+      ScopedSettings saved;
+      Settings.Hemisphere = false; // (the run with the hemisphere kernel has no slabs)
+      Settings.HorizonMethod = true;
+      Settings.OccluderThickness = -1.0;
+      Settings.DepthPeeled = false;
+      Variant v;
+      v.Name = "unit scale, slabs measured from back faces";
+      Settings.BackFaceDepth = 1;
+      measured = RunVariant("molecule", SSAOScenes::AddMolecule, v);
+      v.Name = "scaled by 1e-6, slabs measured from back faces";
+      v.Scale = 1e-6;
+      scaled = RunVariant("molecule", SSAOScenes::AddMolecule, v);
+      v.Name = "unit scale, slabs assumed";
+      v.Scale = 1.0;
+      Settings.BackFaceDepth = 0;
+      assumed = RunVariant("molecule", SSAOScenes::AddMolecule, v);
+    }
+    char what[256];
+    std::snprintf(what, sizeof(what),
+      "molecule: slabs measured from back faces RMSE %.4f <= 0.9 x assumed (%.4f)",
+      measured.RMSE, assumed.RMSE);
+    Check(measured.Compared() && assumed.Compared() && measured.RMSE <= 0.9 * assumed.RMSE, what);
+    std::snprintf(what, sizeof(what),
+      "molecule, measured slabs, scaled by 1e-6: RMSE %.4f <= unit-scale RMSE %.4f + 0.01",
+      scaled.RMSE, measured.RMSE);
+    Check(scaled.Compared() && scaled.RMSE <= measured.RMSE + 0.01, what);
   }
 
   // 5. Features narrower than a pixel (0.4 pixel wide pins): valid frame, no NaN from

@@ -493,7 +493,9 @@ public:
    * SSAO_MEASURED_SLAB_CAP radii; a solid's walls thinner than HorizonThickness keep the
    * thin-solid rule, and where nothing was measured the slab keeps its assumed depth. Unlike
    * DepthPeeledThickness it needs no second draw: it costs the depth test's early rejection
-   * of the solids' fragments, an atomic per hidden fragment and 4 bytes per pixel. Needs
+   * of the solids' fragments, an atomic per hidden fragment and 4 bytes per pixel (on Mesa's
+   * llvmpipe a shader that writes an image is slower as a whole, and the solids' G-buffer
+   * draw takes about as much again as a plain render: docs/solids.md). Needs
    * image load/store (OpenGL 4.2, or ARB_shader_image_load_store; Mesa's llvmpipe has it);
    * without it the slabs keep their assumed depth. DepthPeeledThickness, when on, measures
    * instead. Default on. Compile-time: the mappers' and the AO shaders are rebuilt once.

@@ -224,20 +224,29 @@ int TestSSAORenderPassFlatPlane(int, char*[])
     ok = MeasurePlane(window, lone, ssao, 0.0, parallel, mean) && ok;
   }
   // Slabs 100 R deep, the same sphere, every prop taken as solid (SolidDetection off):
-  // without a second depth layer the silhouette's slabs reach the plane 8 R behind and darken
-  // it (asserted, so that this view can see it). Detected, the sphere is a solid 4 deep
-  // (2 R), thinner than the slabs, so it gets none: the same bounds as without slabs. With
-  // DepthPeeledThickness they end at the sphere's back, 4 R in front of the plane: the same
-  // bounds. The second layer's 3 resources (view z, depth, framebuffer) are made once.
+  // assumed that deep (BackFaceDepth off) the silhouette's slabs reach the plane 8 R behind
+  // and darken it (asserted, so that this view can see it). Measured from the sphere's hidden
+  // side (BackFaceDepth, the default) they end at its back: the same bounds as without slabs.
+  // Detected, the sphere is a solid 4 deep (2 R), thinner than the slabs, so it gets none:
+  // the same bounds. With DepthPeeledThickness they end at the sphere's back, 4 R in front of
+  // the plane: the same bounds. The second layer's 3 resources (view z, depth, framebuffer) are made once.
   std::printf("a sphere in front of a plane, horizon method, slabs 100 deep, every prop solid:\n");
   ssao->SetHorizonThickness(100.0);
   ssao->SolidDetectionOff();
+  ssao->BackFaceDepthOff();
   {
     double mean = 0.0;
     const bool unharmed = MeasurePlane(window, lone, ssao, 0.0, false, mean);
     std::printf("%s\n", unharmed ? "not darkened: the check cannot see the slabs"
                                   : "darkened, as expected without the second layer");
     ok = !unharmed && ok;
+  }
+  ssao->BackFaceDepthOn();
+  std::printf("the same with the slabs measured from the sphere's back faces:\n");
+  for (bool parallel : { false, true })
+  {
+    double mean = 0.0;
+    ok = MeasurePlane(window, lone, ssao, 0.0, parallel, mean) && ok;
   }
   ssao->SolidDetectionOn();
   std::printf("the same with the solids detected (the sphere's depth 2 R caps the slabs):\n");

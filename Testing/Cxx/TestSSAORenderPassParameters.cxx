@@ -67,6 +67,7 @@ int TestSSAORenderPassParameters(int, char*[])
   Check(ssao->GetSolidDetection(), "SolidDetection defaults to on");
   Check(ssao->GetSolidClassificationCount() == 0, "no dataset classified before a render");
   Check(!ssao->GetDepthPeeledThickness(), "DepthPeeledThickness defaults to off");
+  Check(ssao->GetBackFaceDepth(), "BackFaceDepth defaults to on");
   Check(ssao->GetHalfResolution(), "HalfResolution defaults to on");
   Check(ssao->GetAdaptiveResolution(), "AdaptiveResolution defaults to on");
   Check(ssao->GetAOScale() == 1 && ssao->GetProjectedRadius() == 0.0,

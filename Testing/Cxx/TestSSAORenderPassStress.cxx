@@ -5,7 +5,8 @@
 // OSMesa window also releases them on every resize, with a new context, which counts as a
 // release). Asserts that no OpenGL error is left, that
 // every frame shows the lit scene, and that GPU objects and shader programs are created only
-// when they have to be: 11 objects after each release, 4 more whenever half resolution needs
+// when they have to be: 11 objects after each release (13 with the hidden sides' target of
+// BackFaceDepth), 4 more whenever half resolution needs
 // its targets again (denoised and upsampled AO, their framebuffers), one occlusion and one
 // composite program per settings change, at most 5 programs per switch of the resolution. scripts/check-memory.sh runs this test (and the misuse test)
 // under AddressSanitizer / LeakSanitizer.
@@ -124,7 +125,10 @@ int TestSSAORenderPassStress(int, char*[])
               "releases, %d of them by the window's new contexts), %d shader builds (at most "
               "%d)\n",
     Frames, glErrors, darkFrames, objects, releases, contextReleases, builds, maxBuilds);
-  const int expectedObjects = 11 * (1 + releases) + 4 * halfAllocations;
+  // (BackFaceDepth, the default, with the horizon method's slabs: the hidden sides' target
+  // and its framebuffer, 2 more after each release, where the context can measure)
+  const int perRelease = 11 + (SSAOTest::MeasuresBackFaces(window) ? 2 : 0);
+  const int expectedObjects = perRelease * (1 + releases) + 4 * halfAllocations;
   std::printf("expected GPU objects: %d (%d half-resolution allocations)\n", expectedObjects,
     halfAllocations);
   const bool ok =

@@ -142,7 +142,9 @@ def check_simple_refinement():
         if not c < a:
             failures.append(f"simple: the slabs ({c:.2f}) are not darker than without ({a:.2f})")
     # deep slabs fill the gyroid's channels behind its walls; ended at the next surface (the
-    # second depth layer) they only fill the walls: brighter
+    # second depth layer) they only fill the walls: brighter (the constant slabs assumed, not
+    # measured from the back faces)
+    ssao.BackFaceDepthOff()
     simple.ambient_occlusion(thickness=3.0)
     deep = simple.capture((120, 90))
     simple.ambient_occlusion(depth_peeled=True)
@@ -163,6 +165,7 @@ def check_simple_refinement():
         failures.append(f"simple: depth_peeled=True without slabs left thickness "
                         f"{ssao.GetHorizonThickness()}")
     simple.ambient_occlusion(thickness=0.0, depth_peeled=False)
+    ssao.BackFaceDepthOn()
     ssao.SolidDetectionOn()
     simple.ambient_occlusion(method="hemisphere")
     for bad in ({"denoiser": "median"}, {"refine": -1}, {"refine": 2.5}, {"thickness": 0.5},

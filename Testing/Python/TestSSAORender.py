@@ -45,7 +45,8 @@ PASS_PARAMETERS = ("Method", "Radius", "RadiusFraction", "AutomaticRadius", "Ker
                    "Intensity", "Blur", "OutputMode", "Denoiser", "HorizonSlices",
                    "HorizonSteps", "CompositeMode", "ThinOccluderCompensation",
                    "HorizonThickness", "OccluderThickness", "ProgressiveRefinement",
-                   "RefinementFrames", "HalfResolution", "DepthPeeledThickness", "AOColor")
+                   "RefinementFrames", "HalfResolution", "DepthPeeledThickness", "BackFaceDepth",
+                   "AOColor")
 
 
 def option_help(help_text, option):
