@@ -59,6 +59,10 @@ MUTATIONS=(
   "trace: rays start on the surface|$S/vtkSSAOTraceFS.glsl|s/vec3 o = origin.xyz + rayOffset \* n;/vec3 o = origin.xyz;/"
   "trace: the same directions every frame|$S/vtkSSAOTraceFS.glsl|s/fract(rotation + sequenceStart + ssaoR2 \* float(i))/fract(rotation + ssaoR2 * float(i))/"
   "trace: normal not turned to the viewer|$S/vtkSSAOTracePrimaryFS.glsl|s/n = dot(n, d) > 0.0 ? -n : n;/n = n;/"
+  "back faces: the visible side recorded|$S/vtkSSAOMapperGBuffer.glsl|s/gl_FrontFacing == (ssaoHiddenFacing < 0)/gl_FrontFacing != (ssaoHiddenFacing < 0)/"
+  "back faces: the measured depth ignored|$S/vtkSSAOHorizonFS.glsl|s/if (slab > 0.0 \&\& hidden < 0.5 \* SSAO_NO_HIDDEN_SIDE)/if (false)/"
+  "back faces: the measured slab not capped|$S/vtkSSAOHorizonFS.glsl|s/slab = min(SSAO_MEASURED_SLAB_CAP \* radius, /slab = min(1e30, /"
+  "back faces: discarded before their record|$S/vtkSSAOMapperGBuffer.glsl|s/    imageAtomicMin(ssaoBackFaces,/    if (abs(ssaoHiddenFacing) > 1) discard;\n    imageAtomicMin(ssaoBackFaces,/"
   "trace: mean over one frame too many|$S/vtkSSAOCompositeFS.glsl|s/ao = texelFetch(tracedTex, pix, 0).r \/ tracedFrames;/ao = texelFetch(tracedTex, pix, 0).r \/ (tracedFrames + 1.0);/"
 )
 

@@ -15,6 +15,8 @@
 #include "vtkWindowToImageFilter.h"
 
 #include <chrono>
+#include <cmath>
+#include <limits>
 #include <cstdio>
 
 namespace SSAOAccuracy
@@ -257,8 +259,10 @@ Result MeasureRun(const Run& run, bool plain, const SSAOReference::Image& ref, c
   std::vector<double> errors;
   double sum2 = 0.0;
   double sum = 0.0;
+  size_t compared = 0;
   for (size_t i = 0; i < n; ++i)
   {
+    compared += interior[i] ? 1 : 0;
     if (!interior[i] || !run.Covered[i])
     {
       continue;
@@ -291,6 +295,14 @@ Result MeasureRun(const Run& run, bool plain, const SSAOReference::Image& ref, c
   result.Median = ms;
   result.RMSE = rmse;
   result.Bias = bias;
+  if (errors.size() < 0.99 * compared)
+  {
+    // the run does not show the scene (a prop missing, a broken frame): no error to report,
+    // rather than a small one over the few pixels it has
+    std::fprintf(stderr, "warning: the run covers %zu of the reference's %zu pixels: no RMSE\n",
+      errors.size(), compared);
+    result.RMSE = result.Bias = std::numeric_limits<double>::quiet_NaN();
+  }
   result.P95 = p95;
   result.Pixels = errors.size();
   result.BandRMSE = bandRmse;
