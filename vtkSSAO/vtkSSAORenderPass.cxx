@@ -604,6 +604,12 @@ void vtkSSAORenderPass::Render(const vtkRenderState* s)
       StageClock clock(this, BackLayerStage);
       this->RenderBackLayer(s);
     }
+    // (only the solids deep enough for a slab record their hidden side)
+    if (frame.ComputeOcclusion && this->Internals->BackFacesFBO && this->Internals->DrewDeepSolid)
+    {
+      StageClock clock(this, BackLayerStage);
+      this->RenderHiddenSides(s);
+    }
     if (frame.ComputeOcclusion)
     {
       StageClock clock(this, OcclusionStage);

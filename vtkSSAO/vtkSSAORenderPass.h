@@ -801,13 +801,13 @@ private:
   unsigned int AOFormat() const; // of the raw AO target: R32F while refining, else R16F
   bool NeedsBackLayer() const;   // DepthPeeledThickness with the horizon method
   bool NeedsBackFaces() const;   // BackFaceDepth with the horizon method, where supported
-  void BeginBackFaces();         // clears and binds the hidden sides' target
   int RecordedSide(vtkAbstractMapper* mapper, vtkProp* prop); // which side records, 0 none
-  bool HiddenSideNeverShows(vtkAbstractMapper* mapper, vtkProp* prop) const;
+  void SetHiddenSideState(int side); // culling and outputs of one draw of the hidden sides
   // vtkSSAORenderPassGBuffer.cxx: inside the delegate's draws
   void UpdateDelegateSplit();
   void RenderGBuffer(const vtkRenderState* s);
   void RenderBackLayer(const vtkRenderState* s);
+  void RenderHiddenSides(const vtkRenderState* s);
   bool NeedsViewZResolve(const vtkRenderState* s) const;
   void RenderViewZResolve(vtkOpenGLRenderWindow* renWin);
   void RenderAfterComposite(const vtkRenderState* s);

@@ -41,9 +41,6 @@
 
 namespace
 {
-// BackFaceDepth: the image unit of the hidden sides' target (VTK binds no images).
-constexpr GLuint SSAO_BACK_FACES_IMAGE_UNIT = 0;
-
 // Clears the G-buffer's normal and view-z targets to "no G-buffer data" and "infinitely far",
 // and the specular target (when there is one) to none, then leaves only the colour target
 // active: clears and background quads of the delegate do not write the others, and a shader
@@ -237,10 +234,6 @@ void vtkSSAORenderPass::RenderGBuffer(const vtkRenderState* s)
   }
   in.RenderingGBuffer = true;
   in.DrewSolid = in.DrewDeepSolid = in.DrewThinSolid = false;
-  if (in.BackFaces)
-  {
-    this->BeginBackFaces();
-  }
   // the peeling test's sampler needs a texture on a unit even where it is off
   if (this->DepthPeeledThickness)
   {
@@ -256,12 +249,6 @@ void vtkSSAORenderPass::RenderGBuffer(const vtkRenderState* s)
   {
     in.Noise->Deactivate();
   }
-  if (in.BackFaces)
-  {
-    // the image's writes visible to the occlusion shader's texture fetches
-    glBindImageTexture(SSAO_BACK_FACES_IMAGE_UNIT, 0, 0, GL_FALSE, 0, GL_READ_WRITE, GL_R32UI);
-    glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
-  }
   if (!this->DepthOnly)
   {
     this->PostRender(&gbufferState);
@@ -276,22 +263,53 @@ void vtkSSAORenderPass::RenderGBuffer(const vtkRenderState* s)
 }
 
 //------------------------------------------------------------------------------
-// BackFaceDepth: the hidden sides' target cleared to "nothing drawn" and bound as the image
-// the mappers' G-buffer shaders write (vtkSSAOMapperGBuffer.glsl).
-void vtkSSAORenderPass::BeginBackFaces()
+// BackFaceDepth: the opaque props drawn again, with the same mapper shaders, into the hidden
+// sides' target. Only the deep solids draw there (SetShaderParameters), with their visible
+// side culled: the depth test keeps the nearest hidden-side fragment at each pixel, which is
+// where the solid under the visible surface ends (a ray from outside a closed solid meets its
+// sides alternately, the visible one first). Every other prop draws nothing (both sides
+// culled, no colour, no depth). The camera and lights are those the delegate set up for the
+// G-buffer.
+void vtkSSAORenderPass::RenderHiddenSides(const vtkRenderState* s)
 {
   vtkInternals& in = *this->Internals;
   vtkOpenGLState* ostate = in.Context->GetState();
   ostate->PushFramebufferBindings();
   in.BackFacesFBO->Bind();
+  ostate->vtkglViewport(0, 0, in.Frame.Width, in.Frame.Height);
+  ostate->vtkglScissor(0, 0, in.Frame.Width, in.Frame.Height);
+  ostate->vtkglEnable(GL_SCISSOR_TEST);
+  ostate->vtkglEnable(GL_DEPTH_TEST);
+  ostate->vtkglDepthFunc(GL_LEQUAL);
+  ostate->vtkglDepthMask(GL_TRUE);
+  ostate->vtkglClearDepth(1.0);
+  ostate->vtkglClear(GL_DEPTH_BUFFER_BIT);
   in.BackFacesFBO->ActivateDrawBuffers(1);
-  const float nothing = static_cast<float>(SSAO_NO_HIDDEN_SIDE);
-  GLuint bits[4] = { 0, 0, 0, 0 };
-  std::memcpy(&bits[0], &nothing, sizeof(nothing));
-  glClearBufferuiv(GL_COLOR, 0, bits);
+  const float nothing[4] = { static_cast<float>(-SSAO_NO_HIDDEN_SIDE), 0.f, 0.f, 0.f };
+  glClearBufferfv(GL_COLOR, 0, nothing);
+  // a mapper without the pass's hooks writes no colour here
+  const GLenum none = GL_NONE;
+  glDrawBuffers(1, &none);
+
+  vtkOpenGLState::ScopedglEnableDisable cullSaver(ostate, GL_CULL_FACE);
+  GLint cullMode = GL_BACK;
+  glGetIntegerv(GL_CULL_FACE_MODE, &cullMode);
+  vtkRenderState hiddenState(s->GetRenderer());
+  hiddenState.SetPropArrayAndCount(s->GetPropArray(), s->GetPropArrayCount());
+  hiddenState.SetFrameBuffer(in.BackFacesFBO);
+  this->PreRender(&hiddenState);
+  in.RenderingHiddenSides = true;
+  in.BackLayerOpaque->Render(&hiddenState);
+  in.RenderingHiddenSides = false;
+  this->PostRender(&hiddenState);
+  ostate->vtkglCullFace(static_cast<unsigned int>(cullMode));
+  ostate->vtkglDepthMask(GL_TRUE);
+  // blending of draw buffer 2 back in line with the state VTK tracks for GL_BLEND
+  if (ostate->GetEnumState(GL_BLEND))
+  {
+    vtkSSAOSetBlending(2, 2, true);
+  }
   ostate->PopFramebufferBindings();
-  glBindImageTexture(SSAO_BACK_FACES_IMAGE_UNIT, in.BackFaces->GetHandle(), 0, GL_FALSE, 0,
-    GL_READ_WRITE, GL_R32UI);
 }
 
 //------------------------------------------------------------------------------
@@ -542,36 +560,29 @@ int vtkSSAORenderPass::RecordedSide(vtkAbstractMapper* mapper, vtkProp* prop)
 }
 
 //------------------------------------------------------------------------------
-// BackFaceDepth: whether a solid's hidden side cannot be seen in this frame, so that its
-// fragments may be discarded once their depth is recorded. A ray from an eye outside a
-// closed, consistently wound surface crosses it first where it enters it (its visible side).
-// The eye is outside when the prop's bounds lie wholly beyond the near plane, which also
-// keeps that plane from cutting the surface open; clipping planes could cut it open too.
-bool vtkSSAORenderPass::HiddenSideNeverShows(vtkAbstractMapper* mapper, vtkProp* prop) const
+// BackFaceDepth, in the hidden sides' draw, for the draw about to be made (the prop's own
+// culling and depth mask were set before its mapper's shader parameters): a deep solid
+// writes its view z (output 2) with its visible side culled; anything else draws nothing.
+void vtkSSAORenderPass::SetHiddenSideState(int side)
 {
-  const vtkInternals& in = *this->Internals;
-  if (!prop || (mapper && mapper->GetNumberOfClippingPlanes() > 0))
+  vtkOpenGLState* ostate = this->Internals->Context->GetState();
+  ostate->vtkglEnable(GL_CULL_FACE);
+  if (side != 0)
   {
-    return false;
+    const GLenum buffers[3] = { GL_NONE, GL_NONE, GL_COLOR_ATTACHMENT0 };
+    glDrawBuffers(3, buffers);
+    vtkSSAOSetBlending(2, 2, false);
+    ostate->vtkglDepthMask(GL_TRUE);
+    // side 1: the hidden side is back-facing, so the front faces go
+    ostate->vtkglCullFace(side > 0 ? GL_FRONT : GL_BACK);
   }
-  const double* b = prop->GetBounds();
-  if (!b || !(b[0] <= b[1]) || !(b[2] <= b[3]) || !(b[4] <= b[5]))
+  else
   {
-    return false;
+    const GLenum none = GL_NONE;
+    glDrawBuffers(1, &none);
+    ostate->vtkglDepthMask(GL_FALSE);
+    ostate->vtkglCullFace(GL_FRONT_AND_BACK);
   }
-  // view z of each corner against the near plane's (the projection's z = -near): clip z / w
-  // at the corner must lie inside (-1, 1], i.e. beyond the near plane, with a margin
-  const glm::dmat4 viewProjection = in.Frame.ProjectionD * in.Frame.ViewD;
-  for (int i = 0; i < 8; ++i)
-  {
-    const glm::dvec4 corner(b[i & 1], b[2 + ((i >> 1) & 1)], b[4 + ((i >> 2) & 1)], 1.0);
-    const glm::dvec4 clip = viewProjection * corner;
-    if (!(clip.w > 0.0) || !(clip.z > -clip.w * (1.0 - 1e-6)))
-    {
-      return false;
-    }
-  }
-  return true;
 }
 
 //------------------------------------------------------------------------------
@@ -580,12 +591,9 @@ bool vtkSSAORenderPass::PreReplaceShaderValues(std::string&, std::string&,
 {
   if (vtkOpenGLPolyDataMapper::SafeDownCast(mapper))
   {
-    // mark the place after lighting, where the normal is final, and the one after clipping,
-    // before the colour and the lighting (BackFaceDepth's record); filled in Post
+    // mark the place after lighting, where the normal is final; filled in Post
     vtkShaderProgram::Substitute(fragmentShader, "//VTK::Light::Impl",
       "//VTK::Light::Impl\n  //VTK::SSAO::GBuffer::Impl\n", false);
-    vtkShaderProgram::Substitute(fragmentShader, "//VTK::Clip::Impl",
-      "//VTK::Clip::Impl\n  //VTK::SSAO::HiddenSide::Impl\n", false);
   }
   return true;
 }
@@ -603,19 +611,6 @@ bool vtkSSAORenderPass::PostReplaceShaderValues(std::string&, std::string&,
   if (this->DepthPeeledThickness)
   {
     gbuffer = "#define SSAO_PEEL\n" + gbuffer;
-  }
-  const bool recordSide = this->Internals->BackFaces && this->RecordedSide(mapper, prop) != 0 &&
-    fragmentShader.find("//VTK::SSAO::HiddenSide::Impl") != std::string::npos;
-  if (recordSide)
-  {
-    // BackFaceDepth: the hidden sides' image (the extension's directive before any code).
-    // Only in the shaders of the props that record their hidden side: a shader that writes an
-    // image runs for every fragment, the depth test's early rejection lost.
-    gbuffer = "#define SSAO_BACK_FACES\n" + gbuffer;
-    vtkShaderProgram::Substitute(fragmentShader, "//VTK::System::Dec",
-      "//VTK::System::Dec\n#extension GL_ARB_shader_image_load_store : require\n"
-      "#extension GL_ARB_shader_bit_encoding : require\n",
-      false);
   }
   // coarse depth: back faces of solids yield to front faces, unless the mapper writes its own
   // depth (impostors: front-facing quads whose depth is the surface's)
@@ -645,11 +640,6 @@ bool vtkSSAORenderPass::PostReplaceShaderValues(std::string&, std::string&,
     write += phong ? "\n  ssaoWriteSpecular(specular);" : "\n  ssaoWriteSpecular(vec3(0.0));";
   }
   vtkShaderProgram::Substitute(fragmentShader, "//VTK::SSAO::GBuffer::Impl", write, false);
-  vtkShaderProgram::Substitute(fragmentShader, "//VTK::SSAO::HiddenSide::Impl",
-    recordSide
-      ? std::string("ssaoRecordHiddenSide(") + (hasPosition ? "vertexVC.z" : "ssaoFragmentViewZ()") + ");"
-      : std::string(),
-    false);
   return true;
 }
 
@@ -670,6 +660,10 @@ bool vtkSSAORenderPass::SetShaderParameters(
       vtkSSAOSetBlending(2, 2, false);
     }
   }
+  if (in.RenderingHiddenSides)
+  {
+    this->SetHiddenSideState(polyData ? this->RecordedSide(mapper, prop) : 0);
+  }
   if (polyData && program && program->IsUniformUsed("ssaoPeel"))
   {
     // the peeling test reads the G-buffer's view z in the second layer's draw; in the
@@ -678,38 +672,30 @@ bool vtkSSAORenderPass::SetShaderParameters(
     vtkTextureObject* front = in.RenderingBackLayer ? in.ViewZ : in.Noise;
     program->SetUniformi("ssaoFrontViewZ", front ? front->GetTextureUnit() : 0);
   }
-  if ((in.RenderingGBuffer || in.RenderingBackLayer) && polyData && program &&
+  if ((in.RenderingGBuffer || in.RenderingBackLayer || in.RenderingHiddenSides) && polyData &&
+    program &&
     program->IsUniformUsed("ssaoFragCoordToViewZ"))
   {
     program->SetUniform4f("ssaoFragCoordToViewZ", glm::value_ptr(in.Frame.FragCoordToViewZ));
   }
-  if (in.RenderingGBuffer && polyData && program && program->IsUniformUsed("ssaoSolidDepth"))
+  if ((in.RenderingGBuffer || in.RenderingBackLayer || in.RenderingHiddenSides) && polyData &&
+    program && program->IsUniformUsed("ssaoSolidDepth"))
   {
     // what lies behind this prop's surface (SolidDetection, SOLID()): the horizon method's
-    // slabs read it, and the face order of solids where the depth buffer is coarse
+    // slabs read it, and the face order of solids where the depth buffer is coarse (in every
+    // draw of the prop: props with the same shader share its program)
     const bool slabs =
       (this->Method == Horizon && this->HorizonThickness > 0.0) || in.FrontFacesFirst;
     const float depth = slabs ? in.SolidDepth(mapper, prop, this->SolidDetection, nullptr) : 0.f;
     program->SetUniformf("ssaoSolidDepth", depth);
     // (compared as the occlusion shader compares it with its uniform `thickness`)
     const float thickness = static_cast<float>(this->HorizonThickness * in.Frame.Radius);
-    const int side = in.BackFaces ? this->RecordedSide(mapper, prop) : 0;
-    if (program->IsUniformUsed("ssaoHiddenFacing"))
+    if (in.RenderingGBuffer)
     {
-      // 2 x: the hidden side can never show, and is discarded once recorded
-      program->SetUniformi(
-        "ssaoHiddenFacing", side * (this->HiddenSideNeverShows(mapper, prop) ? 2 : 1));
-      program->SetUniformi("ssaoBackFaces", SSAO_BACK_FACES_IMAGE_UNIT);
+      in.DrewSolid = in.DrewSolid || depth > 0.f;
+      in.DrewDeepSolid = in.DrewDeepSolid || (depth > 0.f && depth >= thickness);
+      in.DrewThinSolid = in.DrewThinSolid || (depth > 0.f && depth < thickness);
     }
-    else if (side != 0)
-    {
-      // the prop became a deep solid after its shader was made (its data or the radius
-      // changed): the mappers' shaders are made again for the next frame
-      in.ShaderStageTime.Modified();
-    }
-    in.DrewSolid = in.DrewSolid || depth > 0.f;
-    in.DrewDeepSolid = in.DrewDeepSolid || (depth > 0.f && depth >= thickness);
-    in.DrewThinSolid = in.DrewThinSolid || (depth > 0.f && depth < thickness);
   }
   if (in.RenderingGBuffer && in.GBufferFBO)
   {

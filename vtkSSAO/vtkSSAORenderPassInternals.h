@@ -181,7 +181,8 @@ struct vtkSSAOTargets
   vtkSmartPointer<vtkTextureObject> AOUpsampled; // and its factors of 2x2 G-buffer pixels
   vtkSmartPointer<vtkTextureObject> BackZ;      // DepthPeeledThickness: second layer's view z
   vtkSmartPointer<vtkTextureObject> BackDepth;  // and its depth buffer
-  vtkSmartPointer<vtkTextureObject> BackFaces;  // BackFaceDepth: nearest hidden side, R32UI
+  vtkSmartPointer<vtkTextureObject> BackFaces;  // BackFaceDepth: nearest hidden side's view z
+  vtkSmartPointer<vtkTextureObject> BackFacesDepth; // and its depth buffer
   vtkSmartPointer<vtkTextureObject> TraceOrigin; // ray-traced refinement: primary hits
   vtkSmartPointer<vtkTextureObject> TraceNormal; // and their normals
   vtkSmartPointer<vtkTextureObject> TraceSums;   // sums of the frames' visibility, and squares
@@ -193,7 +194,7 @@ struct vtkSSAOTargets
   vtkSmartPointer<vtkOpenGLFramebufferObject> ColumnFBO; // HalfResolution: AODenoised
   vtkSmartPointer<vtkOpenGLFramebufferObject> UpsampleFBO; // and AOUpsampled
   vtkSmartPointer<vtkOpenGLFramebufferObject> BackFBO;   // DepthPeeledThickness
-  vtkSmartPointer<vtkOpenGLFramebufferObject> BackFacesFBO; // BackFaceDepth: its clear
+  vtkSmartPointer<vtkOpenGLFramebufferObject> BackFacesFBO; // BackFaceDepth: the hidden sides' draw
   vtkSmartPointer<vtkOpenGLFramebufferObject> TracePrimaryFBO; // TraceOrigin, TraceNormal
   vtkSmartPointer<vtkOpenGLFramebufferObject> TraceSumsFBO;
 
@@ -251,16 +252,15 @@ public:
   // the depth buffer is too coarse for the clipping range: in the G-buffer draw the back
   // faces of solids yield to front faces a few depth steps behind them (ComputeFrame)
   bool FrontFacesFirst = false;
-  // the context has image load/store (BackFaceDepth), asked once per context
-  bool ImageLoadStore = false;
 
   std::vector<float> Kernel;
   int KernelFrame = 0; // refinement frame the kernel was generated for
 
-  // true while the delegate fills the G-buffer, and while the opaque props fill the second
-  // depth layer
+  // true while the delegate fills the G-buffer, while the opaque props fill the second
+  // depth layer, and while they draw the solids' hidden sides (BackFaceDepth)
   bool RenderingGBuffer = false;
   bool RenderingBackLayer = false;
+  bool RenderingHiddenSides = false;
   // what the G-buffer draw found behind the props' surfaces (SetShaderParameters): a solid,
   // a solid at least as deep as the slabs (HorizonThickness R), one shallower; the occlusion
   // shader compiles only the code they need
@@ -315,7 +315,6 @@ public:
 };
 
 /// Whether the current context lists the OpenGL extension `name`.
-bool vtkSSAOHasExtension(const char* name);
 
 /// Enables or disables blending of draw buffers [first, last] of the bound framebuffer
 /// (VTK's state tracks GL_BLEND for all of them at once).

@@ -74,7 +74,8 @@ const TextureSpec Textures[] = {
   { &In::AOUpsampled, Need::HalfResolution, Grid::Half,     GL_RGBA16F, GL_RGBA, 4, VTK_FLOAT },
   { &In::BackZ,      Need::BackLayer,      Grid::GBuffer,   GL_R32F,    GL_RED,  1, VTK_FLOAT },
   { &In::BackDepth,  Need::BackLayer,      Grid::GBuffer,   0,          0,       1, VTK_FLOAT },
-  { &In::BackFaces,  Need::BackFaces,      Grid::GBuffer,   GL_R32UI,   GL_RED_INTEGER, 1, VTK_UNSIGNED_INT },
+  { &In::BackFaces,  Need::BackFaces,      Grid::GBuffer,   GL_R32F,    GL_RED,  1, VTK_FLOAT },
+  { &In::BackFacesDepth, Need::BackFaces,  Grid::GBuffer,   0,          0,       1, VTK_FLOAT },
   { &In::TraceOrigin, Need::RayTrace,      Grid::GBuffer,   GL_RGBA32F, GL_RGBA, 4, VTK_FLOAT },
   { &In::TraceNormal, Need::RayTrace,      Grid::GBuffer,   GL_RGBA16F, GL_RGBA, 4, VTK_FLOAT },
   { &In::TraceSums,  Need::RayTrace,       Grid::GBuffer,   GL_RG32F,   GL_RG,   2, VTK_FLOAT },
@@ -101,7 +102,7 @@ const FramebufferSpec Framebuffers[] = {
   { &In::ColumnFBO, Need::HalfResolution, Grid::AO, { &In::AODenoised }, nullptr },
   { &In::UpsampleFBO, Need::HalfResolution, Grid::Half, { &In::AOUpsampled }, nullptr },
   { &In::BackFBO, Need::BackLayer, Grid::GBuffer, { &In::BackZ }, &In::BackDepth },
-  { &In::BackFacesFBO, Need::BackFaces, Grid::GBuffer, { &In::BackFaces }, nullptr },
+  { &In::BackFacesFBO, Need::BackFaces, Grid::GBuffer, { &In::BackFaces }, &In::BackFacesDepth },
   { &In::TracePrimaryFBO, Need::RayTrace, Grid::GBuffer, { &In::TraceOrigin, &In::TraceNormal },
     nullptr },
   { &In::TraceSumsFBO, Need::RayTrace, Grid::GBuffer, { &In::TraceSums }, nullptr },
@@ -461,28 +462,12 @@ bool vtkSSAORenderPass::NeedsBackLayer() const
 }
 
 //------------------------------------------------------------------------------
-bool vtkSSAOHasExtension(const char* name)
-{
-  GLint count = 0;
-  glGetIntegerv(GL_NUM_EXTENSIONS, &count);
-  for (GLint i = 0; i < count; ++i)
-  {
-    const char* ext = reinterpret_cast<const char*>(glGetStringi(GL_EXTENSIONS, static_cast<GLuint>(i)));
-    if (ext && std::strcmp(ext, name) == 0)
-    {
-      return true;
-    }
-  }
-  return false;
-}
-
-//------------------------------------------------------------------------------
 bool vtkSSAORenderPass::NeedsBackFaces() const
 {
   // (the second depth layer measures instead; DepthOnly has no hooks; without slabs nothing
   // reads the depth)
   return this->BackFaceDepth && this->Method == Horizon && this->HorizonThickness > 0.0 &&
-    !this->DepthOnly && !this->DepthPeeledThickness && this->Internals->ImageLoadStore;
+    !this->DepthOnly && !this->DepthPeeledThickness;
 }
 
 //------------------------------------------------------------------------------
@@ -501,12 +486,6 @@ bool vtkSSAORenderPass::UpdateGraphicsResources(
   {
     // the pass moved to another window: the old context's objects are of no use here
     in.Release(in.Context);
-  }
-  if (in.Context != renWin || in.ContextTime != renWin->GetContextCreationTime())
-  {
-    // BackFaceDepth writes an image from the mappers' fragment shaders, floats as their bits
-    in.ImageLoadStore = vtkSSAOHasExtension("GL_ARB_shader_image_load_store") &&
-      vtkSSAOHasExtension("GL_ARB_shader_bit_encoding");
   }
   in.Context = renWin;
   in.ContextTime = renWin->GetContextCreationTime();
@@ -698,11 +677,6 @@ bool vtkSSAORenderPass::UpdateTargetGroup(vtkOpenGLRenderWindow* renWin, int gro
     }
   }
   ostate->PopFramebufferBindings();
-  if (group == Need::BackFaces && (made || (!needed && in.BackFaces)))
-  {
-    // the mappers' G-buffer shaders write the hidden sides' image only while it exists
-    in.ShaderStageTime.Modified();
-  }
   if (!needed)
   {
     ReleaseGroup(in, renWin, &group);

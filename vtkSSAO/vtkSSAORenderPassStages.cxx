@@ -140,7 +140,7 @@ void vtkSSAORenderPass::RenderOcclusion(vtkOpenGLRenderWindow* renWin)
     (this->Method == VisibilityBitmask ? Define("SSAO_BITMASK", 1) : std::string()) +
     (backLayer ? Define("SSAO_BACK_LAYER", 1) : std::string()) +
     (backFaces && solids && in.DrewDeepSolid
-        ? "#extension GL_ARB_shader_bit_encoding : require\n" + Define("SSAO_BACK_FACES", 1)
+        ? Define("SSAO_BACK_FACES", 1)
         : std::string()) +
     (solids ? Define("SSAO_SOLIDS", 1) : std::string()) +
     (solids && (backLayer || in.DrewDeepSolid) ? Define("SSAO_SLABS", 1) : std::string()) +

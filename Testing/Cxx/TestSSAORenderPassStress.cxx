@@ -125,9 +125,9 @@ int TestSSAORenderPassStress(int, char*[])
               "releases, %d of them by the window's new contexts), %d shader builds (at most "
               "%d)\n",
     Frames, glErrors, darkFrames, objects, releases, contextReleases, builds, maxBuilds);
-  // (BackFaceDepth, the default, with the horizon method's slabs: the hidden sides' target
-  // and its framebuffer, 2 more after each release, where the context can measure)
-  const int perRelease = 11 + (SSAOTest::MeasuresBackFaces(window) ? 2 : 0);
+  // (BackFaceDepth, the default, with the horizon method's slabs: the hidden sides' view-z
+  // and depth targets and their framebuffer, 3 more after each release)
+  const int perRelease = 14;
   const int expectedObjects = perRelease * (1 + releases) + 4 * halfAllocations;
   std::printf("expected GPU objects: %d (%d half-resolution allocations)\n", expectedObjects,
     halfAllocations);

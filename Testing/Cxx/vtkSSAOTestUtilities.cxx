@@ -255,28 +255,6 @@ bool SameCoverage(const FloatImage& a, const FloatImage& b)
   return true;
 }
 
-bool HasGLExtension(vtkRenderWindow* window, const char* name)
-{
-  window->MakeCurrent();
-  GLint count = 0;
-  glGetIntegerv(GL_NUM_EXTENSIONS, &count);
-  for (GLint i = 0; i < count; ++i)
-  {
-    const char* extension = reinterpret_cast<const char*>(glGetStringi(GL_EXTENSIONS, i));
-    if (extension && std::string(extension) == name)
-    {
-      return true;
-    }
-  }
-  return false;
-}
-
-bool MeasuresBackFaces(vtkRenderWindow* window)
-{
-  return HasGLExtension(window, "GL_ARB_shader_image_load_store") &&
-    HasGLExtension(window, "GL_ARB_shader_bit_encoding");
-}
-
 //------------------------------------------------------------------------------
 bool AllFiniteInUnitRange(const FloatImage& image)
 {

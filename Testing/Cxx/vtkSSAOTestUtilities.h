@@ -86,14 +86,6 @@ void Check(bool condition, const std::string& what);
 /// `when` (what the test had just done) and returns false. Makes the window's context current.
 bool NoGLError(vtkRenderWindow* window, const char* when);
 
-/// True when the window's context lists the extension `name` (glGetStringi); makes the
-/// window's context current. BackFaceDepth measures the slabs only where the context has
-/// GL_ARB_shader_image_load_store and GL_ARB_shader_bit_encoding (see MeasuresBackFaces).
-bool HasGLExtension(vtkRenderWindow* window, const char* name);
-
-/// True when vtkSSAORenderPass's BackFaceDepth can measure on the window's context.
-bool MeasuresBackFaces(vtkRenderWindow* window);
-
 /// Prints the number of failed Check()s; returns `result` when there was none, else
 /// EXIT_FAILURE.
 int Finish(int result = EXIT_SUCCESS);

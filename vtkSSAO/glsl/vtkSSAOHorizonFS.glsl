@@ -85,9 +85,9 @@ uniform vec2 frameJitter;      // per-frame offsets of the slice angle and step 
 uniform sampler2D backZTex;
 #endif
 #ifdef SSAO_BACK_FACES
-// BackFaceDepth: distance from the eye (-z) of the nearest hidden side of a solid behind each
-// pixel, as the float's bits; SSAO_NO_HIDDEN_SIDE where none was drawn
-uniform usampler2D backFacesTex;
+// BackFaceDepth: view z of the nearest hidden side of a solid at each pixel,
+// -SSAO_NO_HIDDEN_SIDE where none was drawn
+uniform sampler2D backFacesTex;
 #endif
 
 const float ssaoPi = 3.14159265358979;
@@ -262,7 +262,7 @@ vec3 ssaoHorizonSide(vec2 c, vec2 dir, float exitDistance, vec2 alpha, vec2 beta
 #ifdef SSAO_BACK_FACES
       // measured: the slab ends at the solid's hidden side, along the eye ray (e.z < 0),
       // capped at SSAO_MEASURED_SLAB_CAP R; not measured, it keeps the assumed depth
-      float hidden = uintBitsToFloat(texelFetch(backFacesTex, texel, 0).r);
+      float hidden = -texelFetch(backFacesTex, texel, 0).r;
       if (slab > 0.0 && hidden < 0.5 * SSAO_NO_HIDDEN_SIDE)
       {
         slab = min(SSAO_MEASURED_SLAB_CAP * radius, max(hidden + texelZ, 0.0) / max(-e.z, 1e-6));

@@ -27,35 +27,6 @@ uniform int ssaoPeel;
 uniform sampler2D ssaoFrontViewZ;
 #endif
 
-#ifdef SSAO_BACK_FACES
-// BackFaceDepth: the hidden side of a solid in the same draw, recorded early in the shader
-// (after VTK's clipping). Every fragment of a solid's hidden side (back-facing for VTK's
-// outward winding, ssaoHiddenFacing +-1 or +-2 positive; front-facing for a solid wound inward,
-// negative; none, 0) leaves its distance -z at its pixel, and the atomic minimum keeps the
-// nearest. Without early fragment tests a shader that writes an image runs for fragments that
-// then fail the depth test too (ARB_shader_image_load_store), so the hidden side is seen
-// through the visible one. Along a ray from outside a closed solid its surfaces alternate
-// between the visible and the hidden side, so the nearest hidden fragment is where the solid
-// under the visible surface ends. Distances are positive floats, whose bit patterns order as
-// the values do. With +-2 the hidden fragment is then discarded, before the lighting: where
-// the solid lies wholly beyond the near plane (so the eye is outside it) and no clipping plane
-// cuts it, a ray meets its visible side first, and the hidden side can never show.
-uniform int ssaoHiddenFacing;
-layout(r32ui) uniform uimage2D ssaoBackFaces;
-
-void ssaoRecordHiddenSide(float viewZ)
-{
-  if (ssaoHiddenFacing != 0 && gl_FrontFacing == (ssaoHiddenFacing < 0))
-  {
-    imageAtomicMin(ssaoBackFaces, ivec2(gl_FragCoord.xy), floatBitsToUint(max(-viewZ, 0.0)));
-    if (abs(ssaoHiddenFacing) > 1)
-    {
-      discard;
-    }
-  }
-}
-#endif
-
 void ssaoWriteGBuffer(vec3 normalVC, float viewZ)
 {
 #ifdef SSAO_PEEL
