@@ -199,7 +199,7 @@ double vtkSSAORenderPass::GetStageTime(int stage, bool gpu) const
 const char* vtkSSAORenderPass::GetStageName(int stage)
 {
   static const char* const names[NumberOfStages] = { "G-buffer draw", "view-z resolve",
-    "second depth layer", "occlusion", "denoise rows", "denoise column", "upsampling", "ray tracing",
+    "second draw", "occlusion", "denoise rows", "denoise column", "upsampling", "ray tracing",
     "composite", "after composite" };
   return stage >= 0 && stage < NumberOfStages ? names[stage] : "unknown";
 }

@@ -486,19 +486,17 @@ public:
   ///@{
   /**
    * Horizon method with solid slabs (HorizonThickness > 0): measure the depth of solid behind
-   * every pixel of a closed solid in the G-buffer's own draw, from the solid's hidden side
-   * (its back faces, for VTK's outward winding). Every hidden-side fragment leaves its depth at
-   * its pixel through an image atomic, whether or not it passes the depth test, and the nearest
-   * is where the solid under the visible surface ends. A slab then ends there, capped at
-   * SSAO_MEASURED_SLAB_CAP radii; a solid's walls thinner than HorizonThickness keep the
-   * thin-solid rule, and where nothing was measured the slab keeps its assumed depth. Unlike
-   * DepthPeeledThickness it needs no second draw: it costs the depth test's early rejection
-   * of the solids' fragments, an atomic per hidden fragment and 4 bytes per pixel (on Mesa's
-   * llvmpipe a shader that writes an image is slower as a whole, and the solids' G-buffer
-   * draw takes about as much again as a plain render: docs/solids.md). Needs
-   * image load/store (OpenGL 4.2, or ARB_shader_image_load_store; Mesa's llvmpipe has it);
-   * without it the slabs keep their assumed depth. DepthPeeledThickness, when on, measures
-   * instead. Default on. Compile-time: the mappers' and the AO shaders are rebuilt once.
+   * every pixel of a closed solid from the solid's hidden side (its back faces, for VTK's
+   * outward winding). After the G-buffer draw the deep solids are drawn once more, depth only,
+   * with their visible side culled (every other prop draws nothing): the depth test keeps the
+   * nearest hidden-side fragment at each pixel, which is where the solid under the visible
+   * surface ends. A slab then ends there, capped at SSAO_MEASURED_SLAB_CAP radii; a solid's
+   * walls thinner than HorizonThickness keep the thin-solid rule, and where nothing was
+   * measured the slab keeps its assumed depth. It costs a second draw of the solids (about
+   * half a plain render of them on Mesa's llvmpipe, where half their triangles are culled;
+   * cheap on a GPU: docs/solids.md) and 8 bytes per pixel, and runs only in frames that drew a
+   * deep solid. DepthPeeledThickness, when on, measures instead (the surface behind, whatever
+   * prop it belongs to). Default on. Compile-time: the AO shader is rebuilt once.
    */
   virtual void SetBackFaceDepth(bool measure);
   vtkGetMacro(BackFaceDepth, bool);
@@ -673,7 +671,8 @@ public:
   {
     GBufferStage = 0,   ///< the delegate's opaque draw into the G-buffer (with its clear)
     ViewZResolveStage,  ///< view z for props not drawn by polydata mappers (when needed)
-    BackLayerStage,     ///< DepthPeeledThickness: the second depth layer's draw
+    BackLayerStage,     ///< the second geometry draw: DepthPeeledThickness's second depth
+                        ///< layer, or BackFaceDepth's hidden sides of the deep solids
     OcclusionStage,     ///< the AO estimator
     DenoiseRowsStage,   ///< the denoiser's horizontal half
     DenoiseColumnStage, ///< its vertical half (HalfResolution; else inside the composite)
@@ -803,11 +802,14 @@ private:
   bool NeedsBackFaces() const;   // BackFaceDepth with the horizon method, where supported
   int RecordedSide(vtkAbstractMapper* mapper, vtkProp* prop); // which side records, 0 none
   void SetHiddenSideState(int side); // culling and outputs of one draw of the hidden sides
+  bool HiddenSideNeverShows(vtkAbstractMapper* mapper, vtkProp* prop) const;
+  int CulledSide(vtkAbstractMapper* mapper, vtkProp* prop); // G-buffer draw: side culled, 0 none
   // vtkSSAORenderPassGBuffer.cxx: inside the delegate's draws
   void UpdateDelegateSplit();
   void RenderGBuffer(const vtkRenderState* s);
   void RenderBackLayer(const vtkRenderState* s);
   void RenderHiddenSides(const vtkRenderState* s);
+  bool OnlyPolyDataActors(const vtkRenderState* s) const;
   bool NeedsViewZResolve(const vtkRenderState* s) const;
   void RenderViewZResolve(vtkOpenGLRenderWindow* renWin);
   void RenderAfterComposite(const vtkRenderState* s);

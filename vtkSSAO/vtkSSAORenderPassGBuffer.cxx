@@ -223,6 +223,12 @@ void vtkSSAORenderPass::RenderGBuffer(const vtkRenderState* s)
     ostate->vtkglClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   }
 
+  // the hidden sides of closed solids culled where they can never show (CulledSide)
+  in.CullHiddenSides = split.Steps && !this->DepthOnly && this->Method == Horizon &&
+    this->HorizonThickness > 0.0 && this->SolidDetection && this->OnlyPolyDataActors(s);
+  vtkOpenGLState::ScopedglEnableDisable cullSaver(ostate, GL_CULL_FACE);
+  GLint cullMode = GL_BACK;
+  glGetIntegerv(GL_CULL_FACE_MODE, &cullMode);
   vtkRenderState gbufferState(ren);
   gbufferState.SetPropArrayAndCount(s->GetPropArray(), s->GetPropArrayCount());
   gbufferState.SetFrameBuffer(in.GBufferFBO);
@@ -245,6 +251,8 @@ void vtkSSAORenderPass::RenderGBuffer(const vtkRenderState* s)
   gbufferPass->Render(&gbufferState);
   this->NumberOfRenderedProps += gbufferPass->GetNumberOfRenderedProps();
   in.RenderingGBuffer = false;
+  in.CullHiddenSides = false;
+  ostate->vtkglCullFace(static_cast<unsigned int>(cullMode));
   if (this->DepthPeeledThickness)
   {
     in.Noise->Deactivate();
@@ -353,14 +361,11 @@ void vtkSSAORenderPass::RenderBackLayer(const vtkRenderState* s)
 }
 
 //------------------------------------------------------------------------------
-bool vtkSSAORenderPass::NeedsViewZResolve(const vtkRenderState* s) const
+// Whether every visible opaque prop is an actor whose mapper is a polydata mapper, so that
+// every draw of the G-buffer pass goes through the pass's hooks (volumes and 2D props are
+// drawn after the composite).
+bool vtkSSAORenderPass::OnlyPolyDataActors(const vtkRenderState* s) const
 {
-  if (!this->Internals->Split.Steps || this->DepthOnly)
-  {
-    return true; // the whole delegate went into the G-buffer (anything may have), or no hooks
-  }
-  // Opaque props the G-buffer pass drew whose mapper is no polydata mapper wrote depth but
-  // no view z. Volumes and 2D props are drawn after the composite.
   for (int i = 0; i < s->GetPropArrayCount(); ++i)
   {
     vtkProp* prop = s->GetPropArray()[i];
@@ -373,10 +378,18 @@ bool vtkSSAORenderPass::NeedsViewZResolve(const vtkRenderState* s) const
     if ((!actor || !vtkOpenGLPolyDataMapper::SafeDownCast(actor->GetMapper())) &&
       prop->HasOpaqueGeometry())
     {
-      return true;
+      return false;
     }
   }
-  return false;
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkSSAORenderPass::NeedsViewZResolve(const vtkRenderState* s) const
+{
+  // the whole delegate went into the G-buffer (anything may have), or no hooks; else opaque
+  // props whose mapper is no polydata mapper wrote depth but no view z
+  return !this->Internals->Split.Steps || this->DepthOnly || !this->OnlyPolyDataActors(s);
 }
 
 //------------------------------------------------------------------------------
@@ -586,6 +599,60 @@ void vtkSSAORenderPass::SetHiddenSideState(int side)
 }
 
 //------------------------------------------------------------------------------
+// BackFaceDepth: whether a solid's hidden side cannot be seen in this frame, so that the
+// G-buffer draw may cull it. A ray from an eye outside a
+// closed, consistently wound surface crosses it first where it enters it (its visible side).
+// The eye is outside when the prop's bounds lie wholly beyond the near plane, which also
+// keeps that plane from cutting the surface open; clipping planes could cut it open too.
+bool vtkSSAORenderPass::HiddenSideNeverShows(vtkAbstractMapper* mapper, vtkProp* prop) const
+{
+  const vtkInternals& in = *this->Internals;
+  if (!prop || (mapper && mapper->GetNumberOfClippingPlanes() > 0))
+  {
+    return false;
+  }
+  const double* b = prop->GetBounds();
+  if (!b || !(b[0] <= b[1]) || !(b[2] <= b[3]) || !(b[4] <= b[5]))
+  {
+    return false;
+  }
+  // view z of each corner against the near plane's (the projection's z = -near): clip z / w
+  // at the corner must lie inside (-1, 1], i.e. beyond the near plane, with a margin
+  const glm::dmat4 viewProjection = in.Frame.ProjectionD * in.Frame.ViewD;
+  for (int i = 0; i < 8; ++i)
+  {
+    const glm::dvec4 corner(b[i & 1], b[2 + ((i >> 1) & 1)], b[4 + ((i >> 2) & 1)], 1.0);
+    const glm::dvec4 clip = viewProjection * corner;
+    if (!(clip.w > 0.0) || !(clip.z > -clip.w * (1.0 - 1e-6)))
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+// Which side of the prop's polygons the G-buffer draw may cull (1 back faces, -1 front
+// faces, 0 none): the hidden side of a solid the classifier found closed and consistently
+// wound (not one the SOLID() key or SolidDetection off only declares solid), where it can
+// never show (HiddenSideNeverShows) and the prop's property culls neither side itself. The
+// image is the same; the rasteriser skips the hidden side's fragments, which otherwise are
+// shaded wherever they are drawn before the visible side in front of them.
+int vtkSSAORenderPass::CulledSide(vtkAbstractMapper* mapper, vtkProp* prop)
+{
+  vtkActor* actor = vtkActor::SafeDownCast(prop);
+  vtkInformation* keys = prop ? prop->GetPropertyKeys() : nullptr;
+  if (!actor || (keys && keys->Has(vtkSSAORenderPass::SOLID())) ||
+    actor->GetProperty()->GetBackfaceCulling() || actor->GetProperty()->GetFrontfaceCulling())
+  {
+    return 0;
+  }
+  int facing = 0;
+  const float depth = this->Internals->SolidDepth(mapper, prop, true, &facing);
+  return depth > 0.f && facing != 0 && this->HiddenSideNeverShows(mapper, prop) ? facing : 0;
+}
+
+//------------------------------------------------------------------------------
 bool vtkSSAORenderPass::PreReplaceShaderValues(std::string&, std::string&,
   std::string& fragmentShader, vtkAbstractMapper* mapper, vtkProp*)
 {
@@ -663,6 +730,16 @@ bool vtkSSAORenderPass::SetShaderParameters(
   if (in.RenderingHiddenSides)
   {
     this->SetHiddenSideState(polyData ? this->RecordedSide(mapper, prop) : 0);
+  }
+  else if (in.RenderingGBuffer && polyData && in.CullHiddenSides)
+  {
+    // (the prop's own culling was set before its mapper's shader parameters)
+    if (const int side = this->CulledSide(mapper, prop))
+    {
+      vtkOpenGLState* ostate = in.Context->GetState();
+      ostate->vtkglEnable(GL_CULL_FACE);
+      ostate->vtkglCullFace(side > 0 ? GL_BACK : GL_FRONT);
+    }
   }
   if (polyData && program && program->IsUniformUsed("ssaoPeel"))
   {

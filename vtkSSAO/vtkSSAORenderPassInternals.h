@@ -261,6 +261,10 @@ public:
   bool RenderingGBuffer = false;
   bool RenderingBackLayer = false;
   bool RenderingHiddenSides = false;
+  // in this G-buffer draw, the hidden sides of closed solids may be culled (CulledSide): every
+  // opaque prop is drawn by a polydata mapper through the hooks, so no other draw inherits
+  // the culling
+  bool CullHiddenSides = false;
   // what the G-buffer draw found behind the props' surfaces (SetShaderParameters): a solid,
   // a solid at least as deep as the slabs (HorizonThickness R), one shallower; the occlusion
   // shader compiles only the code they need

@@ -85,7 +85,7 @@ foreach (variant IN ITEMS fxaa fxaapass tonemapping sequence peeling layers mult
       -V "${CMAKE_CURRENT_SOURCE_DIR}/../Data/Baseline/TestSSAORenderPassWithPasses-${variant}.png")
 endforeach ()
 # Variants of TestSSAORenderPassSolids: one per kind of surface, each with its baseline.
-foreach (variant IN ITEMS closed open hole nonmanifold composite override measured)
+foreach (variant IN ITEMS closed open hole nonmanifold composite override measured culled)
   add_test(NAME "vtkSSAO::vtkSSAOCxx-TestSSAORenderPassSolids-${variant}"
     COMMAND vtkSSAOCxxTests TestSSAORenderPassSolids ${variant} ${_ssao_test_args}
       -V "${CMAKE_CURRENT_SOURCE_DIR}/../Data/Baseline/TestSSAORenderPassSolids-${variant}.png")

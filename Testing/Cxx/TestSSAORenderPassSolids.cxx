@@ -21,6 +21,11 @@
 //    the same image to within 2e-3 (rasterisation's rounding), and so does the sphere mirrored in its data and mirrored back by
 //    its actor's matrix (the winding seen on screen turned twice), to within 1e-4 (the
 //    matrices' rounding); the pass reads the winding, so a sign error in either rule shows.
+//  - culled: the G-buffer draw culls a detected closed solid's hidden side where it can never
+//    show; the same sphere keyed SOLID() 1 (never culled) gives exactly the same composite
+//    and AO, seen from outside, with the property culling its front faces (its inside shown),
+//    from a camera inside it, and beside an image slice seen from behind (a draw without the
+//    pass's hooks, which must not inherit the culling).
 #include "vtkSSAORenderPass.h"
 #include "vtkSSAOSolidFixtures.h"
 #include "vtkSSAOTestUtilities.h"
@@ -30,6 +35,9 @@
 #include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkCompositePolyDataMapper2.h"
+#include "vtkImageActor.h"
+#include "vtkImageData.h"
+#include "vtkImageMapper3D.h"
 #include "vtkInformation.h"
 #include "vtkInformationIntegerKey.h"
 #include "vtkMultiBlockDataSet.h"
@@ -200,6 +208,76 @@ void CheckMeasured(vtkRenderWindow* window, vtkRenderer* ren, vtkSSAORenderPass*
   vtkPolyDataMapper::SafeDownCast(sphere->GetMapper())->SetInputData(original);
 }
 
+// Largest difference of any channel between two read-backs (inf where they do not match).
+float MaxChannelDifference(const SSAOTest::FloatImage& a, const SSAOTest::FloatImage& b)
+{
+  if (a.Width != b.Width || a.Height != b.Height || a.RGBA.size() != b.RGBA.size())
+  {
+    return HUGE_VALF;
+  }
+  float d = 0.f;
+  for (size_t i = 0; i < a.RGBA.size(); ++i)
+  {
+    const float e = std::fabs(a.RGBA[i] - b.RGBA[i]);
+    d = std::isnan(e) ? HUGE_VALF : std::max(d, e);
+  }
+  return d;
+}
+
+// The closed sphere on the plane, detected (its hidden side culled where it never shows) and
+// keyed SOLID() 1 (never culled), in four situations; the image must not change.
+void CheckCulled(vtkRenderWindow* window, vtkRenderer* ren, vtkSSAORenderPass* pass)
+{
+  SSAOScenes::AddPlane(ren, 4.0);
+  vtkActor* sphere = AddMesh(ren, Fix::ClosedSphere(), 0.0);
+  SetView(ren);
+  vtkNew<vtkSSAORenderPass> composite; // the composite, colour included, as users get it
+  vtkNew<vtkInformation> solid;
+  solid->Set(vtkSSAORenderPass::SOLID(), 1);
+  auto same = [&](const std::string& what) {
+    for (vtkSSAORenderPass* p : { pass, composite.GetPointer() })
+    {
+      sphere->SetPropertyKeys(nullptr);
+      const SSAOTest::FloatImage detected = SSAOTest::RenderFloat(window, ren, p);
+      sphere->SetPropertyKeys(solid);
+      const SSAOTest::FloatImage keyed = SSAOTest::RenderFloat(window, ren, p);
+      sphere->SetPropertyKeys(nullptr);
+      const bool ao = p == pass;
+      std::printf("culled, %s (%s): max difference to the keyed solid %g\n", what.c_str(),
+        ao ? "AO" : "composite", MaxChannelDifference(detected, keyed));
+      Check(SSAOTest::AllFiniteInUnitRange(detected), "culled, " + what + ": finite, in [0, 1]");
+      Check(MaxChannelDifference(detected, keyed) == 0.f,
+        "culled, " + what + (ao ? ", AO" : ", composite") + ": exactly the unculled solid's image");
+    }
+  };
+  same("seen from outside");
+  sphere->GetProperty()->FrontfaceCullingOn();
+  same("its front faces culled by its property");
+  sphere->GetProperty()->FrontfaceCullingOff();
+  vtkCamera* camera = ren->GetActiveCamera();
+  const vtkNew<vtkCamera> outside;
+  outside->DeepCopy(camera);
+  camera->SetPosition(0.2, -0.3, 1.1); // inside the unit sphere centred at (0, 0, 1)
+  camera->SetFocalPoint(0.0, 1.0, 0.9);
+  camera->SetClippingRange(0.01, 20.0);
+  same("the camera inside it");
+  camera->DeepCopy(outside);
+  // an image slice behind the sphere, seen from its back (its quad wound clockwise on screen)
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(8, 8, 1);
+  image->SetSpacing(0.5, 0.5, 1.0);
+  image->SetOrigin(-2.0, -2.0, 0.0);
+  image->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
+  std::fill_n(static_cast<unsigned char*>(image->GetScalarPointer()), 64, 200);
+  vtkNew<vtkImageActor> slice;
+  slice->GetMapper()->SetInputData(image);
+  slice->SetOrientation(90.0, 0.0, 0.0); // upright, in the x-z plane
+  slice->SetPosition(0.0, 2.5, 0.0);     // behind the sphere from the camera
+  slice->SetScale(-1.0, 1.0, 1.0);       // seen from its back
+  ren->AddActor(slice);
+  same("beside an image slice seen from behind");
+}
+
 void CheckShell(const Renders& r, const std::string& what)
 {
   const Difference d = Compare(r.Default, r.NoSlabs);
@@ -228,6 +306,10 @@ int TestSSAORenderPassSolids(int argc, char* argv[])
   if (variant == "measured")
   {
     CheckMeasured(window, ren, pass);
+  }
+  else if (variant == "culled")
+  {
+    CheckCulled(window, ren, pass);
   }
   else if (variant == "override")
   {

@@ -177,6 +177,16 @@ int TestSSAORenderPassStages(int, char*[])
   Check(ssao->GetShaderBuildCount() == builds && MaxDifference(shells, again) == 0.0,
     "shells again: the cached program, the same image");
   Check(SSAOTest::AllFiniteInUnitRange(shells), "no NaN, every channel in [0, 1]");
+
+  // BackFaceDepth (the default): a frame that draws a deep solid draws its hidden sides too
+  ssao->StageTimingOn();
+  sphere->VisibilityOn();
+  std::set<int> measured = halfResolution;
+  measured.insert(Pass::BackLayerStage);
+  CheckStages(window, ssao, measured, "a deep solid drawn: its hidden sides");
+  sphere->VisibilityOff();
+  CheckStages(window, ssao, halfResolution, "shells only: no second draw");
+  ssao->StageTimingOff();
   Check(SSAOTest::NoGLError(window, "stages"), "no OpenGL error left behind");
   return SSAOTest::Finish();
 }
