@@ -38,6 +38,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstring>
+#include <vector>
 
 namespace
 {
@@ -302,8 +303,22 @@ void vtkSSAORenderPass::RenderHiddenSides(const vtkRenderState* s)
   vtkOpenGLState::ScopedglEnableDisable cullSaver(ostate, GL_CULL_FACE);
   GLint cullMode = GL_BACK;
   glGetIntegerv(GL_CULL_FACE_MODE, &cullMode);
+  // An actor whose polydata mapper draws no deep solid would draw nothing here: left out (its
+  // vertices not processed again). Other props stay: their helper mappers (glyphs) may.
+  std::vector<vtkProp*> props;
+  for (int i = 0; i < s->GetPropArrayCount(); ++i)
+  {
+    vtkProp* prop = s->GetPropArray()[i];
+    vtkActor* actor = vtkActor::SafeDownCast(prop);
+    vtkOpenGLPolyDataMapper* mapper =
+      actor ? vtkOpenGLPolyDataMapper::SafeDownCast(actor->GetMapper()) : nullptr;
+    if (!mapper || this->RecordedSide(mapper, prop) != 0)
+    {
+      props.push_back(prop);
+    }
+  }
   vtkRenderState hiddenState(s->GetRenderer());
-  hiddenState.SetPropArrayAndCount(s->GetPropArray(), s->GetPropArrayCount());
+  hiddenState.SetPropArrayAndCount(props.data(), static_cast<int>(props.size()));
   hiddenState.SetFrameBuffer(in.BackFacesFBO);
   this->PreRender(&hiddenState);
   in.RenderingHiddenSides = true;

@@ -21,9 +21,9 @@
 // surface: in front of the eye, which the AO shader reads as no depth of solid.
 #define SSAO_NOTHING_BEHIND 3.0e38
 
-// BackFaceDepth: what the hidden sides' depth target is cleared to (a distance from the eye,
-// stored as the float's bits) where no fragment of a solid's hidden side was drawn: farther
-// than anything, which the AO shader reads as not measured (the slab keeps its assumed depth).
+// BackFaceDepth: what the hidden sides' view-z target is cleared to (its negative) where no
+// fragment of a solid's hidden side was drawn: a distance farther than anything, which the AO
+// shader reads as not measured (the slab keeps its assumed depth).
 // A measured slab is capped at SSAO_MEASURED_SLAB_CAP x R.
 #define SSAO_NO_HIDDEN_SIDE 3.0e38
 #define SSAO_MEASURED_SLAB_CAP 2.0

@@ -5,8 +5,8 @@
 // OSMesa window also releases them on every resize, with a new context, which counts as a
 // release). Asserts that no OpenGL error is left, that
 // every frame shows the lit scene, and that GPU objects and shader programs are created only
-// when they have to be: 11 objects after each release (13 with the hidden sides' target of
-// BackFaceDepth), 4 more whenever half resolution needs
+// when they have to be: 14 objects after each release (with the hidden sides' view-z and
+// depth targets of BackFaceDepth and their framebuffer), 4 more whenever half resolution needs
 // its targets again (denoised and upsampled AO, their framebuffers), one occlusion and one
 // composite program per settings change, at most 5 programs per switch of the resolution. scripts/check-memory.sh runs this test (and the misuse test)
 // under AddressSanitizer / LeakSanitizer.
