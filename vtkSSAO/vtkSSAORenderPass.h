@@ -183,7 +183,11 @@ public:
    * and give slabs only to solids, capped by their estimated wall thickness. The answer is
    * cached per dataset and recomputed when its MTime changes. Off: every prop drawn by a
    * polygonal mapper gets the full slabs, as if solid. Default on. The SOLID() key overrides
-   * it per prop. A per-draw uniform: toggling it never recompiles.
+   * it per prop. A per-draw uniform: toggling it never recompiles. With the horizon
+   * method's slabs, the G-buffer draw culls the hidden side of a solid it detected where that
+   * side can never show (the eye outside the prop's bounds, no clipping plane, no culling set
+   * on the prop's property, every opaque prop drawn by a polydata mapper): the same image,
+   * fewer fragments. A keyed solid is never culled.
    */
   vtkSetMacro(SolidDetection, bool);
   vtkGetMacro(SolidDetection, bool);
@@ -492,10 +496,10 @@ public:
    * nearest hidden-side fragment at each pixel, which is where the solid under the visible
    * surface ends. A slab then ends there, capped at SSAO_MEASURED_SLAB_CAP radii; a solid's
    * walls thinner than HorizonThickness keep the thin-solid rule, and where nothing was
-   * measured the slab keeps its assumed depth. It costs a second draw of the solids (about
-   * half a plain render of them on Mesa's llvmpipe, where half their triangles are culled;
-   * cheap on a GPU: docs/solids.md) and 8 bytes per pixel, and runs only in frames that drew a
-   * deep solid. DepthPeeledThickness, when on, measures instead (the surface behind, whatever
+   * measured the slab keeps its assumed depth. It costs a second draw of the solids (on
+   * Mesa's llvmpipe about a plain render of them, which the G-buffer draw saves by culling
+   * the hidden sides of detected closed solids; cheap on a GPU: docs/solids.md) and 8 bytes
+   * per pixel, and runs only in frames that drew a deep solid. DepthPeeledThickness, when on, measures instead (the surface behind, whatever
    * prop it belongs to). Default on. Compile-time: the AO shader is rebuilt once.
    */
   virtual void SetBackFaceDepth(bool measure);

@@ -146,6 +146,29 @@ void vtkSSAOSetBlending(int first, int last, bool enable)
 }
 
 //------------------------------------------------------------------------------
+// A second draw of the opaque props (the second depth layer, the hidden sides): its target
+// bound (the bindings pushed) with the G-buffer's viewport, depth cleared to far and the
+// colour target to `nothing`.
+namespace
+{
+void vtkSSAOBeginSecondDraw(
+  vtkOpenGLState* ostate, vtkOpenGLFramebufferObject* fbo, int width, int height, float nothing)
+{
+  ostate->PushFramebufferBindings();
+  fbo->Bind();
+  ostate->vtkglViewport(0, 0, width, height);
+  ostate->vtkglScissor(0, 0, width, height);
+  ostate->vtkglEnable(GL_SCISSOR_TEST);
+  ostate->vtkglDepthMask(GL_TRUE);
+  ostate->vtkglClearDepth(1.0);
+  ostate->vtkglClear(GL_DEPTH_BUFFER_BIT);
+  fbo->ActivateDrawBuffers(1);
+  const float clear[4] = { nothing, 0.f, 0.f, 0.f };
+  glClearBufferfv(GL_COLOR, 0, clear);
+}
+}
+
+//------------------------------------------------------------------------------
 // Compose the delegate's steps once, and again only when the delegate (or one of its steps)
 // changes: the user's passes are put into sequences of the pass's own, never re-pointed.
 void vtkSSAORenderPass::UpdateDelegateSplit()
@@ -283,19 +306,10 @@ void vtkSSAORenderPass::RenderHiddenSides(const vtkRenderState* s)
 {
   vtkInternals& in = *this->Internals;
   vtkOpenGLState* ostate = in.Context->GetState();
-  ostate->PushFramebufferBindings();
-  in.BackFacesFBO->Bind();
-  ostate->vtkglViewport(0, 0, in.Frame.Width, in.Frame.Height);
-  ostate->vtkglScissor(0, 0, in.Frame.Width, in.Frame.Height);
-  ostate->vtkglEnable(GL_SCISSOR_TEST);
+  vtkSSAOBeginSecondDraw(ostate, in.BackFacesFBO, in.Frame.Width, in.Frame.Height,
+    static_cast<float>(-SSAO_NO_HIDDEN_SIDE));
   ostate->vtkglEnable(GL_DEPTH_TEST);
   ostate->vtkglDepthFunc(GL_LEQUAL);
-  ostate->vtkglDepthMask(GL_TRUE);
-  ostate->vtkglClearDepth(1.0);
-  ostate->vtkglClear(GL_DEPTH_BUFFER_BIT);
-  in.BackFacesFBO->ActivateDrawBuffers(1);
-  const float nothing[4] = { static_cast<float>(-SSAO_NO_HIDDEN_SIDE), 0.f, 0.f, 0.f };
-  glClearBufferfv(GL_COLOR, 0, nothing);
   // a mapper without the pass's hooks writes no colour here
   const GLenum none = GL_NONE;
   glDrawBuffers(1, &none);
@@ -344,18 +358,10 @@ void vtkSSAORenderPass::RenderBackLayer(const vtkRenderState* s)
 {
   vtkInternals& in = *this->Internals;
   vtkOpenGLState* ostate = in.Context->GetState();
-  ostate->PushFramebufferBindings();
-  in.BackFBO->Bind();
-  ostate->vtkglViewport(0, 0, in.Frame.Width, in.Frame.Height);
-  ostate->vtkglScissor(0, 0, in.Frame.Width, in.Frame.Height);
-  ostate->vtkglEnable(GL_SCISSOR_TEST);
+  vtkSSAOBeginSecondDraw(
+    ostate, in.BackFBO, in.Frame.Width, in.Frame.Height, static_cast<float>(SSAO_NOTHING_BEHIND));
   ostate->vtkglEnable(GL_DEPTH_TEST);
   ostate->vtkglDepthFunc(GL_LEQUAL);
-  ostate->vtkglDepthMask(GL_TRUE);
-  ostate->vtkglClearDepth(1.0);
-  ostate->vtkglClear(GL_DEPTH_BUFFER_BIT);
-  const float nothingBehind[4] = { static_cast<float>(SSAO_NOTHING_BEHIND), 0.f, 0.f, 0.f };
-  glClearBufferfv(GL_COLOR, 0, nothingBehind);
 
   vtkRenderState backState(s->GetRenderer());
   backState.SetPropArrayAndCount(s->GetPropArray(), s->GetPropArrayCount());
