@@ -282,17 +282,6 @@ void vtkSSAORenderPass::SetDepthPeeledThickness(bool peel)
   }
 }
 
-void vtkSSAORenderPass::SetBackFaceDepth(bool measure)
-{
-  if (measure != this->BackFaceDepth)
-  {
-    this->BackFaceDepth = measure;
-    // the mappers' G-buffer shaders gain (or lose) the hidden side's image writes
-    this->Internals->ShaderStageTime.Modified();
-    this->Modified();
-  }
-}
-
 void vtkSSAORenderPass::SetAOColor(double r, double g, double b)
 {
   const double rgb[3] = { r, g, b };

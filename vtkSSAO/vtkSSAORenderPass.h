@@ -502,7 +502,7 @@ public:
    * per pixel, and runs only in frames that drew a deep solid. DepthPeeledThickness, when on, measures instead (the surface behind, whatever
    * prop it belongs to). Default on. Compile-time: the AO shader is rebuilt once.
    */
-  virtual void SetBackFaceDepth(bool measure);
+  vtkSetMacro(BackFaceDepth, bool);
   vtkGetMacro(BackFaceDepth, bool);
   vtkBooleanMacro(BackFaceDepth, bool);
   ///@}
