@@ -805,6 +805,7 @@ private:
   bool NeedsBackLayer() const;   // DepthPeeledThickness with the horizon method
   bool NeedsBackFaces() const;   // BackFaceDepth with the horizon method, where supported
   int RecordedSide(vtkAbstractMapper* mapper, vtkProp* prop); // which side records, 0 none
+  void FindOverlappingSolids(vtkProp** props, int count); // of the hidden sides' draw
   void SetHiddenSideState(int side); // culling and outputs of one draw of the hidden sides
   bool HiddenSideNeverShows(vtkAbstractMapper* mapper, vtkProp* prop) const;
   int CulledSide(vtkAbstractMapper* mapper, vtkProp* prop); // G-buffer draw: side culled, 0 none

@@ -331,6 +331,7 @@ void vtkSSAORenderPass::RenderHiddenSides(const vtkRenderState* s)
       props.push_back(prop);
     }
   }
+  this->FindOverlappingSolids(props.data(), static_cast<int>(props.size()));
   vtkRenderState hiddenState(s->GetRenderer());
   hiddenState.SetPropArrayAndCount(props.data(), static_cast<int>(props.size()));
   hiddenState.SetFrameBuffer(in.BackFacesFBO);
@@ -347,6 +348,56 @@ void vtkSSAORenderPass::RenderHiddenSides(const vtkRenderState* s)
     vtkSSAOSetBlending(2, 2, true);
   }
   ostate->PopFramebufferBindings();
+}
+
+//------------------------------------------------------------------------------
+// BackFaceDepth: which props of the hidden sides' draw may have more solid behind their
+// nearest hidden side (vtkInternals::OverlappingSolids): a solid whose own pieces overlap
+// (the classifier's answer), and any two whose bounds overlap (atoms of a molecule drawn as
+// several actors), found by sorting the bounds along x and sweeping.
+void vtkSSAORenderPass::FindOverlappingSolids(vtkProp** props, int count)
+{
+  vtkInternals& in = *this->Internals;
+  in.OverlappingSolids.clear();
+  std::vector<std::pair<vtkProp*, const double*>> boxes;
+  for (int i = 0; i < count; ++i)
+  {
+    vtkProp* prop = props[i];
+    vtkActor* actor = vtkActor::SafeDownCast(prop);
+    vtkOpenGLPolyDataMapper* mapper =
+      actor ? vtkOpenGLPolyDataMapper::SafeDownCast(actor->GetMapper()) : nullptr;
+    bool overlapping = true;
+    if (mapper)
+    {
+      in.SolidDepth(mapper, prop, this->SolidDetection, nullptr, &overlapping);
+    }
+    const double* b = prop->GetBounds();
+    if (overlapping || !b || !(b[0] <= b[1]) || !(b[2] <= b[3]) || !(b[4] <= b[5]))
+    {
+      in.OverlappingSolids.insert(prop);
+    }
+    else
+    {
+      boxes.emplace_back(prop, b);
+    }
+  }
+  std::sort(boxes.begin(), boxes.end(),
+    [](const std::pair<vtkProp*, const double*>& x, const std::pair<vtkProp*, const double*>& y) {
+      return x.second[0] < y.second[0];
+    });
+  for (std::size_t i = 0; i < boxes.size(); ++i)
+  {
+    const double* a = boxes[i].second;
+    for (std::size_t j = i + 1; j < boxes.size() && boxes[j].second[0] <= a[1]; ++j)
+    {
+      const double* b = boxes[j].second;
+      if (b[2] <= a[3] && a[2] <= b[3] && b[4] <= a[5] && a[4] <= b[5])
+      {
+        in.OverlappingSolids.insert(boxes[i].first);
+        in.OverlappingSolids.insert(boxes[j].first);
+      }
+    }
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -498,13 +549,16 @@ int vtkSSAORenderPass::GetSolidClassificationCount() const
 }
 
 //------------------------------------------------------------------------------
-float vtkSSAORenderPass::vtkInternals::SolidDepth(
-  vtkAbstractMapper* mapper, vtkProp* prop, bool detect, int* hiddenFacing)
+float vtkSSAORenderPass::vtkInternals::SolidDepth(vtkAbstractMapper* mapper, vtkProp* prop,
+  bool detect, int* hiddenFacing, bool* overlapping)
 {
   const float unlimited = static_cast<float>(SSAO_UNLIMITED_SOLID_DEPTH);
   int facingDummy = 0;
   int& facing = hiddenFacing ? *hiddenFacing : facingDummy;
   facing = 0;
+  bool overlappingDummy = false;
+  bool& overlaps = overlapping ? *overlapping : overlappingDummy;
+  overlaps = true;
   // a matrix that mirrors (negative determinant) turns the winding seen on screen round
   vtkProp3D* prop3D = vtkProp3D::SafeDownCast(prop);
   const double determinant = prop3D ? prop3D->GetMatrix()->Determinant() : 1.0;
@@ -515,6 +569,7 @@ float vtkSSAORenderPass::vtkInternals::SolidDepth(
     // (a keyed solid is taken as wound the VTK way, outward)
     const bool solid = keys->Get(vtkSSAORenderPass::SOLID()) != 0;
     facing = solid ? mirrored : 0;
+    overlaps = false; // declared one closed solid: it ends at its nearest hidden side
     return solid ? unlimited : 0.f;
   }
   if (!detect)
@@ -559,6 +614,7 @@ float vtkSSAORenderPass::vtkInternals::SolidDepth(
     entry.Solid = classifier->Classify(data);
     entry.Thickness = classifier->GetThickness();
     entry.Orientation = classifier->GetOrientation();
+    entry.Overlapping = classifier->GetOverlapping();
     entry.Data = data;
     entry.MTime = data->GetMTime();
     ++this->SolidClassifications;
@@ -571,6 +627,7 @@ float vtkSSAORenderPass::vtkInternals::SolidDepth(
   // determinant on average
   const double scale = prop3D ? std::cbrt(std::fabs(determinant)) : 1.0;
   facing = entry.Orientation * mirrored;
+  overlaps = entry.Overlapping;
   const double depth = entry.Thickness * scale;
   return std::isfinite(depth) && depth > 0.0 ? static_cast<float>(std::min<double>(depth, unlimited)) : 0.f;
 }
@@ -785,7 +842,10 @@ bool vtkSSAORenderPass::SetShaderParameters(
     const bool slabs =
       (this->Method == Horizon && this->HorizonThickness > 0.0) || in.FrontFacesFirst;
     const float depth = slabs ? in.SolidDepth(mapper, prop, this->SolidDetection, nullptr) : 0.f;
-    program->SetUniformf("ssaoSolidDepth", depth);
+    // in the hidden sides' draw, negative for a solid that may continue behind its nearest
+    // hidden side (FindOverlappingSolids): the AO shader then takes no open space there
+    const bool overlapping = in.RenderingHiddenSides && in.OverlappingSolids.count(prop) != 0;
+    program->SetUniformf("ssaoSolidDepth", overlapping ? -depth : depth);
     // (compared as the occlusion shader compares it with its uniform `thickness`)
     const float thickness = static_cast<float>(this->HorizonThickness * in.Frame.Radius);
     if (in.RenderingGBuffer)

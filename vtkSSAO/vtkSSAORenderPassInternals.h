@@ -36,6 +36,7 @@
 #include <memory>
 #include <string>
 #include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
 class vtkAbstractMapper;
@@ -281,6 +282,7 @@ public:
     bool Solid = false;
     double Thickness = 0.0; // data units
     int Orientation = 0;    // vtkSSAOSurfaceClassifier::GetOrientation()
+    bool Overlapping = false; // vtkSSAOSurfaceClassifier::GetOverlapping()
   };
   std::unordered_map<const vtkDataObject*, SolidEntry> Solids;
   int SolidClassifications = 0; // how many datasets were classified (tests read the cache)
@@ -289,7 +291,15 @@ public:
   // `hiddenFacing` (when not null) receives which side of the prop's polygons is hidden
   // behind its visible side: 1 the back-facing one, -1 the front-facing one (a solid wound
   // inward, or mirrored by the prop's matrix), 0 none known (a shell).
-  float SolidDepth(vtkAbstractMapper* mapper, vtkProp* prop, bool detect, int* hiddenFacing);
+  // `overlapping` (when not null) receives whether more of the solid may lie behind its
+  // nearest hidden side (vtkSSAOSurfaceClassifier::GetOverlapping(); false for a SOLID()
+  // key, which declares one closed solid; true with SolidDetection off, and for a shell).
+  float SolidDepth(vtkAbstractMapper* mapper, vtkProp* prop, bool detect, int* hiddenFacing,
+    bool* overlapping = nullptr);
+  // BackFaceDepth: the props of this frame's hidden sides' draw whose solid may continue
+  // behind its nearest hidden side: their own pieces overlap, or their bounds overlap those
+  // of another prop that draws a deep solid (RenderHiddenSides)
+  std::unordered_set<const vtkProp*> OverlappingSolids;
 
   // StageTiming: the last timed frame's milliseconds per stage (-1: did not run), by the
   // wall clock and by timestamp queries

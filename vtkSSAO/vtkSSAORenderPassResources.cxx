@@ -74,7 +74,7 @@ const TextureSpec Textures[] = {
   { &In::AOUpsampled, Need::HalfResolution, Grid::Half,     GL_RGBA16F, GL_RGBA, 4, VTK_FLOAT },
   { &In::BackZ,      Need::BackLayer,      Grid::GBuffer,   GL_R32F,    GL_RED,  1, VTK_FLOAT },
   { &In::BackDepth,  Need::BackLayer,      Grid::GBuffer,   0,          0,       1, VTK_FLOAT },
-  { &In::BackFaces,  Need::BackFaces,      Grid::GBuffer,   GL_R32F,    GL_RED,  1, VTK_FLOAT },
+  { &In::BackFaces,  Need::BackFaces,      Grid::GBuffer,   GL_RG32F,   GL_RG,   2, VTK_FLOAT },
   { &In::BackFacesDepth, Need::BackFaces,  Grid::GBuffer,   0,          0,       1, VTK_FLOAT },
   { &In::TraceOrigin, Need::RayTrace,      Grid::GBuffer,   GL_RGBA32F, GL_RGBA, 4, VTK_FLOAT },
   { &In::TraceNormal, Need::RayTrace,      Grid::GBuffer,   GL_RGBA16F, GL_RGBA, 4, VTK_FLOAT },

@@ -27,6 +27,10 @@
 // A measured slab is capped at SSAO_MEASURED_SLAB_CAP x R.
 #define SSAO_NO_HIDDEN_SIDE 3.0e38
 #define SSAO_MEASURED_SLAB_CAP 2.0
+// vtkSSAOSurfaceClassifier: a solid's pieces overlap when more than one in this many of its
+// thickness rays meets a side that faces against the ray (rounding at grazing hits stays
+// below it)
+#define SSAO_OVERLAPPING_HITS_DIVISOR 100
 
 // Depth of solid (view units, the view-z target's second channel) written for a solid whose
 // wall thickness is not estimated (SolidDetection off, or the SOLID() key): the slabs are

@@ -10,6 +10,8 @@
 #include "vtkObjectFactory.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkPolygon.h"
+#include "vtkSSAOSharedConstants.h"
 #include "vtkSmartPointer.h"
 #include "vtkStaticCellLocator.h"
 
@@ -132,12 +134,14 @@ bool vtkSSAOSurfaceClassifier::Classify(vtkDataObject* data)
     this->Blocks.push_back(this->ClassifyPolyData(vtkPolyData::SafeDownCast(data)));
   }
   this->Solid = !this->Blocks.empty();
+  this->Overlapping = false;
   this->Thickness = 0.0;
   this->Orientation = this->Blocks.empty() ? 0 : this->Blocks.front().Orientation;
   bool first = true;
   for (const Block& b : this->Blocks)
   {
     this->Solid = this->Solid && b.Solid;
+    this->Overlapping = this->Overlapping || b.Overlapping;
     this->Thickness = first ? b.Thickness : std::min(this->Thickness, b.Thickness);
     this->Orientation = b.Orientation == this->Orientation ? this->Orientation : 0;
     first = false;
@@ -146,6 +150,7 @@ bool vtkSSAOSurfaceClassifier::Classify(vtkDataObject* data)
   {
     this->Thickness = 0.0;
     this->Orientation = 0;
+    this->Overlapping = false;
   }
   return this->Solid;
 }
@@ -153,7 +158,7 @@ bool vtkSSAOSurfaceClassifier::Classify(vtkDataObject* data)
 //------------------------------------------------------------------------------
 vtkSSAOSurfaceClassifier::Block vtkSSAOSurfaceClassifier::ClassifyPolyData(vtkPolyData* pd)
 {
-  const Block shell = { false, 0.0, 0 };
+  const Block shell = { false, 0.0, 0, false };
   if (!pd || !pd->GetPoints() || pd->GetNumberOfPoints() < 3)
   {
     return shell;
@@ -278,6 +283,7 @@ vtkSSAOSurfaceClassifier::Block vtkSSAOSurfaceClassifier::ClassifyPolyData(vtkPo
     return std::max(t, 2.0 * start);
   };
   std::vector<double> depths;
+  int entering = 0;
   depths.reserve(static_cast<std::size_t>(this->ThicknessSamples));
   for (int k = 0; k < this->ThicknessSamples; ++k)
   {
@@ -306,6 +312,15 @@ vtkSSAOSurfaceClassifier::Block vtkSSAOSurfaceClassifier::ClassifyPolyData(vtkPo
     if (locator->IntersectWithLine(a0, a1, 0.0, hit, x, pcoords, subId, cellId, cell) && cellId >= 0)
     {
       depths.push_back(start + hit * (length - start));
+      // a ray inside the solid leaves it through a side that faces along the ray; one facing
+      // against it belongs to a piece the ray enters while already inside (polygons only:
+      // a strip's winding alternates)
+      if (cell->GetCellType() != VTK_TRIANGLE_STRIP && cell->GetNumberOfPoints() >= 3)
+      {
+        double n[3];
+        vtkPolygon::ComputeNormal(cell->GetPoints(), n);
+        entering += outward * glm::dot(glm::dvec3(n[0], n[1], n[2]), inward) < 0.0 ? 1 : 0;
+      }
     }
   }
   if (depths.empty())
@@ -313,7 +328,8 @@ vtkSSAOSurfaceClassifier::Block vtkSSAOSurfaceClassifier::ClassifyPolyData(vtkPo
     return shell;
   }
   std::nth_element(depths.begin(), depths.begin() + depths.size() / 2, depths.end());
-  return { true, depths[depths.size() / 2], volume6 > 0.0 ? 1 : -1 };
+  const bool overlapping = entering * SSAO_OVERLAPPING_HITS_DIVISOR > static_cast<int>(depths.size());
+  return { true, depths[depths.size() / 2], volume6 > 0.0 ? 1 : -1, overlapping };
 }
 
 //------------------------------------------------------------------------------
@@ -335,6 +351,7 @@ void vtkSSAOSurfaceClassifier::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Solid: " << this->Solid << "\n";
   os << indent << "Thickness: " << this->Thickness << "\n";
   os << indent << "Orientation: " << this->Orientation << "\n";
+  os << indent << "Overlapping: " << this->Overlapping << "\n";
   os << indent << "BoundaryEdges: " << this->BoundaryEdges << "\n";
   os << indent << "NonManifoldEdges: " << this->NonManifoldEdges << "\n";
   os << indent << "InconsistentEdges: " << this->InconsistentEdges << "\n";

@@ -79,6 +79,17 @@ public:
    */
   vtkGetMacro(Orientation, int);
 
+  /**
+   * Whether the solid's pieces overlap: more than one in SSAO_OVERLAPPING_HITS_DIVISOR of
+   * the thickness rays, cast inward from the surface, meet a side facing against them (a
+   * piece entered from inside the solid: overlapping spheres appended into one dataset, a
+   * surface that cuts itself). Behind the nearest hidden side of such a solid there may be
+   * more of it, so vtkSSAORenderPass does not take the space there for open. False for a
+   * shell, and for a consistently wound solid with voids (a void's wall faces along the ray
+   * that leaves the solid through it).
+   */
+  vtkGetMacro(Overlapping, bool);
+
   ///@{
   /**
    * Totals over the blocks of the last Classify(): edges used by one polygon only (boundary),
@@ -116,6 +127,7 @@ protected:
   bool Solid = false;
   double Thickness = 0.0;
   int Orientation = 0;
+  bool Overlapping = false;
   long long BoundaryEdges = 0;
   long long NonManifoldEdges = 0;
   long long InconsistentEdges = 0;
@@ -131,6 +143,7 @@ private:
     bool Solid;
     double Thickness;
     int Orientation; // +1 outward, -1 inward, 0 shell
+    bool Overlapping;
   };
   std::vector<Block> Blocks;
   Block ClassifyPolyData(vtkPolyData* polyData);

@@ -241,6 +241,8 @@ vec3 ssaoHorizonSide(vec2 c, vec2 dir, float exitDistance, vec2 alpha, vec2 beta
 #endif
     float cosine = dot(delta, v) * inversesqrt(max(d2, 1e-30));
     float h = valid && weight > 0.0 ? max(mix(low, cosine, weight), low) : low;
+    bool chord = false;
+    vec2 chordSeg = vec2(low);
 #ifdef SSAO_SLABS
     if (valid && weight < 1.0 && thickness > 0.0 && solidDepth > 0.0)
     {
@@ -262,8 +264,10 @@ vec3 ssaoHorizonSide(vec2 c, vec2 dir, float exitDistance, vec2 alpha, vec2 beta
 #ifdef SSAO_BACK_FACES
       // measured: the slab ends at the solid's hidden side, along the eye ray (e.z < 0),
       // capped at SSAO_MEASURED_SLAB_CAP R; not measured, it keeps the assumed depth
-      float hidden = -texelFetch(backFacesTex, texel, 0).r;
-      if (slab > 0.0 && hidden < 0.5 * SSAO_NO_HIDDEN_SIDE)
+      vec2 hiddenSide = texelFetch(backFacesTex, texel, 0).rg;
+      float hidden = -hiddenSide.x;
+      bool measured = slab > 0.0 && hidden < 0.5 * SSAO_NO_HIDDEN_SIDE;
+      if (measured)
       {
         slab = min(SSAO_MEASURED_SLAB_CAP * radius, max(hidden + texelZ, 0.0) / max(-e.z, 1e-6));
       }
@@ -271,6 +275,18 @@ vec3 ssaoHorizonSide(vec2 c, vec2 dir, float exitDistance, vec2 alpha, vec2 beta
 #endif
       if (disc >= 0.0 && s0 >= 0.0 && s0 <= slab)
       {
+#ifdef SSAO_BACK_FACES
+        float s1 = -b + sqrt(disc);
+        if (measured && hiddenSide.y > 0.0 && slab < s1)
+        {
+          vec3 endQ = delta + slab * e;
+          vec2 seg = vec2(dot(delta + s0 * e, v) * invLo,
+            dot(endQ, v) * inversesqrt(max(dot(endQ, endQ), 1e-30)));
+          chordSeg = max(seg, vec2(low));
+          chord = true;
+        }
+        else
+#endif
         h = max(h, dot(delta + s0 * e, v) * invLo);
       }
     }
@@ -281,7 +297,7 @@ vec3 ssaoHorizonSide(vec2 c, vec2 dir, float exitDistance, vec2 alpha, vec2 beta
 #else
     bool thin = false;
 #endif
-    if (thin)
+    if (thin || chord)
     {
       // joined to the previous sample (any kind, or P) when on one surface with it
       vec3 step3 = q - previousQ;
@@ -289,20 +305,25 @@ vec3 ssaoHorizonSide(vec2 c, vec2 dir, float exitDistance, vec2 alpha, vec2 beta
       float lateral2 = max(dot(step3, step3) - dz2, 0.0);
       bool joined =
         dz2 < solidDepth * solidDepth + ssaoSurfaceSlope * ssaoSurfaceSlope * lateral2;
+      vec2 seg = chord ? chordSeg : vec2(h);
       if (!inChain)
       {
-        chain = vec2(h, joined ? min(h, previousCosine) : h);
+        chain = vec2(seg.x, joined ? min(seg.y, previousCosine) : seg.y);
       }
       else if (joined)
       {
-        chain = vec2(max(chain.x, h), min(chain.y, h));
+        chain = vec2(max(chain.x, seg.x), min(chain.y, seg.y));
       }
       else
       {
         band = ssaoMergeBand(band, chain, low);
-        chain = vec2(h);
+        chain = seg;
       }
       inChain = true;
+      if (chord)
+      {
+        horizon = h >= horizon ? h : mix(horizon, h, thinOccluderCompensation);
+      }
     }
     else
     {

@@ -15,7 +15,9 @@
 //VTK::SSAO::Common
 
 // Depth of solid behind this prop's surface, view units (vtkSSAORenderPass::SolidDetection,
-// SOLID()): 0 for a shell, SSAO_UNLIMITED_SOLID_DEPTH for a solid of unknown thickness.
+// SOLID()): 0 for a shell, SSAO_UNLIMITED_SOLID_DEPTH for a solid of unknown thickness. In
+// the hidden sides' draw (BackFaceDepth) its sign tells whether the space behind the hidden
+// side is open (positive) or may hold more of the solid (negative), for the AO shader.
 uniform float ssaoSolidDepth;
 
 #ifdef SSAO_PEEL
@@ -41,7 +43,7 @@ void ssaoWriteGBuffer(vec3 normalVC, float viewZ)
 #endif
 #ifdef SSAO_FRONT_FACES_FIRST
   // coarse depth (SSAO_COARSE_DEPTH): a solid's back face yields to its front face
-  gl_FragDepth = gl_FrontFacing || ssaoSolidDepth <= 0.0
+  gl_FragDepth = gl_FrontFacing || ssaoSolidDepth == 0.0
     ? gl_FragCoord.z
     : min(gl_FragCoord.z + SSAO_FRONT_FACE_STEPS * exp2(-24.0), 1.0);
 #endif
