@@ -494,11 +494,14 @@ public:
    * outward winding). After the G-buffer draw the deep solids are drawn once more, depth only,
    * with their visible side culled (every other prop draws nothing): the depth test keeps the
    * nearest hidden-side fragment at each pixel, which is where the solid under the visible
-   * surface ends. A slab then ends there, capped at SSAO_MEASURED_SLAB_CAP radii; a solid's
-   * walls thinner than HorizonThickness keep the thin-solid rule, and where nothing was
-   * measured the slab keeps its assumed depth. It costs a second draw of the solids (on
+   * surface ends. A slab then ends there, capped at SSAO_MEASURED_SLAB_CAP radii, and where
+   * that end lies within the radius the space behind it is taken as open: the slab hides the
+   * directions of its chord only, not all below it (unless the solid's pieces overlap, or its
+   * bounds overlap another deep solid's, where more solid may lie behind: then it raises the
+   * horizon as an assumed slab does). A solid's walls thinner than HorizonThickness keep the
+   * thin-solid rule, and where nothing was measured the slab keeps its assumed depth. It costs a second draw of the solids (on
    * Mesa's llvmpipe about a plain render of them, which the G-buffer draw saves by culling
-   * the hidden sides of detected closed solids; cheap on a GPU: docs/solids.md) and 8 bytes
+   * the hidden sides of detected closed solids; cheap on a GPU: docs/solids.md) and 12 bytes
    * per pixel, and runs only in frames that drew a deep solid. DepthPeeledThickness, when on, measures instead (the surface behind, whatever
    * prop it belongs to). Default on. Compile-time: the AO shader is rebuilt once.
    */

@@ -5,11 +5,13 @@
 // strips, inward winding and pinched closed sheets stay solid; vertices and lines are shells;
 // a composite dataset is answered per block and is solid only when every block is. The wall
 // thickness: a sphere's diameter, a thin box's thickness. The winding: outward +1, inward -1,
-// a shell or blocks that disagree 0.
+// a shell or blocks that disagree 0. Overlapping pieces: two appended spheres that overlap,
+// not a solid with a void nor two spheres apart.
 #include "vtkSSAOSolidFixtures.h"
 #include "vtkSSAOSurfaceClassifier.h"
 #include "vtkSSAOTestUtilities.h"
 
+#include "vtkAppendPolyData.h"
 #include "vtkCellArray.h"
 #include "vtkCubeSource.h"
 #include "vtkMultiBlockDataSet.h"
@@ -18,6 +20,7 @@
 #include "vtkPolyData.h"
 #include "vtkPolyDataNormals.h"
 #include "vtkReverseSense.h"
+#include "vtkSphereSource.h"
 #include "vtkStripper.h"
 #include "vtkTriangleFilter.h"
 
@@ -59,6 +62,47 @@ int TestSSAOSurfaceClassifier(int, char*[])
     "closed mesh: solid");
   Check(std::fabs(c->GetThickness() - 2.0) < 0.03, "closed sphere: thickness 2 (diameter)");
   Check(c->GetOrientation() == 1, "closed sphere: wound outward (orientation +1)");
+  Check(!c->GetOverlapping(), "closed sphere: its pieces do not overlap");
+
+  // overlapping pieces: two spheres appended into one dataset, each closed, a third of one
+  // inside the other; the rays cast inward from the part inside meet the other's outside
+  // first. A solid with a void (a sphere wound inward inside a larger one) does not overlap:
+  // the void's wall faces along the ray that leaves the solid through it.
+  {
+    vtkNew<vtkSphereSource> a;
+    a->SetRadius(1.0);
+    a->SetThetaResolution(32);
+    a->SetPhiResolution(32);
+    vtkNew<vtkSphereSource> b;
+    b->SetCenter(1.2, 0.0, 0.0);
+    b->SetRadius(1.0);
+    b->SetThetaResolution(32);
+    b->SetPhiResolution(32);
+    vtkNew<vtkAppendPolyData> overlapping;
+    overlapping->AddInputConnection(a->GetOutputPort());
+    overlapping->AddInputConnection(b->GetOutputPort());
+    Check(Classify(Output(overlapping), "two overlapping spheres", c) && c->GetOverlapping(),
+      "two overlapping closed spheres: solid, overlapping");
+    vtkNew<vtkSphereSource> outer;
+    outer->SetRadius(2.0);
+    outer->SetThetaResolution(32);
+    outer->SetPhiResolution(32);
+    vtkNew<vtkReverseSense> voidWall;
+    voidWall->SetInputConnection(a->GetOutputPort());
+    voidWall->ReverseCellsOn();
+    vtkNew<vtkAppendPolyData> hollow;
+    hollow->AddInputConnection(outer->GetOutputPort());
+    hollow->AddInputConnection(voidWall->GetOutputPort());
+    Check(Classify(Output(hollow), "sphere with a spherical void", c) && !c->GetOverlapping(),
+      "a solid with a void: solid, not overlapping");
+    vtkNew<vtkAppendPolyData> apart;
+    vtkNew<vtkSphereSource> far;
+    far->SetCenter(3.0, 0.0, 0.0);
+    apart->AddInputConnection(a->GetOutputPort());
+    apart->AddInputConnection(far->GetOutputPort());
+    Check(Classify(Output(apart), "two spheres apart", c) && !c->GetOverlapping(),
+      "two closed spheres apart: solid, not overlapping");
+  }
 
   // open: the dome's equator is a boundary of 32 edges
   Check(!Classify(Fix::OpenDome(), "open dome", c) && c->GetBoundaryEdges() == 32 &&

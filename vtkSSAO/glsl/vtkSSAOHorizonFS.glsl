@@ -41,6 +41,18 @@
 // second depth layer, so T only caps it: a solid's slab is its own depth, a wall's its
 // thickness.
 //
+// Measured slabs (SSAO_BACK_FACES): where a solid's hidden side was measured at the sample's
+// texel and lies within R of P along the eye ray, the solid ends there and the space behind
+// it is open: the slab hides only the directions of its chord, from its entry into the sphere
+// of radius R to its hidden side, not every direction below the entry (the creature's folds:
+// a leg in front of the body hides the leg, not the gap behind it). The chords go into the
+// side's band as the thin solids' samples do (overlapping ones unite; a chord on one surface
+// with the sample before it, ssaoSurfaceSlope, reaches down to that sample), and a band that
+// reaches the horizon raises it. Where the solid leaves the sphere before
+// its hidden side, or its pieces may overlap (its hidden side may lie inside more of it: the
+// sign the hidden sides' target carries, vtkSSAORenderPass::FindOverlappingSolids), the slab
+// raises the horizon to its entry, as an assumed one does.
+//
 // What the frame's props hold decides what is compiled (vtkSSAORenderPass, as the G-buffer
 // draw finds it): SSAO_SOLIDS when any solid was drawn (the sub-pixel coverage weighting),
 // SSAO_SLABS when any solid has slabs (walls at least T thick, or any solid with
@@ -276,6 +288,8 @@ vec3 ssaoHorizonSide(vec2 c, vec2 dir, float exitDistance, vec2 alpha, vec2 beta
       if (disc >= 0.0 && s0 >= 0.0 && s0 <= slab)
       {
 #ifdef SSAO_BACK_FACES
+        // its exit from the sphere, beyond the hidden side: a chord (the open space behind
+        // the hidden side, unless the solid's pieces overlap: hiddenSide.y < 0)
         float s1 = -b + sqrt(disc);
         if (measured && hiddenSide.y > 0.0 && slab < s1)
         {
