@@ -335,10 +335,12 @@ int TestSSAORenderPassSolids(int argc, char* argv[])
     const Difference d = Compare(keyed.Default, plain);
     std::printf("keys against the swapped meshes: max darker %.5f, max brighter %.5f\n",
       d.MaxDarker, d.MaxBrighter);
-    // To 1e-3, not exactly: the keyed mesh's hole (a missing cap) leaves its hidden side
+    // To 5e-3, not exactly: the keyed mesh's hole (a missing cap) leaves its hidden side
     // unmeasured along the eye rays through it, and a slab there keeps the assumed depth
-    // where the closed sphere's ends at its measured hidden side (0.0005 brighter at most).
-    Check(d.MaxDarker <= 1e-3f && d.MaxBrighter <= 1e-3f,
+    // (0.25 R, often too short to come within R) where the closed sphere's ends at its
+    // measured hidden side and hides its chord (0.0024 brighter at most; the images were equal
+    // while any slab that reached within R only raised the horizon to its entry).
+    Check(d.MaxDarker <= 5e-3f && d.MaxBrighter <= 5e-3f,
       "SOLID() 0 / 1: the detected shell / solid of the swapped meshes");
     Check(Compare(keyed.Default, keyed.NoSlabs).Darker >= 100, "SOLID() 1: slabs");
   }

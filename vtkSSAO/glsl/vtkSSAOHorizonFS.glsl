@@ -233,6 +233,10 @@ vec3 ssaoHorizonSide(vec2 c, vec2 dir, float exitDistance, vec2 alpha, vec2 beta
   bool inChain = false;
   vec3 previousQ = pb;
   float previousCosine = low;
+#ifdef SSAO_BACK_FACES
+  // the measured slabs' chords: the highest entry and the lowest end (empty: low, 1)
+  vec2 chords = vec2(low, 1.0);
+#endif
   for (int step = 0; step < SSAO_STEPS; ++step)
   {
     vec3 q;
@@ -290,13 +294,13 @@ vec3 ssaoHorizonSide(vec2 c, vec2 dir, float exitDistance, vec2 alpha, vec2 beta
 #ifdef SSAO_BACK_FACES
         // its exit from the sphere, beyond the hidden side: a chord (the open space behind
         // the hidden side, unless the solid's pieces overlap: hiddenSide.y < 0)
-        float s1 = -b + sqrt(disc);
+        float s1 = -b + sqrt(max(disc, 0.0));
         if (measured && hiddenSide.y > 0.0 && slab < s1)
         {
           vec3 endQ = delta + slab * e;
           vec2 seg = vec2(dot(delta + s0 * e, v) * invLo,
             dot(endQ, v) * inversesqrt(max(dot(endQ, endQ), 1e-30)));
-          chordSeg = max(seg, vec2(low));
+          chordSeg = max(vec2(max(seg.x, seg.y), min(seg.x, seg.y)), vec2(low));
           chord = true;
         }
         else
@@ -311,7 +315,10 @@ vec3 ssaoHorizonSide(vec2 c, vec2 dir, float exitDistance, vec2 alpha, vec2 beta
 #else
     bool thin = false;
 #endif
-    if (thin || chord)
+#ifdef SSAO_BACK_FACES
+    chords = chord ? vec2(max(chords.x, chordSeg.x), min(chords.y, chordSeg.y)) : chords;
+#endif
+    if (thin)
     {
       // joined to the previous sample (any kind, or P) when on one surface with it
       vec3 step3 = q - previousQ;
@@ -319,25 +326,20 @@ vec3 ssaoHorizonSide(vec2 c, vec2 dir, float exitDistance, vec2 alpha, vec2 beta
       float lateral2 = max(dot(step3, step3) - dz2, 0.0);
       bool joined =
         dz2 < solidDepth * solidDepth + ssaoSurfaceSlope * ssaoSurfaceSlope * lateral2;
-      vec2 seg = chord ? chordSeg : vec2(h);
       if (!inChain)
       {
-        chain = vec2(seg.x, joined ? min(seg.y, previousCosine) : seg.y);
+        chain = vec2(h, joined ? min(h, previousCosine) : h);
       }
       else if (joined)
       {
-        chain = vec2(max(chain.x, seg.x), min(chain.y, seg.y));
+        chain = vec2(max(chain.x, h), min(chain.y, h));
       }
       else
       {
         band = ssaoMergeBand(band, chain, low);
-        chain = seg;
+        chain = vec2(h);
       }
       inChain = true;
-      if (chord)
-      {
-        horizon = h >= horizon ? h : mix(horizon, h, thinOccluderCompensation);
-      }
     }
     else
     {
@@ -355,6 +357,12 @@ vec3 ssaoHorizonSide(vec2 c, vec2 dir, float exitDistance, vec2 alpha, vec2 beta
   {
     band = ssaoMergeBand(band, chain, low);
   }
+#ifdef SSAO_BACK_FACES
+  if (chords.x > low)
+  {
+    band = ssaoMergeBand(band, chords, low);
+  }
+#endif
   return vec3(horizon, band);
 }
 #else
