@@ -45,10 +45,13 @@
 // texel and lies within R of P along the eye ray, the solid ends there and the space behind
 // it is open: the slab hides only the directions of its chord, from its entry into the sphere
 // of radius R to its hidden side, not every direction below the entry (the creature's folds:
-// a leg in front of the body hides the leg, not the gap behind it). The chords go into the
-// side's band as the thin solids' samples do (overlapping ones unite; a chord on one surface
-// with the sample before it, ssaoSurfaceSlope, reaches down to that sample), and a band that
-// reaches the horizon raises it. Where the solid leaves the sphere before
+// a leg in front of the body hides the leg, not the gap behind it). The chords of one side
+// are taken as one interval, from the highest entry to the lowest hidden side (a solid's
+// cross-section in the slice, seen from P, spans one interval), which goes into the side's
+// band once the search is done (ssaoMergeBand); a band that reaches the horizon raises it.
+// (Merging each chord into the band as it is found, and joining chords to the surface before
+// them, cost a quarter more occlusion time on llvmpipe, which runs every branch, and was
+// less accurate: docs/solids.md.) Where the solid leaves the sphere before
 // its hidden side, or its pieces may overlap (its hidden side may lie inside more of it: the
 // sign the hidden sides' target carries, vtkSSAORenderPass::FindOverlappingSolids), the slab
 // raises the horizon to its entry, as an assumed one does.
@@ -292,8 +295,9 @@ vec3 ssaoHorizonSide(vec2 c, vec2 dir, float exitDistance, vec2 alpha, vec2 beta
       if (disc >= 0.0 && s0 >= 0.0 && s0 <= slab)
       {
 #ifdef SSAO_BACK_FACES
-        // its exit from the sphere, beyond the hidden side: a chord (the open space behind
-        // the hidden side, unless the solid's pieces overlap: hiddenSide.y < 0)
+        // s1: where the eye ray leaves the sphere. A measured hidden side before it ends the
+        // solid within R: a chord, with open space behind (unless the solid's pieces may
+        // overlap, hiddenSide.y < 0); else the slab raises the horizon to its entry
         float s1 = -b + sqrt(max(disc, 0.0));
         if (measured && hiddenSide.y > 0.0 && slab < s1)
         {
