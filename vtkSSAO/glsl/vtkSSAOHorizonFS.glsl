@@ -51,7 +51,7 @@
 // band once the search is done (ssaoMergeBand); a band that reaches the horizon raises it.
 // (Merging each chord into the band as it is found, and joining chords to the surface before
 // them, cost a quarter more occlusion time on llvmpipe, which runs every branch, and was
-// less accurate: docs/solids.md.) Where the solid leaves the sphere before
+// less accurate: docs/findings.md.) Where the solid leaves the sphere before
 // its hidden side, or its pieces may overlap (its hidden side may lie inside more of it: the
 // sign the hidden sides' target carries, vtkSSAORenderPass::FindOverlappingSolids), the slab
 // raises the horizon to its entry, as an assumed one does.
