@@ -166,6 +166,13 @@ void vtkSSAOBeginSecondDraw(
   const float clear[4] = { nothing, 0.f, 0.f, 0.f };
   glClearBufferfv(GL_COLOR, 0, clear);
 }
+
+// The polydata mapper that draws `prop`, when it is an actor with one (else null).
+vtkOpenGLPolyDataMapper* vtkSSAOActorPolyDataMapper(vtkProp* prop)
+{
+  vtkActor* actor = vtkActor::SafeDownCast(prop);
+  return actor ? vtkOpenGLPolyDataMapper::SafeDownCast(actor->GetMapper()) : nullptr;
+}
 }
 
 //------------------------------------------------------------------------------
@@ -323,9 +330,7 @@ void vtkSSAORenderPass::RenderHiddenSides(const vtkRenderState* s)
   for (int i = 0; i < s->GetPropArrayCount(); ++i)
   {
     vtkProp* prop = s->GetPropArray()[i];
-    vtkActor* actor = vtkActor::SafeDownCast(prop);
-    vtkOpenGLPolyDataMapper* mapper =
-      actor ? vtkOpenGLPolyDataMapper::SafeDownCast(actor->GetMapper()) : nullptr;
+    vtkOpenGLPolyDataMapper* mapper = vtkSSAOActorPolyDataMapper(prop);
     if (!mapper || this->RecordedSide(mapper, prop) != 0)
     {
       props.push_back(prop);
@@ -363,9 +368,7 @@ void vtkSSAORenderPass::FindOverlappingSolids(vtkProp** props, int count)
   for (int i = 0; i < count; ++i)
   {
     vtkProp* prop = props[i];
-    vtkActor* actor = vtkActor::SafeDownCast(prop);
-    vtkOpenGLPolyDataMapper* mapper =
-      actor ? vtkOpenGLPolyDataMapper::SafeDownCast(actor->GetMapper()) : nullptr;
+    vtkOpenGLPolyDataMapper* mapper = vtkSSAOActorPolyDataMapper(prop);
     bool overlapping = true;
     if (mapper)
     {
@@ -446,9 +449,7 @@ bool vtkSSAORenderPass::OnlyPolyDataActors(const vtkRenderState* s) const
     {
       continue;
     }
-    vtkActor* actor = vtkActor::SafeDownCast(prop);
-    if ((!actor || !vtkOpenGLPolyDataMapper::SafeDownCast(actor->GetMapper())) &&
-      prop->HasOpaqueGeometry())
+    if (!vtkSSAOActorPolyDataMapper(prop) && prop->HasOpaqueGeometry())
     {
       return false;
     }
