@@ -31,14 +31,17 @@ set(vtk_components
   RenderingCore
   RenderingFreeType
   RenderingOpenGL2
-  RenderingVolumeOpenGL2
-  TestingCore
-  TestingRendering)
+  RenderingVolumeOpenGL2)
+if (BUILD_TESTING)
+  list(APPEND vtk_components TestingCore TestingRendering)
+endif ()
 if (VTKSSAO_WRAP_PYTHON)
   list(APPEND vtk_components Python WrappingPythonCore)
 endif ()
 find_package(VTK 9.1 REQUIRED COMPONENTS ${vtk_components})
 find_package(glm REQUIRED)
+# what differs between VTK versions (VTKSSAO_VTK_GL_TARGETS, VTKSSAO_HEADLESS_WINDOW, ...)
+include("${CMAKE_CURRENT_SOURCE_DIR}/cmake/vtkSSAOVTKCompat.cmake")
 
 # Installed binaries and the Python module find libvtkSSAO relative to themselves.
 set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
@@ -61,6 +64,7 @@ if (VTKSSAO_WRAP_PYTHON)
   if (VTKSSAO_VTK_PYTHONPATH AND NOT IS_ABSOLUTE "${VTKSSAO_VTK_PYTHONPATH}")
     set(VTKSSAO_VTK_PYTHONPATH "${VTK_PREFIX_PATH}/${VTKSSAO_VTK_PYTHONPATH}")
   endif ()
+  vtkssao_find_vtk_python("${VTKSSAO_VTK_PYTHONPATH}")
 endif ()
 
 vtk_module_find_modules(vtkssao_module_files "${CMAKE_CURRENT_SOURCE_DIR}/vtkSSAO")

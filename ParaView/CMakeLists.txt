@@ -12,6 +12,8 @@ include("${CMAKE_CURRENT_SOURCE_DIR}/../cmake/vtkSSAOBuildSettings.cmake")
 find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
 find_package(ParaView 5.10 REQUIRED COMPONENTS RemotingViews)
 find_package(glm REQUIRED)
+# what differs between (ParaView's) VTK versions: ../cmake/vtkSSAOVTKCompat.cmake
+include("${CMAKE_CURRENT_SOURCE_DIR}/../cmake/vtkSSAOVTKCompat.cmake")
 
 paraview_plugin_scan(
   PLUGIN_FILES      "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/paraview.plugin"

@@ -3,8 +3,10 @@
 add_library(vtkSSAOScenes STATIC common/SSAOScenes.cxx common/SSAOScenes.h)
 target_include_directories(vtkSSAOScenes PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/common")
 set_target_properties(vtkSSAOScenes PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# (vtkSSAO::vtkSSAO for vtkSSAOCompat.h's ABI namespace macros)
 target_link_libraries(vtkSSAOScenes
   PUBLIC
+    vtkSSAO::vtkSSAO
     VTK::CommonCore
     VTK::CommonDataModel
     VTK::FiltersCore
@@ -44,8 +46,7 @@ if (VTKSSAO_BUILD_EXAMPLES)
       vtkSSAOScenes
       VTK::RenderingOpenGL2
       VTK::InteractionStyle
-      VTK::glew
-      VTK::opengl)
+      ${VTKSSAO_VTK_GL_TARGETS})
   vtk_module_autoinit(TARGETS SSAOProfile MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
 endif ()
 

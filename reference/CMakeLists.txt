@@ -18,6 +18,7 @@ target_compile_definitions(vtkSSAOReference PRIVATE "VTKSSAO_EMBREE_VERSION=${VT
 target_include_directories(vtkSSAOReference PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(vtkSSAOReference
   PUBLIC
+    vtkSSAO::vtkSSAO
     VTK::CommonCore
     VTK::CommonDataModel
     VTK::FiltersCore

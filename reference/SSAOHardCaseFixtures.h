@@ -8,15 +8,20 @@
 #define SSAOHardCaseFixtures_h
 
 #include "vtkSSAOTestUtilities.h"
+#include "vtkSSAOCompat.h" // for VTK_ABI_NAMESPACE_BEGIN
 
 #include <cmath>
 #include <functional>
 #include <string>
 
+VTK_ABI_NAMESPACE_BEGIN
 class vtkRenderWindow;
 class vtkRenderer;
+VTK_ABI_NAMESPACE_END
 class vtkSSAORenderPass;
+VTK_ABI_NAMESPACE_BEGIN
 class vtkTransform;
+VTK_ABI_NAMESPACE_END
 
 namespace SSAOHardCases
 {

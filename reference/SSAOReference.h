@@ -13,13 +13,17 @@
 #ifndef SSAOReference_h
 #define SSAOReference_h
 
+#include "vtkSSAOCompat.h" // for VTK_ABI_NAMESPACE_BEGIN
+
 #include <glm/glm.hpp>
 
 #include <cstdint>
 #include <memory>
 #include <vector>
 
+VTK_ABI_NAMESPACE_BEGIN
 class vtkRenderer;
+VTK_ABI_NAMESPACE_END
 
 namespace SSAOReference
 {

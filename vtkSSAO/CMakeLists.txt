@@ -7,20 +7,8 @@ set(classes
   vtkSSAORenderPass
   vtkSSAOSurfaceClassifier)
 
-# vtkSSAOHeadlessRenderWindow (an EGL surfaceless context) only where VTK renders through X11:
-# a VTK built with OSMesa or EGL renders without a display by itself. VTK's configuration
-# header says which.
-set(VTKSSAO_HEADLESS_WINDOW OFF)
-get_target_property(_vtkssao_gl_includes VTK::RenderingOpenGL2 INTERFACE_INCLUDE_DIRECTORIES)
-foreach (_vtkssao_dir IN LISTS _vtkssao_gl_includes)
-  if (EXISTS "${_vtkssao_dir}/vtkRenderingOpenGLConfigure.h")
-    file(STRINGS "${_vtkssao_dir}/vtkRenderingOpenGLConfigure.h" _vtkssao_use_x
-      REGEX "^#define VTK_USE_X$")
-    if (_vtkssao_use_x)
-      set(VTKSSAO_HEADLESS_WINDOW ON)
-    endif ()
-  endif ()
-endforeach ()
+# vtkSSAOHeadlessRenderWindow (an EGL surfaceless context) only where VTK itself has no
+# way to render without a display: an X11-only VTK before 9.4 (../cmake/vtkSSAOVTKCompat.cmake).
 if (VTKSSAO_HEADLESS_WINDOW)
   find_package(OpenGL REQUIRED COMPONENTS EGL)
   list(APPEND classes vtkSSAOHeadlessRenderWindow)
@@ -33,6 +21,10 @@ set(private_sources
   vtkSSAORenderPassResources.cxx
   vtkSSAORenderPassStages.cxx
   vtkSSAORenderPassTracer.cxx)
+
+# (installed: the public headers read its ABI namespace macros)
+set(headers
+  vtkSSAOCompat.h)
 
 set(private_headers
   vtkSSAORenderPassInternals.h
@@ -82,6 +74,7 @@ list(APPEND shader_headers "${shader_header}")
 
 vtk_module_add_module(vtkSSAO::vtkSSAO
   CLASSES ${classes}
+  HEADERS ${headers}
   SOURCES ${private_sources} ${shader_sources}
   PRIVATE_HEADERS ${private_headers} ${shader_headers})
 

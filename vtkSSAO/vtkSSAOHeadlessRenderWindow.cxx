@@ -3,7 +3,8 @@
 
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLState.h"
-#include "vtk_glew.h"
+#include "vtkSSAOCompat.h" // for VTKSSAO_GL_HEADER
+#include VTKSSAO_GL_HEADER
 
 #include <EGL/egl.h>
 #include <EGL/eglext.h>

@@ -20,7 +20,8 @@
 #include "vtkRenderState.h"
 #include "vtkRenderStepsPass.h"
 #include "vtkRenderer.h"
-#include "vtk_glew.h"
+#include "vtkSSAOCompat.h" // for VTKSSAO_GL_HEADER
+#include VTKSSAO_GL_HEADER
 
 #include <glm/gtc/type_ptr.hpp>
 
@@ -707,6 +708,7 @@ void vtkSSAORenderPass::ComputeFrame(const vtkRenderState* s)
   const double p23 = proj[3][2];
   const double p32 = proj[2][3];
   const double p33 = proj[3][3];
+  frame.ProjectionZ = glm::vec4(glm::dvec4(p22, p23, p32, p33));
   if (p32 != 0.0)
   {
     frame.FragCoordToViewZ =

@@ -53,10 +53,12 @@
 
 #include "vtkImageProcessingPass.h"
 #include "vtkSSAOModule.h" // for export macro
+#include "vtkSSAOCompat.h" // for VTK_ABI_NAMESPACE_BEGIN
 
 #include <memory> // for std::unique_ptr
 #include <string> // for std::string
 
+VTK_ABI_NAMESPACE_BEGIN
 class vtkAbstractMapper;
 class vtkInformationIntegerKey;
 class vtkOpenGLRenderWindow;
@@ -65,6 +67,7 @@ class vtkProp;
 class vtkRenderer;
 class vtkRenderState;
 class vtkShaderProgram;
+VTK_ABI_NAMESPACE_END
 
 class VTKSSAO_EXPORT vtkSSAORenderPass : public vtkImageProcessingPass
 {

@@ -26,7 +26,8 @@
 #include "vtkRenderer.h"
 #include "vtkSSAOSurfaceClassifier.h"
 #include "vtkVolume.h"
-#include "vtk_glew.h"
+#include "vtkSSAOCompat.h" // for VTKSSAO_GL_HEADER
+#include VTKSSAO_GL_HEADER
 
 #include "vtkSSAOCommonLib.h"
 #include "vtkSSAOMapperGBuffer.h"
@@ -167,11 +168,18 @@ void vtkSSAOBeginSecondDraw(
   glClearBufferfv(GL_COLOR, 0, clear);
 }
 
-// The polydata mapper that draws `prop`, when it is an actor with one (else null).
-vtkOpenGLPolyDataMapper* vtkSSAOActorPolyDataMapper(vtkProp* prop)
+// The mapper of `prop` when it is an actor whose draws all go through the pass's hooks (else
+// null): a polydata mapper, or a composite one, which draws its blocks with polydata mappers
+// (by name: vtkCompositePolyDataMapper2, an OpenGL polydata mapper, until VTK 9.3, then
+// vtkCompositePolyDataMapper, which is none and draws through vtkOpenGLBatchedPolyDataMapper).
+vtkMapper* vtkSSAOActorPolyDataMapper(vtkProp* prop)
 {
   vtkActor* actor = vtkActor::SafeDownCast(prop);
-  return actor ? vtkOpenGLPolyDataMapper::SafeDownCast(actor->GetMapper()) : nullptr;
+  vtkMapper* mapper = actor ? actor->GetMapper() : nullptr;
+  return mapper && (vtkOpenGLPolyDataMapper::SafeDownCast(mapper) ||
+                     mapper->IsA("vtkCompositePolyDataMapper"))
+    ? mapper
+    : nullptr;
 }
 }
 
@@ -318,8 +326,8 @@ void vtkSSAORenderPass::RenderHiddenSides(const vtkRenderState* s)
   ostate->vtkglEnable(GL_DEPTH_TEST);
   ostate->vtkglDepthFunc(GL_LEQUAL);
   // a mapper without the pass's hooks writes no colour here
-  const GLenum none = GL_NONE;
-  glDrawBuffers(1, &none);
+  GLenum none = GL_NONE;
+  ostate->vtkglDrawBuffers(1, &none);
 
   vtkOpenGLState::ScopedglEnableDisable cullSaver(ostate, GL_CULL_FACE);
   GLint cullMode = GL_BACK;
@@ -330,7 +338,7 @@ void vtkSSAORenderPass::RenderHiddenSides(const vtkRenderState* s)
   for (int i = 0; i < s->GetPropArrayCount(); ++i)
   {
     vtkProp* prop = s->GetPropArray()[i];
-    vtkOpenGLPolyDataMapper* mapper = vtkSSAOActorPolyDataMapper(prop);
+    vtkMapper* mapper = vtkSSAOActorPolyDataMapper(prop);
     if (!mapper || this->RecordedSide(mapper, prop) != 0)
     {
       props.push_back(prop);
@@ -368,7 +376,7 @@ void vtkSSAORenderPass::FindOverlappingSolids(vtkProp** props, int count)
   for (int i = 0; i < count; ++i)
   {
     vtkProp* prop = props[i];
-    vtkOpenGLPolyDataMapper* mapper = vtkSSAOActorPolyDataMapper(prop);
+    vtkMapper* mapper = vtkSSAOActorPolyDataMapper(prop);
     bool overlapping = true;
     if (mapper)
     {
@@ -661,8 +669,8 @@ void vtkSSAORenderPass::SetHiddenSideState(int side)
   ostate->vtkglEnable(GL_CULL_FACE);
   if (side != 0)
   {
-    const GLenum buffers[3] = { GL_NONE, GL_NONE, GL_COLOR_ATTACHMENT0 };
-    glDrawBuffers(3, buffers);
+    GLenum buffers[3] = { GL_NONE, GL_NONE, GL_COLOR_ATTACHMENT0 };
+    ostate->vtkglDrawBuffers(3, buffers);
     vtkSSAOSetBlending(2, 2, false);
     ostate->vtkglDepthMask(GL_TRUE);
     // side 1: the hidden side is back-facing, so the front faces go
@@ -670,8 +678,8 @@ void vtkSSAORenderPass::SetHiddenSideState(int side)
   }
   else
   {
-    const GLenum none = GL_NONE;
-    glDrawBuffers(1, &none);
+    GLenum none = GL_NONE;
+    ostate->vtkglDrawBuffers(1, &none);
     ostate->vtkglDepthMask(GL_FALSE);
     ostate->vtkglCullFace(GL_FRONT_AND_BACK);
   }
@@ -745,7 +753,7 @@ bool vtkSSAORenderPass::PreReplaceShaderValues(std::string&, std::string&,
 }
 
 //------------------------------------------------------------------------------
-bool vtkSSAORenderPass::PostReplaceShaderValues(std::string&, std::string&,
+bool vtkSSAORenderPass::PostReplaceShaderValues(std::string&, std::string& geometryShader,
   std::string& fragmentShader, vtkAbstractMapper* mapper, vtkProp* prop)
 {
   if (!vtkOpenGLPolyDataMapper::SafeDownCast(mapper) ||
@@ -769,6 +777,11 @@ bool vtkSSAORenderPass::PostReplaceShaderValues(std::string&, std::string&,
   const bool hasPosition = DeclaresVec4(fragmentShader, "vertexVC");
   if (!hasPosition)
   {
+    // (after a geometry shader, from the window depth alone: vtkSSAOMapperViewZ.glsl)
+    if (geometryShader.find("main") != std::string::npos)
+    {
+      gbuffer += "#define SSAO_VIEWZ_FROM_DEPTH\n";
+    }
     gbuffer += vtkSSAOMapperViewZ;
   }
   vtkShaderProgram::Substitute(
@@ -799,8 +812,8 @@ bool vtkSSAORenderPass::SetShaderParameters(
   {
     // only the view z (output 2) into the second layer's one target; other mappers, which
     // write no view z, draw nothing there
-    const GLenum buffers[3] = { GL_NONE, GL_NONE, GL_COLOR_ATTACHMENT0 };
-    glDrawBuffers(polyData ? 3 : 1, buffers);
+    GLenum buffers[3] = { GL_NONE, GL_NONE, GL_COLOR_ATTACHMENT0 };
+    in.Context->GetState()->vtkglDrawBuffers(polyData ? 3 : 1, buffers);
     if (polyData)
     {
       vtkSSAOSetBlending(2, 2, false);
@@ -833,6 +846,11 @@ bool vtkSSAORenderPass::SetShaderParameters(
     program->IsUniformUsed("ssaoFragCoordToViewZ"))
   {
     program->SetUniform4f("ssaoFragCoordToViewZ", glm::value_ptr(in.Frame.FragCoordToViewZ));
+  }
+  if ((in.RenderingGBuffer || in.RenderingBackLayer || in.RenderingHiddenSides) && polyData &&
+    program && program->IsUniformUsed("ssaoProjectionZ"))
+  {
+    program->SetUniform4f("ssaoProjectionZ", glm::value_ptr(in.Frame.ProjectionZ));
   }
   if ((in.RenderingGBuffer || in.RenderingBackLayer || in.RenderingHiddenSides) && polyData &&
     program && program->IsUniformUsed("ssaoSolidDepth"))

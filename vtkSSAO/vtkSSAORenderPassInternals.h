@@ -27,6 +27,7 @@
 #include "vtkTextureObject.h"
 #include "vtkTimeStamp.h"
 #include "vtkWeakPointer.h"
+#include "vtkSSAOCompat.h" // for VTK_ABI_NAMESPACE_BEGIN
 
 #include <glm/glm.hpp>
 
@@ -39,13 +40,17 @@
 #include <unordered_set>
 #include <vector>
 
+VTK_ABI_NAMESPACE_BEGIN
 class vtkAbstractMapper;
+VTK_ABI_NAMESPACE_END
 
+VTK_ABI_NAMESPACE_BEGIN
 class vtkDataObject;
 class vtkOpenGLRenderWindow;
 class vtkOpenGLState;
 class vtkProp;
 class vtkRenderStepsPass;
+VTK_ABI_NAMESPACE_END
 
 /**
  * First step of the G-buffer's camera pass, after the renderer's own clear (which reaches
@@ -106,6 +111,9 @@ struct vtkSSAOFrame
   glm::mat4 Projection = glm::mat4(1.f);    // the same, for the shaders
   // coefficients of ssaoFragCoordToViewZ (vtkSSAOMapperViewZ.glsl)
   glm::vec4 FragCoordToViewZ = glm::vec4(0.f);
+  // P22, P23, P32, P33 of the projection, for view z from the window depth alone
+  // (ssaoProjectionZ, vtkSSAOMapperViewZ.glsl)
+  glm::vec4 ProjectionZ = glm::vec4(0.f);
   // progressive refinement: this frame's index j = k - 1 in the still view (0 otherwise),
   // and whether it is averaged with the previous frames' mean
   int RefinementIndex = 0;

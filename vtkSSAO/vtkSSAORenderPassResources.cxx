@@ -12,7 +12,8 @@
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLShaderCache.h"
 #include "vtkOpenGLState.h"
-#include "vtk_glew.h"
+#include "vtkSSAOCompat.h" // for VTKSSAO_GL_HEADER
+#include VTKSSAO_GL_HEADER
 
 #include <algorithm>
 #include <cstring>

@@ -28,7 +28,8 @@
 #include "vtkRenderer.h"
 #include "vtkTriangleFilter.h"
 #include "vtkVolume.h"
-#include "vtk_glew.h"
+#include "vtkSSAOCompat.h" // for VTKSSAO_GL_HEADER
+#include VTKSSAO_GL_HEADER
 
 #include "vtkSSAOTraceFS.h"
 #include "vtkSSAOTraceLib.h"

@@ -41,11 +41,14 @@
 
 #include "vtkObject.h"
 #include "vtkSSAOModule.h" // for export macro
+#include "vtkSSAOCompat.h" // for VTK_ABI_NAMESPACE_BEGIN
 
 #include <vector> // for std::vector
 
+VTK_ABI_NAMESPACE_BEGIN
 class vtkDataObject;
 class vtkPolyData;
+VTK_ABI_NAMESPACE_END
 
 class VTKSSAO_EXPORT vtkSSAOSurfaceClassifier : public vtkObject
 {

@@ -27,8 +27,7 @@ target_link_libraries(vtkSSAOTestUtilities
     VTK::IOImage
     VTK::TestingCore
     VTK::TestingRendering
-    VTK::glew
-    VTK::opengl)
+    ${VTKSSAO_VTK_GL_TARGETS})
 
 # Image tests compare with ../Data/Baseline/<TestName>.png twice: VTK's comparison and a strict
 # one (vtkSSAOTestUtilities.h). Tests marked NO_VALID assert computed properties on read-back

@@ -24,7 +24,8 @@
 #include "vtkCellArray.h"
 #include "vtkCamera.h"
 #include "vtkCompositeDataDisplayAttributes.h"
-#include "vtkCompositePolyDataMapper2.h"
+#include "vtkSSAOCompat.h" // for vtkSSAOCompositeMapper
+#include VTKSSAO_COMPOSITE_MAPPER_HEADER
 #include "vtkConeSource.h"
 #include "vtkCubeSource.h"
 #include "vtkElevationFilter.h"
@@ -113,7 +114,7 @@ void Multiblock(vtkRenderer* ren)
   blocks->SetBlock(0, Sphere(-0.9, 0, 0.8));
   blocks->SetBlock(1, Sphere(0.9, 0, 0.8));
   blocks->SetBlock(2, Sphere(0, 1.2, 0.6)); // hidden
-  vtkNew<vtkCompositePolyDataMapper2> mapper;
+  vtkNew<vtkSSAOCompositeMapper> mapper;
   mapper->SetInputDataObject(blocks);
   vtkNew<vtkCompositeDataDisplayAttributes> attributes;
   mapper->SetCompositeDataDisplayAttributes(attributes);

@@ -11,7 +11,7 @@
 //  - open, hole, nonmanifold: a dome on the plane, a sphere with a hole at the bottom, a sphere with a fin
 //    inside: shells, I == I0 exactly, while every-prop-solid would have darkened (the case
 //    is not shell-like by accident);
-//  - composite: the four in one vtkMultiBlockDataSet (vtkCompositePolyDataMapper2): one
+//  - composite: the four in one vtkMultiBlockDataSet (vtkSSAOCompositeMapper): one
 //    block is not solid, so the prop is a shell, I == I0;
 //  - override: SOLID() = 0 on the closed sphere and SOLID() = 1 on the sphere with the hole
 //    give exactly the image of the two swapped without keys;
@@ -34,7 +34,8 @@
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
-#include "vtkCompositePolyDataMapper2.h"
+#include "vtkSSAOCompat.h" // for vtkSSAOCompositeMapper
+#include VTKSSAO_COMPOSITE_MAPPER_HEADER
 #include "vtkImageActor.h"
 #include "vtkImageData.h"
 #include "vtkImageMapper3D.h"
@@ -71,7 +72,7 @@ vtkActor* AddMesh(vtkRenderer* ren, vtkDataObject* data, double dx, int solidKey
   vtkNew<vtkActor> actor;
   if (vtkMultiBlockDataSet::SafeDownCast(data))
   {
-    vtkNew<vtkCompositePolyDataMapper2> mapper;
+    vtkNew<vtkSSAOCompositeMapper> mapper;
     mapper->SetInputDataObject(data);
     actor->SetMapper(mapper);
   }

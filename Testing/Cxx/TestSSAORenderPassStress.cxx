@@ -18,7 +18,8 @@
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
-#include "vtk_glew.h"
+#include "vtkSSAOCompat.h" // for VTKSSAO_GL_HEADER
+#include VTKSSAO_GL_HEADER
 
 #include <cstdio>
 #include <cstdlib>

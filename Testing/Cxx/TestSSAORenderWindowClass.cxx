@@ -2,11 +2,13 @@
 // Numeric test: the suite renders through the window class the VTK under test was built for,
 // so that a run meant to be headless cannot fall back to X in silence. The expected class is
 // VTKSSAO_EXPECTED_RENDER_WINDOW when set (scripts/test-osmesa.sh sets
-// vtkOSOpenGLRenderWindow), otherwise what VTK's build configuration
-// (vtkRenderingOpenGLConfigure.h) selects: vtkOSOpenGLRenderWindow for an OSMesa build,
-// vtkXOpenGLRenderWindow for an X build. One frame with the pass then has to render: the
+// vtkOSOpenGLRenderWindow), otherwise what VTK selects: from VTK 9.4 on at run time
+// (VTK_DEFAULT_OPENGL_WINDOW, else vtkXOpenGLRenderWindow with a display, else
+// vtkEGLRenderWindow), before from its build configuration (vtkRenderingOpenGLConfigure.h):
+// vtkOSOpenGLRenderWindow for an OSMesa build, vtkXOpenGLRenderWindow for an X build. One frame with the pass then has to render: the
 // flat plane reads AO 1 (>= 0.99) and a box on it darkens the plane beside its foot, no pixel
 // is NaN, and no OpenGL error is left behind.
+#include "vtkSSAOCompat.h" // for VTKSSAO_VTK_WINDOW_AT_RUN_TIME
 #include "vtkSSAORenderPass.h"
 #include "vtkSSAOTestUtilities.h"
 
@@ -36,7 +38,15 @@ std::string ExpectedWindowClass()
       return expected;
     }
   }
-#if defined(VTK_OPENGL_HAS_OSMESA)
+#if VTKSSAO_VTK_WINDOW_AT_RUN_TIME && defined(VTK_USE_X)
+  const char* chosen = std::getenv("VTK_DEFAULT_OPENGL_WINDOW");
+  if (chosen && *chosen)
+  {
+    return chosen;
+  }
+  const char* display = std::getenv("DISPLAY");
+  return display && *display ? "vtkXOpenGLRenderWindow" : "vtkEGLRenderWindow";
+#elif defined(VTK_OPENGL_HAS_OSMESA)
   return "vtkOSOpenGLRenderWindow";
 #elif defined(VTK_USE_X)
   return "vtkXOpenGLRenderWindow";

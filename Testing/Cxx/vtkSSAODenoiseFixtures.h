@@ -9,12 +9,15 @@
 #include "vtkSSAOTestUtilities.h"
 
 #include "vtkSmartPointer.h"
+#include "vtkSSAOCompat.h" // for VTK_ABI_NAMESPACE_BEGIN
 
 #include <array>
 #include <vector>
 
+VTK_ABI_NAMESPACE_BEGIN
 class vtkRenderWindow;
 class vtkRenderer;
+VTK_ABI_NAMESPACE_END
 class vtkSSAORenderPass;
 
 namespace SSAOTest

@@ -8,7 +8,8 @@
 #include "vtkRenderState.h"
 #include "vtkRenderer.h"
 #include "vtkTextureObject.h"
-#include "vtk_glew.h"
+#include "vtkSSAOCompat.h" // for VTKSSAO_GL_HEADER
+#include VTKSSAO_GL_HEADER
 
 vtkStandardNewMacro(vtkSSAOFloatCapturePass);
 

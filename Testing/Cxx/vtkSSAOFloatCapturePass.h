@@ -6,11 +6,14 @@
 
 #include "vtkRenderPass.h"
 #include "vtkSmartPointer.h" // for members
+#include "vtkSSAOCompat.h" // for VTK_ABI_NAMESPACE_BEGIN
 
 #include <vector> // for pixels
 
+VTK_ABI_NAMESPACE_BEGIN
 class vtkOpenGLFramebufferObject;
 class vtkTextureObject;
+VTK_ABI_NAMESPACE_END
 
 class vtkSSAOFloatCapturePass : public vtkRenderPass
 {

@@ -5,9 +5,12 @@
 #define vtkSSAOSolidFixtures_h
 
 #include "vtkSmartPointer.h"
+#include "vtkSSAOCompat.h" // for VTK_ABI_NAMESPACE_BEGIN
 
+VTK_ABI_NAMESPACE_BEGIN
 class vtkMultiBlockDataSet;
 class vtkPolyData;
+VTK_ABI_NAMESPACE_END
 
 namespace SSAOSolidFixtures
 {

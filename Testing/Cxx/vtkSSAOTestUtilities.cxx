@@ -15,7 +15,8 @@
 #include "vtkSmartPointer.h"
 #include "vtkTesting.h"
 #include "vtkWindowToImageFilter.h"
-#include "vtk_glew.h"
+#include "vtkSSAOCompat.h" // for VTKSSAO_GL_HEADER
+#include VTKSSAO_GL_HEADER
 #include "vtksys/SystemTools.hxx"
 
 #include <cmath>

@@ -7,14 +7,18 @@
 #ifndef vtkSSAOTestUtilities_h
 #define vtkSSAOTestUtilities_h
 
+#include "vtkSSAOCompat.h" // for VTK_ABI_NAMESPACE_BEGIN
+
 #include <cstddef>
 #include <cstdlib>
 #include <string>
 #include <vector>
 
+VTK_ABI_NAMESPACE_BEGIN
 class vtkRenderWindow;
 class vtkRenderer;
 class vtkRenderPass;
+VTK_ABI_NAMESPACE_END
 
 namespace SSAOTest
 {

@@ -6,9 +6,10 @@
 # installed vtkssao-render tool renders the default scene.
 # The consumer's image is compared strictly with its baseline.
 # usage: TestInstall.sh BUILD_DIR SOURCE_DIR WORK_DIR PYTHON_DESTINATION CONSUMER_BASELINE
-#        [VTK_PYTHONPATH]   (where the Python modules of the VTK built against are)
+#        PYTHON [VTK_PYTHONPATH]   (VTK's interpreter, where the Python modules of the VTK
+#        built against are)
 set -euo pipefail
-build="$1" src="$2" work="$3" pydest="$4" baseline="$5" vtkpy="${6:-}"
+build="$1" src="$2" work="$3" pydest="$4" baseline="$5" python="$6" vtkpy="${7:-}"
 rm -rf "$work"
 mkdir -p "$work"
 prefix="$work/prefix"
@@ -23,7 +24,7 @@ test -f "$prefix/share/doc/vtkSSAO/LICENSE"
 config="$(find "$prefix" -name vtkSSAOConfig.cmake | head -n 1)"
 license="$(sed -n 's/^set(vtkSSAO_LICENSE "\(.*\)")$/\1/p' "$config")"
 test -n "$license"
-PYTHONPATH="$prefix/$pydest${vtkpy:+:$vtkpy}" /usr/bin/python3 -c \
+PYTHONPATH="$prefix/$pydest${vtkpy:+:$vtkpy}" "$python" -c \
   "import sys, vtkssao; sys.exit(0 if vtkssao.__license__ == '$license' else 1)"
 
 cmake -S "$src/examples/consumer" -B "$work/consumer" -G Ninja -DCMAKE_BUILD_TYPE=Release \
@@ -32,13 +33,13 @@ cmake --build "$work/consumer" > "$work/consumer-build.log"
 "$work/consumer/ssao_consumer" "$work/consumer.png"
 test -s "$work/consumer.png"
 cp "$work/consumer.png" "$build/Testing/Temporary/TestSSAOInstall-consumer.png"
-/usr/bin/python3 -c "
+"$python" -c "
 import sys
 sys.path.insert(0, '$src/Testing/Python')
 import ssao_testing
 sys.exit(0 if ssao_testing.matches_baseline('$baseline', ssao_testing.read_png('$work/consumer.png')) else 1)"
 
-PYTHONPATH="$prefix/$pydest${vtkpy:+:$vtkpy}" /usr/bin/python3 -c \
+PYTHONPATH="$prefix/$pydest${vtkpy:+:$vtkpy}" "$python" -c \
   "import vtkssao, vtkssao.simple; p = vtkssao.vtkSSAORenderPass(); print('import vtkssao from', vtkssao.__file__, 'kernel', p.GetKernelSize())" \
   | tee "$work/python.log"
 grep -q "$prefix" "$work/python.log"

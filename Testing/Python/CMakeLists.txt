@@ -1,8 +1,7 @@
 # SPDX-License-Identifier: BSD-3-Clause
-# Python tests, run with VTK's own interpreter (/usr/bin/python3 on Debian), the build
-# tree's vtkssao package and the Python modules of the VTK it was built against.
-find_program(VTKSSAO_PYTHON_EXECUTABLE NAMES python3
-  PATHS /usr/bin NO_DEFAULT_PATH)
+# Python tests, run with VTK's own interpreter (VTKSSAO_PYTHON_EXECUTABLE,
+# ../../cmake/vtkSSAOVTKCompat.cmake), the build tree's vtkssao package and the Python modules
+# of the VTK it was built against.
 set(baselines "${CMAKE_CURRENT_SOURCE_DIR}/../Data/Baseline")
 set(out "${CMAKE_BINARY_DIR}/Testing/Temporary")
 set(samples "${CMAKE_BINARY_DIR}/Testing/Data/samples")
@@ -60,6 +59,6 @@ add_test(NAME vtkSSAOInstall-FindPackageConsumer
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/../Install/TestInstall.sh" "${CMAKE_BINARY_DIR}"
           "${CMAKE_SOURCE_DIR}" "${CMAKE_BINARY_DIR}/Testing/Install"
           "${VTKSSAO_PYTHON_DESTINATION}" "${baselines}/TestSSAOInstall-consumer.png"
-          "${VTKSSAO_VTK_PYTHONPATH}")
+          "${VTKSSAO_PYTHON_EXECUTABLE}" "${VTKSSAO_VTK_PYTHONPATH}")
 set_tests_properties(vtkSSAOInstall-FindPackageConsumer PROPERTIES
   FAIL_REGULAR_EXPRESSION "${vtk_fail_regex}")

@@ -4,8 +4,12 @@
 #ifndef SSAOScenes_h
 #define SSAOScenes_h
 
+#include "vtkSSAOCompat.h" // for VTK_ABI_NAMESPACE_BEGIN
+
+VTK_ABI_NAMESPACE_BEGIN
 class vtkActor;
 class vtkRenderer;
+VTK_ABI_NAMESPACE_END
 
 namespace SSAOScenes
 {

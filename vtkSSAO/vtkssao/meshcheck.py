@@ -6,7 +6,7 @@ Before reading (check_file): the counts a file declares must match its size. A b
 elements (its header parsed here, list lengths walked) must fill the body exactly; an ASCII
 PLY must have one line per declared element, each with the declared number of values; a binary
 STL must be 84 + 50 x (its triangle count) bytes; an ASCII STL must have three vertices a
-facet and end with `endsolid`; every statement of an OBJ must be complete (three coordinates
+facet and end with `endsolid`, a binary STL finite vertices; every statement of an OBJ must be complete (three coordinates
 a vertex, three corners a face, no dangling `/`) and refer to vertices, texture coordinates
 and normals that exist. OBJ declares no counts: a cut at a line boundary cannot be told from a
 complete file; a cut inside a statement is found.
@@ -43,6 +43,8 @@ PLY_TYPES = {"char": "i1", "int8": "i1", "uchar": "u1", "uint8": "u1", "short": 
 RENDER_DIAGONAL = (1e-20, 1e38)
 # The list properties holding vertex indices (of the faces), as VTK's reader names them.
 PLY_INDEX_LISTS = ("vertex_indices", "vertex_index")
+# A binary STL's facet record: normal, three vertices, attribute byte count.
+STL_FACET = np.dtype([("normal", "<f4", 3), ("vertices", "<f4", 9), ("attributes", "<u2")])
 # The longest PLY header read.
 PLY_HEADER_LIMIT = 1 << 20
 
@@ -244,6 +246,14 @@ def _check_stl(where, f, size):
         if 84 + 50 * count != size:
             _fail(where, f"the binary STL header declares {count:,} triangles "
                          f"({84 + 50 * count:,} bytes) but the file has {size:,} bytes")
+        # non-finite vertices: said here, before VTK's reader (which reads them as they are
+        # up to VTK 9.3, and from 9.4 on refuses the facet's normal computed from them first)
+        f.seek(84)
+        facets = np.fromfile(f, dtype=STL_FACET, count=count)
+        bad = np.flatnonzero(~np.isfinite(facets["vertices"]).all(axis=1))
+        if bad.size:
+            _fail(where, f"{bad.size:,} of {count:,} triangles have NaN or infinite "
+                         f"coordinates (the first is triangle {bad[0]})")
         return
     f.seek(0)
     text = f.read()
