@@ -42,6 +42,7 @@ find_package(VTK 9.1 REQUIRED COMPONENTS ${vtk_components})
 find_package(glm REQUIRED)
 # what differs between VTK versions (VTKSSAO_VTK_GL_TARGETS, VTKSSAO_HEADLESS_WINDOW, ...)
 include("${CMAKE_CURRENT_SOURCE_DIR}/cmake/vtkSSAOVTKCompat.cmake")
+vtkssao_vtk_compat()
 
 # Installed binaries and the Python module find libvtkSSAO relative to themselves.
 set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")

@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: BSD-3-Clause
 # What differs between the VTK versions the project supports (9.1 to 9.6, and ParaView's own
-# VTKs), decided once after find_package(VTK); the C++ side of it is vtkSSAO/vtkSSAOCompat.h.
-# Include this file after find_package(VTK) or find_package(ParaView). It sets:
+# VTKs), in one place; the C++ side of it is vtkSSAO/vtkSSAOCompat.h. Its macro
+# vtkssao_vtk_compat(), called after find_package(VTK) or find_package(ParaView), sets:
 #
 # - VTKSSAO_VTK_GL_TARGETS: the targets that give direct OpenGL calls their loader and
 #   headers: VTK::glad from VTK 9.4 on (VTK loads GL through glad), VTK::glew and, where it
@@ -17,32 +17,34 @@
 #   tests and the installed tools run it (not the first python3 on PATH, which may be another
 #   interpreter without VTK).
 
-if (TARGET VTK::glad)
-  set(VTKSSAO_VTK_GL_TARGETS VTK::glad)
-elseif (TARGET VTK::glew)
-  set(VTKSSAO_VTK_GL_TARGETS VTK::glew)
-  if (TARGET VTK::opengl)
-    list(APPEND VTKSSAO_VTK_GL_TARGETS VTK::opengl)
-  endif ()
-else ()
-  message(FATAL_ERROR "vtkSSAO: this VTK has neither VTK::glad nor VTK::glew")
-endif ()
-
-set(VTKSSAO_HEADLESS_WINDOW OFF)
-if (NOT TARGET VTK::glad AND TARGET VTK::RenderingOpenGL2)
-  # (9.1 to 9.3 list VTK's header folder on the target; its configuration header tells
-  # whether it renders through X11)
-  get_target_property(_vtkssao_gl_includes VTK::RenderingOpenGL2 INTERFACE_INCLUDE_DIRECTORIES)
-  foreach (_vtkssao_dir IN LISTS _vtkssao_gl_includes)
-    if (EXISTS "${_vtkssao_dir}/vtkRenderingOpenGLConfigure.h")
-      file(STRINGS "${_vtkssao_dir}/vtkRenderingOpenGLConfigure.h" _vtkssao_use_x
-        REGEX "^#define VTK_USE_X$")
-      if (_vtkssao_use_x)
-        set(VTKSSAO_HEADLESS_WINDOW ON)
-      endif ()
+macro (vtkssao_vtk_compat)
+  if (TARGET VTK::glad)
+    set(VTKSSAO_VTK_GL_TARGETS VTK::glad)
+  elseif (TARGET VTK::glew)
+    set(VTKSSAO_VTK_GL_TARGETS VTK::glew)
+    if (TARGET VTK::opengl)
+      list(APPEND VTKSSAO_VTK_GL_TARGETS VTK::opengl)
     endif ()
-  endforeach ()
-endif ()
+  else ()
+    message(FATAL_ERROR "vtkSSAO: this VTK has neither VTK::glad nor VTK::glew")
+  endif ()
+
+  set(VTKSSAO_HEADLESS_WINDOW OFF)
+  if (NOT TARGET VTK::glad AND TARGET VTK::RenderingOpenGL2)
+    # (9.1 to 9.3 list VTK's header folder on the target; its configuration header tells
+    # whether it renders through X11)
+    get_target_property(_vtkssao_gl_includes VTK::RenderingOpenGL2 INTERFACE_INCLUDE_DIRECTORIES)
+    foreach (_vtkssao_dir IN LISTS _vtkssao_gl_includes)
+      if (EXISTS "${_vtkssao_dir}/vtkRenderingOpenGLConfigure.h")
+        file(STRINGS "${_vtkssao_dir}/vtkRenderingOpenGLConfigure.h" _vtkssao_use_x
+          REGEX "^#define VTK_USE_X$")
+        if (_vtkssao_use_x)
+          set(VTKSSAO_HEADLESS_WINDOW ON)
+        endif ()
+      endif ()
+    endforeach ()
+  endif ()
+endmacro ()
 
 # vtkssao_find_vtk_python(<python folder of VTK, absolute>): sets VTKSSAO_PYTHON_EXECUTABLE.
 function (vtkssao_find_vtk_python vtk_pythonpath)
@@ -64,4 +66,39 @@ function (vtkssao_find_vtk_python vtk_pythonpath)
     message(FATAL_ERROR "vtkSSAO: no interpreter named ${names} for VTK's Python modules in "
       "${vtk_pythonpath}; set VTKSSAO_PYTHON_EXECUTABLE")
   endif ()
+endfunction ()
+
+# vtkssao_skip_missing_paraview_python_modules(): call before find_package(ParaView). Debian
+# 14's ParaView 6.1 package names its Python modules X.so in ParaView*-targets-*.cmake but
+# ships them as X.cpython-<ABI>.so, so find_package(ParaView) stops at the files it cannot find
+# (a packaging bug). For each such module whose ABI-tagged file is there, the check is skipped
+# in the caller's scope: CMake 3.28 and later skip the files of an imported target whose
+# _cmake_import_check_xcframework_for_<target> names a folder. The plugin links none of them.
+function (vtkssao_skip_missing_paraview_python_modules)
+  set(configs)
+  foreach (prefix IN LISTS CMAKE_PREFIX_PATH CMAKE_SYSTEM_PREFIX_PATH)
+    file(GLOB found
+      "${prefix}/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/paraview-*/ParaView*-targets-*.cmake"
+      "${prefix}/lib/cmake/paraview-*/ParaView*-targets-*.cmake")
+    list(APPEND configs ${found})
+  endforeach ()
+  list(REMOVE_DUPLICATES configs)
+  foreach (config IN LISTS configs)
+    if (NOT config MATCHES "^(.*)/lib/(${CMAKE_LIBRARY_ARCHITECTURE}/)?cmake/paraview-")
+      continue ()
+    endif ()
+    set(prefix "${CMAKE_MATCH_1}")
+    file(STRINGS "${config}" checks REGEX "^list\\(APPEND _cmake_import_check_files_for_")
+    foreach (check IN LISTS checks)
+      if (check MATCHES "_for_([^ ]+) \"\\\${_IMPORT_PREFIX}/([^\"]+)\\.so\"")
+        set(target "${CMAKE_MATCH_1}")
+        set(module "${prefix}/${CMAKE_MATCH_2}")
+        file(GLOB tagged "${module}.cpython-*.so")
+        if (NOT EXISTS "${module}.so" AND tagged)
+          set("_cmake_import_check_xcframework_for_${target}" "${CMAKE_CURRENT_SOURCE_DIR}"
+            PARENT_SCOPE)
+        endif ()
+      endif ()
+    endforeach ()
+  endforeach ()
 endfunction ()

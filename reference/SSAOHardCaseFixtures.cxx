@@ -22,7 +22,7 @@
 #include "vtkRendererCollection.h"
 #include "vtkSmartPointer.h"
 #include "vtkTransform.h"
-#include "vtkTransformPolyDataFilter.h"
+#include "vtkTransformFilter.h"
 
 #include <algorithm>
 #include <cctype>
@@ -42,21 +42,24 @@ using SSAOHardCases::Width;
 void TransformScene(vtkRenderer* ren, vtkTransform* transform)
 {
   vtkActorCollection* actors = ren->GetActors();
-  vtkCollectionSimpleIterator it;
-  actors->InitTraversal(it);
-  while (vtkActor* actor = actors->GetNextActor(it))
+  for (int i = 0; i < actors->GetNumberOfItems(); ++i)
   {
+    auto* actor = vtkActor::SafeDownCast(actors->GetItemAsObject(i));
+    if (!actor)
+    {
+      continue;
+    }
     auto* mapper = vtkPolyDataMapper::SafeDownCast(actor->GetMapper());
     mapper->Update();
     vtkNew<vtkPolyData> input;
     input->DeepCopy(mapper->GetInput());
-    vtkNew<vtkTransformPolyDataFilter> filter;
+    vtkNew<vtkTransformFilter> filter;
     filter->SetInputData(input);
     filter->SetTransform(transform);
     filter->SetOutputPointsPrecision(vtkAlgorithm::DOUBLE_PRECISION);
     filter->Update();
     vtkNew<vtkPolyData> output;
-    output->DeepCopy(filter->GetOutput());
+    output->DeepCopy(filter->GetPolyDataOutput());
     mapper->SetInputData(output);
   }
 }

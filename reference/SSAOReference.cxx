@@ -84,10 +84,13 @@ Tracer::Tracer(vtkRenderer* renderer)
   // gather the triangles of the visible opaque actors, in world coordinates
   std::vector<glm::dvec3> vertices;
   vtkActorCollection* actors = renderer->GetActors();
-  vtkCollectionSimpleIterator it;
-  actors->InitTraversal(it);
-  while (vtkActor* actor = actors->GetNextActor(it))
+  for (int i = 0; i < actors->GetNumberOfItems(); ++i)
   {
+    auto* actor = vtkActor::SafeDownCast(actors->GetItemAsObject(i));
+    if (!actor)
+    {
+      continue;
+    }
     if (!actor->GetVisibility() || !actor->GetMapper() ||
       actor->GetProperty()->GetOpacity() < 1.0)
     {

@@ -74,10 +74,18 @@ vtkssao_headless() {
 # If a client was refused all the same ("bad X server connection"), the tests that failed, and
 # only they, run once more: that says nothing about the code under test, and a test that failed
 # for another reason fails again (llvmpipe renders deterministically).
+# With VTKSSAO_NO_X=1, for a VTK that renders without a display by itself (VTK >= 9.4 falls
+# back from X to EGL), no X server at all: DISPLAY unset, and the tests that check the window
+# class fail unless it is vtkEGLRenderWindow.
 vtkssao_headless_ctest() {
   local log="$1"
   shift
   mkdir -p "$(dirname "$log")"
+  if [ "${VTKSSAO_NO_X:-0}" = 1 ]; then
+    env -u DISPLAY -u XAUTHORITY VTKSSAO_EXPECTED_RENDER_WINDOW=vtkEGLRenderWindow \
+      ctest --output-on-failure "$@" 2>&1 | tee "$log"
+    return "${PIPESTATUS[0]}"
+  fi
   local status=0
   vtkssao_headless ctest --output-on-failure "$@" 2>&1 | tee "$log" || status=${PIPESTATUS[0]}
   if [ "$status" -ne 0 ] && grep -q "bad X server connection" "$log"; then

@@ -107,7 +107,8 @@ vtkssao_in_root() {
 # [ctest arguments...]: the whole run of a test-debian*.sh script. Makes (or reuses) the root,
 # installs the packages of the named lists of scripts/common.sh (space-separated array names),
 # then runs each named suite in it: "vtk" (scripts/run-tests.sh, the project against the root's
-# VTK), "paraview" (scripts/run-paraview-tests.sh, the plugin against the root's ParaView).
+# VTK, under Xvfb), "vtk-no-x" (the same with no X server: VTKSSAO_NO_X, scripts/common.sh),
+# "paraview" (scripts/run-paraview-tests.sh, the plugin against the root's ParaView).
 # With "prepare" it stops once the packages are in. Exits with the first failing suite's status
 # after running them all.
 vtkssao_root_tests() {
@@ -130,6 +131,8 @@ vtkssao_root_tests() {
     t=$(date +%s)
     case "$s" in
       vtk) vtkssao_in_root "$root" bash /vtkssao/scripts/run-tests.sh "${VTKSSAO_ROOT_ARGS[@]}" ;;
+      vtk-no-x) vtkssao_in_root "$root" VTKSSAO_NO_X=1 bash /vtkssao/scripts/run-tests.sh \
+        "${VTKSSAO_ROOT_ARGS[@]}" ;;
       paraview) vtkssao_in_root "$root" bash /vtkssao/scripts/run-paraview-tests.sh \
         "${VTKSSAO_ROOT_ARGS[@]}" ;;
     esac || { local rc=$?; [ "$status" -ne 0 ] || status=$rc; }

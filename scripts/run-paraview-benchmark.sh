@@ -8,8 +8,8 @@ set -euo pipefail
 SRC="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 BUILD="${VTKSSAO_BUILD:-$SRC/build}/paraview"
 OUT="${1:-$BUILD}"
-plugin="$BUILD/lib/paraview-5.11/plugins/vtkSSAOParaView/vtkSSAOParaView.so"
-[ -f "$plugin" ] || { echo "error: build the plugin first (scripts/test-paraview.sh)" >&2; exit 1; }
+plugin=$(find "$BUILD/lib" -path "*/plugins/vtkSSAOParaView/vtkSSAOParaView.so" | head -n 1)
+[ -n "$plugin" ] || { echo "error: build the plugin first (scripts/test-paraview.sh)" >&2; exit 1; }
 source "$SRC/scripts/common.sh"
 json="$BUILD/paraview-benchmark.jsonl"
 rm -f "$json"

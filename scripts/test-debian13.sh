@@ -11,23 +11,7 @@
 # owns: it is reused when present (delete it to start over). The project is bind-mounted
 # read-only at /vtkssao inside it and built in /build there (scripts/debootstrap-root.sh).
 set -euo pipefail
-
-ROOT="${VTKSSAO_DEBIAN13_ROOT:-/var/tmp/vtkssao-debian13}"
 SRC="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 source "$SRC/scripts/debootstrap-root.sh"
-vtkssao_root_begin trixie "$ROOT" "$SRC" "$@"
-in_root() { vtkssao_in_root "$ROOT" "$@"; }
-
-echo "== packages in the root (the project's own list, scripts/common.sh)"
-in_root bash -c 'source /vtkssao/scripts/common.sh && vtkssao_install'
-in_root bash -c 'dpkg-query -W -f "   \${Package} \${Version}\n" libvtk9-dev cmake g++ libgl1-mesa-dri'
-if [ "$VTKSSAO_ROOT_STAGE" = "prepare" ]; then
-  echo "== root ready after $(( $(date +%s) - VTKSSAO_ROOT_START )) s"
-  exit 0
-fi
-
-echo "== build and test against VTK 9.3"
-status=0
-in_root bash /vtkssao/scripts/run-tests.sh "${VTKSSAO_ROOT_ARGS[@]}" || status=$?
-echo "== Debian 13 run finished after $(( $(date +%s) - VTKSSAO_ROOT_START )) s with status $status"
-exit $status
+vtkssao_root_tests trixie "${VTKSSAO_DEBIAN13_ROOT:-/var/tmp/vtkssao-debian13}" "$SRC" \
+  VTKSSAO_PACKAGES vtk "$@"

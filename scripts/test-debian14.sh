@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: BSD-3-Clause
-# Builds vtkSSAO against Debian 14 (forky)'s VTK 9.6 and runs the whole test suite there, then
-# builds the ParaView plugin against its ParaView 6.1 (which uses that same VTK) and runs the
-# plugin's tests, headless, in a Debian 14 root made with debootstrap. Run as root on a Debian
-# machine:
+# Builds vtkSSAO against Debian 14 (forky)'s VTK 9.6 and runs the whole test suite there with
+# no X server at all (VTK 9.6 falls back from X to EGL by itself: VTKSSAO_NO_X,
+# scripts/common.sh), then builds the ParaView plugin against its ParaView 6.1 (which uses that
+# same VTK) and runs the plugin's tests under Xvfb, in a Debian 14 root made with debootstrap.
+# Run as root on a Debian machine:
 #
 #   bash scripts/test-debian14.sh            # make (or reuse) the root, build, test
 #   bash scripts/test-debian14.sh -R Corner  # the same, arguments go to ctest
@@ -16,4 +17,4 @@ set -euo pipefail
 SRC="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 source "$SRC/scripts/debootstrap-root.sh"
 vtkssao_root_tests forky "${VTKSSAO_DEBIAN14_ROOT:-/var/tmp/vtkssao-debian14}" "$SRC" \
-  "VTKSSAO_PACKAGES VTKSSAO_PARAVIEW_PACKAGES" "vtk paraview" "$@"
+  "VTKSSAO_PACKAGES VTKSSAO_PARAVIEW_PACKAGES" "vtk-no-x paraview" "$@"

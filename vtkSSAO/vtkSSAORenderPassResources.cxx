@@ -330,8 +330,8 @@ void vtkSSAORenderPass::vtkInternals::Release(vtkWindow* w)
     return;
   }
   // in the context the objects were made in, whichever window asks
-  vtkOpenGLRenderWindow* owner =
-    this->Context ? this->Context.GetPointer() : vtkOpenGLRenderWindow::SafeDownCast(w);
+  vtkOpenGLRenderWindow* asking = vtkOpenGLRenderWindow::SafeDownCast(w);
+  vtkOpenGLRenderWindow* owner = this->Context ? this->Context.GetPointer() : asking;
   if (owner)
   {
     owner->PushContext();
@@ -347,6 +347,13 @@ void vtkSSAORenderPass::vtkInternals::Release(vtkWindow* w)
   if (owner)
   {
     owner->PopContext();
+  }
+  if (asking && asking != owner)
+  {
+    // not every window restores the context that was current when its own is popped
+    // (vtkEGLRenderWindow's PushContext is a MakeCurrent, its PopContext does nothing: VTK 9.4
+    // to 9.6): the asking window's is made current again
+    asking->MakeCurrent();
   }
   this->Forget(); // what is left: the state that described the released objects
 }
@@ -486,7 +493,8 @@ bool vtkSSAORenderPass::UpdateGraphicsResources(
   else if (in.Context && in.Context != renWin)
   {
     // the pass moved to another window: the old context's objects are of no use here
-    in.Release(in.Context);
+    // (released in their own context, this window's current again after)
+    in.Release(renWin);
   }
   in.Context = renWin;
   in.ContextTime = renWin->GetContextCreationTime();

@@ -20,10 +20,14 @@ fi
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 rm -f "$result"
 # a home of its own, whose settings skip the first start's welcome dialog (a modal dialog
-# would hold the script's calls that wait for the GUI's event loop)
+# would hold the script's calls that wait for the GUI's event loop): in the file named after
+# the version (ParaView 5.11: ParaView5.11.0.ini) and in the one without it (ParaView 6)
 home="$(mktemp -d)"
 mkdir -p "$home/.config/ParaView"
-printf '[General]\nGeneralSettings.ShowWelcomeDialog=false\n' > "$home/.config/ParaView/ParaView5.11.0.ini"
+version=$("$paraview" --version 2> /dev/null | awk '/version/ { print $NF; exit }')
+for ini in ParaView.ini "ParaView$version.ini"; do
+  printf '[General]\nGeneralSettings.ShowWelcomeDialog=false\n' > "$home/.config/ParaView/$ini"
+done
 HOME="$home" VTKSSAO_GUI_CHECK_OUTPUT="$result" "${load[@]}" \
   "$paraview" "${options[@]}" --script="$here/gui_check.py" > "$result.log" 2>&1 &
 gui=$!

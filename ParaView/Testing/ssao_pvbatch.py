@@ -47,6 +47,12 @@ def main():
     view = CreateView("SSAORenderView")
     view.ViewSize = args.size
     view.OrientationAxesVisibility = 0
+    # one background colour of its own on every ParaView: not the colour palette's (ParaView
+    # 6 changed the default palette), where the view has one (5.10 on)
+    if hasattr(view, "UseColorPaletteForBackground"):
+        view.UseColorPaletteForBackground = 0
+    if hasattr(view, "BackgroundColorMode"):
+        view.BackgroundColorMode = "Single Color"
     view.Background = [0.32, 0.34, 0.43]
     if args.check_properties:
         return check_properties(view)

@@ -37,7 +37,7 @@
 #include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
 #include "vtkTransform.h"
-#include "vtkTransformPolyDataFilter.h"
+#include "vtkTransformFilter.h"
 
 #include <algorithm>
 #include <cmath>
@@ -172,7 +172,7 @@ void CheckThinFeatures(vtkRenderWindow* window, bool pins)
       vtkNew<vtkTransform> place;
       place->Translate(0.06 + 0.06 * i, -1.2 + 0.3 * j + 0.04 * i, 0.15);
       place->RotateX(90.0);
-      vtkNew<vtkTransformPolyDataFilter> placed;
+      vtkNew<vtkTransformFilter> placed;
       placed->SetInputConnection(pin->GetOutputPort());
       placed->SetTransform(place);
       addFeature(placed->GetOutputPort());

@@ -51,7 +51,7 @@
 #include "vtkReverseSense.h"
 #include "vtkSphereSource.h"
 #include "vtkTransform.h"
-#include "vtkTransformPolyDataFilter.h"
+#include "vtkTransformFilter.h"
 
 #include <algorithm>
 #include <cmath>
@@ -195,11 +195,11 @@ void CheckMeasured(vtkRenderWindow* window, vtkRenderer* ren, vtkSSAORenderPass*
   // mirrored in x by the data (wound inward as the classifier sees it) and back by the actor
   vtkNew<vtkTransform> mirror;
   mirror->Scale(-1.0, 1.0, 1.0);
-  vtkNew<vtkTransformPolyDataFilter> mirrored;
+  vtkNew<vtkTransformFilter> mirrored;
   mirrored->SetInputData(original);
   mirrored->SetTransform(mirror);
   mirrored->Update();
-  vtkPolyDataMapper::SafeDownCast(sphere->GetMapper())->SetInputData(mirrored->GetOutput());
+  vtkPolyDataMapper::SafeDownCast(sphere->GetMapper())->SetInputData(mirrored->GetPolyDataOutput());
   sphere->SetScale(-1.0, 1.0, 1.0);
   const SSAOTest::FloatImage twice = SSAOTest::RenderFloat(window, ren, pass);
   std::printf("mirrored twice against the original: max difference %.6f\n", MaxDifference(twice, measured));

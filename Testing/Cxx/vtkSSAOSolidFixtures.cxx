@@ -10,7 +10,7 @@
 #include "vtkPolyData.h"
 #include "vtkSphereSource.h"
 #include "vtkTransform.h"
-#include "vtkTransformPolyDataFilter.h"
+#include "vtkTransformFilter.h"
 
 #include <vector>
 
@@ -110,12 +110,12 @@ vtkSmartPointer<vtkMultiBlockDataSet> OneOfEach(double radius, double z)
   {
     vtkNew<vtkTransform> shift;
     shift->Translate(-4.5 + 3.0 * static_cast<double>(b), 0.0, 0.0);
-    vtkNew<vtkTransformPolyDataFilter> move;
+    vtkNew<vtkTransformFilter> move;
     move->SetInputData(blocks[b]);
     move->SetTransform(shift);
     move->Update();
     vtkNew<vtkPolyData> moved;
-    moved->DeepCopy(move->GetOutput());
+    moved->DeepCopy(move->GetPolyDataOutput());
     composite->SetBlock(static_cast<unsigned int>(b), moved);
   }
   return composite;

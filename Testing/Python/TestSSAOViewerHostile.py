@@ -267,8 +267,9 @@ def no_display_cases(c):
         return
     dead = next(n for n in range(973, 1100) if not os.path.exists(f"/tmp/.X11-unix/X{n}")
                 and not os.path.exists(f"/tmp/.X{n}-lock"))
-    headless = hasattr(vtkssao, "vtkSSAOHeadlessRenderWindow")
-    c.expect("an X11 build of VTK has vtkssao.vtkSSAOHeadlessRenderWindow", headless)
+    # vtkSSAOHeadlessRenderWindow before VTK 9.4, VTK's own EGL fallback from 9.4 on
+    headless = simple.headless_window_class()
+    c.expect(f"an X11 build of VTK renders without a display ({headless})", headless is not None)
     # the same images rendered with the X display, to compare the headless ones with
     x_render = os.path.join(c.out_dir, "TestSSAOViewerHostile-x-render.png")
     x_viewer = os.path.join(c.out_dir, "TestSSAOViewerHostile-x-viewer.png")
@@ -292,8 +293,8 @@ def no_display_cases(c):
                 same = image.shape == expected.shape and bool((image == expected).all())
             c.expect(f"{where}: {name}: the same image as with the display", same)
         code, stdout, stderr = c.run([*env, sys.executable, "-c", SIMPLE_NO_DISPLAY])
-        c.expect(f"{where}: simple renders with vtkSSAOHeadlessRenderWindow",
-                 code == 0 and "window vtkSSAOHeadlessRenderWindow" in stdout,
+        c.expect(f"{where}: simple renders with {headless}",
+                 code == 0 and f"window {headless}" in stdout,
                  f"exit {code}: {(stdout + stderr).strip()[-200:]}")
         c.fails(f"{where}: render, a missing file: said, not a display error",
                 [*env, *RENDER, "missing.stl", "-o", c.out], "missing.stl")

@@ -49,11 +49,14 @@ int Usage(const char* argv0)
 int WriteScene(vtkRenderer* renderer, const std::string& prefix)
 {
   vtkActorCollection* actors = renderer->GetActors();
-  vtkCollectionSimpleIterator it;
-  actors->InitTraversal(it);
   int n = 0;
-  while (vtkActor* actor = actors->GetNextActor(it))
+  for (int i = 0; i < actors->GetNumberOfItems(); ++i)
   {
+    auto* actor = vtkActor::SafeDownCast(actors->GetItemAsObject(i));
+    if (!actor)
+    {
+      continue;
+    }
     vtkMapper* mapper = actor->GetMapper();
     mapper->GetInputAlgorithm()->Update();
     vtkPolyData* data = vtkPolyData::SafeDownCast(mapper->GetInputDataObject(0, 0));

@@ -505,10 +505,13 @@ void AddCreature(vtkRenderer* ren)
 void MakeAmbientWhite(vtkRenderer* ren)
 {
   vtkActorCollection* actors = ren->GetActors();
-  vtkCollectionSimpleIterator it;
-  actors->InitTraversal(it);
-  while (vtkActor* actor = actors->GetNextActor(it))
+  for (int i = 0; i < actors->GetNumberOfItems(); ++i)
   {
+    auto* actor = vtkActor::SafeDownCast(actors->GetItemAsObject(i));
+    if (!actor)
+    {
+      continue;
+    }
     actor->GetMapper()->ScalarVisibilityOff();
     actor->GetProperty()->SetColor(1, 1, 1);
     actor->GetProperty()->SetAmbient(1.0);

@@ -23,7 +23,7 @@ import tempfile
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  (OpenGL factory overrides)
 import vtkmodules.vtkInteractionStyle  # noqa: F401
 import vtkmodules.vtkRenderingFreeType  # noqa: F401
-from vtkmodules.vtkCommonCore import vtkLookupTable
+from vtkmodules.vtkCommonCore import vtkLookupTable, vtkVersion
 from vtkmodules.vtkCommonDataModel import vtkDataSet, vtkMolecule, vtkPolyData
 from vtkmodules.vtkFiltersCore import vtkPolyDataNormals
 from vtkmodules.vtkFiltersGeometry import vtkDataSetSurfaceFilter
@@ -88,6 +88,14 @@ FORMATS = {ext: f"{name} ({module})" + (f", {note}" if note else "")
 # The window classes of VTK builds that render offscreen only (OSMesa, EGL): no interactive
 # window there.
 OFFSCREEN_ONLY_WINDOWS = ("vtkOSOpenGLRenderWindow", "vtkEGLRenderWindow")
+# From VTK 9.4 on vtkRenderWindow() picks its class at run time (as vtkSSAOCompat.h's
+# VTKSSAO_VTK_WINDOW_AT_RUN_TIME says in C++): X where a display opens, else EGL, else OSMesa,
+# which it returns even when libOSMesa cannot be loaded (it then crashes on the first render).
+VTK_WINDOW_AT_RUN_TIME = (vtkVersion.GetVTKMajorVersion(), vtkVersion.GetVTKMinorVersion()) >= (9, 4)
+# The names VTK loads libOSMesa by (vtkOSOpenGLRenderWindow.cxx, Linux)
+OSMESA_LIBRARIES = ("libOSMesa.so.8", "libOSMesa.so.6", "libOSMesa.so")
+WHAT_TO_DO = ("Run under a virtual X server, e.g. xvfb-run -a -s \"-screen 0 1280x1024x24\" "
+              "COMMAND, or use a VTK built with EGL or OSMesa, which renders without a display")
 
 
 class DisplayError(OSError):
@@ -111,22 +119,51 @@ def check_display(window):
     x11.XCloseDisplay.argtypes = [ctypes.c_void_p]
     display = x11.XOpenDisplay(None)
     if not display:
-        name = os.environ.get("DISPLAY")
-        raise DisplayError(
-            (f"cannot open the X display '{name}'" if name else "no X display (DISPLAY is not "
-             "set)") + f": this VTK renders through X11 ({window.GetClassName()}). Run under "
-            "a virtual X server, e.g. xvfb-run -a -s \"-screen 0 1280x1024x24\" COMMAND, or "
-            "use a VTK built with EGL or OSMesa, which renders without a display")
+        raise DisplayError(f"{_no_display()}: this VTK renders through X11 "
+                           f"({window.GetClassName()}). {WHAT_TO_DO}")
     x11.XCloseDisplay(display)
+
+
+def _no_display():
+    name = os.environ.get("DISPLAY")
+    return f"cannot open the X display '{name}'" if name else "no X display (DISPLAY is not set)"
+
+
+def _osmesa_loads():
+    for name in OSMESA_LIBRARIES:
+        try:
+            ctypes.CDLL(name)
+            return True
+        except OSError:
+            pass
+    return False
+
+
+def _check_run_time_window(window, interactive):
+    """VTK >= 9.4 (VTK_WINDOW_AT_RUN_TIME): vtkRenderWindow() gave `window` without a
+    display (or with none that opens). Raises DisplayError where it cannot render, or where an
+    interactive window was asked for and VTK could have opened one with a display."""
+    name = window.GetClassName()
+    has_x = hasattr(vtkmodules.vtkRenderingOpenGL2, "vtkXOpenGLRenderWindow")
+    if name == "vtkOSOpenGLRenderWindow" and not _osmesa_loads():
+        raise DisplayError(f"{_no_display() if has_x else 'no window system'}, and neither EGL "
+                           f"nor OSMesa can render without one (no EGL device; "
+                           f"{OSMESA_LIBRARIES[0]} not found). {WHAT_TO_DO}")
+    if interactive and name in OFFSCREEN_ONLY_WINDOWS and has_x:
+        raise DisplayError(f"{_no_display()}: an interactive window needs one (without it this "
+                           f"VTK renders offscreen only, through {name}). {WHAT_TO_DO}")
 
 
 def new_render_window(interactive=False):
     """A render window that can render here. VTK's own (vtkRenderWindow()) where it can: with
-    an X display, or on a VTK built with OSMesa or EGL. On a VTK built for X11 only with no X
-    display, unless `interactive` (an event loop needs a display), vtkSSAOHeadlessRenderWindow:
-    an EGL context on Mesa's surfaceless platform, rendering offscreen. Raises DisplayError
-    (see check_display) when neither can render."""
+    an X display, on a VTK built with OSMesa or EGL, or from VTK 9.4 on through its own EGL
+    fallback. On a VTK before 9.4 built for X11 only with no X display, unless `interactive`
+    (an event loop needs a display), vtkSSAOHeadlessRenderWindow: an EGL context on Mesa's
+    surfaceless platform, rendering offscreen. Raises DisplayError (see check_display) when
+    none can render."""
     window = vtkRenderWindow()
+    if VTK_WINDOW_AT_RUN_TIME and not window.IsA("vtkXOpenGLRenderWindow"):
+        _check_run_time_window(window, interactive)
     if interactive and window.GetClassName() in OFFSCREEN_ONLY_WINDOWS:
         raise DisplayError(f"this VTK renders offscreen only ({window.GetClassName()}): an "
                            "interactive window needs a VTK built for a window system (X11)")
@@ -164,6 +201,18 @@ class View:
 
 
 _view = None
+
+
+def headless_window_class():
+    """The class new_render_window() renders with where no X display opens: the module's
+    vtkSSAOHeadlessRenderWindow where it is built (an X11-only VTK before 9.4), VTK's own
+    vtkEGLRenderWindow from 9.4 on (on an X11 build with EGL), else None (VTK renders without a
+    display by itself, or cannot)."""
+    if hasattr(vtkssao_module, "vtkSSAOHeadlessRenderWindow"):
+        return "vtkSSAOHeadlessRenderWindow"
+    if VTK_WINDOW_AT_RUN_TIME and hasattr(vtkmodules.vtkRenderingOpenGL2, "vtkEGLRenderWindow"):
+        return "vtkEGLRenderWindow"
+    return None
 
 
 def get_view(interactive=False):
