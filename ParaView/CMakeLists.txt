@@ -10,7 +10,7 @@ include("${CMAKE_CURRENT_SOURCE_DIR}/../cmake/vtkSSAOBuildSettings.cmake")
 # ParaView's VTK exports VTK::Python, linked to Python3::Module, whether or not the components
 # asked for need it: find Python first so that the target exists.
 find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
-# (vtkssao_skip_missing_paraview_python_modules: Debian 14's ParaView 6.1 package; the rest of
+# (vtkssao_skip_missing_paraview_python_modules: Debian 13's and 14's ParaView packages; the rest of
 # what differs between (ParaView's) VTK versions after find_package)
 include("${CMAKE_CURRENT_SOURCE_DIR}/../cmake/vtkSSAOVTKCompat.cmake")
 vtkssao_skip_missing_paraview_python_modules()

@@ -68,19 +68,23 @@ function (vtkssao_find_vtk_python vtk_pythonpath)
   endif ()
 endfunction ()
 
-# vtkssao_skip_missing_paraview_python_modules(): call before find_package(ParaView). Debian
-# 14's ParaView 6.1 package names its Python modules X.so in ParaView*-targets-*.cmake but
-# ships them as X.cpython-<ABI>.so, so find_package(ParaView) stops at the files it cannot find
-# (a packaging bug). For each such module whose ABI-tagged file is there, the check is skipped
+# vtkssao_skip_missing_paraview_python_modules(): call before find_package(ParaView). The
+# ParaView packages of Debian 13 (5.13) and 14 (6.1) name their Python modules, and those of
+# ParaView's own VTK, X.so in their *-targets-*.cmake files but ship them as
+# X.cpython-<ABI>.so, so find_package(ParaView) stops at the files it cannot find (a packaging
+# bug). For each such module whose ABI-tagged file is there, the check is skipped
 # in the caller's scope: CMake 3.28 and later skip the files of an imported target whose
 # _cmake_import_check_xcframework_for_<target> names a folder. The plugin links none of them.
 function (vtkssao_skip_missing_paraview_python_modules)
   set(configs)
   foreach (prefix IN LISTS CMAKE_PREFIX_PATH CMAKE_SYSTEM_PREFIX_PATH)
-    file(GLOB found
-      "${prefix}/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/paraview-*/ParaView*-targets-*.cmake"
-      "${prefix}/lib/cmake/paraview-*/ParaView*-targets-*.cmake")
-    list(APPEND configs ${found})
+    file(GLOB folders LIST_DIRECTORIES true
+      "${prefix}/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/paraview-*"
+      "${prefix}/lib/cmake/paraview-*")
+    foreach (folder IN LISTS folders)
+      file(GLOB_RECURSE found "${folder}/*-targets-*.cmake")
+      list(APPEND configs ${found})
+    endforeach ()
   endforeach ()
   list(REMOVE_DUPLICATES configs)
   foreach (config IN LISTS configs)

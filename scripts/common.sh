@@ -19,11 +19,12 @@ VTKSSAO_PACKAGES=(
 # The ParaView root of scripts/test-paraview.sh (never the main root: python3-paraview
 # conflicts with python3-vtk9): ParaView 5.11 with its own VTK 9.2, its development files, Open
 # MPI's launcher, the build tools, headless X with llvmpipe, and xwd + ImageMagick for the
-# screenshot of the GUI.
+# screenshot of the GUI; netbase for /etc/hosts (the client/server test connects to localhost;
+# a minbase root without recommends has no such file).
 VTKSSAO_PARAVIEW_PACKAGES=(
   cmake g++ ninja-build libglm-dev libegl-dev libgl-dev libopengl-dev
   paraview paraview-dev python3-paraview openmpi-bin libopenmpi-dev python3-numpy
-  libfreetype-dev libglew-dev libpython3-dev
+  libfreetype-dev libglew-dev libpython3-dev netbase
   xvfb xauth libgl1-mesa-dri x11-apps x11-utils imagemagick xdotool
 )
 

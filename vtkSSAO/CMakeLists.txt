@@ -22,8 +22,8 @@ set(private_sources
   vtkSSAORenderPassStages.cxx
   vtkSSAORenderPassTracer.cxx)
 
-# (installed: the public headers read its ABI namespace macros)
-set(headers
+# (installed, not wrapped: the public headers read its ABI namespace macros)
+set(nowrap_headers
   vtkSSAOCompat.h)
 
 set(private_headers
@@ -74,7 +74,7 @@ list(APPEND shader_headers "${shader_header}")
 
 vtk_module_add_module(vtkSSAO::vtkSSAO
   CLASSES ${classes}
-  HEADERS ${headers}
+  NOWRAP_HEADERS ${nowrap_headers}
   SOURCES ${private_sources} ${shader_sources}
   PRIVATE_HEADERS ${private_headers} ${shader_headers})
 
