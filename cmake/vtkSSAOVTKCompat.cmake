@@ -75,6 +75,9 @@ endfunction ()
 # bug). For each such module whose ABI-tagged file is there, the check is skipped
 # in the caller's scope: CMake 3.28 and later skip the files of an imported target whose
 # _cmake_import_check_xcframework_for_<target> names a folder. The plugin links none of them.
+# Debian 13's ParaView 5.13 also links its VTK's hdf5 and netcdf modules to hdf5::hdf5,
+# hdf5::hdf5_hl and NetCDF::NetCDF, which nothing its configuration runs for RemotingViews
+# defines: for that package only, empty placeholders (the plugin links neither module).
 function (vtkssao_skip_missing_paraview_python_modules)
   set(configs)
   foreach (prefix IN LISTS CMAKE_PREFIX_PATH CMAKE_SYSTEM_PREFIX_PATH)
@@ -92,6 +95,13 @@ function (vtkssao_skip_missing_paraview_python_modules)
       continue ()
     endif ()
     set(prefix "${CMAKE_MATCH_1}")
+    if (config MATCHES "/cmake/paraview-5\\.13/vtk/VTK-targets-[^/]*\\.cmake$")
+      foreach (target IN ITEMS hdf5::hdf5 hdf5::hdf5_hl NetCDF::NetCDF)
+        if (NOT TARGET "${target}")
+          add_library("${target}" INTERFACE IMPORTED)
+        endif ()
+      endforeach ()
+    endif ()
     file(STRINGS "${config}" checks REGEX "^list\\(APPEND _cmake_import_check_files_for_")
     foreach (check IN LISTS checks)
       if (check MATCHES "_for_([^ ]+) \"\\\${_IMPORT_PREFIX}/([^\"]+)\\.so\"")
