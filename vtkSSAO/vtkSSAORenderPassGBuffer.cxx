@@ -842,15 +842,17 @@ bool vtkSSAORenderPass::SetShaderParameters(
     program->SetUniformi("ssaoFrontViewZ", front ? front->GetTextureUnit() : 0);
   }
   if ((in.RenderingGBuffer || in.RenderingBackLayer || in.RenderingHiddenSides) && polyData &&
-    program &&
-    program->IsUniformUsed("ssaoFragCoordToViewZ"))
+    program)
   {
-    program->SetUniform4f("ssaoFragCoordToViewZ", glm::value_ptr(in.Frame.FragCoordToViewZ));
-  }
-  if ((in.RenderingGBuffer || in.RenderingBackLayer || in.RenderingHiddenSides) && polyData &&
-    program && program->IsUniformUsed("ssaoProjectionZ"))
-  {
-    program->SetUniform4f("ssaoProjectionZ", glm::value_ptr(in.Frame.ProjectionZ));
+    // view z from window coordinates (vtkSSAOMapperViewZ.glsl: one of the two is declared)
+    if (program->IsUniformUsed("ssaoFragCoordToViewZ"))
+    {
+      program->SetUniform4f("ssaoFragCoordToViewZ", glm::value_ptr(in.Frame.FragCoordToViewZ));
+    }
+    if (program->IsUniformUsed("ssaoProjectionZ"))
+    {
+      program->SetUniform4f("ssaoProjectionZ", glm::value_ptr(in.Frame.ProjectionZ));
+    }
   }
   if ((in.RenderingGBuffer || in.RenderingBackLayer || in.RenderingHiddenSides) && polyData &&
     program && program->IsUniformUsed("ssaoSolidDepth"))
