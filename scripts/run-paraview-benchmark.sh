@@ -14,9 +14,7 @@ source "$SRC/scripts/common.sh"
 json="$BUILD/paraview-benchmark.jsonl"
 rm -f "$json"
 for ranks in 1 2 4; do
-  vtkssao_headless mpiexec --allow-run-as-root --oversubscribe -n "$ranks" \
-  --mca btl self,vader,tcp --mca btl_tcp_if_include lo --mca oob_tcp_if_include lo \
-  pvbatch "$SRC/ParaView/Benchmark/pv_benchmark.py" --plugin "$plugin" --json "$json" 2>&1 |
+  vtkssao_headless "$SRC/scripts/mpiexec-local.sh" -n "$ranks" pvbatch "$SRC/ParaView/Benchmark/pv_benchmark.py" --plugin "$plugin" --json "$json" 2>&1 |
     grep -v hwloc
 done
 python3 "$SRC/ParaView/Benchmark/report.py" "$json" "$OUT/paraview-benchmark.md"

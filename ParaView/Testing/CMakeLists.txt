@@ -2,7 +2,7 @@
 # The plugin's tests, run by scripts/test-paraview.sh in the ParaView root, on one X display
 # (run-paraview-tests.sh starts a single Xvfb, Mesa llvmpipe, for the whole ctest run: Xvfb
 # servers started per test or per rank race for display numbers). MPI stays on the machine:
-# Open MPI's shared-memory and loopback TCP transports only.
+# scripts/mpiexec-local.sh gives Open MPI's shared-memory and loopback transports only.
 find_program(VTKSSAO_PVBATCH pvbatch REQUIRED)
 find_program(VTKSSAO_PVPYTHON pvpython REQUIRED)
 find_program(VTKSSAO_MPIEXEC mpiexec REQUIRED)
@@ -13,8 +13,7 @@ set(compare "${CMAKE_CURRENT_SOURCE_DIR}/compare_images.py")
 set(out "${CMAKE_BINARY_DIR}/Testing/Temporary")
 set(baselines "${CMAKE_CURRENT_SOURCE_DIR}/../../Testing/Data/Baseline/ParaView")
 file(MAKE_DIRECTORY "${out}")
-set(mpi "${VTKSSAO_MPIEXEC}" --allow-run-as-root --oversubscribe
-  --mca btl self,vader,tcp --mca btl_tcp_if_include lo --mca oob_tcp_if_include lo)
+set(mpi "${CMAKE_CURRENT_SOURCE_DIR}/../../scripts/mpiexec-local.sh")
 
 # the proxy's defaults and ranges are the pass's
 add_test(NAME ParaView-Properties
