@@ -47,6 +47,8 @@ if (_vtkssao_headless)
     FAIL_REGULAR_EXPRESSION "${vtk_fail_regex}"
     FIXTURES_REQUIRED samples)
 endif ()
+# every relative link and anchor in the project's Markdown documents resolves (no rendering)
+vtkssao_python_test(TestSSAODocLinks "${CMAKE_SOURCE_DIR}")
 # the default scene of the Python package and of the C++ examples agree (no rendering)
 vtkssao_python_test(TestSSAOScenes "$<TARGET_FILE:SSAODefaultScene>" "${out}")
 set_tests_properties(vtkSSAOPython-TestSSAORender vtkSSAOPython-TestSSAORenderErrors
