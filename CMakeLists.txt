@@ -68,10 +68,22 @@ if (VTKSSAO_WRAP_PYTHON)
   vtkssao_find_vtk_python("${VTKSSAO_VTK_PYTHONPATH}")
 endif ()
 
-vtk_module_find_modules(vtkssao_module_files "${CMAKE_CURRENT_SOURCE_DIR}/vtkSSAO")
+# The module, and with the tests or the benchmarks the testing module (Testing/Core: the pass
+# with its internal settings public)
+set(vtkssao_module_dirs "${CMAKE_CURRENT_SOURCE_DIR}/vtkSSAO")
+set(vtkssao_requested vtkSSAO::vtkSSAO)
+if (BUILD_TESTING OR VTKSSAO_BUILD_EXAMPLES)
+  list(APPEND vtkssao_module_dirs "${CMAKE_CURRENT_SOURCE_DIR}/Testing/Core")
+  list(APPEND vtkssao_requested vtkSSAO::vtkSSAOTesting)
+endif ()
+set(vtkssao_module_files)
+foreach (dir IN LISTS vtkssao_module_dirs)
+  vtk_module_find_modules(files "${dir}")
+  list(APPEND vtkssao_module_files ${files})
+endforeach ()
 vtk_module_scan(
   MODULE_FILES      ${vtkssao_module_files}
-  REQUEST_MODULES   vtkSSAO::vtkSSAO
+  REQUEST_MODULES   ${vtkssao_requested}
   PROVIDES_MODULES  vtkssao_modules
   ENABLE_TESTS      "${BUILD_TESTING}")
 
@@ -137,4 +149,5 @@ endif ()
 if (VTKSSAO_BUILD_EXAMPLES OR BUILD_TESTING)
   add_subdirectory(examples)
   add_subdirectory(reference)
+  add_subdirectory(benchmarks)
 endif ()

@@ -5,7 +5,8 @@
 set(CMAKE_CXX_STANDARD 14)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 if (NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
-  # Release: VTK's debug-build test driver enables floating-point traps that Mesa trips.
+  # an optimised build unless another is asked for (the CPU-side BVH build, the classifier
+  # and the reference run on every test); Debug builds work too (Testing/Cxx/CMakeLists.txt)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif ()
 option(BUILD_SHARED_LIBS "Build shared libraries" ON)

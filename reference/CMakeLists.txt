@@ -19,6 +19,7 @@ target_include_directories(vtkSSAOReference PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}"
 target_link_libraries(vtkSSAOReference
   PUBLIC
     vtkSSAO::vtkSSAO
+    vtkSSAO::vtkSSAOTesting
     VTK::CommonCore
     VTK::CommonDataModel
     VTK::FiltersCore
@@ -46,6 +47,7 @@ if (BUILD_TESTING)
   target_link_libraries(TestSSAORenderPassHardCases
     PRIVATE
       vtkSSAO::vtkSSAO
+      vtkSSAO::vtkSSAOTesting
       vtkSSAOReference
       vtkSSAOScenes
       vtkSSAOTestUtilities
@@ -58,61 +60,4 @@ if (BUILD_TESTING)
   add_test(NAME vtkSSAOReference-TestSSAORenderPassHardCases COMMAND TestSSAORenderPassHardCases)
   add_test(NAME vtkSSAOReference-TestSSAORenderPassHardCases-hemisphere
     COMMAND TestSSAORenderPassHardCases --hemisphere --full-resolution)
-endif ()
-
-if (VTKSSAO_BUILD_EXAMPLES)
-  # Speed against error, against this reference (examples/Cxx/SSAOAccuracyBenchmark.cxx; its
-  # parts: SSAOAccuracy.h).
-  set(_ssao_accuracy_dir "${CMAKE_SOURCE_DIR}/examples/Cxx")
-  add_executable(SSAOAccuracyBenchmark
-    "${_ssao_accuracy_dir}/SSAOAccuracy.h"
-    "${_ssao_accuracy_dir}/SSAOAccuracyBenchmark.cxx"
-    "${_ssao_accuracy_dir}/SSAOAccuracyMeasure.cxx"
-    "${_ssao_accuracy_dir}/SSAOAccuracyPresets.cxx"
-    "${_ssao_accuracy_dir}/SSAOAccuracyReport.cxx")
-  target_link_libraries(SSAOAccuracyBenchmark
-    PRIVATE
-      vtkSSAO::vtkSSAO
-      vtkSSAOReference
-      vtkSSAOScenes
-      VTK::FiltersCore
-      VTK::IOImage
-      VTK::InteractionStyle
-      VTK::RenderingOpenGL2)
-  vtk_module_autoinit(TARGETS SSAOAccuracyBenchmark
-    MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
-  # Convergence of the ray-traced refinement to this reference, on the same scenes
-  # (examples/Cxx/SSAOConvergenceBenchmark.cxx).
-  add_executable(SSAOConvergenceBenchmark
-    "${_ssao_accuracy_dir}/SSAOAccuracy.h"
-    "${_ssao_accuracy_dir}/SSAOConvergenceBenchmark.cxx"
-    "${_ssao_accuracy_dir}/SSAOAccuracyMeasure.cxx"
-    "${_ssao_accuracy_dir}/SSAOAccuracyPresets.cxx")
-  target_link_libraries(SSAOConvergenceBenchmark
-    PRIVATE
-      vtkSSAO::vtkSSAO
-      vtkSSAOReference
-      vtkSSAOScenes
-      VTK::FiltersCore
-      VTK::IOImage
-      VTK::InteractionStyle
-      VTK::RenderingOpenGL2)
-  vtk_module_autoinit(TARGETS SSAOConvergenceBenchmark
-    MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
-  if (BUILD_TESTING)
-    # smoke run on one small scene (no convergence is asserted here: the tests do that)
-    add_test(NAME vtkSSAOExample-SSAOConvergenceBenchmark
-      COMMAND sh -c "rm -rf \"$1\" && \"$0\" --size 96x64 --frames 4 --scenes thin-walled --out \"$1\" && grep -q 'thin-walled,4,' \"$1/convergence.csv\""
-              "$<TARGET_FILE:SSAOConvergenceBenchmark>" "${CMAKE_BINARY_DIR}/Testing/Temporary/convergence")
-    set_tests_properties(vtkSSAOExample-SSAOConvergenceBenchmark PROPERTIES
-      FAIL_REGULAR_EXPRESSION "ERR\\|;(\n|^)ERROR: ")
-  endif ()
-  if (BUILD_TESTING)
-    # smoke run on one small scene (no timing or accuracy is asserted here)
-    add_test(NAME vtkSSAOExample-SSAOAccuracyBenchmark
-      COMMAND sh -c "rm -rf \"$1\" && \"$0\" --size 96x64 --frames 2 --warmup 1 --scenes thin-walled --out \"$1\" && grep -q 'vtkSSAORenderPass kernel 16, blur' \"$1/accuracy.csv\""
-              "$<TARGET_FILE:SSAOAccuracyBenchmark>" "${CMAKE_BINARY_DIR}/Testing/Temporary/accuracy")
-    set_tests_properties(vtkSSAOExample-SSAOAccuracyBenchmark PROPERTIES
-      FAIL_REGULAR_EXPRESSION "ERR\\|;(\n|^)ERROR: ")
-  endif ()
 endif ()

@@ -16,12 +16,27 @@ namespace SSAOReference
 struct EmbreeQuery
 {
 #if VTKSSAO_EMBREE_VERSION >= 4
-  void Intersect(RTCScene scene, RTCRayHit* rayhit) { rtcIntersect1(scene, rayhit); }
-  void Occluded(RTCScene scene, RTCRay* ray) { rtcOccluded1(scene, ray); }
+  void Intersect(RTCScene scene, RTCRayHit* rayhit)
+  {
+    rtcIntersect1(scene, rayhit);
+  }
+  void Occluded(RTCScene scene, RTCRay* ray)
+  {
+    rtcOccluded1(scene, ray);
+  }
 #else
-  EmbreeQuery() { rtcInitIntersectContext(&this->Context); }
-  void Intersect(RTCScene scene, RTCRayHit* rayhit) { rtcIntersect1(scene, &this->Context, rayhit); }
-  void Occluded(RTCScene scene, RTCRay* ray) { rtcOccluded1(scene, &this->Context, ray); }
+  EmbreeQuery()
+  {
+    rtcInitIntersectContext(&this->Context);
+  }
+  void Intersect(RTCScene scene, RTCRayHit* rayhit)
+  {
+    rtcIntersect1(scene, &this->Context, rayhit);
+  }
+  void Occluded(RTCScene scene, RTCRay* ray)
+  {
+    rtcOccluded1(scene, &this->Context, ray);
+  }
   RTCIntersectContext Context;
 #endif
 };

@@ -6,7 +6,7 @@
 
 #include "SSAOReference.h"
 #include "SSAOScenes.h"
-#include "vtkSSAORenderPass.h"
+#include "vtkSSAOTestingRenderPass.h"
 
 #include "vtkActor.h"
 #include "vtkActorCollection.h"
@@ -65,8 +65,8 @@ void TransformScene(vtkRenderer* ren, vtkTransform* transform)
 }
 
 // Writes Settings.ImageDir/<name>.png: ours | reference | 2 |error|.
-void WriteImages(const std::string& name, const SSAOTest::FloatImage& image,
-  const SSAOReference::Image& ref)
+void WriteImages(
+  const std::string& name, const SSAOTest::FloatImage& image, const SSAOReference::Image& ref)
 {
   vtkNew<vtkImageData> out;
   out->SetDimensions(3 * Width, Height, 1);
@@ -79,8 +79,7 @@ void WriteImages(const std::string& name, const SSAOTest::FloatImage& image,
       const size_t i = static_cast<size_t>(y) * Width + x;
       const float* p = image.At(x, y);
       const bool bg = SSAOTest::IsMagentaBackground(p);
-      const float values[3] = { p[0], ref.AO[i],
-        std::min(1.f, 2.f * std::fabs(p[0] - ref.AO[i])) };
+      const float values[3] = { p[0], ref.AO[i], std::min(1.f, 2.f * std::fabs(p[0] - ref.AO[i])) };
       for (int k = 0; k < 3; ++k)
       {
         unsigned char* c = px + 3 * (static_cast<size_t>(y) * 3 * Width + k * Width + x);
@@ -169,7 +168,8 @@ bool ParseArguments(int argc, char* argv[])
       std::fprintf(stderr,
         "usage: %s [--images DIR] [--half-resolution | --full-resolution] [--hemisphere | "
         "--horizon] [--horizon-preset SxN] [--thin-occluder-compensation c] "
-        "[--horizon-thickness T] [--depth-peeled] [--assumed-slabs] [--bitmask T] [--every-prop-solid]\n",
+        "[--horizon-thickness T] [--depth-peeled] [--assumed-slabs] [--bitmask T] "
+        "[--every-prop-solid]\n",
         argv[0]);
       return false;
     }
@@ -179,9 +179,9 @@ bool ParseArguments(int argc, char* argv[])
 
 void PrintSettings()
 {
-  vtkNew<vtkSSAORenderPass> defaults;
+  vtkNew<vtkSSAOTestingRenderPass> defaults;
   const bool horizon = Settings.HorizonMethod ||
-    (!Settings.Hemisphere && defaults->GetMethod() != vtkSSAORenderPass::Hemisphere);
+    (!Settings.Hemisphere && defaults->GetMethod() != vtkSSAOTestingRenderPass::Hemisphere);
   std::printf("settings: %s, %s resolution%s", horizon ? "horizon method" : "hemisphere kernel",
     (Settings.HalfResolution < 0 ? defaults->GetHalfResolution() : Settings.HalfResolution != 0)
       ? "half"
@@ -224,7 +224,7 @@ vtkRenderWindow* Window()
   return window;
 }
 
-SSAOTest::FloatImage RenderAlone(vtkRenderer* ren, vtkSSAORenderPass* pass)
+SSAOTest::FloatImage RenderAlone(vtkRenderer* ren, vtkSSAOTestingRenderPass* pass)
 {
   vtkRenderWindow* window = Window();
   if (Settings.HalfResolution >= 0)
@@ -274,9 +274,8 @@ SSAOTest::FloatImage RenderAlone(vtkRenderer* ren, vtkSSAORenderPass* pass)
   return image;
 }
 
-
-void MakeScene(vtkRenderer* ren, const std::function<void(vtkRenderer*)>& build,
-  vtkTransform* transform)
+void MakeScene(
+  vtkRenderer* ren, const std::function<void(vtkRenderer*)>& build, vtkTransform* transform)
 {
   build(ren);
   if (transform)
@@ -289,7 +288,7 @@ void MakeScene(vtkRenderer* ren, const std::function<void(vtkRenderer*)>& build,
   SSAOScenes::SetThreeQuarterView(ren);
 }
 
-Measure Run(vtkRenderer* ren, vtkSSAORenderPass* pass, const std::string& name)
+Measure Run(vtkRenderer* ren, vtkSSAOTestingRenderPass* pass, const std::string& name)
 {
   Measure m;
   pass->SetOutputModeToAmbientOcclusion();
@@ -389,8 +388,8 @@ Measure Run(vtkRenderer* ren, vtkSSAORenderPass* pass, const std::string& name)
   std::printf("  radius %.4g, %ld covered (reference %ld, %ld missing), %ld off-background "
               "colours, mean AO %.4f, %ld compared: RMSE %.4f (no AO %.4f), bias %+.4f; %ld "
               "silhouette pixels: RMSE %.4f\n",
-    m.Radius, covered, refCovered, missing, badBackground, m.MeanAO, m.Interior, m.RMSE,
-    m.NoAORMSE, m.Bias, m.Silhouette, m.SilhouetteRMSE());
+    m.Radius, covered, refCovered, missing, badBackground, m.MeanAO, m.Interior, m.RMSE, m.NoAORMSE,
+    m.Bias, m.Silhouette, m.SilhouetteRMSE());
   return m;
 }
 
@@ -415,7 +414,7 @@ Measure RunVariant(const std::string& sceneName, const std::function<void(vtkRen
     camera->GetClippingRange(range);
     camera->SetClippingRange(v.NearFarRatio * 2.0 * range[1], 2.0 * range[1]);
   }
-  vtkNew<vtkSSAORenderPass> pass;
+  vtkNew<vtkSSAOTestingRenderPass> pass;
   if (radiusFactor > 0.0)
   {
     double b[6];
@@ -429,7 +428,8 @@ Measure RunVariant(const std::string& sceneName, const std::function<void(vtkRen
 
 void AddPins(vtkRenderer* ren)
 {
-  auto add = [ren](double x0, double x1, double y0, double y1, double z0, double z1) {
+  auto add = [ren](double x0, double x1, double y0, double y1, double z0, double z1)
+  {
     vtkNew<vtkCubeSource> cube;
     cube->SetBounds(x0, x1, y0, y1, z0, z1);
     vtkNew<vtkPolyDataMapper> mapper;

@@ -7,8 +7,8 @@
 #ifndef SSAOHardCaseFixtures_h
 #define SSAOHardCaseFixtures_h
 
-#include "vtkSSAOTestUtilities.h"
 #include "vtkSSAOCompat.h" // for VTK_ABI_NAMESPACE_BEGIN
+#include "vtkSSAOTestUtilities.h"
 
 #include <cmath>
 #include <functional>
@@ -18,7 +18,7 @@ VTK_ABI_NAMESPACE_BEGIN
 class vtkRenderWindow;
 class vtkRenderer;
 VTK_ABI_NAMESPACE_END
-class vtkSSAORenderPass;
+class vtkSSAOTestingRenderPass;
 VTK_ABI_NAMESPACE_BEGIN
 class vtkTransform;
 VTK_ABI_NAMESPACE_END
@@ -83,20 +83,20 @@ vtkRenderWindow* Window();
 
 /// Renders `ren` alone in the shared window with `pass` (the Settings applied), read back in
 /// float; releases the pass's graphics resources.
-SSAOTest::FloatImage RenderAlone(vtkRenderer* ren, vtkSSAORenderPass* pass);
+SSAOTest::FloatImage RenderAlone(vtkRenderer* ren, vtkSSAOTestingRenderPass* pass);
 
 /// A case's measurement against the reference.
 struct Measure
 {
-  bool Valid = false;   // finite, in range, background exact, frame present and not black
+  bool Valid = false; // finite, in range, background exact, frame present and not black
   bool Compared() const { return this->Valid && this->Interior >= 100; }
-  double RMSE = 0.0;    // against the reference, interior pixels
-  double Bias = 0.0;    // mean signed error, interior pixels
-  long Interior = 0;    // pixels compared
-  double MeanAO = 0.0;  // over the pass's covered pixels
-  double Radius = 0.0;  // effective radius used
+  double RMSE = 0.0;     // against the reference, interior pixels
+  double Bias = 0.0;     // mean signed error, interior pixels
+  long Interior = 0;     // pixels compared
+  double MeanAO = 0.0;   // over the pass's covered pixels
+  double Radius = 0.0;   // effective radius used
   double NoAORMSE = 0.0; // of AO = 1 everywhere (plain VTK), same pixels
-  long Silhouette = 0;  // covered pixels next to the background
+  long Silhouette = 0;   // covered pixels next to the background
   double SilhouetteSum2 = 0.0;
   double SilhouetteRMSE() const
   {
@@ -107,13 +107,13 @@ struct Measure
 /// Builds a case's scene in `ren`: `build`'s actors, their points transformed by `transform`
 /// (in double precision; none when null), white ambient-only actors on the magenta
 /// background, the three-quarter view.
-void MakeScene(vtkRenderer* ren, const std::function<void(vtkRenderer*)>& build,
-  vtkTransform* transform);
+void MakeScene(
+  vtkRenderer* ren, const std::function<void(vtkRenderer*)>& build, vtkTransform* transform);
 
 /// Renders `ren` with `pass` in AO-only output and measures it against the ray-traced
 /// reference with the pass's effective radius; prints the measurement. With --images, writes
 /// the images of the case `name`.
-Measure Run(vtkRenderer* ren, vtkSSAORenderPass* pass, const std::string& name);
+Measure Run(vtkRenderer* ren, vtkSSAOTestingRenderPass* pass, const std::string& name);
 
 /// A variant of a scene: a similarity transform of its points, a clipping range, a projection.
 struct Variant

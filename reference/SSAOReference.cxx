@@ -91,8 +91,7 @@ Tracer::Tracer(vtkRenderer* renderer)
     {
       continue;
     }
-    if (!actor->GetVisibility() || !actor->GetMapper() ||
-      actor->GetProperty()->GetOpacity() < 1.0)
+    if (!actor->GetVisibility() || !actor->GetMapper() || actor->GetProperty()->GetOpacity() < 1.0)
     {
       continue;
     }
@@ -153,10 +152,10 @@ Tracer::Tracer(vtkRenderer* renderer)
   if (!vertices.empty())
   {
     RTCGeometry geometry = rtcNewGeometry(this->Impl->Device, RTC_GEOMETRY_TYPE_TRIANGLE);
-    auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0,
-      RTC_FORMAT_FLOAT3, 3 * sizeof(float), vertices.size()));
-    auto* index = static_cast<unsigned*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX,
-      0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), this->Impl->Triangles));
+    auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(
+      geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), vertices.size()));
+    auto* index = static_cast<unsigned*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0,
+      RTC_FORMAT_UINT3, 3 * sizeof(unsigned), this->Impl->Triangles));
     for (std::size_t i = 0; i < vertices.size(); ++i)
     {
       const glm::dvec3 r = vertices[i] - this->Impl->Origin;
@@ -185,8 +184,8 @@ namespace
 // direction d: Roberts' R2 sequence rotated by `seed`, in batches, until the standard error is
 // below options.TargetStdError (and at least options.MinSamples directions).
 template <class Visible>
-double EstimateAO(const glm::dvec3& n, const Options& options, std::uint32_t seed,
-  double* stdError, int* samples, const Visible& visible)
+double EstimateAO(const glm::dvec3& n, const Options& options, std::uint32_t seed, double* stdError,
+  int* samples, const Visible& visible)
 {
   glm::dvec3 t;
   glm::dvec3 b;
@@ -240,7 +239,8 @@ template <class Work>
 void ForEachRow(int height, int threads, const Work& work)
 {
   std::atomic<int> nextRow(0);
-  auto loop = [&]() {
+  auto loop = [&]()
+  {
     for (int y = nextRow++; y < height; y = nextRow++)
     {
       work(y);
@@ -286,75 +286,80 @@ double Tracer::AmbientOcclusion(const double pw[3], const double nw[3], const Op
   const double offset = 1e-6 * this->Impl->Diagonal + 1e-5 * options.Radius;
   const glm::dvec3 p = glm::dvec3(pw[0], pw[1], pw[2]) - this->Impl->Origin + offset * n;
   EmbreeQuery query;
-  return EstimateAO(n, options, seed, stdError, samples, [&](const glm::dvec3& d) {
-    RTCRay ray;
-    ray.org_x = static_cast<float>(p.x);
-    ray.org_y = static_cast<float>(p.y);
-    ray.org_z = static_cast<float>(p.z);
-    ray.dir_x = static_cast<float>(d.x);
-    ray.dir_y = static_cast<float>(d.y);
-    ray.dir_z = static_cast<float>(d.z);
-    ray.tnear = 0.0f;
-    ray.tfar = static_cast<float>(options.Radius);
-    ray.mask = 0xffffffffU;
-    ray.id = 0;
-    ray.flags = 0;
-    ray.time = 0.0f;
-    query.Occluded(this->Impl->Scene, &ray);
-    return ray.tfar >= 0.0f; // rtcOccluded1 sets tfar to -inf on a hit
-  });
+  return EstimateAO(n, options, seed, stdError, samples,
+    [&](const glm::dvec3& d)
+    {
+      RTCRay ray;
+      ray.org_x = static_cast<float>(p.x);
+      ray.org_y = static_cast<float>(p.y);
+      ray.org_z = static_cast<float>(p.z);
+      ray.dir_x = static_cast<float>(d.x);
+      ray.dir_y = static_cast<float>(d.y);
+      ray.dir_z = static_cast<float>(d.z);
+      ray.tnear = 0.0f;
+      ray.tfar = static_cast<float>(options.Radius);
+      ray.mask = 0xffffffffU;
+      ray.id = 0;
+      ray.flags = 0;
+      ray.time = 0.0f;
+      query.Occluded(this->Impl->Scene, &ray);
+      return ray.tfar >= 0.0f; // rtcOccluded1 sets tfar to -inf on a hit
+    });
 }
 
 std::vector<Tracer::Hit> Tracer::PrimaryHits(int width, int height, int threads) const
 {
   std::vector<Hit> hits(static_cast<std::size_t>(width) * height);
   const glm::dmat4 fromNDC = glm::inverse(WorldToNDC(this->Renderer, width, height));
-  auto unproject = [&](double x, double y, double z) {
+  auto unproject = [&](double x, double y, double z)
+  {
     const glm::dvec4 w = fromNDC * glm::dvec4(x, y, z, 1.0);
     return glm::dvec3(w) / w.w;
   };
-  ForEachRow(height, threads, [&](int y) {
-    EmbreeQuery query;
-    for (int x = 0; x < width; ++x)
+  ForEachRow(height, threads,
+    [&](int y)
     {
-      const double nx = 2.0 * (x + 0.5) / width - 1.0;
-      const double ny = 2.0 * (y + 0.5) / height - 1.0;
-      const glm::dvec3 nearP = unproject(nx, ny, -1.0);
-      const glm::dvec3 farP = unproject(nx, ny, 1.0);
-      const glm::dvec3 o = nearP - this->Impl->Origin;
-      const double length = glm::length(farP - nearP);
-      const glm::dvec3 d = (farP - nearP) / length;
-      RTCRayHit rh;
-      rh.ray.org_x = static_cast<float>(o.x);
-      rh.ray.org_y = static_cast<float>(o.y);
-      rh.ray.org_z = static_cast<float>(o.z);
-      rh.ray.dir_x = static_cast<float>(d.x);
-      rh.ray.dir_y = static_cast<float>(d.y);
-      rh.ray.dir_z = static_cast<float>(d.z);
-      rh.ray.tnear = 0.0f;
-      rh.ray.tfar = static_cast<float>(length);
-      rh.ray.mask = 0xffffffffU;
-      rh.ray.id = 0;
-      rh.ray.flags = 0;
-      rh.ray.time = 0.0f;
-      rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-      rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-      query.Intersect(this->Impl->Scene, &rh);
-      if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID)
+      EmbreeQuery query;
+      for (int x = 0; x < width; ++x)
       {
-        continue;
+        const double nx = 2.0 * (x + 0.5) / width - 1.0;
+        const double ny = 2.0 * (y + 0.5) / height - 1.0;
+        const glm::dvec3 nearP = unproject(nx, ny, -1.0);
+        const glm::dvec3 farP = unproject(nx, ny, 1.0);
+        const glm::dvec3 o = nearP - this->Impl->Origin;
+        const double length = glm::length(farP - nearP);
+        const glm::dvec3 d = (farP - nearP) / length;
+        RTCRayHit rh;
+        rh.ray.org_x = static_cast<float>(o.x);
+        rh.ray.org_y = static_cast<float>(o.y);
+        rh.ray.org_z = static_cast<float>(o.z);
+        rh.ray.dir_x = static_cast<float>(d.x);
+        rh.ray.dir_y = static_cast<float>(d.y);
+        rh.ray.dir_z = static_cast<float>(d.z);
+        rh.ray.tnear = 0.0f;
+        rh.ray.tfar = static_cast<float>(length);
+        rh.ray.mask = 0xffffffffU;
+        rh.ray.id = 0;
+        rh.ray.flags = 0;
+        rh.ray.time = 0.0f;
+        rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+        rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+        query.Intersect(this->Impl->Scene, &rh);
+        if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID)
+        {
+          continue;
+        }
+        Hit& hit = hits[static_cast<std::size_t>(y) * width + x];
+        hit.Normal = glm::normalize(glm::dvec3(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z));
+        if (glm::dot(hit.Normal, d) > 0.0)
+        {
+          hit.Normal = -hit.Normal; // the side facing the camera
+        }
+        hit.Position = o + static_cast<double>(rh.ray.tfar) * d + this->Impl->Origin;
+        hit.Distance = rh.ray.tfar;
+        hit.Covered = true;
       }
-      Hit& hit = hits[static_cast<std::size_t>(y) * width + x];
-      hit.Normal = glm::normalize(glm::dvec3(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z));
-      if (glm::dot(hit.Normal, d) > 0.0)
-      {
-        hit.Normal = -hit.Normal; // the side facing the camera
-      }
-      hit.Position = o + static_cast<double>(rh.ray.tfar) * d + this->Impl->Origin;
-      hit.Distance = rh.ray.tfar;
-      hit.Covered = true;
-    }
-  });
+    });
   return hits;
 }
 
@@ -363,8 +368,8 @@ namespace
 // An image of `estimate(i, hit, stdError, samples)` at every covered pixel i of `hits`, on
 // `threads` threads.
 template <class Estimate, class Hit>
-Image ShadeHits(int width, int height, int threads, const std::vector<Hit>& hits,
-  const Estimate& estimate)
+Image ShadeHits(
+  int width, int height, int threads, const std::vector<Hit>& hits, const Estimate& estimate)
 {
   Image image;
   image.Width = width;
@@ -375,26 +380,28 @@ Image ShadeHits(int width, int height, int threads, const std::vector<Hit>& hits
   image.Covered.assign(n, 0);
   image.Depth.assign(n, 0.0f);
   std::atomic<std::int64_t> rays(0);
-  ForEachRow(height, threads, [&](int y) {
-    std::int64_t rowRays = 0;
-    for (int x = 0; x < width; ++x)
+  ForEachRow(height, threads,
+    [&](int y)
     {
-      const std::size_t i = static_cast<std::size_t>(y) * width + x;
-      const Hit& hit = hits[i];
-      if (!hit.Covered)
+      std::int64_t rowRays = 0;
+      for (int x = 0; x < width; ++x)
       {
-        continue;
+        const std::size_t i = static_cast<std::size_t>(y) * width + x;
+        const Hit& hit = hits[i];
+        if (!hit.Covered)
+        {
+          continue;
+        }
+        double se = 0.0;
+        int samples = 0;
+        image.AO[i] = static_cast<float>(estimate(i, hit, &se, &samples));
+        image.StdError[i] = static_cast<float>(se);
+        image.Covered[i] = 1;
+        image.Depth[i] = static_cast<float>(hit.Distance);
+        rowRays += samples;
       }
-      double se = 0.0;
-      int samples = 0;
-      image.AO[i] = static_cast<float>(estimate(i, hit, &se, &samples));
-      image.StdError[i] = static_cast<float>(se);
-      image.Covered[i] = 1;
-      image.Depth[i] = static_cast<float>(hit.Distance);
-      rowRays += samples;
-    }
-    rays += rowRays;
-  });
+      rays += rowRays;
+    });
   image.Rays = rays;
   return image;
 }
@@ -404,7 +411,8 @@ Image Tracer::Render(int width, int height, const Options& options) const
 {
   return ShadeHits(width, height, options.Threads,
     this->PrimaryHits(width, height, options.Threads),
-    [&](std::size_t i, const Hit& hit, double* se, int* samples) {
+    [&](std::size_t i, const Hit& hit, double* se, int* samples)
+    {
       const double pw[3] = { hit.Position.x, hit.Position.y, hit.Position.z };
       const double nw[3] = { hit.Normal.x, hit.Normal.y, hit.Normal.z };
       return this->AmbientOcclusion(pw, nw, options, se, samples, static_cast<std::uint32_t>(i));
@@ -438,7 +446,8 @@ Image Tracer::RenderHeightField(int width, int height, const Options& options) c
   // false on the background. Bilinear where the 4 nearest pixels are covered (across a depth
   // discontinuity that is a skirt narrower than a pixel between the two surfaces), else the
   // nearest pixel's.
-  auto surfaceZ = [&](double sx, double sy, double& z) {
+  auto surfaceZ = [&](double sx, double sy, double& z)
+  {
     const double fx = sx - 0.5;
     const double fy = sy - 0.5;
     const int x0 = std::min(std::max(static_cast<int>(std::floor(fx)), 0), width - 2);
@@ -465,17 +474,18 @@ Image Tracer::RenderHeightField(int width, int height, const Options& options) c
   };
 
   return ShadeHits(width, height, options.Threads, hits,
-    [&](std::size_t i, const Hit& hit, double* se, int* samples) {
+    [&](std::size_t i, const Hit& hit, double* se, int* samples)
+    {
       const glm::dvec3 p = hit.Position;
       const glm::dvec4 c0 = toNDC * glm::dvec4(p, 1.0);
       return EstimateAO(hit.Normal, options, static_cast<std::uint32_t>(i), se, samples,
-        [&](const glm::dvec3& d) {
+        [&](const glm::dvec3& d)
+        {
           // the ray's points p + s d, s in (0, R], in clip coordinates: affine in s
           const glm::dvec4 c1 = toNDC * glm::dvec4(p + options.Radius * d, 1.0);
           const glm::dvec2 s0 = (glm::dvec2(c0) / c0.w + 1.0) * 0.5 * glm::dvec2(width, height);
-          const glm::dvec2 s1 = c1.w > 0.0
-            ? (glm::dvec2(c1) / c1.w + 1.0) * 0.5 * glm::dvec2(width, height)
-            : s0;
+          const glm::dvec2 s1 =
+            c1.w > 0.0 ? (glm::dvec2(c1) / c1.w + 1.0) * 0.5 * glm::dvec2(width, height) : s0;
           // two points per pixel of the ray's projection, so that no pixel is skipped
           const double pixels = glm::length(s1 - s0);
           const int steps = std::min(4096, std::max(4, static_cast<int>(std::ceil(2 * pixels))));

@@ -9,7 +9,8 @@
 // progressive low-discrepancy sequence (Roberts' R2) with a per-pixel Cranley-Patterson
 // rotation, until the standard error of the estimate (the standard deviation of its Beta
 // posterior) is below a target. Ray casting with
-// Embree (3 or 4, see SSAOEmbree.h). Built outside the vtkSSAO module: the pass does not depend on it.
+// Embree (3 or 4, see SSAOEmbree.h). Built outside the vtkSSAO module: the pass does not depend on
+// it.
 #ifndef SSAOReference_h
 #define SSAOReference_h
 
@@ -29,11 +30,11 @@ namespace SSAOReference
 {
 struct Options
 {
-  double Radius = 1.0;             ///< R, world units (use the pass's effective radius)
-  double TargetStdError = 0.005;   ///< stop sampling a pixel below this standard error
-  int MinSamples = 64;             ///< at least this many rays per pixel
-  int MaxSamples = 1 << 16;        ///< at most this many rays per pixel
-  int Threads = 0;                 ///< 0: one per hardware thread
+  double Radius = 1.0;           ///< R, world units (use the pass's effective radius)
+  double TargetStdError = 0.005; ///< stop sampling a pixel below this standard error
+  int MinSamples = 64;           ///< at least this many rays per pixel
+  int MaxSamples = 1 << 16;      ///< at most this many rays per pixel
+  int Threads = 0;               ///< 0: one per hardware thread
 };
 
 /// AO image, rows bottom to top like VTK images.

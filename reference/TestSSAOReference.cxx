@@ -194,16 +194,18 @@ void CheckHeightField(bool parallel)
     const SSAOReference::Image hf = tracer.RenderHeightField(w, h, options);
     // floor pixels (not on the wall) in the middle half of the image: with the radius about
     // 10 pixels there, every ray's projection stays on screen
-    const Difference d = Compare(hf, ref, [&](std::size_t i) {
-      const int x = static_cast<int>(i % w);
-      const int y = static_cast<int>(i / w);
-      return x >= w / 4 && x < 3 * w / 4 && y >= h / 4 && y < 3 * h / 4;
-    });
+    const Difference d = Compare(hf, ref,
+      [&](std::size_t i)
+      {
+        const int x = static_cast<int>(i % w);
+        const int y = static_cast<int>(i / w);
+        return x >= w / 4 && x < 3 * w / 4 && y >= h / 4 && y < 3 * h / 4;
+      });
     std::snprintf(what, sizeof(what),
       "height field, %s, corner: %ld pixels, mean |HF - ray-traced|", camera, d.Pixels);
     Check(d.Pixels > 200 && d.MeanAbs <= 0.01, what, d.MeanAbs, 0.0);
-    std::snprintf(what, sizeof(what), "height field, %s, corner: largest difference, sigmas",
-      camera);
+    std::snprintf(
+      what, sizeof(what), "height field, %s, corner: largest difference, sigmas", camera);
     Check(d.MaxSigmas <= 5.0, what, d.MaxSigmas, 0.0);
   }
   {
@@ -222,8 +224,7 @@ void CheckHeightField(bool parallel)
     const SSAOReference::Image hf = tracer.RenderHeightField(w, h, options);
     const Difference d = Compare(hf, ref, [](std::size_t) { return true; });
     std::snprintf(what, sizeof(what),
-      "height field, %s, thin pole: %ld pixels, mean HF - ray-traced <= -0.02", camera,
-      d.Pixels);
+      "height field, %s, thin pole: %ld pixels, mean HF - ray-traced <= -0.02", camera, d.Pixels);
     Check(d.Pixels == w * h && d.MeanSigned <= -0.02, what, d.MeanSigned, -0.02);
   }
 }

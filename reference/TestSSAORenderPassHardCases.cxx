@@ -17,8 +17,8 @@
 // this file holds the list of cases and their bounds.
 #include "SSAOHardCaseFixtures.h"
 #include "SSAOScenes.h"
-#include "vtkSSAORenderPass.h"
 #include "vtkSSAOTestUtilities.h"
+#include "vtkSSAOTestingRenderPass.h"
 
 #include "vtkCamera.h"
 #include "vtkMath.h"
@@ -198,8 +198,8 @@ int main(int argc, char* argv[])
     }
     char what[256];
     std::snprintf(what, sizeof(what),
-      "molecule: solid slabs RMSE %.4f <= 0.8 x without (%.4f), |bias| %.4f < %.4f",
-      withSlabs.RMSE, plainHorizon.RMSE, std::fabs(withSlabs.Bias), std::fabs(plainHorizon.Bias));
+      "molecule: solid slabs RMSE %.4f <= 0.8 x without (%.4f), |bias| %.4f < %.4f", withSlabs.RMSE,
+      plainHorizon.RMSE, std::fabs(withSlabs.Bias), std::fabs(plainHorizon.Bias));
     Check(plainHorizon.Compared() && withSlabs.Compared() &&
         withSlabs.RMSE <= 0.8 * plainHorizon.RMSE &&
         std::fabs(withSlabs.Bias) < std::fabs(plainHorizon.Bias),
@@ -249,14 +249,13 @@ int main(int argc, char* argv[])
       "(%.4f); RMSE %.4f below that of no AO",
       std::fabs(walls.Bias), std::fabs(constantWalls.Bias), walls.RMSE);
     Check(constantWalls.Compared() && walls.Compared() &&
-        std::fabs(walls.Bias) <= 0.7 * std::fabs(constantWalls.Bias) &&
-        walls.RMSE < walls.NoAORMSE,
+        std::fabs(walls.Bias) <= 0.7 * std::fabs(constantWalls.Bias) && walls.RMSE < walls.NoAORMSE,
       what);
     std::snprintf(what, sizeof(what),
       "molecule, depth-peeled slabs: RMSE %.4f <= 0.8 x without slabs (%.4f)", molecule.RMSE,
       plainMolecule.RMSE);
-    Check(plainMolecule.Compared() && molecule.Compared() &&
-        molecule.RMSE <= 0.8 * plainMolecule.RMSE,
+    Check(
+      plainMolecule.Compared() && molecule.Compared() && molecule.RMSE <= 0.8 * plainMolecule.RMSE,
       what);
   }
 
@@ -288,8 +287,8 @@ int main(int argc, char* argv[])
     }
     char what[256];
     std::snprintf(what, sizeof(what),
-      "molecule: slabs measured from back faces RMSE %.4f <= 0.9 x assumed (%.4f)",
-      measured.RMSE, assumed.RMSE);
+      "molecule: slabs measured from back faces RMSE %.4f <= 0.9 x assumed (%.4f)", measured.RMSE,
+      assumed.RMSE);
     Check(measured.Compared() && assumed.Compared() && measured.RMSE <= 0.9 * assumed.RMSE, what);
     std::snprintf(what, sizeof(what),
       "molecule, measured slabs, scaled by 1e-6: RMSE %.4f <= unit-scale RMSE %.4f + 0.01",
@@ -315,7 +314,7 @@ int main(int argc, char* argv[])
     ren->GetActiveCamera()->ParallelProjectionOn();
     ren->ResetCamera();
     ren->GetActiveCamera()->Zoom(zoom);
-    vtkNew<vtkSSAORenderPass> pass;
+    vtkNew<vtkSSAOTestingRenderPass> pass;
     const Measure m = Run(ren, pass, "parallel zoom " + std::to_string(zoom));
     char what[128];
     if (zoom < 1.0)
@@ -351,7 +350,7 @@ int main(int argc, char* argv[])
       camera->SetParallelProjection(parallel);
       camera->SetParallelScale(2.0);
       ren->ResetCameraClippingRange();
-      vtkNew<vtkSSAORenderPass> pass;
+      vtkNew<vtkSSAOTestingRenderPass> pass;
       pass->SetRadius(1.0);
       pass->SetOutputModeToAmbientOcclusion();
       const SSAOTest::FloatImage image = RenderAlone(ren, pass);
@@ -367,9 +366,8 @@ int main(int argc, char* argv[])
         }
       }
       char what[128];
-      std::snprintf(what, sizeof(what),
-        "plane at %g degrees (%s): %ld pixels, min AO %.5f >= 0.99", angle,
-        parallel ? "parallel" : "perspective", count, minimum);
+      std::snprintf(what, sizeof(what), "plane at %g degrees (%s): %ld pixels, min AO %.5f >= 0.99",
+        angle, parallel ? "parallel" : "perspective", count, minimum);
       Check(SSAOTest::AllFiniteInUnitRange(image) && count > 500 && minimum >= 0.99, what);
     }
   }

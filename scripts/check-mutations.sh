@@ -7,7 +7,8 @@
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 cd "${VTKSSAO_ROOT}"
 S=vtkSSAO/glsl
-C=vtkSSAO/vtkSSAORenderPassGBuffer.cxx # (C++ alterations: the hidden sides' draw)
+C=vtkSSAO/vtkSSAORenderPassGBuffer.cxx # (C++ alterations: the G-buffer draw's culling,
+D=vtkSSAO/vtkSSAORenderPassSolids.cxx  #  and the hidden sides' draw)
 
 # label | file | sed expression (must change the file)
 # (Tried and dropped as equivalent: clamping the background's view z to -1e30 instead of
@@ -31,13 +32,13 @@ MUTATIONS=(
   "ambient+diffuse mode attenuates specular too|$S/vtkSSAOCompositeFS.glsl|s/vec4((color.rgb - specular) \* attenuation + specular, color.a)/vec4(color.rgb * attenuation, color.a)/"
   "AO colour ignored|$S/vtkSSAOCompositeFS.glsl|s/vec3 attenuation = mix(aoColor, vec3(1.0), f);/vec3 attenuation = vec3(f);/"
   "no slope-scaled push-back|$S/vtkSSAOHemisphereFS.glsl|s/vec2 push = ssaoPushBack(ssaoHalfTexelSlope(n, p));/vec2 push = vec2(0.0);/"
-  "horizon: inner integral without the projected length|$S/vtkSSAOHorizonFS.glsl|s/visibility += projectedLength \\* (arc0 + arc1);/visibility += arc0 + arc1;/"
+  "horizon: inner integral without the projected length|$S/vtkSSAOHorizonFS.glsl|s/visibility += projectedLength \*/visibility += 1.0 */"
   "horizon: no radius cut-off|$S/vtkSSAOHorizonFS.glsl|s/float weight = clamp((hi - d2) \\* invRange, 0.0, 1.0);/float weight = 1.0;/"
-  "horizon: one side only|$S/vtkSSAOHorizonFS.glsl|s/float cos0 = ssaoHorizonSide(/float cos0 = sinGamma + 0.0 * ssaoHorizonSide(/"
+  "horizon: one side only|$S/vtkSSAOHorizonFS.glsl|s/(ssaoSideVisibility(side0, cosGamma, -sinGamma, -gamma) +/(0.0 * ssaoSideVisibility(side0, cosGamma, -sinGamma, -gamma) +/"
   "horizon: thickness heuristic inverted|$S/vtkSSAOHorizonFS.glsl|s/mix(horizon, h, valid ? thinOccluderCompensation : 0.0)/mix(horizon, h, valid ? 1.0 - thinOccluderCompensation : 0.0)/"
   "horizon: depth carried the wrong way|$S/vtkSSAOHorizonFS.glsl|s/vec2 push = ssaoPushBack(dot(gradient, fract(s) - 0.5));/vec2 push = ssaoPushBack(-dot(gradient, fract(s) - 0.5));/"
   "horizon: depth carry not limited to the bias|$S/vtkSSAOHorizonFS.glsl|s/float z = min((texelZ - push.y) \/ den, texelZ + bias);/float z = (texelZ - push.y) \/ den;/"
-  "horizon: solid slabs ignored|$S/vtkSSAOHorizonFS.glsl|s/if (valid \&\& weight < 1.0 \&\& thickness > 0.0)/if (false)/"
+  "horizon: solid slabs ignored|$S/vtkSSAOHorizonFS.glsl|s/if (valid \&\& weight < 1.0 \&\& thickness > 0.0 \&\& solidDepth > 0.0)/if (false)/"
   "horizon: solid slabs infinitely deep|$S/vtkSSAOHorizonFS.glsl|s/s0 >= 0.0 \&\& s0 <= slab)/s0 >= 0.0)/"
   "bitmask: thickness ignored|$S/vtkSSAOHorizonFS.glsl|s/vec3 back = front + thickness \* e;/vec3 back = front + 1e-6 * e;/"
   "bitmask: consecutive samples never joined|$S/vtkSSAOHorizonFS.glsl|s/if (dz2 < thickness \* thickness/if (false \&\& dz2 < thickness * thickness/"
@@ -60,18 +61,18 @@ MUTATIONS=(
   "trace: rays start on the surface|$S/vtkSSAOTraceFS.glsl|s/vec3 o = origin.xyz + rayOffset \* n;/vec3 o = origin.xyz;/"
   "trace: the same directions every frame|$S/vtkSSAOTraceFS.glsl|s/fract(rotation + sequenceStart + ssaoR2 \* float(i))/fract(rotation + ssaoR2 * float(i))/"
   "trace: normal not turned to the viewer|$S/vtkSSAOTracePrimaryFS.glsl|s/n = dot(n, d) > 0.0 ? -n : n;/n = n;/"
-  "back faces: the visible side recorded|$C|s/vtkglCullFace(side > 0 ? GL_FRONT : GL_BACK)/vtkglCullFace(side > 0 ? GL_BACK : GL_FRONT)/"
-  "back faces: the measured depth ignored|$S/vtkSSAOHorizonFS.glsl|s/if (slab > 0.0 \&\& hidden < 0.5 \* SSAO_NO_HIDDEN_SIDE)/if (false)/"
+  "back faces: the visible side recorded|$D|s/vtkglCullFace(side > 0 ? GL_FRONT : GL_BACK)/vtkglCullFace(side > 0 ? GL_BACK : GL_FRONT)/"
+  "back faces: the measured depth ignored|$S/vtkSSAOHorizonFS.glsl|s/bool measured = slab > 0.0 \&\& hidden < 0.5 \* SSAO_NO_HIDDEN_SIDE;/bool measured = false;/"
   "back faces: the measured slab not capped|$S/vtkSSAOHorizonFS.glsl|s/slab = min(SSAO_MEASURED_SLAB_CAP \* radius, /slab = min(1e30, /"
-  "back faces: the last hidden side drawn kept, not the nearest|$C|/^void vtkSSAORenderPass::RenderHiddenSides/,/^}/s/vtkglDepthFunc(GL_LEQUAL)/vtkglDepthFunc(GL_ALWAYS)/"
-  "back faces: shells record a side too|$C|/^void vtkSSAORenderPass::SetHiddenSideState/,/^}/s/  if (side != 0)/  if (true)/"
+  "back faces: the last hidden side drawn kept, not the nearest|$D|/^void vtkSSAORenderPass::RenderHiddenSides/,/^}/s/vtkglDepthFunc(GL_LEQUAL)/vtkglDepthFunc(GL_ALWAYS)/"
+  "back faces: shells record a side too|$D|/^void vtkSSAORenderPass::SetHiddenSideState/,/^}/s/  if (side != 0)/  if (true)/"
   "culling: into draws without the hooks|$C|s/this->SolidDetection \&\& this->OnlyPolyDataActors(s);/this->SolidDetection;/"
-  "culling: over the property's own|$C|s/actor->GetProperty()->GetBackfaceCulling() || actor->GetProperty()->GetFrontfaceCulling())/false)/"
-  "culling: with the eye inside the solid|$C|/^bool vtkSSAORenderPass::HiddenSideNeverShows/,/^}/s/  if (!prop || (mapper \&\& mapper->GetNumberOfClippingPlanes() > 0))/  if (prop) return true;\n  if (!prop || (mapper \&\& mapper->GetNumberOfClippingPlanes() > 0))/"
+  "culling: over the property's own|$D|s/actor->GetProperty()->GetBackfaceCulling() || actor->GetProperty()->GetFrontfaceCulling())/false)/"
+  "culling: with the eye inside the solid|$D|/^bool vtkSSAORenderPass::HiddenSideNeverShows/,/^}/s/  if (!prop || (mapper \&\& mapper->GetNumberOfClippingPlanes() > 0))/  if (prop) return true;\n  if (!prop || (mapper \&\& mapper->GetNumberOfClippingPlanes() > 0))/"
   "trace: mean over one frame too many|$S/vtkSSAOCompositeFS.glsl|s/ao = texelFetch(tracedTex, pix, 0).r \/ tracedFrames;/ao = texelFetch(tracedTex, pix, 0).r \/ (tracedFrames + 1.0);/"
 )
 
-restore() { git checkout -- "$S"/*.glsl "$C"; }
+restore() { git checkout -- "$S"/*.glsl "$C" "$D"; }
 trap restore EXIT
 
 # Optional, for a partial run: MUTATION_LABELS (an extended regular expression on the

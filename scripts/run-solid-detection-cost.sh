@@ -6,5 +6,5 @@ source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 vtkssao_install
 vtkssao_build
 PYTHONPATH="${VTKSSAO_BUILD}/lib/python3/dist-packages" \
-  vtkssao_headless /usr/bin/python3 "${VTKSSAO_ROOT}/examples/Python/solid_detection_cost.py" \
+  vtkssao_headless /usr/bin/python3 "${VTKSSAO_ROOT}/benchmarks/solid_detection_cost.py" \
   --out "${VTKSSAO_ROOT}/docs/solids-cost.md" "$@"

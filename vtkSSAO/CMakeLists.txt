@@ -19,6 +19,8 @@ set_property(GLOBAL PROPERTY vtkssao_headless_window "${VTKSSAO_HEADLESS_WINDOW}
 set(private_sources
   vtkSSAORenderPassGBuffer.cxx
   vtkSSAORenderPassResources.cxx
+  vtkSSAORenderPassSettings.cxx
+  vtkSSAORenderPassSolids.cxx
   vtkSSAORenderPassStages.cxx
   vtkSSAORenderPassTracer.cxx)
 

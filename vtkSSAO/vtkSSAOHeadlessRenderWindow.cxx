@@ -91,8 +91,8 @@ bool vtkSSAOHeadlessRenderWindow::CreateContext()
     return false;
   }
   // OpenGL 3.2 core, what VTK's OpenGL2 backend needs
-  const EGLint contextAttributes[] = { EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION,
-    2, EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE };
+  const EGLint contextAttributes[] = { EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 2,
+    EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE };
   egl.Handle = eglCreateContext(egl.Display, config, EGL_NO_CONTEXT, contextAttributes);
   if (egl.Handle == EGL_NO_CONTEXT)
   {
@@ -132,8 +132,8 @@ void vtkSSAOHeadlessRenderWindow::OpenGLInitContext()
   const GLenum result = glewInit();
   if (result != GLEW_OK && result != GLEW_ERROR_NO_GLX_DISPLAY)
   {
-    vtkErrorMacro("GLEW could not be initialized: "
-      << reinterpret_cast<const char*>(glewGetErrorString(result)));
+    vtkErrorMacro("GLEW could not be initialized: " << reinterpret_cast<const char*>(
+                    glewGetErrorString(result)));
     return;
   }
   if (!GLEW_VERSION_3_2)

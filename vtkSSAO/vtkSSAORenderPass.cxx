@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// vtkSSAORenderPass.cxx: the object, its settings, the Render() sequence, the radius and the
-// per-frame constants. The GL work lives in vtkSSAORenderPassResources.cxx (targets),
-// vtkSSAORenderPassGBuffer.cxx (inside the delegate's draws) and vtkSSAORenderPassStages.cxx
-// (the full-screen stages).
+// vtkSSAORenderPass.cxx: the object, the Render() sequence, the radius, the per-frame
+// constants and the refinement state. Its settings are in vtkSSAORenderPassSettings.cxx; the
+// GL work lives in vtkSSAORenderPassResources.cxx (targets), vtkSSAORenderPassGBuffer.cxx
+// (inside the delegate's draws), vtkSSAORenderPassSolids.cxx (what lies behind the surfaces),
+// vtkSSAORenderPassStages.cxx (the full-screen stages) and vtkSSAORenderPassTracer.cxx (the
+// ray-traced refinement).
 #include "vtkSSAORenderPass.h"
 #include "vtkSSAORenderPassInternals.h"
 #include "vtkSSAOSharedConstants.h"
@@ -79,62 +81,6 @@ vtkSSAORenderPass::vtkSSAORenderPass()
 vtkSSAORenderPass::~vtkSSAORenderPass() = default;
 
 //------------------------------------------------------------------------------
-void vtkSSAORenderPass::PrintSelf(ostream& os, vtkIndent indent)
-{
-  this->Superclass::PrintSelf(os, indent);
-  os << indent << "AutomaticRadius: " << (this->AutomaticRadius ? "On" : "Off") << "\n";
-  os << indent << "RadiusFraction: " << this->RadiusFraction << "\n";
-  os << indent << "Radius: " << this->Radius << "\n";
-  os << indent << "EffectiveRadius: " << this->EffectiveRadius << "\n";
-  os << indent << "Bias: " << this->Bias << "\n";
-  os << indent << "Method: "
-     << (this->Method == VisibilityBitmask ? "VisibilityBitmask"
-                                           : (this->Method == Horizon ? "Horizon" : "Hemisphere"))
-     << "\n";
-  os << indent << "HorizonSlices: " << this->HorizonSlices << "\n";
-  os << indent << "HorizonSteps: " << this->HorizonSteps << "\n";
-  os << indent << "KernelSize: " << this->KernelSize << "\n";
-  os << indent << "Intensity: " << this->Intensity << "\n";
-  os << indent << "Blur: " << (this->Blur ? "On" : "Off") << "\n";
-  os << indent << "Denoiser: " << (this->Denoiser == BoxDenoiser ? "Box" : "Bilateral") << "\n";
-  os << indent << "HalfResolution: " << (this->HalfResolution ? "On" : "Off") << "\n";
-  os << indent << "AdaptiveResolution: " << (this->AdaptiveResolution ? "On" : "Off") << "\n";
-  os << indent << "ProjectedRadius: " << this->ProjectedRadius << "\n";
-  os << indent << "CompositeMode: "
-     << (this->CompositeMode == AmbientDiffuseOnly ? "AmbientDiffuseOnly" : "MultiplyColor")
-     << "\n";
-  os << indent << "AOColor: (" << this->AOColor[0] << ", " << this->AOColor[1] << ", "
-     << this->AOColor[2] << ")\n";
-  os << indent << "ThinOccluderCompensation: " << this->ThinOccluderCompensation << "\n";
-  os << indent << "OccluderThickness: " << this->OccluderThickness << "\n";
-  os << indent << "HorizonThickness: " << this->HorizonThickness << "\n";
-  os << indent << "DepthPeeledThickness: " << (this->DepthPeeledThickness ? "On" : "Off") << "\n";
-  os << indent << "BackFaceDepth: " << (this->BackFaceDepth ? "On" : "Off") << "\n";
-  os << indent << "SolidDetection: " << (this->SolidDetection ? "On" : "Off") << "\n";
-  os << indent << "DepthOnly: " << (this->DepthOnly ? "On" : "Off") << "\n";
-  os << indent << "SceneBounds: (" << this->SceneBounds[0] << ", " << this->SceneBounds[1]
-     << ", " << this->SceneBounds[2] << ", " << this->SceneBounds[3] << ", "
-     << this->SceneBounds[4] << ", " << this->SceneBounds[5] << ")\n";
-  os << indent << "ProgressiveRefinement: " << (this->ProgressiveRefinement ? "On" : "Off")
-     << "\n";
-  os << indent << "RefinementFrames: " << this->RefinementFrames << "\n";
-  os << indent << "RefinementFrame: " << this->RefinementFrame << "\n";
-  os << indent << "RefinementMethod: "
-     << (this->RefinementMethod == RayTracedRefinement ? "RayTraced" : "Estimator") << "\n";
-  os << indent << "RefinementRaysPerFrame: " << this->RefinementRaysPerFrame << "\n";
-  os << indent << "TracedFrames: " << this->TracedFrames << "\n";
-  os << indent << "OutputMode: "
-     << (this->OutputMode == AmbientOcclusion ? "AmbientOcclusion" : "Composite") << "\n";
-  os << indent << "ShaderBuildCount: " << this->ShaderBuildCount << "\n";
-  os << indent << "GraphicsResourceCreationCount: " << this->GraphicsResourceCreationCount
-     << "\n";
-  os << indent << "LastRenderHadOcclusion: " << (this->LastRenderHadOcclusion ? "On" : "Off")
-     << "\n";
-  os << indent << "MaximumViewportSize: " << this->MaximumViewportSize << "\n";
-  os << indent << "StageTiming: " << (this->StageTiming ? "On" : "Off") << "\n";
-}
-
-//------------------------------------------------------------------------------
 // StageTiming: one stage of Render() bounded by glFinish, timed by the wall clock and by a
 // pair of timestamp queries (ready once glFinish has returned).
 class vtkSSAORenderPass::StageClock
@@ -206,135 +152,14 @@ const char* vtkSSAORenderPass::GetStageName(int stage)
 }
 
 //------------------------------------------------------------------------------
-// Parameter setters: NaN is rejected and out-of-range values are clamped, each with a warning.
-namespace
-{
-template <typename T>
-bool CheckedValue(vtkObject* self, const char* name, T value, T lo, T hi, T& result)
-{
-  if (std::isnan(static_cast<double>(value)))
-  {
-    vtkWarningWithObjectMacro(self, << name << " cannot be NaN; the value is left unchanged.");
-    return false;
-  }
-  result = value < lo ? lo : (value > hi ? hi : value);
-  if (result != value)
-  {
-    vtkWarningWithObjectMacro(self, << name << " " << value << " is outside [" << lo << ", " << hi
-                                    << "]; clamped to " << result << ".");
-  }
-  return true;
-}
-}
-
-// The setters of the clamped settings; their ranges are the Get<Name>MinValue/MaxValue of the
-// header.
-#define vtkSSAOCheckedSetMacro(name, type)                                                         \
-  void vtkSSAORenderPass::Set##name(type value)                                                    \
-  {                                                                                                \
-    type checked;                                                                                  \
-    if (CheckedValue<type>(this, #name, value, this->Get##name##MinValue(),                        \
-          this->Get##name##MaxValue(), checked) &&                                                 \
-      checked != this->name)                                                                       \
-    {                                                                                              \
-      this->name = checked;                                                                        \
-      this->Modified();                                                                            \
-    }                                                                                              \
-  }
-
-vtkSSAOCheckedSetMacro(RadiusFraction, double);
-vtkSSAOCheckedSetMacro(Bias, double);
-vtkSSAOCheckedSetMacro(KernelSize, int);
-vtkSSAOCheckedSetMacro(Method, int);
-vtkSSAOCheckedSetMacro(HorizonSlices, int);
-vtkSSAOCheckedSetMacro(HorizonSteps, int);
-vtkSSAOCheckedSetMacro(Intensity, double);
-vtkSSAOCheckedSetMacro(OutputMode, int);
-vtkSSAOCheckedSetMacro(Denoiser, int);
-vtkSSAOCheckedSetMacro(ThinOccluderCompensation, double);
-vtkSSAOCheckedSetMacro(OccluderThickness, double);
-vtkSSAOCheckedSetMacro(HorizonThickness, double);
-vtkSSAOCheckedSetMacro(RefinementFrames, int);
-vtkSSAOCheckedSetMacro(RefinementMethod, int);
-vtkSSAOCheckedSetMacro(RefinementRaysPerFrame, int);
-
-void vtkSSAORenderPass::SetCompositeMode(int value)
-{
-  int checked;
-  if (CheckedValue<int>(this, "CompositeMode", value, this->GetCompositeModeMinValue(),
-        this->GetCompositeModeMaxValue(), checked) &&
-    checked != this->CompositeMode)
-  {
-    this->CompositeMode = checked;
-    // the mappers write one more (or one less) G-buffer target: their shaders change
-    this->Internals->ShaderStageTime.Modified();
-    this->Modified();
-  }
-}
-
-void vtkSSAORenderPass::SetDepthPeeledThickness(bool peel)
-{
-  if (peel != this->DepthPeeledThickness)
-  {
-    this->DepthPeeledThickness = peel;
-    // the mappers' G-buffer shaders gain (or lose) the peeling test
-    this->Internals->ShaderStageTime.Modified();
-    this->Modified();
-  }
-}
-
-void vtkSSAORenderPass::SetAOColor(double r, double g, double b)
-{
-  const double rgb[3] = { r, g, b };
-  double checked[3];
-  for (int i = 0; i < 3; ++i)
-  {
-    if (!CheckedValue<double>(
-          this, "AOColor", rgb[i], this->GetAOColorMinValue(), this->GetAOColorMaxValue(), checked[i]))
-    {
-      return;
-    }
-  }
-  if (checked[0] != this->AOColor[0] || checked[1] != this->AOColor[1] ||
-    checked[2] != this->AOColor[2])
-  {
-    std::copy(checked, checked + 3, this->AOColor);
-    this->Modified();
-  }
-}
-
-void vtkSSAORenderPass::ResetRefinement()
-{
-  this->Internals->RefinementKey.clear();
-}
-
-vtkMTimeType vtkSSAORenderPass::GetShaderStageMTime()
-{
-  return this->Internals->ShaderStageTime.GetMTime();
-}
-
-void vtkSSAORenderPass::SetRadius(double value)
-{
-  double checked;
-  if (CheckedValue<double>(
-        this, "Radius", value, this->GetRadiusMinValue(), this->GetRadiusMaxValue(), checked) &&
-    (checked != this->Radius || this->AutomaticRadius))
-  {
-    this->Radius = checked;
-    this->AutomaticRadius = false;
-    this->Modified();
-  }
-}
-
-//------------------------------------------------------------------------------
 double vtkSSAORenderPass::ComputeRadius(vtkRenderer* ren, double centre[3])
 {
   std::fill(centre, centre + 3, std::numeric_limits<double>::quiet_NaN());
   double bounds[6];
   std::copy(this->SceneBounds, this->SceneBounds + 6, bounds);
   // (the comparisons are false for NaN: such bounds count as uninitialised)
-  const bool explicitBounds = bounds[0] <= bounds[1] && bounds[2] <= bounds[3] &&
-    bounds[4] <= bounds[5];
+  const bool explicitBounds =
+    bounds[0] <= bounds[1] && bounds[2] <= bounds[3] && bounds[4] <= bounds[5];
   if (!explicitBounds)
   {
     ren->ComputeVisiblePropBounds(bounds);
@@ -427,8 +252,7 @@ bool vtkSSAORenderPass::UpdateRefinement(const vtkRenderState* s)
   key.insert(key.end(), glm::value_ptr(proj), glm::value_ptr(proj) + 16);
   key.insert(key.end(),
     { static_cast<double>(in.Width), static_cast<double>(in.Height), this->EffectiveRadius,
-      this->Bias,
-      static_cast<double>(this->Method), static_cast<double>(this->KernelSize),
+      this->Bias, static_cast<double>(this->Method), static_cast<double>(this->KernelSize),
       static_cast<double>(this->HorizonSlices), static_cast<double>(this->HorizonSteps),
       this->ThinOccluderCompensation, this->OccluderThickness, this->HorizonThickness,
       static_cast<double>(in.BackFBO != nullptr), static_cast<double>(in.AOScale),
@@ -463,8 +287,7 @@ bool vtkSSAORenderPass::UpdateRefinement(const vtkRenderState* s)
   }
   // Ray traced: the first render of the view showed the estimator, whose AO stays as the
   // fallback of the pixels the tracer does not hold; the still frames after it add rays.
-  if (this->RefinementMethod == RayTracedRefinement && in.TraceSumsFBO &&
-    this->UpdateTraceScene(s))
+  if (this->RefinementMethod == RayTracedRefinement && in.TraceSumsFBO && this->UpdateTraceScene(s))
   {
     const int traced = this->RefinementFrame - 1; // in the sums before this frame
     in.Frame.RayTrace = traced < this->RefinementFrames;
@@ -657,8 +480,9 @@ void vtkSSAORenderPass::SetDelegatePass(vtkRenderPass* delegatePass)
 {
   if (vtkSSAORenderPass::SafeDownCast(delegatePass))
   {
-    vtkErrorMacro(<< (delegatePass == this ? "A vtkSSAORenderPass cannot be its own delegate"
-                                           : "A vtkSSAORenderPass cannot be the delegate of another")
+    vtkErrorMacro(<< (delegatePass == this
+                         ? "A vtkSSAORenderPass cannot be its own delegate"
+                         : "A vtkSSAORenderPass cannot be the delegate of another")
                   << "; the delegate is left unchanged.");
     return;
   }
@@ -729,8 +553,7 @@ void vtkSSAORenderPass::ComputeFrame(const vtkRenderState* s)
   const double farW = -p32 * nearFar[1] + p33;
   const double slope = std::fabs(p22 * p33 - p23 * p32);
   const double farResolution = slope > 0.0 ? std::ldexp(1.0, -23) * farW * farW / slope : 0.0;
-  const bool frontFirst =
-    farResolution > SSAO_COARSE_DEPTH * std::fabs(nearFar[1] - nearFar[0]);
+  const bool frontFirst = farResolution > SSAO_COARSE_DEPTH * std::fabs(nearFar[1] - nearFar[0]);
   if (frontFirst != in.FrontFacesFirst)
   {
     in.FrontFacesFirst = frontFirst;

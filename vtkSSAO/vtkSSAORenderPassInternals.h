@@ -5,6 +5,8 @@
 // - vtkSSAORenderPassResources.cxx: textures and framebuffers, walked through one table;
 // - vtkSSAORenderPassGBuffer.cxx: everything that runs inside the delegate's draws (shader
 //   hooks, G-buffer, second depth layer), the view-z resolve and the after-composite steps;
+// - vtkSSAORenderPassSolids.cxx: what lies behind the surfaces: each prop's depth of solid,
+//   the hidden sides' draw of the deep solids, the culling of sides that never show;
 // - vtkSSAORenderPassStages.cxx: the pass's own full-screen stages (occlusion, denoiser,
 //   composite) and their sample patterns;
 // - vtkSSAORenderPassTracer.cxx: the ray-traced refinement (the triangles and their
@@ -21,13 +23,13 @@
 #include "vtkOpenGLQuadHelper.h"
 #include "vtkOpenGLRenderTimer.h"
 #include "vtkRenderPass.h"
+#include "vtkSSAOCompat.h" // for VTK_ABI_NAMESPACE_BEGIN
 #include "vtkSequencePass.h"
 #include "vtkShaderProgram.h"
 #include "vtkSmartPointer.h"
 #include "vtkTextureObject.h"
 #include "vtkTimeStamp.h"
 #include "vtkWeakPointer.h"
-#include "vtkSSAOCompat.h" // for VTK_ABI_NAMESPACE_BEGIN
 
 #include <glm/glm.hpp>
 
@@ -46,6 +48,7 @@ VTK_ABI_NAMESPACE_END
 
 VTK_ABI_NAMESPACE_BEGIN
 class vtkDataObject;
+class vtkMapper;
 class vtkOpenGLRenderWindow;
 class vtkOpenGLState;
 class vtkProp;
@@ -179,34 +182,34 @@ struct vtkSSAOTargets
 
   vtkSmartPointer<vtkTextureObject> Color;
   vtkSmartPointer<vtkTextureObject> Normal;
-  vtkSmartPointer<vtkTextureObject> ViewZ; // linear view-space z, R32F (RG32F with the depth of solid: horizon)
+  vtkSmartPointer<vtkTextureObject>
+    ViewZ; // linear view-space z, R32F (RG32F with the depth of solid: horizon)
   vtkSmartPointer<vtkTextureObject> Depth;
   vtkSmartPointer<vtkTextureObject> AO;
   vtkSmartPointer<vtkTextureObject> BlurSums; // the denoiser's row sums
   vtkSmartPointer<vtkTextureObject> Noise;
-  vtkSmartPointer<vtkTextureObject> Specular;   // AmbientDiffuseOnly: specular light
-  vtkSmartPointer<vtkTextureObject> AOHistory;  // progressive refinement: previous mean AO
-  vtkSmartPointer<vtkTextureObject> AODenoised; // HalfResolution: denoised AO to upsample
-  vtkSmartPointer<vtkTextureObject> AOUpsampled; // and its factors of 2x2 G-buffer pixels
-  vtkSmartPointer<vtkTextureObject> BackZ;      // DepthPeeledThickness: second layer's view z
-  vtkSmartPointer<vtkTextureObject> BackDepth;  // and its depth buffer
-  vtkSmartPointer<vtkTextureObject> BackFaces;  // BackFaceDepth: nearest hidden side's view z
+  vtkSmartPointer<vtkTextureObject> Specular;       // AmbientDiffuseOnly: specular light
+  vtkSmartPointer<vtkTextureObject> AOHistory;      // progressive refinement: previous mean AO
+  vtkSmartPointer<vtkTextureObject> AODenoised;     // HalfResolution: denoised AO to upsample
+  vtkSmartPointer<vtkTextureObject> AOUpsampled;    // and its factors of 2x2 G-buffer pixels
+  vtkSmartPointer<vtkTextureObject> BackZ;          // DepthPeeledThickness: second layer's view z
+  vtkSmartPointer<vtkTextureObject> BackDepth;      // and its depth buffer
+  vtkSmartPointer<vtkTextureObject> BackFaces;      // BackFaceDepth: nearest hidden side's view z
   vtkSmartPointer<vtkTextureObject> BackFacesDepth; // and its depth buffer
-  vtkSmartPointer<vtkTextureObject> TraceOrigin; // ray-traced refinement: primary hits
-  vtkSmartPointer<vtkTextureObject> TraceNormal; // and their normals
-  vtkSmartPointer<vtkTextureObject> TraceSums;   // sums of the frames' visibility, and squares
+  vtkSmartPointer<vtkTextureObject> TraceOrigin;    // ray-traced refinement: primary hits
+  vtkSmartPointer<vtkTextureObject> TraceNormal;    // and their normals
+  vtkSmartPointer<vtkTextureObject> TraceSums;      // sums of the frames' visibility, and squares
   vtkSmartPointer<vtkOpenGLFramebufferObject> GBufferFBO;
-  vtkSmartPointer<vtkOpenGLFramebufferObject> ResolveFBO; // view z only
+  vtkSmartPointer<vtkOpenGLFramebufferObject> ResolveFBO;       // view z only
   vtkSmartPointer<vtkOpenGLFramebufferObject> ResolveNormalFBO; // view z, normal: DepthOnly
   vtkSmartPointer<vtkOpenGLFramebufferObject> AOFBO;
   vtkSmartPointer<vtkOpenGLFramebufferObject> BlurFBO;
-  vtkSmartPointer<vtkOpenGLFramebufferObject> ColumnFBO; // HalfResolution: AODenoised
-  vtkSmartPointer<vtkOpenGLFramebufferObject> UpsampleFBO; // and AOUpsampled
-  vtkSmartPointer<vtkOpenGLFramebufferObject> BackFBO;   // DepthPeeledThickness
+  vtkSmartPointer<vtkOpenGLFramebufferObject> ColumnFBO;    // HalfResolution: AODenoised
+  vtkSmartPointer<vtkOpenGLFramebufferObject> UpsampleFBO;  // and AOUpsampled
+  vtkSmartPointer<vtkOpenGLFramebufferObject> BackFBO;      // DepthPeeledThickness
   vtkSmartPointer<vtkOpenGLFramebufferObject> BackFacesFBO; // BackFaceDepth: the hidden sides' draw
   vtkSmartPointer<vtkOpenGLFramebufferObject> TracePrimaryFBO; // TraceOrigin, TraceNormal
   vtkSmartPointer<vtkOpenGLFramebufferObject> TraceSumsFBO;
-
 };
 
 class vtkSSAORenderPass::vtkInternals : public vtkSSAOTargets
@@ -224,10 +227,13 @@ public:
       std::string Settings;
       std::unique_ptr<vtkOpenGLQuadHelper> Quad;
     };
-    std::list<Program> Programs; // most recently used first
+    std::list<Program> Programs;         // most recently used first
     vtkOpenGLQuadHelper* Quad = nullptr; // the current one (Programs.front()), or none
     std::string Settings;                // its settings
-    bool Ready() const { return this->Quad && this->Quad->Program && this->Quad->Program->GetCompiled(); }
+    bool Ready() const
+    {
+      return this->Quad && this->Quad->Program && this->Quad->Program->GetCompiled();
+    }
     void Release(vtkWindow* w);
   };
   Stage Resolve;
@@ -288,8 +294,8 @@ public:
     vtkWeakPointer<vtkDataObject> Data;
     vtkMTimeType MTime = 0;
     bool Solid = false;
-    double Thickness = 0.0; // data units
-    int Orientation = 0;    // vtkSSAOSurfaceClassifier::GetOrientation()
+    double Thickness = 0.0;   // data units
+    int Orientation = 0;      // vtkSSAOSurfaceClassifier::GetOrientation()
     bool Overlapping = false; // vtkSSAOSurfaceClassifier::GetOverlapping()
   };
   std::unordered_map<const vtkDataObject*, SolidEntry> Solids;
@@ -336,15 +342,29 @@ public:
     const std::string& settings, int& buildCount);
 };
 
-/// Whether the current context lists the OpenGL extension `name`.
-
 /// Enables or disables blending of draw buffers [first, last] of the bound framebuffer
 /// (VTK's state tracks GL_BLEND for all of them at once).
 void vtkSSAOSetBlending(int first, int last, bool enable);
 
+/// A second draw of the opaque props (the second depth layer, the hidden sides): its target
+/// bound (the bindings pushed) with the G-buffer's viewport, depth cleared to far and the
+/// colour target to `nothing` (vtkSSAORenderPassGBuffer.cxx).
+void vtkSSAOBeginSecondDraw(
+  vtkOpenGLState* ostate, vtkOpenGLFramebufferObject* fbo, int width, int height, float nothing);
+
+/// The mapper of `prop` when it is an actor whose draws all go through the pass's hooks (else
+/// null): a polydata mapper, or a composite one, which draws its blocks with polydata mappers
+/// (by name: vtkCompositePolyDataMapper2, an OpenGL polydata mapper, until VTK 9.3, then
+/// vtkCompositePolyDataMapper, which is none and draws through vtkOpenGLBatchedPolyDataMapper).
+vtkMapper* vtkSSAOActorPolyDataMapper(vtkProp* prop);
+
 /// Pushes the framebuffer bindings, binds `fbo` with its first draw buffer active and sets
 /// viewport and scissor to its w x h pixels; the caller pops the bindings.
 void vtkSSAODrawInto(vtkOpenGLState* ostate, vtkOpenGLFramebufferObject* fbo, int w, int h);
+
+/// The rotation vectors (cos, sin) of the SSAO_NOISE_SIZE^2 pixels of the noise tile
+/// (vtkSSAORenderPassStages.cxx, with the other sample patterns).
+std::vector<float> vtkSSAORotationNoise();
 
 /// Fill the //VTK::SSAO:: tags of one of the pass's own shaders: the settings and the
 /// vtkSSAO*Lib.glsl includes.

@@ -7,7 +7,6 @@
 #include "vtkSSAORenderPassInternals.h"
 #include "vtkSSAOSharedConstants.h"
 
-#include "vtkMath.h"
 #include "vtkOpenGLRenderUtilities.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLShaderCache.h"
@@ -94,8 +93,8 @@ struct FramebufferSpec
   TextureMember Depth;
 };
 const FramebufferSpec Framebuffers[] = {
-  { &In::GBufferFBO, Need::Always, Grid::GBuffer, { &In::Color, &In::Normal, &In::ViewZ,
-                                                    &In::Specular }, &In::Depth },
+  { &In::GBufferFBO, Need::Always, Grid::GBuffer,
+    { &In::Color, &In::Normal, &In::ViewZ, &In::Specular }, &In::Depth },
   { &In::ResolveFBO, Need::Always, Grid::GBuffer, { &In::ViewZ }, nullptr },
   { &In::ResolveNormalFBO, Need::DepthOnly, Grid::GBuffer, { &In::ViewZ, &In::Normal }, nullptr },
   { &In::AOFBO, Need::Always, Grid::AO, { &In::AO }, nullptr },
@@ -108,24 +107,6 @@ const FramebufferSpec Framebuffers[] = {
     nullptr },
   { &In::TraceSumsFBO, Need::RayTrace, Grid::GBuffer, { &In::TraceSums }, nullptr },
 };
-
-// Rotation vectors of the noise tile: SSAO_NOISE_SIZE^2 angles evenly spread over the circle,
-// laid out in the order of the 4x4 Bayer matrix so that neighbouring pixels get distant angles.
-std::vector<float> MakeNoise()
-{
-  static_assert(SSAO_NOISE_SIZE == 4, "the Bayer matrix below is 4x4");
-  static const int bayer[SSAO_NOISE_SIZE * SSAO_NOISE_SIZE] = { 0, 8, 2, 10, 12, 4, 14, 6, 3,
-    11, 1, 9, 15, 7, 13, 5 };
-  std::vector<float> noise(2 * SSAO_NOISE_SIZE * SSAO_NOISE_SIZE);
-  for (int i = 0; i < SSAO_NOISE_SIZE * SSAO_NOISE_SIZE; ++i)
-  {
-    const double angle =
-      2.0 * vtkMath::Pi() * (bayer[i] + 0.5) / (SSAO_NOISE_SIZE * SSAO_NOISE_SIZE);
-    noise[2 * i + 0] = static_cast<float>(std::cos(angle));
-    noise[2 * i + 1] = static_cast<float>(std::sin(angle));
-  }
-  return noise;
-}
 
 void GridSize(const In& in, Grid grid, int& w, int& h)
 {
@@ -174,7 +155,7 @@ vtkSmartPointer<vtkTextureObject> NewTexture(
   bool ok = false;
   if (spec.On == Grid::NoiseTile)
   {
-    std::vector<float> noise = MakeNoise();
+    std::vector<float> noise = vtkSSAORotationNoise();
     ok = tex->Create2DFromRaw(w, h, spec.Components, spec.Type, noise.data());
   }
   else if (spec.Format == 0)
@@ -184,7 +165,8 @@ vtkSmartPointer<vtkTextureObject> NewTexture(
   else
   {
     const bool solidDepth = spec.Member == &In::ViewZ && f.SolidDepth;
-    tex->SetInternalFormat(solidDepth ? GL_RG32F : (spec.InternalFormat ? spec.InternalFormat : f.AO));
+    tex->SetInternalFormat(
+      solidDepth ? GL_RG32F : (spec.InternalFormat ? spec.InternalFormat : f.AO));
     tex->SetFormat(solidDepth ? GL_RG : spec.Format);
     tex->SetDataType(spec.Type == VTK_FLOAT ? GL_FLOAT
         : spec.Type == VTK_UNSIGNED_INT     ? GL_UNSIGNED_INT
@@ -196,8 +178,8 @@ vtkSmartPointer<vtkTextureObject> NewTexture(
 
 // Puts `fresh` in the place of the target `member`: in every framebuffer that holds it, at its
 // slot of the framebuffer table, then releases the old one.
-void ReplaceTarget(In& in, vtkOpenGLRenderWindow* renWin, TextureMember member,
-  vtkTextureObject* fresh)
+void ReplaceTarget(
+  In& in, vtkOpenGLRenderWindow* renWin, TextureMember member, vtkTextureObject* fresh)
 {
   vtkOpenGLState* ostate = renWin->GetState();
   ostate->PushFramebufferBindings();
@@ -394,64 +376,6 @@ void vtkSSAORenderPass::vtkInternals::Forget()
 }
 
 //------------------------------------------------------------------------------
-void vtkSSAORenderPass::vtkInternals::Stage::Release(vtkWindow* w)
-{
-  for (Program& program : this->Programs)
-  {
-    if (program.Quad->Program)
-    {
-      // the shader cache keeps the program object; its GL program (the compiled code) goes
-      program.Quad->Program->ReleaseGraphicsResources(w);
-    }
-    program.Quad->ReleaseGraphicsResources(w);
-  }
-  this->Programs.clear();
-  this->Quad = nullptr;
-  this->Settings.clear();
-}
-
-//------------------------------------------------------------------------------
-bool vtkSSAORenderPass::vtkInternals::ReadyStage(vtkOpenGLRenderWindow* renWin, Stage& stage,
-  const char* source, const std::string& settings, int& buildCount)
-{
-  auto found = std::find_if(stage.Programs.begin(), stage.Programs.end(),
-    [&](const Stage::Program& program) { return program.Settings == settings; });
-  if (found == stage.Programs.end())
-  {
-    // make room first: releasing a program unbinds the shader cache's current one, and the
-    // new program is bound by its construction
-    while (stage.Programs.size() >= MaxProgramsPerStage)
-    {
-      Stage::Program& oldest = stage.Programs.back();
-      if (oldest.Quad->Program)
-      {
-        oldest.Quad->Program->ReleaseGraphicsResources(renWin);
-      }
-      oldest.Quad->ReleaseGraphicsResources(renWin);
-      stage.Programs.pop_back();
-    }
-    const std::string fs = vtkSSAOPrepareShader(source, settings);
-    Stage::Program program;
-    program.Settings = settings;
-    program.Quad.reset(new vtkOpenGLQuadHelper(renWin,
-      vtkOpenGLRenderUtilities::GetFullScreenQuadVertexShader().c_str(), fs.c_str(), ""));
-    ++buildCount;
-    stage.Programs.push_front(std::move(program));
-  }
-  else
-  {
-    stage.Programs.splice(stage.Programs.begin(), stage.Programs, found);
-    if (stage.Programs.front().Quad->Program)
-    {
-      renWin->GetShaderCache()->ReadyShaderProgram(stage.Programs.front().Quad->Program);
-    }
-  }
-  stage.Quad = stage.Programs.front().Quad.get();
-  stage.Settings = settings;
-  return stage.Ready();
-}
-
-//------------------------------------------------------------------------------
 // While refining, the AO target and the history, which swap every frame, hold 32-bit floats:
 // a running mean A_k = A_{k-1} + (a_k - A_{k-1}) / k kept in 16-bit floats loses each update
 // below half a unit in the last place (2^-12 near 1), so that it drifts by up to that much per
@@ -623,7 +547,8 @@ bool vtkSSAORenderPass::UpdateTargetGroup(vtkOpenGLRenderWindow* renWin, int gro
   // off (the raw AO in 32 or 16 bits). The target is made again in the new format; if it
   // cannot be, the old one stays: both work either way (the mappers write both channels of
   // view z, and a missing second channel reads as no solid).
-  auto remake = [&](TextureMember member) {
+  auto remake = [&](TextureMember member)
+  {
     const TextureSpec& spec = *std::find_if(std::begin(Textures), std::end(Textures),
       [member](const TextureSpec& t) { return t.Member == member; });
     vtkSmartPointer<vtkTextureObject> fresh = NewTexture(renWin, in, spec, formats);
@@ -739,14 +664,14 @@ bool vtkSSAORenderPass::UpdateTargetGroup(vtkOpenGLRenderWindow* renWin, int gro
       }
       else
       {
-        vtkErrorMacro(<< "Incomplete half-resolution AO framebuffer ("
-                      << (desc ? desc : "unknown") << "); rendering without ambient occlusion.");
+        vtkErrorMacro(<< "Incomplete half-resolution AO framebuffer (" << (desc ? desc : "unknown")
+                      << "); rendering without ambient occlusion.");
       }
       break;
     case Need::RayTrace:
       // without them the refinement rotates the estimator's samples instead
-      vtkWarningMacro(<< "Could not allocate the ray-traced refinement's targets (" << w << "x"
-                      << h << "); refining with the estimator instead.");
+      vtkWarningMacro(<< "Could not allocate the ray-traced refinement's targets (" << w << "x" << h
+                      << "); refining with the estimator instead.");
       break;
     case Need::BackFaces:
       vtkWarningMacro(<< "Could not allocate the hidden sides' depth target (" << w << "x" << h

@@ -8,7 +8,9 @@
 #include "vtkSSAOSharedConstants.h"
 
 #include "vtkMath.h"
+#include "vtkOpenGLRenderUtilities.h"
 #include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLShaderCache.h"
 #include "vtkOpenGLState.h"
 #include "vtkRenderer.h"
 #include "vtkSSAOCompat.h" // for VTKSSAO_GL_HEADER
@@ -17,7 +19,6 @@
 #include "vtkSSAOCommonLib.h"
 #include "vtkSSAOCompositeFS.h"
 #include "vtkSSAODenoiseColumnFS.h"
-#include "vtkSSAOUpsampleFS.h"
 #include "vtkSSAODenoiseLib.h"
 #include "vtkSSAODenoiseRowFS.h"
 #include "vtkSSAOHemisphereFS.h"
@@ -25,6 +26,7 @@
 #include "vtkSSAOOutputLib.h"
 #include "vtkSSAOSharedConstantsGLSL.h"
 #include "vtkSSAOTraceLib.h"
+#include "vtkSSAOUpsampleFS.h"
 #include "vtkSSAOViewSpaceLib.h"
 
 #include <glm/gtc/type_ptr.hpp>
@@ -37,11 +39,8 @@
 
 namespace
 {
-// Frame offsets of progressive refinement: the R2 sequence (M. Roberts, "The Unreasonable
-// Effectiveness of Quasirandom Sequences", 2018), frame j at fract(j / g), fract(j / g^2),
-// g the plastic number; and the golden-ratio sequence for one dimension.
-constexpr double R2A1 = 0.7548776662466927;
-constexpr double R2A2 = 0.5698402909980532;
+// Frame offsets of progressive refinement: the R2 sequence (SSAO_R2_A1, SSAO_R2_A2), and the
+// golden-ratio sequence for one dimension.
 constexpr double GoldenA = 0.6180339887498949;
 
 double Fract(double x)
@@ -107,6 +106,25 @@ void vtkSSAODrawInto(vtkOpenGLState* ostate, vtkOpenGLFramebufferObject* fbo, in
 }
 
 //------------------------------------------------------------------------------
+// Rotation vectors of the noise tile: SSAO_NOISE_SIZE^2 angles evenly spread over the circle,
+// laid out in the order of the 4x4 Bayer matrix so that neighbouring pixels get distant angles.
+std::vector<float> vtkSSAORotationNoise()
+{
+  static_assert(SSAO_NOISE_SIZE == 4, "the Bayer matrix below is 4x4");
+  static const int bayer[SSAO_NOISE_SIZE * SSAO_NOISE_SIZE] = { 0, 8, 2, 10, 12, 4, 14, 6, 3, 11, 1,
+    9, 15, 7, 13, 5 };
+  std::vector<float> noise(2 * SSAO_NOISE_SIZE * SSAO_NOISE_SIZE);
+  for (int i = 0; i < SSAO_NOISE_SIZE * SSAO_NOISE_SIZE; ++i)
+  {
+    const double angle =
+      2.0 * vtkMath::Pi() * (bayer[i] + 0.5) / (SSAO_NOISE_SIZE * SSAO_NOISE_SIZE);
+    noise[2 * i + 0] = static_cast<float>(std::cos(angle));
+    noise[2 * i + 1] = static_cast<float>(std::sin(angle));
+  }
+  return noise;
+}
+
+//------------------------------------------------------------------------------
 std::string vtkSSAOPrepareShader(const char* source, const std::string& settings)
 {
   std::string fs = source;
@@ -118,6 +136,65 @@ std::string vtkSSAOPrepareShader(const char* source, const std::string& settings
   vtkShaderProgram::Substitute(fs, "//VTK::SSAO::Denoise", vtkSSAODenoiseLib);
   vtkShaderProgram::Substitute(fs, "//VTK::SSAO::Trace", vtkSSAOTraceLib);
   return fs;
+}
+
+//------------------------------------------------------------------------------
+// The programs of the full-screen stages: a few per stage, most recently used first.
+void vtkSSAORenderPass::vtkInternals::Stage::Release(vtkWindow* w)
+{
+  for (Program& program : this->Programs)
+  {
+    if (program.Quad->Program)
+    {
+      // the shader cache keeps the program object; its GL program (the compiled code) goes
+      program.Quad->Program->ReleaseGraphicsResources(w);
+    }
+    program.Quad->ReleaseGraphicsResources(w);
+  }
+  this->Programs.clear();
+  this->Quad = nullptr;
+  this->Settings.clear();
+}
+
+//------------------------------------------------------------------------------
+bool vtkSSAORenderPass::vtkInternals::ReadyStage(vtkOpenGLRenderWindow* renWin, Stage& stage,
+  const char* source, const std::string& settings, int& buildCount)
+{
+  auto found = std::find_if(stage.Programs.begin(), stage.Programs.end(),
+    [&](const Stage::Program& program) { return program.Settings == settings; });
+  if (found == stage.Programs.end())
+  {
+    // make room first: releasing a program unbinds the shader cache's current one, and the
+    // new program is bound by its construction
+    while (stage.Programs.size() >= MaxProgramsPerStage)
+    {
+      Stage::Program& oldest = stage.Programs.back();
+      if (oldest.Quad->Program)
+      {
+        oldest.Quad->Program->ReleaseGraphicsResources(renWin);
+      }
+      oldest.Quad->ReleaseGraphicsResources(renWin);
+      stage.Programs.pop_back();
+    }
+    const std::string fs = vtkSSAOPrepareShader(source, settings);
+    Stage::Program program;
+    program.Settings = settings;
+    program.Quad.reset(new vtkOpenGLQuadHelper(
+      renWin, vtkOpenGLRenderUtilities::GetFullScreenQuadVertexShader().c_str(), fs.c_str(), ""));
+    ++buildCount;
+    stage.Programs.push_front(std::move(program));
+  }
+  else
+  {
+    stage.Programs.splice(stage.Programs.begin(), stage.Programs, found);
+    if (stage.Programs.front().Quad->Program)
+    {
+      renWin->GetShaderCache()->ReadyShaderProgram(stage.Programs.front().Quad->Program);
+    }
+  }
+  stage.Quad = stage.Programs.front().Quad.get();
+  stage.Settings = settings;
+  return stage.Ready();
 }
 
 //------------------------------------------------------------------------------
@@ -140,9 +217,7 @@ void vtkSSAORenderPass::RenderOcclusion(vtkOpenGLRenderWindow* renWin)
              : Define("SSAO_KERNEL_SIZE", this->KernelSize)) +
     (this->Method == VisibilityBitmask ? Define("SSAO_BITMASK", 1) : std::string()) +
     (backLayer ? Define("SSAO_BACK_LAYER", 1) : std::string()) +
-    (backFaces && solids && in.DrewDeepSolid
-        ? Define("SSAO_BACK_FACES", 1)
-        : std::string()) +
+    (backFaces && solids && in.DrewDeepSolid ? Define("SSAO_BACK_FACES", 1) : std::string()) +
     (solids ? Define("SSAO_SOLIDS", 1) : std::string()) +
     (solids && (backLayer || in.DrewDeepSolid) ? Define("SSAO_SLABS", 1) : std::string()) +
     (solids && !backLayer && in.DrewThinSolid ? Define("SSAO_THIN_SOLIDS", 1) : std::string());
@@ -206,8 +281,8 @@ void vtkSSAORenderPass::RenderOcclusion(vtkOpenGLRenderWindow* renWin)
   program->SetUniformi("normalTex", in.Normal->GetTextureUnit());
   program->SetUniformi("noiseTex", in.Noise->GetTextureUnit());
   // (without history the sampler points at the noise texture, which it never reads)
-  program->SetUniformi("historyTex",
-    accumulate ? in.AOHistory->GetTextureUnit() : in.Noise->GetTextureUnit());
+  program->SetUniformi(
+    "historyTex", accumulate ? in.AOHistory->GetTextureUnit() : in.Noise->GetTextureUnit());
   program->SetUniformf(
     "historyWeight", accumulate ? static_cast<float>(1.0 - 1.0 / this->RefinementFrame) : 0.f);
   program->SetUniformf("bias", static_cast<float>(this->Bias * frame.Radius));
@@ -227,18 +302,16 @@ void vtkSSAORenderPass::RenderOcclusion(vtkOpenGLRenderWindow* renWin)
       "maxScreenRadius", static_cast<float>(std::max(frame.Width, frame.Height)));
     if (this->Method == VisibilityBitmask)
     {
-      program->SetUniformf(
-        "thickness", static_cast<float>(this->OccluderThickness * frame.Radius));
+      program->SetUniformf("thickness", static_cast<float>(this->OccluderThickness * frame.Radius));
     }
     else
     {
-      program->SetUniformf(
-        "thickness", static_cast<float>(this->HorizonThickness * frame.Radius));
+      program->SetUniformf("thickness", static_cast<float>(this->HorizonThickness * frame.Radius));
       program->SetUniformf(
         "thinOccluderCompensation", static_cast<float>(this->ThinOccluderCompensation));
     }
-    const float jitter[2] = { static_cast<float>(Fract(index * R2A1)),
-      static_cast<float>(Fract(index * R2A2)) };
+    const float jitter[2] = { static_cast<float>(Fract(index * SSAO_R2_A1)),
+      static_cast<float>(Fract(index * SSAO_R2_A2)) };
     program->SetUniform2f("frameJitter", jitter);
   }
   program->SetUniformMatrix4x4("projMatrix", glm::value_ptr(in.Frame.Projection));
@@ -272,7 +345,8 @@ void vtkSSAORenderPass::RenderOcclusion(vtkOpenGLRenderWindow* renWin)
 // Compile-time settings of the denoiser's halves and of the composite, which finishes it.
 std::string vtkSSAORenderPass::DenoiserSettings() const
 {
-  return Define("SSAO_DENOISER", this->Denoiser) + Define("SSAO_SCALE", this->Internals->Frame.AOScale);
+  return Define("SSAO_DENOISER", this->Denoiser) +
+    Define("SSAO_SCALE", this->Internals->Frame.AOScale);
 }
 
 //------------------------------------------------------------------------------
@@ -281,8 +355,8 @@ bool vtkSSAORenderPass::RenderDenoiseRows(vtkOpenGLRenderWindow* renWin)
 {
   vtkInternals& in = *this->Internals;
   vtkOpenGLState* ostate = renWin->GetState();
-  if (!in.ReadyStage(
-        renWin, in.DenoiseRows, vtkSSAODenoiseRowFS, this->DenoiserSettings(), this->ShaderBuildCount))
+  if (!in.ReadyStage(renWin, in.DenoiseRows, vtkSSAODenoiseRowFS, this->DenoiserSettings(),
+        this->ShaderBuildCount))
   {
     vtkErrorMacro(<< "Could not build the blur shader; the occlusion is not blurred.");
     return false;
@@ -353,8 +427,8 @@ bool vtkSSAORenderPass::RenderUpsample(vtkOpenGLRenderWindow* renWin, bool colum
   {
     return false;
   }
-  if (!in.ReadyStage(renWin, in.Upsample, vtkSSAOUpsampleFS, this->DenoiserSettings(),
-        this->ShaderBuildCount))
+  if (!in.ReadyStage(
+        renWin, in.Upsample, vtkSSAOUpsampleFS, this->DenoiserSettings(), this->ShaderBuildCount))
   {
     vtkErrorMacro(<< "Could not build the upsampling shader; the occlusion is shown at half "
                      "resolution without it.");
@@ -387,8 +461,8 @@ void vtkSSAORenderPass::SetDenoiseUniforms(vtkShaderProgram* program)
   program->SetUniformMatrix4x4("projMatrix", glm::value_ptr(in.Frame.Projection));
   const int size[2] = { in.Frame.Width, in.Frame.Height };
   program->SetUniform2i("size", size);
-  program->SetUniformf("denoiseInvTolerance",
-    static_cast<float>(1.0 / (SSAO_DENOISE_TOLERANCE * in.Frame.Radius)));
+  program->SetUniformf(
+    "denoiseInvTolerance", static_cast<float>(1.0 / (SSAO_DENOISE_TOLERANCE * in.Frame.Radius)));
 }
 
 //------------------------------------------------------------------------------
@@ -412,8 +486,7 @@ void vtkSSAORenderPass::RenderComposite(vtkOpenGLRenderWindow* renWin, vtkRender
 
   // a renderer that does not erase, or a transparent layer, keeps what lies under its
   // background pixels (keepBackground of vtkSSAOCompositeFS.glsl)
-  const bool keepBackground =
-    !(renWin->GetErase() && ren->GetErase()) || ren->Transparent() != 0;
+  const bool keepBackground = !(renWin->GetErase() && ren->GetErase()) || ren->Transparent() != 0;
 
   if (!ready)
   {
@@ -424,8 +497,8 @@ void vtkSSAORenderPass::RenderComposite(vtkOpenGLRenderWindow* renWin, vtkRender
     in.GBufferFBO->Bind(GL_READ_FRAMEBUFFER);
     std::array<int, 4> vp;
     ostate->vtkglGetIntegerv(GL_VIEWPORT, vp.data());
-    glBlitFramebuffer(0, 0, in.Frame.Width, in.Frame.Height, vp[0], vp[1], vp[0] + vp[2], vp[1] + vp[3],
-      GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+    glBlitFramebuffer(0, 0, in.Frame.Width, in.Frame.Height, vp[0], vp[1], vp[0] + vp[2],
+      vp[1] + vp[3], GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT, GL_NEAREST);
     ostate->PopReadFramebufferBinding();
     return;
   }
@@ -437,8 +510,9 @@ void vtkSSAORenderPass::RenderComposite(vtkOpenGLRenderWindow* renWin, vtkRender
   vtkShaderProgram* program = in.Composite.Quad->Program;
   // the denoiser's vertical half runs here, unless the first half could not run; at half
   // resolution it ran in its own pass, and the upsampling pass's result is composited
-  vtkTextureObject* ao = upsampled ? in.AOUpsampled.GetPointer()
-                                   : (columnDenoised ? in.AODenoised.GetPointer() : in.AO.GetPointer());
+  vtkTextureObject* ao = upsampled
+    ? in.AOUpsampled.GetPointer()
+    : (columnDenoised ? in.AODenoised.GetPointer() : in.AO.GetPointer());
   in.Color->Activate();
   ao->Activate();
   in.BlurSums->Activate();
@@ -487,4 +561,3 @@ void vtkSSAORenderPass::RenderComposite(vtkOpenGLRenderWindow* renWin, vtkRender
   ao->Deactivate();
   in.Color->Deactivate();
 }
-

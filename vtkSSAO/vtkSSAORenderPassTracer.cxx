@@ -26,9 +26,9 @@
 #include "vtkProperty.h"
 #include "vtkRenderState.h"
 #include "vtkRenderer.h"
+#include "vtkSSAOCompat.h" // for VTKSSAO_GL_HEADER
 #include "vtkTriangleFilter.h"
 #include "vtkVolume.h"
-#include "vtkSSAOCompat.h" // for VTKSSAO_GL_HEADER
 #include VTKSSAO_GL_HEADER
 
 #include "vtkSSAOTraceFS.h"
@@ -46,10 +46,6 @@
 
 namespace
 {
-// Roberts' R2 sequence (as vtkSSAOTraceFS.glsl): a = (1/g, 1/g^2), g the plastic number.
-constexpr double R2A1 = 0.7548776662466927;
-constexpr double R2A2 = 0.5698402909980532;
-
 // The polydata an actor's mapper draws as triangles, or false when the actor is drawn by a
 // mapper the tracer cannot follow (impostors, glyphs, point sprites: what they draw is not the
 // input's triangles).
@@ -210,7 +206,8 @@ private:
   {
     constexpr int Bins = 16;
     const glm::vec3 extent = chi - clo;
-    const int axis = extent.x >= extent.y && extent.x >= extent.z ? 0 : (extent.y >= extent.z ? 1 : 2);
+    const int axis =
+      extent.x >= extent.y && extent.x >= extent.z ? 0 : (extent.y >= extent.z ? 1 : 2);
     const int count = end - begin;
     if (!(extent[axis] > 0.f))
     {
@@ -225,9 +222,8 @@ private:
     };
     Bin bins[Bins];
     const float scale = Bins / extent[axis];
-    auto binOf = [&](int i) {
-      return std::min(Bins - 1, static_cast<int>((this->Centre[i][axis] - clo[axis]) * scale));
-    };
+    auto binOf = [&](int i)
+    { return std::min(Bins - 1, static_cast<int>((this->Centre[i][axis] - clo[axis]) * scale)); };
     for (int k = begin; k < end; ++k)
     {
       const int i = this->Order[k];
@@ -322,9 +318,8 @@ vtkIdType vtkSSAORenderPass::GetRayTracedTriangles() const
 vtkIdType vtkSSAORenderPass::GetRayTracingSceneBytes() const
 {
   const vtkSSAOTraceScene& scene = this->Internals->TraceScene;
-  return static_cast<vtkIdType>(scene.Nodes ? 16 * (scene.Nodes->GetTuples() +
-                                                     scene.TriangleTexels->GetTuples())
-                                            : 0);
+  return static_cast<vtkIdType>(
+    scene.Nodes ? 16 * (scene.Nodes->GetTuples() + scene.TriangleTexels->GetTuples()) : 0);
 }
 
 //------------------------------------------------------------------------------
@@ -423,8 +418,7 @@ bool vtkSSAORenderPass::UpdateTraceScene(const vtkRenderState* s)
   glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxRows);
   const std::size_t maxTexels = static_cast<std::size_t>(std::max(0, maxRows))
     << SSAO_TRACE_TEXTURE_WIDTH_LOG2;
-  if (scene.Triangles == 0 || 3 * scene.Triangles >= (1u << 24) ||
-    4 * scene.Triangles > maxTexels)
+  if (scene.Triangles == 0 || 3 * scene.Triangles >= (1u << 24) || 4 * scene.Triangles > maxTexels)
   {
     if (scene.Triangles > 0)
     {
@@ -459,7 +453,8 @@ bool vtkSSAORenderPass::UpdateTraceScene(const vtkRenderState* s)
 
   // rows of 2^SSAO_TRACE_TEXTURE_WIDTH_LOG2 RGBA32F texels, the last one padded
   const int width = 1 << SSAO_TRACE_TEXTURE_WIDTH_LOG2;
-  auto upload = [&](std::vector<float>& values, vtkSmartPointer<vtkTextureObject>& tex) {
+  auto upload = [&](std::vector<float>& values, vtkSmartPointer<vtkTextureObject>& tex)
+  {
     const std::size_t texels = values.size() / 4;
     const unsigned int rows = static_cast<unsigned int>((texels + width - 1) / width);
     values.resize(4 * static_cast<std::size_t>(rows) * width, 0.f);
@@ -489,8 +484,8 @@ bool vtkSSAORenderPass::RenderTracePrimary(vtkOpenGLRenderWindow* renWin)
   vtkInternals& in = *this->Internals;
   const vtkSSAOFrame& frame = in.Frame;
   vtkOpenGLState* ostate = renWin->GetState();
-  if (!in.ReadyStage(renWin, in.TracePrimary, vtkSSAOTracePrimaryFS, std::string(),
-        this->ShaderBuildCount))
+  if (!in.ReadyStage(
+        renWin, in.TracePrimary, vtkSSAOTracePrimaryFS, std::string(), this->ShaderBuildCount))
   {
     return false;
   }
@@ -574,8 +569,8 @@ void vtkSSAORenderPass::RenderRayTrace(vtkOpenGLRenderWindow* renWin)
   program->SetUniform2i("size", size);
   // ray j of a pixel (j counted over the still view's frames) has the offset fract(a (j + 1))
   const double j = static_cast<double>(in.TraceRays) + 1.0;
-  const float start[2] = { static_cast<float>(j * R2A1 - std::floor(j * R2A1)),
-    static_cast<float>(j * R2A2 - std::floor(j * R2A2)) };
+  const float start[2] = { static_cast<float>(j * SSAO_R2_A1 - std::floor(j * SSAO_R2_A1)),
+    static_cast<float>(j * SSAO_R2_A2 - std::floor(j * SSAO_R2_A2)) };
   program->SetUniform2f("sequenceStart", start);
   program->SetUniformi("raysPerFrame", this->RefinementRaysPerFrame);
   program->SetUniformf("radius", static_cast<float>(frame.Radius));

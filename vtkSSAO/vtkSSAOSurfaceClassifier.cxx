@@ -75,9 +75,8 @@ bool MergeCoincidentPoints(vtkPoints* points, std::vector<std::int64_t>& canonic
 void CollectTriangles(vtkPolyData* pd, std::vector<std::array<vtkIdType, 3>>& triangles,
   std::vector<std::pair<std::int64_t, std::int64_t>>& edges, const std::vector<std::int64_t>& id)
 {
-  auto addEdge = [&](vtkIdType a, vtkIdType b) {
-    edges.emplace_back(id[static_cast<std::size_t>(a)], id[static_cast<std::size_t>(b)]);
-  };
+  auto addEdge = [&](vtkIdType a, vtkIdType b)
+  { edges.emplace_back(id[static_cast<std::size_t>(a)], id[static_cast<std::size_t>(b)]); };
   vtkSmartPointer<vtkCellArrayIterator> it = vtk::TakeSmartPointer(pd->GetPolys()->NewIterator());
   for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
   {
@@ -103,8 +102,9 @@ void CollectTriangles(vtkPolyData* pd, std::vector<std::array<vtkIdType, 3>>& tr
     {
       // every other triangle of a strip is wound the other way round
       const bool odd = (k % 2) != 0;
-      const std::array<vtkIdType, 3> t = odd ? std::array<vtkIdType, 3>{ pts[k + 1], pts[k], pts[k + 2] }
-                                             : std::array<vtkIdType, 3>{ pts[k], pts[k + 1], pts[k + 2] };
+      const std::array<vtkIdType, 3> t = odd
+        ? std::array<vtkIdType, 3>{ pts[k + 1], pts[k], pts[k + 2] }
+        : std::array<vtkIdType, 3>{ pts[k], pts[k + 1], pts[k + 2] };
       triangles.push_back(t);
       addEdge(t[0], t[1]);
       addEdge(t[1], t[2]);
@@ -126,7 +126,8 @@ bool vtkSSAOSurfaceClassifier::Classify(vtkDataObject* data)
     it->SkipEmptyNodesOn();
     for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
     {
-      this->Blocks.push_back(this->ClassifyPolyData(vtkPolyData::SafeDownCast(it->GetCurrentDataObject())));
+      this->Blocks.push_back(
+        this->ClassifyPolyData(vtkPolyData::SafeDownCast(it->GetCurrentDataObject())));
     }
   }
   else
@@ -175,7 +176,8 @@ vtkSSAOSurfaceClassifier::Block vtkSSAOSurfaceClassifier::ClassifyPolyData(vtkPo
   }
   std::vector<std::array<vtkIdType, 3>> triangles;
   std::vector<std::pair<std::int64_t, std::int64_t>> directed;
-  directed.reserve(static_cast<std::size_t>(3 * (pd->GetNumberOfPolys() + pd->GetNumberOfStrips())));
+  directed.reserve(
+    static_cast<std::size_t>(3 * (pd->GetNumberOfPolys() + pd->GetNumberOfStrips())));
   CollectTriangles(pd, triangles, directed, id);
   if (triangles.empty())
   {
@@ -192,7 +194,8 @@ vtkSSAOSurfaceClassifier::Block vtkSSAOSurfaceClassifier::ClassifyPolyData(vtkPo
   {
     if (e.first != e.second) // degenerate edges (repeated points) bound nothing
     {
-      uses.push_back({ std::min(e.first, e.second), std::max(e.first, e.second), e.first < e.second });
+      uses.push_back(
+        { std::min(e.first, e.second), std::max(e.first, e.second), e.first < e.second });
     }
   }
   std::sort(uses.begin(), uses.end(),
@@ -236,7 +239,8 @@ vtkSSAOSurfaceClassifier::Block vtkSSAOSurfaceClassifier::ClassifyPolyData(vtkPo
   const double diagonal = vtkBoundingBox(bounds).GetDiagonalLength();
   std::vector<double> cumulativeArea(triangles.size());
   double volume6 = 0.0, area = 0.0;
-  auto vertex = [&](vtkIdType i) {
+  auto vertex = [&](vtkIdType i)
+  {
     double p[3];
     pd->GetPoint(i, p);
     return glm::dvec3(p[0], p[1], p[2]) - centre;
@@ -249,7 +253,8 @@ vtkSSAOSurfaceClassifier::Block vtkSSAOSurfaceClassifier::ClassifyPolyData(vtkPo
     area += 0.5 * glm::length(glm::cross(b - a, c - a));
     cumulativeArea[t] = area;
   }
-  if (!(area > 0.0) || !(diagonal > 0.0) || !(std::fabs(volume6) > 1e-12 * diagonal * diagonal * diagonal))
+  if (!(area > 0.0) || !(diagonal > 0.0) ||
+    !(std::fabs(volume6) > 1e-12 * diagonal * diagonal * diagonal))
   {
     return shell; // no area or no volume: nothing encloses solid
   }
@@ -267,7 +272,8 @@ vtkSSAOSurfaceClassifier::Block vtkSSAOSurfaceClassifier::ClassifyPolyData(vtkPo
   // rays start just inside the surface and end where they leave the bounds (padded): VTK
   // 9.3's vtkStaticCellLocator reports no hit for segments that end far outside its bounds
   const double start = 1e-7 * diagonal, pad = 1e-3 * diagonal;
-  auto exitDistance = [&](const glm::dvec3& p, const glm::dvec3& d) {
+  auto exitDistance = [&](const glm::dvec3& p, const glm::dvec3& d)
+  {
     double t = 2.0 * diagonal;
     for (int i = 0; i < 3; ++i)
     {
@@ -289,7 +295,8 @@ vtkSSAOSurfaceClassifier::Block vtkSSAOSurfaceClassifier::ClassifyPolyData(vtkPo
   {
     const glm::dvec3 u = glm::fract(glm::dvec3(0.5) + double(k + 1) * step);
     const std::size_t t = std::min<std::size_t>(
-      std::lower_bound(cumulativeArea.begin(), cumulativeArea.end(), u.x * area) - cumulativeArea.begin(),
+      std::lower_bound(cumulativeArea.begin(), cumulativeArea.end(), u.x * area) -
+        cumulativeArea.begin(),
       triangles.size() - 1);
     const glm::dvec3 a = vertex(triangles[t][0]), b = vertex(triangles[t][1]),
                      c = vertex(triangles[t][2]);
@@ -309,7 +316,8 @@ vtkSSAOSurfaceClassifier::Block vtkSSAOSurfaceClassifier::ClassifyPolyData(vtkPo
     int subId = 0;
     vtkIdType cellId = -1;
     double a0[3] = { p1.x, p1.y, p1.z }, a1[3] = { p2.x, p2.y, p2.z };
-    if (locator->IntersectWithLine(a0, a1, 0.0, hit, x, pcoords, subId, cellId, cell) && cellId >= 0)
+    if (locator->IntersectWithLine(a0, a1, 0.0, hit, x, pcoords, subId, cellId, cell) &&
+      cellId >= 0)
     {
       depths.push_back(start + hit * (length - start));
       // a ray inside the solid leaves it through a side that faces along the ray; one facing
@@ -328,7 +336,8 @@ vtkSSAOSurfaceClassifier::Block vtkSSAOSurfaceClassifier::ClassifyPolyData(vtkPo
     return shell;
   }
   std::nth_element(depths.begin(), depths.begin() + depths.size() / 2, depths.end());
-  const bool overlapping = entering * SSAO_OVERLAPPING_HITS_DIVISOR > static_cast<int>(depths.size());
+  const bool overlapping =
+    entering * SSAO_OVERLAPPING_HITS_DIVISOR > static_cast<int>(depths.size());
   return { true, depths[depths.size() / 2], volume6 > 0.0 ? 1 : -1, overlapping };
 }
 

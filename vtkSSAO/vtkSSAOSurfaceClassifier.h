@@ -40,8 +40,8 @@
 #define vtkSSAOSurfaceClassifier_h
 
 #include "vtkObject.h"
-#include "vtkSSAOModule.h" // for export macro
 #include "vtkSSAOCompat.h" // for VTK_ABI_NAMESPACE_BEGIN
+#include "vtkSSAOModule.h" // for export macro
 
 #include <vector> // for std::vector
 

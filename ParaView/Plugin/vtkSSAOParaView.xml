@@ -60,30 +60,46 @@
                             panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="0.5" />
       </DoubleVectorProperty>
-      <IntVectorProperty name="AOHorizonSlices" label="AO Horizon Slices"
-                         command="SetAOHorizonSlices" number_of_elements="1"
-                         default_values="2" panel_visibility="advanced">
-        <IntRangeDomain name="range" min="1" max="16" />
-      </IntVectorProperty>
-      <IntVectorProperty name="AOHorizonSteps" label="AO Horizon Steps"
-                         command="SetAOHorizonSteps" number_of_elements="1"
-                         default_values="16" panel_visibility="advanced">
-        <IntRangeDomain name="range" min="1" max="128" />
-      </IntVectorProperty>
-      <IntVectorProperty name="AOKernelSize" label="AO Kernel Size"
-                         command="SetAOKernelSize" number_of_elements="1"
-                         default_values="16" panel_visibility="advanced">
-        <IntRangeDomain name="range" min="1" max="256" />
+      <IntVectorProperty name="AOQuality" label="AO Quality" command="SetAOQuality"
+                         number_of_elements="1" default_values="1" panel_visibility="default">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Low" />
+          <Entry value="1" text="Medium" />
+          <Entry value="2" text="High" />
+          <Entry value="3" text="Ultra" />
+        </EnumerationDomain>
+        <Documentation>Samples and resolution of the estimator (Medium: the most accurate
+        within the frame time of ParaView's own ambient occlusion).</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="AOBlur" label="AO Blur" command="SetAOBlur"
                          number_of_elements="1" default_values="1"
                          panel_visibility="advanced">
         <BooleanDomain name="bool" />
       </IntVectorProperty>
+      <!-- deprecated, kept for one release: AOQuality replaces them -->
+      <IntVectorProperty name="AOHorizonSlices" label="AO Horizon Slices"
+                         command="SetAOHorizonSlices" number_of_elements="1"
+                         default_values="2" panel_visibility="never">
+        <IntRangeDomain name="range" min="1" max="16" />
+        <Documentation>Deprecated: use AO Quality.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="AOHorizonSteps" label="AO Horizon Steps"
+                         command="SetAOHorizonSteps" number_of_elements="1"
+                         default_values="16" panel_visibility="never">
+        <IntRangeDomain name="range" min="1" max="128" />
+        <Documentation>Deprecated: use AO Quality.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="AOKernelSize" label="AO Kernel Size"
+                         command="SetAOKernelSize" number_of_elements="1"
+                         default_values="16" panel_visibility="never">
+        <IntRangeDomain name="range" min="1" max="256" />
+        <Documentation>Deprecated: use AO Quality.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="AOHalfResolution" label="AO Half Resolution"
                          command="SetAOHalfResolution" number_of_elements="1"
-                         default_values="1" panel_visibility="advanced">
+                         default_values="1" panel_visibility="never">
         <BooleanDomain name="bool" />
+        <Documentation>Deprecated: use AO Quality.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="AOOutputMode" label="AO Output Mode" command="SetAOOutputMode"
                          number_of_elements="1" default_values="0"
@@ -101,8 +117,8 @@
         compositing, with seams along the pieces' boundaries.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="AOSettingsTableInfo" command="GetAOSettingsTable"
-                            information_only="1" number_of_elements="36"
-                            default_values="0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0">
+                            information_only="1" number_of_elements="39"
+                            default_values="0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0">
         <SimpleDoubleInformationHelper />
       </DoubleVectorProperty>
       <PropertyGroup label="Ambient Occlusion (vtkSSAO)">
@@ -113,11 +129,8 @@
         <Property name="AORadius" />
         <Property name="AOIntensity" />
         <Property name="AOBias" />
-        <Property name="AOHorizonSlices" />
-        <Property name="AOHorizonSteps" />
-        <Property name="AOKernelSize" />
+        <Property name="AOQuality" />
         <Property name="AOBlur" />
-        <Property name="AOHalfResolution" />
         <Property name="AOOutputMode" />
         <Property name="AOPerRank" />
       </PropertyGroup>

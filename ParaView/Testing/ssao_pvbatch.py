@@ -66,6 +66,7 @@ def main():
         view.AORadius = float("nan")
         view.AOIntensity = 1e9
         view.AOBias = -3.0
+        view.AOQuality = 12
         view.AOHorizonSlices = 1000
         view.AOHorizonSteps = -5
         view.AOKernelSize = 0
@@ -121,8 +122,8 @@ def check_rendered(path, background):
 def check_properties(view):
     """The XML's defaults and ranges are the pass's (AOSettingsTableInfo)."""
     names = ["AOMethod", "AOAutomaticRadius", "AORadiusFraction", "AORadius", "AOIntensity",
-             "AOBias", "AOHorizonSlices", "AOHorizonSteps", "AOKernelSize", "AOBlur",
-             "AOHalfResolution", "AOOutputMode"]
+             "AOBias", "AOQuality", "AOBlur", "AOOutputMode", "AOHorizonSlices",
+             "AOHorizonSteps", "AOKernelSize", "AOHalfResolution"]
     view.UpdatePropertyInformation()
     table = list(view.GetProperty("AOSettingsTableInfo"))
     if len(table) != 3 * len(names):

@@ -18,6 +18,7 @@ target_include_directories(vtkSSAOTestUtilities PUBLIC "${CMAKE_CURRENT_SOURCE_D
 target_link_libraries(vtkSSAOTestUtilities
   PUBLIC
     vtkSSAO::vtkSSAO
+    vtkSSAO::vtkSSAOTesting
     VTK::CommonCore
     VTK::RenderingCore
     VTK::RenderingOpenGL2
@@ -69,8 +70,12 @@ if (_vtkssao_headless)
 endif ()
 # in the driver, registered below as variants only
 list(APPEND tests TestSSAORenderPassSolids.cxx)
+# (VTK's driver enables floating-point traps in debug builds; Mesa's llvmpipe, third-party
+# code running inside every draw, trips them: DISABLE_FLOATING_POINT_EXCEPTIONS, as VTK does
+# for tests against external libraries)
 vtk_test_cxx_executable(vtkSSAOCxxTests tests
-  RENDERING_FACTORY)
+  RENDERING_FACTORY
+  DISABLE_FLOATING_POINT_EXCEPTIONS)
 target_link_libraries(vtkSSAOCxxTests PRIVATE vtkSSAOTestUtilities vtkSSAOScenes)
 
 # Variants of TestSSAORenderPassWithPasses (the test without argument checks hardware

@@ -10,8 +10,8 @@
 // Built only where the class is (X11 builds).
 #include "SSAOScenes.h"
 #include "vtkSSAOHeadlessRenderWindow.h"
-#include "vtkSSAORenderPass.h"
 #include "vtkSSAOTestUtilities.h"
+#include "vtkSSAOTestingRenderPass.h"
 
 #include "vtkNew.h"
 #include "vtkRenderWindow.h"
@@ -30,7 +30,7 @@ SSAOTest::FloatImage RenderScene(vtkRenderWindow* window, int w, int h, bool aoO
   vtkNew<vtkRenderer> renderer;
   SSAOScenes::AddSpheresOnPlane(renderer);
   SSAOScenes::SetThreeQuarterView(renderer);
-  vtkNew<vtkSSAORenderPass> ssao;
+  vtkNew<vtkSSAOTestingRenderPass> ssao;
   if (aoOnly)
   {
     ssao->SetOutputModeToAmbientOcclusion();
@@ -96,8 +96,8 @@ int TestSSAOHeadlessRenderWindow(int, char*[])
   vtkNew<vtkSSAOHeadlessRenderWindow> second;
   SSAOTest::Check(Equal(RenderScene(second, w, h, true), xAO, "second window"),
     "a second headless window renders the same pixels");
-  SSAOTest::Check(Equal(RenderScene(window, w, h, true), xAO, "first window again"),
-    "the first one still does");
+  SSAOTest::Check(
+    Equal(RenderScene(window, w, h, true), xAO, "first window again"), "the first one still does");
   SSAOTest::Check(SSAOTest::NoGLError(second, "the second window"), "no OpenGL error");
 
   // a resize and back, and ReleaseGraphicsResources in between
@@ -113,7 +113,7 @@ int TestSSAOHeadlessRenderWindow(int, char*[])
   vtkNew<vtkRenderer> renderer;
   SSAOScenes::AddSpheresOnPlane(renderer);
   SSAOScenes::SetThreeQuarterView(renderer);
-  vtkNew<vtkSSAORenderPass> ssao;
+  vtkNew<vtkSSAOTestingRenderPass> ssao;
   renderer->SetPass(ssao);
   window->SetSize(w, h);
   window->AddRenderer(renderer);

@@ -47,8 +47,8 @@ int TestSSAORenderPassAOOnly(int argc, char* argv[])
       }
       if (p[0] != p[1] || p[1] != p[2])
       {
-        std::printf("pixel (%d, %d) = (%g, %g, %g) is neither gray nor background\n", x, y,
-          p[0], p[1], p[2]);
+        std::printf(
+          "pixel (%d, %d) = (%g, %g, %g) is neither gray nor background\n", x, y, p[0], p[1], p[2]);
         return EXIT_FAILURE;
       }
       ++foreground;

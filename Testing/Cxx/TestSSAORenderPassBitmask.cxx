@@ -12,8 +12,8 @@
 //    average: the fins no longer shadow the floor behind them (ray-traced error of both in
 //    reference/TestSSAORenderPassHardCases.cxx).
 #include "SSAOScenes.h"
-#include "vtkSSAORenderPass.h"
 #include "vtkSSAOTestUtilities.h"
+#include "vtkSSAOTestingRenderPass.h"
 
 #include "vtkCamera.h"
 #include "vtkNew.h"
@@ -46,7 +46,7 @@ double MeanAO(const SSAOTest::FloatImage& image, long& foreground)
 
 // The read-back checks of one projection.
 void CheckProjection(
-  vtkRenderWindow* window, vtkRenderer* renderer, vtkSSAORenderPass* ssao, const char* name)
+  vtkRenderWindow* window, vtkRenderer* renderer, vtkSSAOTestingRenderPass* ssao, const char* name)
 {
   window->SetSize(300, 300);
   window->AddRenderer(renderer);
@@ -101,8 +101,8 @@ int TestSSAORenderPassBitmask(int argc, char* argv[])
 {
   vtkNew<vtkRenderer> left;
   vtkNew<vtkRenderer> right;
-  vtkNew<vtkSSAORenderPass> leftPass;
-  vtkNew<vtkSSAORenderPass> rightPass;
+  vtkNew<vtkSSAOTestingRenderPass> leftPass;
+  vtkNew<vtkSSAOTestingRenderPass> rightPass;
   for (vtkRenderer* ren : { left.Get(), right.Get() })
   {
     ren->SetBackground(1.0, 0.0, 1.0);
@@ -110,7 +110,7 @@ int TestSSAORenderPassBitmask(int argc, char* argv[])
   }
   right->GetActiveCamera()->ParallelProjectionOn();
   right->ResetCamera();
-  for (vtkSSAORenderPass* pass : { leftPass.Get(), rightPass.Get() })
+  for (vtkSSAOTestingRenderPass* pass : { leftPass.Get(), rightPass.Get() })
   {
     pass->SetMethodToVisibilityBitmask();
     pass->SetHorizonSlices(4);

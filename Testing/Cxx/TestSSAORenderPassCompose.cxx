@@ -73,7 +73,8 @@ int TestSSAORenderPassCompose(int, char*[])
   const vtkMTimeType stepsTime = steps->GetMTime();
   const vtkMTimeType cameraTime = camera->GetMTime();
   const double covered = CoveredFraction(window);
-  SSAOTest::Check(covered > 0.05, "the sphere is drawn (" + std::to_string(covered) + " of the pixels)");
+  SSAOTest::Check(
+    covered > 0.05, "the sphere is drawn (" + std::to_string(covered) + " of the pixels)");
   for (int i = 0; i < 3; ++i)
   {
     window->Render();

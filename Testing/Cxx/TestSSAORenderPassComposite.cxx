@@ -12,8 +12,8 @@
 // - AO colour (0, 0, 1): red and green as with black, blue as without AO (C.b);
 // - switching back to multiply gives the multiply image again (mapper shaders rebuilt twice).
 #include "SSAOScenes.h"
-#include "vtkSSAORenderPass.h"
 #include "vtkSSAOTestUtilities.h"
+#include "vtkSSAOTestingRenderPass.h"
 
 #include "vtkActor.h"
 #include "vtkActorCollection.h"
@@ -69,7 +69,7 @@ vtkActor* BuildScene(vtkRenderer* renderer)
   return actor;
 }
 
-void Configure(vtkSSAORenderPass* ssao, int mode, bool blue)
+void Configure(vtkSSAOTestingRenderPass* ssao, int mode, bool blue)
 {
   ssao->SetRadius(1.2);
   ssao->SetCompositeMode(mode);
@@ -90,11 +90,11 @@ int TestSSAORenderPassComposite(int argc, char* argv[])
   window->AddRenderer(renderer);
 
   vtkNew<vtkRenderStepsPass> plainPass;
-  vtkNew<vtkSSAORenderPass> ssao;
-  Check(ssao->GetCompositeMode() == vtkSSAORenderPass::MultiplyColor,
+  vtkNew<vtkSSAOTestingRenderPass> ssao;
+  Check(ssao->GetCompositeMode() == vtkSSAOTestingRenderPass::MultiplyColor,
     "CompositeMode defaults to MultiplyColor");
-  Check(ssao->GetAOColor()[0] == 0.0 && ssao->GetAOColor()[1] == 0.0 &&
-      ssao->GetAOColor()[2] == 0.0,
+  Check(
+    ssao->GetAOColor()[0] == 0.0 && ssao->GetAOColor()[1] == 0.0 && ssao->GetAOColor()[2] == 0.0,
     "AOColor defaults to black");
   const SSAOTest::FloatImage plain = SSAOTest::RenderFloat(window, renderer, plainPass);
   std::vector<double> specular;
@@ -112,14 +112,14 @@ int TestSSAORenderPassComposite(int argc, char* argv[])
     actors->GetNextActor()->GetProperty()->SetSpecular(value);
   }
 
-  Configure(ssao, vtkSSAORenderPass::MultiplyColor, false);
+  Configure(ssao, vtkSSAOTestingRenderPass::MultiplyColor, false);
   const SSAOTest::FloatImage multiply = SSAOTest::RenderFloat(window, renderer, ssao);
   const int resources = ssao->GetGraphicsResourceCreationCount();
-  Configure(ssao, vtkSSAORenderPass::AmbientDiffuseOnly, false);
+  Configure(ssao, vtkSSAOTestingRenderPass::AmbientDiffuseOnly, false);
   const SSAOTest::FloatImage ambientDiffuse = SSAOTest::RenderFloat(window, renderer, ssao);
   Check(ssao->GetGraphicsResourceCreationCount() == resources + 1,
     "one specular target (4 bytes/pixel) more");
-  Configure(ssao, vtkSSAORenderPass::MultiplyColor, true);
+  Configure(ssao, vtkSSAOTestingRenderPass::MultiplyColor, true);
   const SSAOTest::FloatImage blue = SSAOTest::RenderFloat(window, renderer, ssao);
   ssao->SetAOColor(0.0, 0.0, 0.0);
   const SSAOTest::FloatImage multiplyAgain = SSAOTest::RenderFloat(window, renderer, ssao);
@@ -196,7 +196,7 @@ int TestSSAORenderPassComposite(int argc, char* argv[])
 
   // image test: the three side by side
   vtkNew<vtkRenderer> renderers[3];
-  vtkNew<vtkSSAORenderPass> passes[3];
+  vtkNew<vtkSSAOTestingRenderPass> passes[3];
   vtkNew<vtkRenderWindow> tiles;
   tiles->SetSize(600, 200);
   for (int i = 0; i < 3; ++i)
@@ -204,7 +204,9 @@ int TestSSAORenderPassComposite(int argc, char* argv[])
     BuildScene(renderers[i]);
     renderers[i]->SetViewport(i / 3.0, 0.0, (i + 1) / 3.0, 1.0);
     Configure(passes[i],
-      i == 1 ? vtkSSAORenderPass::AmbientDiffuseOnly : vtkSSAORenderPass::MultiplyColor, i == 2);
+      i == 1 ? vtkSSAOTestingRenderPass::AmbientDiffuseOnly
+             : vtkSSAOTestingRenderPass::MultiplyColor,
+      i == 2);
     renderers[i]->SetPass(passes[i]);
     tiles->AddRenderer(renderers[i]);
   }

@@ -18,8 +18,8 @@
 // (sphere impostors) is refined by the estimator instead; no GL error; and a converged frame
 // of the gyroid scene against its baseline.
 #include "SSAOScenes.h"
-#include "vtkSSAORenderPass.h"
 #include "vtkSSAOTestUtilities.h"
+#include "vtkSSAOTestingRenderPass.h"
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
@@ -62,7 +62,7 @@ struct InWindow
 // Renders the still view until the refinement holds `frames` traced frames (the first render
 // of a view shows the estimator).
 SSAOTest::FloatImage Converge(
-  vtkRenderWindow* window, vtkRenderer* renderer, vtkSSAORenderPass* ssao, int frames)
+  vtkRenderWindow* window, vtkRenderer* renderer, vtkSSAOTestingRenderPass* ssao, int frames)
 {
   ssao->SetRefinementFrames(frames);
   ssao->ResetRefinement();
@@ -129,7 +129,7 @@ double MeanAO(const SSAOTest::FloatImage& image)
   return n ? sum / n : -1.0;
 }
 
-void CheckPlane(vtkRenderWindow* window, vtkSSAORenderPass* ssao)
+void CheckPlane(vtkRenderWindow* window, vtkSSAOTestingRenderPass* ssao)
 {
   vtkNew<vtkRenderer> renderer;
   renderer->SetBackground(1.0, 0.0, 1.0);
@@ -166,7 +166,7 @@ void CheckPlane(vtkRenderWindow* window, vtkSSAORenderPass* ssao)
   }
 }
 
-void CheckCorner(vtkRenderWindow* window, vtkSSAORenderPass* ssao)
+void CheckCorner(vtkRenderWindow* window, vtkSSAOTestingRenderPass* ssao)
 {
   vtkNew<vtkRenderer> renderer;
   renderer->SetBackground(1.0, 0.0, 1.0);
@@ -238,7 +238,7 @@ void AddCeilingScene(vtkRenderer* renderer, double h)
   camera->SetClippingRange(0.05 * h, 2.0 * h);
 }
 
-void CheckCeiling(vtkRenderWindow* window, vtkSSAORenderPass* ssao)
+void CheckCeiling(vtkRenderWindow* window, vtkSSAOTestingRenderPass* ssao)
 {
   const double h = 0.5;
   const double expected = h * h; // (h / R)^2, R = 1
@@ -247,8 +247,8 @@ void CheckCeiling(vtkRenderWindow* window, vtkSSAORenderPass* ssao)
   AddCeilingScene(renderer, h);
   InWindow inWindow(window, renderer);
   const SSAOTest::FloatImage estimate = SSAOTest::RenderFloat(window, renderer, ssao);
-  std::printf("ceiling: the estimator's mean %.4f (the ceiling is behind the camera)\n",
-    MeanAO(estimate));
+  std::printf(
+    "ceiling: the estimator's mean %.4f (the ceiling is behind the camera)\n", MeanAO(estimate));
   const SSAOTest::FloatImage image = Converge(window, renderer, ssao, 256);
   double worst = 0.0;
   for (int y = 1; y < image.Height - 1; ++y)
@@ -274,7 +274,7 @@ void CheckCeiling(vtkRenderWindow* window, vtkSSAORenderPass* ssao)
     "the floor under a ceiling converges to (h/R)^2 within 0.01");
 }
 
-void CheckRestarts(vtkRenderWindow* window, vtkSSAORenderPass* ssao)
+void CheckRestarts(vtkRenderWindow* window, vtkSSAOTestingRenderPass* ssao)
 {
   vtkNew<vtkRenderer> renderer;
   renderer->SetBackground(1.0, 0.0, 1.0);
@@ -292,7 +292,8 @@ void CheckRestarts(vtkRenderWindow* window, vtkSSAORenderPass* ssao)
   ssao->SetRefinementFrames(8);
   ssao->ResetRefinement();
   const int builds = ssao->GetRayTracingSceneBuildCount();
-  auto stillFrames = [&](int n) {
+  auto stillFrames = [&](int n)
+  {
     for (int i = 0; i < n; ++i)
     {
       SSAOTest::RenderFloat(window, renderer, ssao);
@@ -323,7 +324,8 @@ void CheckRestarts(vtkRenderWindow* window, vtkSSAORenderPass* ssao)
     const SSAOTest::FloatImage again = SSAOTest::RenderFloat(window, renderer, ssao);
     same = same && again.RGBA == converged.RGBA;
   }
-  Check(same && ssao->GetRayTracedFrames() == 8 && ssao->GetRayTracingSceneBuildCount() == builds + 1,
+  Check(
+    same && ssao->GetRayTracedFrames() == 8 && ssao->GetRayTracingSceneBuildCount() == builds + 1,
     "still frames after convergence change nothing and build nothing");
 
   renderer->GetActiveCamera()->Azimuth(1.0);
@@ -383,7 +385,7 @@ void CheckRestarts(vtkRenderWindow* window, vtkSSAORenderPass* ssao)
 }
 
 // A composite dataset: every leaf's triangles are traced.
-void CheckComposite(vtkRenderWindow* window, vtkSSAORenderPass* ssao)
+void CheckComposite(vtkRenderWindow* window, vtkSSAOTestingRenderPass* ssao)
 {
   vtkNew<vtkRenderer> renderer;
   renderer->SetBackground(1.0, 0.0, 1.0);
@@ -411,7 +413,7 @@ void CheckComposite(vtkRenderWindow* window, vtkSSAORenderPass* ssao)
     "the leaves of a composite dataset are traced");
 }
 
-void CheckDrift(vtkSSAORenderPass* ssao)
+void CheckDrift(vtkSSAOTestingRenderPass* ssao)
 {
   vtkNew<vtkRenderer> renderer;
   renderer->SetBackground(1.0, 0.0, 1.0);
@@ -447,7 +449,7 @@ void CheckDrift(vtkSSAORenderPass* ssao)
 
 int TestSSAORenderPassConverge(int argc, char* argv[])
 {
-  vtkNew<vtkSSAORenderPass> ssao;
+  vtkNew<vtkSSAOTestingRenderPass> ssao;
   ssao->SetOutputModeToAmbientOcclusion();
   ssao->SetRadius(1.0);
   ssao->ProgressiveRefinementOn();
@@ -464,7 +466,7 @@ int TestSSAORenderPassConverge(int argc, char* argv[])
   // image test: a converged frame of the gyroid scene, composited
   vtkNew<vtkRenderer> renderer;
   SSAOScenes::AddGyroidScene(renderer);
-  vtkNew<vtkSSAORenderPass> pass;
+  vtkNew<vtkSSAOTestingRenderPass> pass;
   pass->ProgressiveRefinementOn();
   pass->SetRefinementFrames(64);
   renderer->SetPass(pass);

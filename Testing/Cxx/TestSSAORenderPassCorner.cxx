@@ -9,8 +9,8 @@
 // Both for a perspective and a parallel camera, at full and at half resolution; all pixels
 // finite and within [0, 1].
 #include "SSAOScenes.h"
-#include "vtkSSAORenderPass.h"
 #include "vtkSSAOTestUtilities.h"
+#include "vtkSSAOTestingRenderPass.h"
 
 #include "vtkCamera.h"
 #include "vtkNew.h"
@@ -34,8 +34,8 @@ constexpr double HorizonTolerance = 0.05;
 // 0.065 at d = 0.05 R, 0.04 from d = 0.1 R on.)
 constexpr double HalfResolutionHorizonTolerance = 0.075;
 
-bool CheckCorner(vtkRenderWindow* window, vtkRenderer* renderer, vtkSSAORenderPass* ssao,
-  bool parallel)
+bool CheckCorner(
+  vtkRenderWindow* window, vtkRenderer* renderer, vtkSSAOTestingRenderPass* ssao, bool parallel)
 {
   SSAOScenes::SetCornerView(renderer, parallel);
 
@@ -84,7 +84,7 @@ bool CheckCorner(vtkRenderWindow* window, vtkRenderer* renderer, vtkSSAORenderPa
     }
   }
   std::printf("\n");
-  if (ssao->GetMethod() == vtkSSAORenderPass::Horizon)
+  if (ssao->GetMethod() == vtkSSAOTestingRenderPass::Horizon)
   {
     // The horizon method computes the cosine-weighted visibility within R itself, so it must
     // follow the closed form of the ray-traced reference (TestSSAOReference):
@@ -122,7 +122,7 @@ int TestSSAORenderPassCorner(int, char*[])
   vtkNew<vtkRenderer> renderer;
   renderer->SetBackground(1.0, 0.0, 1.0);
   SSAOScenes::AddCorner(renderer, 4.0);
-  vtkNew<vtkSSAORenderPass> ssao;
+  vtkNew<vtkSSAOTestingRenderPass> ssao;
   ssao->SetOutputModeToAmbientOcclusion();
   ssao->SetRadius(1.0);
   vtkNew<vtkRenderWindow> window;
@@ -176,8 +176,8 @@ int TestSSAORenderPassCorner(int, char*[])
   ssao->SetSceneBounds(0.0, 6.0, 0.0, 8.0, 0.0, 0.0); // diagonal 10
   SSAOTest::RenderFloat(window, renderer, ssao);
   const bool boundsRadiusTwice = std::fabs(ssao->GetEffectiveRadius() - 1.0) < 1e-9;
-  std::printf("radius from SceneBounds: %g (expected 0.5), %g (expected 1)\n",
-    boundsRadiusValue, ssao->GetEffectiveRadius());
+  std::printf("radius from SceneBounds: %g (expected 0.5), %g (expected 1)\n", boundsRadiusValue,
+    ssao->GetEffectiveRadius());
   // NaN bounds count as uninitialised: the renderer's props' bounds again, as with none
   ssao->SetSceneBounds(1.0, -1.0, 1.0, -1.0, 1.0, -1.0);
   SSAOTest::RenderFloat(window, renderer, ssao);
@@ -195,7 +195,8 @@ int TestSSAORenderPassCorner(int, char*[])
   const bool halfHemisphereParallel = CheckCorner(window, renderer, ssao, true);
   return perspective && parallel && horizonPerspective && horizonParallel && bitmaskPerspective &&
       bitmaskParallel && slabPerspective && slabParallel && depthOnlyPerspective &&
-      depthOnlyParallel && boundsRadius && boundsRadiusTwice && nanBounds && halfHorizonPerspective && halfHorizonParallel && halfHemispherePerspective &&
+      depthOnlyParallel && boundsRadius && boundsRadiusTwice && nanBounds &&
+      halfHorizonPerspective && halfHorizonParallel && halfHemispherePerspective &&
       halfHemisphereParallel
     ? EXIT_SUCCESS
     : EXIT_FAILURE;

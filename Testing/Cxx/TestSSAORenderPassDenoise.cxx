@@ -13,8 +13,8 @@
 // filter is not always closer than no filter: with 16 samples the single frame's noise is
 // small, and the box also blurs the AO's own detail.)
 #include "SSAOScenes.h"
-#include "vtkSSAORenderPass.h"
 #include "vtkSSAODenoiseFixtures.h"
+#include "vtkSSAOTestingRenderPass.h"
 
 #include "vtkCamera.h"
 #include "vtkNew.h"
@@ -37,7 +37,7 @@ void CheckDenoisers(vtkRenderWindow* window, vtkRenderer* renderer, const char* 
 {
   window->SetSize(300, 200);
   window->AddRenderer(renderer);
-  vtkNew<vtkSSAORenderPass> ssao;
+  vtkNew<vtkSSAOTestingRenderPass> ssao;
   ssao->SetOutputModeToAmbientOcclusion();
 
   const SSAOTest::DenoiserImages images = SSAOTest::RenderDenoisers(window, renderer, ssao);
@@ -53,8 +53,7 @@ void CheckDenoisers(vtkRenderWindow* window, vtkRenderer* renderer, const char* 
 
   const SSAOTest::BandErrors none = SSAOTest::MeasureBandErrors(raw, limit, band);
   const SSAOTest::BandErrors boxErrors = SSAOTest::MeasureBandErrors(box, limit, band);
-  const SSAOTest::BandErrors bilateralErrors =
-    SSAOTest::MeasureBandErrors(bilateral, limit, band);
+  const SSAOTest::BandErrors bilateralErrors = SSAOTest::MeasureBandErrors(bilateral, limit, band);
   std::printf("%s: RMSE to the noise-free AO, band / interior: no denoiser %.4f / %.4f, box "
               "%.4f / %.4f, bilateral %.4f / %.4f\n",
     name, none.Band, none.Interior, boxErrors.Band, boxErrors.Interior, bilateralErrors.Band,
@@ -78,7 +77,7 @@ int TestSSAORenderPassDenoise(int argc, char* argv[])
   CheckDenoisers(window, renderers[0], "perspective");
   CheckDenoisers(window, renderers[2], "parallel");
 
-  vtkNew<vtkSSAORenderPass> passes[4];
+  vtkNew<vtkSSAOTestingRenderPass> passes[4];
   passes[0]->SetDenoiserToBox();
   passes[2]->SetDenoiserToBox();
   SSAOTest::ShowTiles(window, renderers, { passes[0], passes[1], passes[2], passes[3] });

@@ -14,15 +14,15 @@
 // admissible deviation is depth-reconstruction noise, which the relative bias of 2.5 % of the
 // radius absorbs); parallel and perspective means agree within 0.005.
 #include "SSAOScenes.h"
-#include "vtkSSAORenderPass.h"
 #include "vtkSSAOTestUtilities.h"
+#include "vtkSSAOTestingRenderPass.h"
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkMath.h"
 #include "vtkNew.h"
-#include "vtkRenderWindow.h"
 #include "vtkPolyDataMapper.h"
+#include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkSphereSource.h"
 #include "vtkTransform.h"
@@ -35,7 +35,7 @@
 
 namespace
 {
-bool MeasurePlane(vtkRenderWindow* window, vtkRenderer* renderer, vtkSSAORenderPass* ssao,
+bool MeasurePlane(vtkRenderWindow* window, vtkRenderer* renderer, vtkSSAOTestingRenderPass* ssao,
   double angleFromNormal, bool parallel, double& mean)
 {
   vtkCamera* camera = renderer->GetActiveCamera();
@@ -77,16 +77,16 @@ bool MeasurePlane(vtkRenderWindow* window, vtkRenderer* renderer, vtkSSAORenderP
   std::printf("%s, %g degrees from the normal: %ld plane pixels, mean AO %.5f, min %.5f, "
               "1st percentile %.5f\n",
     parallel ? "parallel" : "perspective", angleFromNormal, count, mean, minimum, p1);
-  if (ssao->GetMethod() != vtkSSAORenderPass::Hemisphere)
+  if (ssao->GetMethod() != vtkSSAOTestingRenderPass::Hemisphere)
   {
-    // The horizon estimator (and the bitmask, on its slices) with 3 slices scatters around 1 per pixel on a tilted plane (the
-    // slice through the normal alone gives up to 1.4 at 60 degrees); the 4x4 blur averages 48
-    // slice directions where its tile is whole, not at the plane's edges and the horizon
-    // line. So: the mean and the 1st percentile, not every pixel.
-    // DepthOnly rebuilds the normals from depth: the depth buffer's float resolves about
-    // 2^-24 near 1, a step of 2^-24 z^2 / n in view z, here about 1e-3 between pixels about
-    // 0.02 apart, so each rebuilt normal tilts by up to a few degrees at random; raised for
-    // it (measured on the same planes: mean 0.9982-0.9989, 1st percentile 0.9585-0.9717).
+    // The horizon estimator (and the bitmask, on its slices) with 3 slices scatters around 1 per
+    // pixel on a tilted plane (the slice through the normal alone gives up to 1.4 at 60 degrees);
+    // the 4x4 blur averages 48 slice directions where its tile is whole, not at the plane's edges
+    // and the horizon line. So: the mean and the 1st percentile, not every pixel. DepthOnly
+    // rebuilds the normals from depth: the depth buffer's float resolves about 2^-24 near 1, a step
+    // of 2^-24 z^2 / n in view z, here about 1e-3 between pixels about 0.02 apart, so each rebuilt
+    // normal tilts by up to a few degrees at random; raised for it (measured on the same planes:
+    // mean 0.9982-0.9989, 1st percentile 0.9585-0.9717).
     const double lowest = ssao->GetDepthOnly() ? 0.95 : 0.98;
     return count > 9000 && mean >= 0.99 && p1 >= lowest;
   }
@@ -99,7 +99,7 @@ int TestSSAORenderPassFlatPlane(int, char*[])
   vtkNew<vtkRenderer> renderer;
   renderer->SetBackground(1.0, 0.0, 1.0);
   SSAOScenes::AddPlane(renderer, 20.0);
-  vtkNew<vtkSSAORenderPass> ssao;
+  vtkNew<vtkSSAOTestingRenderPass> ssao;
   ssao->SetOutputModeToAmbientOcclusion();
   ssao->SetRadius(0.5);
   // every method at full resolution first (the hemisphere kernel, then the horizon method
@@ -143,9 +143,10 @@ int TestSSAORenderPassFlatPlane(int, char*[])
   // hiding less), the same planes
   for (double slabs : { 0.0, 0.5, -1.0 })
   {
-    const int method = slabs < 0.0 ? vtkSSAORenderPass::VisibilityBitmask : vtkSSAORenderPass::Horizon;
+    const int method =
+      slabs < 0.0 ? vtkSSAOTestingRenderPass::VisibilityBitmask : vtkSSAOTestingRenderPass::Horizon;
     std::printf("%s method%s:\n",
-      method == vtkSSAORenderPass::Horizon ? "horizon" : "visibility bitmask",
+      method == vtkSSAOTestingRenderPass::Horizon ? "horizon" : "visibility bitmask",
       slabs > 0.0 ? ", solid slabs 0.5" : "");
     ssao->SetMethod(method);
     ssao->SetHorizonThickness(std::max(slabs, 0.0));
@@ -163,7 +164,7 @@ int TestSSAORenderPassFlatPlane(int, char*[])
       double mean = 0.0;
       // (the bitmask at 16 steps and 87 degrees in perspective: 1st percentile 0.973, along
       // the horizon line, as the horizon method's at 89 degrees: left for later)
-      if (!(angle > 86.0 && method == vtkSSAORenderPass::VisibilityBitmask))
+      if (!(angle > 86.0 && method == vtkSSAOTestingRenderPass::VisibilityBitmask))
       {
         ok = MeasurePlane(window, renderer, ssao, angle, false, mean) && ok;
       }
@@ -196,14 +197,14 @@ int TestSSAORenderPassFlatPlane(int, char*[])
   SSAOScenes::AddPlane(lone, 20.0)->SetUserTransform(behind);
   window->RemoveRenderer(renderer);
   window->AddRenderer(lone);
-  for (int method : { vtkSSAORenderPass::Hemisphere, vtkSSAORenderPass::Horizon,
-         vtkSSAORenderPass::VisibilityBitmask })
+  for (int method : { vtkSSAOTestingRenderPass::Hemisphere, vtkSSAOTestingRenderPass::Horizon,
+         vtkSSAOTestingRenderPass::VisibilityBitmask })
   {
-    const bool horizon = method != vtkSSAORenderPass::Hemisphere;
+    const bool horizon = method != vtkSSAOTestingRenderPass::Hemisphere;
     std::printf("a sphere in front of a plane, %s method%s:\n",
-      method == vtkSSAORenderPass::Hemisphere
+      method == vtkSSAOTestingRenderPass::Hemisphere
         ? "hemisphere"
-        : (method == vtkSSAORenderPass::Horizon ? "horizon" : "visibility bitmask"),
+        : (method == vtkSSAOTestingRenderPass::Horizon ? "horizon" : "visibility bitmask"),
       horizon ? "" : " (not asserted)");
     ssao->SetMethod(method);
     for (bool parallel : { false, true })
@@ -229,7 +230,8 @@ int TestSSAORenderPassFlatPlane(int, char*[])
   // side (BackFaceDepth, the default) they end at its back: the same bounds as without slabs.
   // Detected, the sphere is a solid 4 deep (2 R), thinner than the slabs, so it gets none:
   // the same bounds. With DepthPeeledThickness they end at the sphere's back, 4 R in front of
-  // the plane: the same bounds. The second layer's 3 resources (view z, depth, framebuffer) are made once.
+  // the plane: the same bounds. The second layer's 3 resources (view z, depth, framebuffer) are
+  // made once.
   std::printf("a sphere in front of a plane, horizon method, slabs 100 deep, every prop solid:\n");
   ssao->SetHorizonThickness(100.0);
   ssao->SolidDetectionOff();
@@ -237,8 +239,9 @@ int TestSSAORenderPassFlatPlane(int, char*[])
   {
     double mean = 0.0;
     const bool unharmed = MeasurePlane(window, lone, ssao, 0.0, false, mean);
-    std::printf("%s\n", unharmed ? "not darkened: the check cannot see the slabs"
-                                  : "darkened, as expected without the second layer");
+    std::printf("%s\n",
+      unharmed ? "not darkened: the check cannot see the slabs"
+               : "darkened, as expected without the second layer");
     ok = !unharmed && ok;
   }
   ssao->BackFaceDepthOn();
@@ -274,8 +277,8 @@ int TestSSAORenderPassFlatPlane(int, char*[])
   // half resolution (the default), every method: the same bounds (the upsampling weights
   // pixels of one plane by their distance from its tangent plane, which is zero)
   ssao->HalfResolutionOn();
-  for (int method : { vtkSSAORenderPass::Hemisphere, vtkSSAORenderPass::Horizon,
-         vtkSSAORenderPass::VisibilityBitmask })
+  for (int method : { vtkSSAOTestingRenderPass::Hemisphere, vtkSSAOTestingRenderPass::Horizon,
+         vtkSSAOTestingRenderPass::VisibilityBitmask })
   {
     std::printf("half resolution, method %d:\n", method);
     ssao->SetMethod(method);
@@ -284,7 +287,7 @@ int TestSSAORenderPassFlatPlane(int, char*[])
       // grazing angles for the default method (the bitmask's 1st percentile at 87 degrees in
       // perspective is 0.97 at half resolution, along the horizon line, as the horizon
       // method's at 89 degrees at full resolution)
-      if (angle > 80.0 && method != vtkSSAORenderPass::Horizon)
+      if (angle > 80.0 && method != vtkSSAOTestingRenderPass::Horizon)
       {
         continue;
       }

@@ -21,14 +21,14 @@
 // Image test: hemisphere kernel (left) and horizon method (right) at half resolution,
 // perspective (top) and parallel projection (bottom), AO-only output.
 #include "SSAOScenes.h"
-#include "vtkSSAORenderPass.h"
 #include "vtkSSAODenoiseFixtures.h"
+#include "vtkSSAOTestingRenderPass.h"
 
 #include "vtkActor.h"
 #include "vtkAlgorithmOutput.h"
 #include "vtkCamera.h"
-#include "vtkFloatArray.h"
 #include "vtkCylinderSource.h"
+#include "vtkFloatArray.h"
 #include "vtkLineSource.h"
 #include "vtkNew.h"
 #include "vtkPolyDataMapper.h"
@@ -56,9 +56,10 @@ void CheckHalfResolution(
 {
   window->SetSize(301, 201);
   window->AddRenderer(renderer);
-  vtkNew<vtkSSAORenderPass> ssao;
+  vtkNew<vtkSSAOTestingRenderPass> ssao;
   ssao->SetOutputModeToAmbientOcclusion();
-  ssao->SetMethod(horizon ? vtkSSAORenderPass::Horizon : vtkSSAORenderPass::Hemisphere);
+  ssao->SetMethod(
+    horizon ? vtkSSAOTestingRenderPass::Horizon : vtkSSAOTestingRenderPass::Hemisphere);
   ssao->HalfResolutionOff(); // full resolution first, the reference for half resolution
   // 3 x 4 samples (of 16 for the hemisphere): rotation noise the denoisers must remove
   // dominates the raw AO, as the comparisons below with the full-resolution box filter
@@ -95,8 +96,8 @@ void CheckHalfResolution(
     rawErrors.Band, rawErrors.Interior, boxErrors.Band, boxErrors.Interior, fullErrors.Band,
     fullErrors.Interior, halfErrors.Band, halfErrors.Interior,
     halfErrors.Interior / fullErrors.Interior);
-  Check(halfErrors.Interior < boxErrors.Interior,
-    "inside, closer than the full-resolution box filter");
+  Check(
+    halfErrors.Interior < boxErrors.Interior, "inside, closer than the full-resolution box filter");
   Check(halfErrors.Band < boxErrors.Band,
     "near silhouettes, less bleeding than the full-resolution box filter");
 
@@ -139,7 +140,8 @@ void CheckThinFeatures(vtkRenderWindow* window, bool pins)
   renderer->SetBackground(1.0, 0.0, 1.0);
   SSAOScenes::AddCorner(renderer, 4.0);
   std::vector<vtkSmartPointer<vtkActor>> features;
-  auto addFeature = [&](vtkAlgorithmOutput* port) {
+  auto addFeature = [&](vtkAlgorithmOutput* port)
+  {
     vtkNew<vtkPolyDataMapper> mapper;
     mapper->SetInputConnection(port);
     vtkNew<vtkActor> actor;
@@ -186,12 +188,13 @@ void CheckThinFeatures(vtkRenderWindow* window, bool pins)
   renderer->ResetCameraClippingRange();
   window->SetSize(301, 201);
   window->AddRenderer(renderer);
-  vtkNew<vtkSSAORenderPass> ssao;
+  vtkNew<vtkSSAOTestingRenderPass> ssao;
   ssao->SetOutputModeToAmbientOcclusion();
   ssao->SetRadius(1.0);
 
   // the features' pixels: where the depth changes when they are shown
-  auto depth = [&]() {
+  auto depth = [&]()
+  {
     window->Render();
     vtkNew<vtkFloatArray> z;
     window->GetZbufferData(0, 0, 300, 200, z);
@@ -268,7 +271,7 @@ int TestSSAORenderPassHalfResolution(int argc, char* argv[])
   CheckThinFeatures(window, false);
   CheckThinFeatures(window, true);
 
-  vtkNew<vtkSSAORenderPass> passes[4];
+  vtkNew<vtkSSAOTestingRenderPass> passes[4];
   for (auto& pass : passes)
   {
     pass->HalfResolutionOn();

@@ -6,8 +6,8 @@
 // present in the tunnels, and the ground plane unoccluded (>= 0.99) where nothing lies within
 // the radius (1.8): at (4.5, -4.5), 2.1 from the gyroid's bounding box.
 #include "SSAOScenes.h"
-#include "vtkSSAORenderPass.h"
 #include "vtkSSAOTestUtilities.h"
+#include "vtkSSAOTestingRenderPass.h"
 
 #include "vtkCamera.h"
 #include "vtkNew.h"
@@ -27,7 +27,7 @@ using SSAOTest::Check;
 // (one window for all the checks and the image: Xvfb on Debian 13 sometimes refuses a
 // process's fourth window)
 void CheckProjection(
-  vtkRenderWindow* window, vtkRenderer* renderer, vtkSSAORenderPass* ssao, const char* name)
+  vtkRenderWindow* window, vtkRenderer* renderer, vtkSSAOTestingRenderPass* ssao, const char* name)
 {
   window->SetSize(300, 300);
   window->AddRenderer(renderer);
@@ -86,8 +86,8 @@ int TestSSAORenderPassHorizon(int argc, char* argv[])
 {
   vtkNew<vtkRenderer> left;
   vtkNew<vtkRenderer> right;
-  vtkNew<vtkSSAORenderPass> leftPass;
-  vtkNew<vtkSSAORenderPass> rightPass;
+  vtkNew<vtkSSAOTestingRenderPass> leftPass;
+  vtkNew<vtkSSAOTestingRenderPass> rightPass;
   for (vtkRenderer* ren : { left.Get(), right.Get() })
   {
     ren->SetBackground(1.0, 0.0, 1.0);
@@ -95,7 +95,7 @@ int TestSSAORenderPassHorizon(int argc, char* argv[])
   }
   right->GetActiveCamera()->ParallelProjectionOn();
   right->ResetCamera();
-  for (vtkSSAORenderPass* pass : { leftPass.Get(), rightPass.Get() })
+  for (vtkSSAOTestingRenderPass* pass : { leftPass.Get(), rightPass.Get() })
   {
     pass->SetMethodToHorizon();
     pass->SetOutputModeToAmbientOcclusion();

@@ -21,8 +21,8 @@
 
 #include "vtkActor.h"
 #include "vtkAssembly.h"
-#include "vtkCellArray.h"
 #include "vtkCamera.h"
+#include "vtkCellArray.h"
 #include "vtkCompositeDataDisplayAttributes.h"
 #include "vtkSSAOCompat.h" // for vtkSSAOCompositeMapper
 #include VTKSSAO_COMPOSITE_MAPPER_HEADER
@@ -50,9 +50,9 @@
 #include "vtkProperty.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
+#include "vtkSmartPointer.h"
 #include "vtkSphereSource.h"
 #include "vtkTexture.h"
-#include "vtkSmartPointer.h"
 #include "vtkTransform.h"
 
 #include <array>

@@ -10,8 +10,8 @@
 // created once and reused (counted through GetGraphicsResourceCreationCount and
 // GetShaderBuildCount), never per frame or per resize.
 #include "SSAOScenes.h"
-#include "vtkSSAORenderPass.h"
 #include "vtkSSAOTestUtilities.h"
+#include "vtkSSAOTestingRenderPass.h"
 
 #include "vtkCommand.h"
 #include "vtkNew.h"
@@ -121,7 +121,7 @@ int TestSSAORenderPassMisuse(int, char*[])
   // --- no delegate: a warning, the background
   {
     vtkSmartPointer<vtkRenderer> ren = SceneRenderer();
-    vtkNew<vtkSSAORenderPass> pass;
+    vtkNew<vtkSSAOTestingRenderPass> pass;
     pass->AddObserver(vtkCommand::WarningEvent, observer);
     pass->SetDelegatePass(nullptr);
     vtkSmartPointer<vtkRenderWindow> window = MakeWindow(ren, pass);
@@ -136,8 +136,8 @@ int TestSSAORenderPassMisuse(int, char*[])
   // with an error, the delegate unchanged; the frame has ambient occlusion
   {
     vtkSmartPointer<vtkRenderer> ren = SceneRenderer();
-    vtkNew<vtkSSAORenderPass> pass;
-    vtkNew<vtkSSAORenderPass> inner;
+    vtkNew<vtkSSAOTestingRenderPass> pass;
+    vtkNew<vtkSSAOTestingRenderPass> inner;
     pass->AddObserver(vtkCommand::ErrorEvent, observer);
     vtkRenderPass* delegate = pass->GetDelegatePass();
     observer->Clear();
@@ -162,8 +162,8 @@ int TestSSAORenderPassMisuse(int, char*[])
   // lit frame with the outer pass's ambient occlusion, no GL error, no crash
   {
     vtkSmartPointer<vtkRenderer> ren = SceneRenderer();
-    vtkNew<vtkSSAORenderPass> outer;
-    vtkNew<vtkSSAORenderPass> inner;
+    vtkNew<vtkSSAOTestingRenderPass> outer;
+    vtkNew<vtkSSAOTestingRenderPass> inner;
     inner->AddObserver(vtkCommand::ErrorEvent, observer);
     vtkNew<vtkSequencePass> sequence;
     vtkNew<vtkRenderPassCollection> passes;
@@ -184,7 +184,7 @@ int TestSSAORenderPassMisuse(int, char*[])
   // --- a delegate that renders nothing; an empty renderer: the background, no warning
   {
     vtkSmartPointer<vtkRenderer> ren = SceneRenderer();
-    vtkNew<vtkSSAORenderPass> pass;
+    vtkNew<vtkSSAOTestingRenderPass> pass;
     pass->AddObserver(vtkCommand::WarningEvent, observer);
     pass->AddObserver(vtkCommand::ErrorEvent, observer);
     vtkNew<vtkSequencePass> nothing;
@@ -194,13 +194,13 @@ int TestSSAORenderPassMisuse(int, char*[])
     vtkSmartPointer<vtkRenderWindow> window = MakeWindow(ren, pass);
     observer->Clear();
     window->Render();
-    Check(!observer->GetWarning() && !observer->GetError() &&
-        Fraction(window, Background) == 1.0 && NoGLError(window, "empty delegate"),
+    Check(!observer->GetWarning() && !observer->GetError() && Fraction(window, Background) == 1.0 &&
+        NoGLError(window, "empty delegate"),
       "delegate rendering nothing: background frame, no message, no GL error");
 
     vtkNew<vtkRenderer> empty;
     empty->SetBackground(Background[0], Background[1], Background[2]);
-    vtkNew<vtkSSAORenderPass> pass2;
+    vtkNew<vtkSSAOTestingRenderPass> pass2;
     empty->SetPass(pass2);
     window->RemoveRenderer(ren);
     window->AddRenderer(empty);
@@ -212,7 +212,7 @@ int TestSSAORenderPassMisuse(int, char*[])
   // --- tiny windows, a resize on every frame; resources created once
   {
     vtkSmartPointer<vtkRenderer> ren = SceneRenderer();
-    vtkNew<vtkSSAORenderPass> pass;
+    vtkNew<vtkSSAOTestingRenderPass> pass;
     pass->AddObserver(vtkCommand::ErrorEvent, observer);
     ren->SetPass(pass);
     vtkSmartPointer<vtkRenderWindow> window = MakeWindow(ren, pass);
@@ -224,8 +224,8 @@ int TestSSAORenderPassMisuse(int, char*[])
     window->SetSize(160, 120);
     ren->SetViewport(0.5, 0.5, 0.5, 0.5);
     window->Render();
-    Check(!observer->GetError() && NoGLError(window, "0x0"),
-      "zero-size viewport: no error, no crash");
+    Check(
+      !observer->GetError() && NoGLError(window, "0x0"), "zero-size viewport: no error, no crash");
     ren->SetViewport(0, 0, 1, 1);
 
     window->SetSize(200, 150);
@@ -236,8 +236,8 @@ int TestSSAORenderPassMisuse(int, char*[])
     {
       window->Render();
     }
-    Check(pass->GetGraphicsResourceCreationCount() == created &&
-        pass->GetShaderBuildCount() == builds,
+    Check(
+      pass->GetGraphicsResourceCreationCount() == created && pass->GetShaderBuildCount() == builds,
       "100 frames: no GPU object created, no shader built");
     // A resize keeps the context of an X window: nothing is created then. An OSMesa window
     // makes a new context on every resize, and releases its renderers' objects first: the
@@ -286,7 +286,7 @@ int TestSSAORenderPassMisuse(int, char*[])
   // --- bad parameters: a warning each, a sensible frame
   {
     vtkSmartPointer<vtkRenderer> ren = SceneRenderer();
-    vtkNew<vtkSSAORenderPass> pass;
+    vtkNew<vtkSSAOTestingRenderPass> pass;
     pass->AddObserver(vtkCommand::WarningEvent, observer);
     vtkSmartPointer<vtkRenderWindow> window = MakeWindow(ren, pass);
     const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -306,8 +306,7 @@ int TestSSAORenderPassMisuse(int, char*[])
       { "kernel size 0", [&] { pass->SetKernelSize(0); } },
       { "kernel size 1e9", [&] { pass->SetKernelSize(1000000000); } },
       { "output mode 7", [&] { pass->SetOutputMode(7); } },
-      { "method -1", [&] { pass->SetMethod(-1); } },
-      { "method 3", [&] { pass->SetMethod(3); } },
+      { "method -1", [&] { pass->SetMethod(-1); } }, { "method 3", [&] { pass->SetMethod(3); } },
       { "occluder thickness -1", [&] { pass->SetOccluderThickness(-1.0); } },
       { "horizon slices 0", [&] { pass->SetHorizonSlices(0); } },
       { "horizon steps 1000", [&] { pass->SetHorizonSteps(1000); } } };
@@ -326,7 +325,7 @@ int TestSSAORenderPassMisuse(int, char*[])
   // --- switching method, sample counts and output mode on every frame
   {
     vtkSmartPointer<vtkRenderer> ren = SceneRenderer();
-    vtkNew<vtkSSAORenderPass> pass;
+    vtkNew<vtkSSAOTestingRenderPass> pass;
     vtkSmartPointer<vtkRenderWindow> window = MakeWindow(ren, pass);
     bool ok = true;
     for (int i = 0; i < 40; ++i)
@@ -338,14 +337,15 @@ int TestSSAORenderPassMisuse(int, char*[])
       window->Render();
       ok = ok && NoGLError(window, "switching") && Mean(window) > 0.2;
     }
-    Check(ok, "method, sample counts and output mode switched on every frame: lit frames, no GL "
-              "error");
+    Check(ok,
+      "method, sample counts and output mode switched on every frame: lit frames, no GL "
+      "error");
   }
 
   // --- release, move to another renderer and window, destroy the window first
   {
     vtkSmartPointer<vtkRenderer> ren = SceneRenderer();
-    vtkNew<vtkSSAORenderPass> pass;
+    vtkNew<vtkSSAOTestingRenderPass> pass;
     pass->AddObserver(vtkCommand::ErrorEvent, observer);
     ren->SetPass(pass);
     vtkSmartPointer<vtkRenderWindow> window = OwnWindow(ren);
@@ -379,7 +379,7 @@ int TestSSAORenderPassMisuse(int, char*[])
   }
   {
     // destroy the window before the pass
-    auto pass = vtkSmartPointer<vtkSSAORenderPass>::New();
+    auto pass = vtkSmartPointer<vtkSSAOTestingRenderPass>::New();
     vtkSmartPointer<vtkRenderer> ren = SceneRenderer();
     ren->SetPass(pass);
     {
@@ -403,7 +403,7 @@ int TestSSAORenderPassMisuse(int, char*[])
     // its own. The pass must render the same frame at the first size again, and under OSMesa
     // notice and build its programs anew. A window destroyed unseen is the other such case.
     vtkSmartPointer<vtkRenderer> ren = SceneRenderer();
-    vtkNew<vtkSSAORenderPass> pass;
+    vtkNew<vtkSSAOTestingRenderPass> pass;
     pass->AddObserver(vtkCommand::ErrorEvent, observer);
     ren->SetPass(pass);
     vtkSmartPointer<vtkRenderWindow> window = OwnWindow(ren);

@@ -5,16 +5,16 @@
 // size or the output mode rebuilds exactly one; no delegate gives a warning, not a crash;
 // rendering again after ReleaseGraphicsResources works; no OpenGL error is left behind.
 #include "SSAOScenes.h"
-#include "vtkSSAORenderPass.h"
 #include "vtkSSAOTestUtilities.h"
+#include "vtkSSAOTestingRenderPass.h"
 
 #include "vtkCommand.h"
 #include "vtkNew.h"
 #include "vtkRenderStepsPass.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
-#include "vtkTestErrorObserver.h"
 #include "vtkSSAOCompat.h" // for VTKSSAO_GL_HEADER
+#include "vtkTestErrorObserver.h"
 #include VTKSSAO_GL_HEADER
 
 #include <cmath>
@@ -42,25 +42,27 @@ double Fingerprint(vtkRenderWindow* window)
 
 int TestSSAORenderPassParameters(int, char*[])
 {
-  vtkNew<vtkSSAORenderPass> ssao;
+  vtkNew<vtkSSAOTestingRenderPass> ssao;
   vtkNew<vtkTest::ErrorObserver> observer;
   ssao->AddObserver(vtkCommand::WarningEvent, observer);
   ssao->AddObserver(vtkCommand::ErrorEvent, observer);
 
   // documented defaults
+  Check(ssao->GetQuality() == vtkSSAORenderPass::Medium, "Quality defaults to Medium");
   Check(ssao->GetAutomaticRadius(), "AutomaticRadius defaults to on");
   Check(ssao->GetRadiusFraction() == 0.1, "RadiusFraction defaults to 0.1");
   Check(ssao->GetBias() == 0.025, "Bias defaults to 0.025");
   Check(ssao->GetKernelSize() == 16, "KernelSize defaults to 16");
   Check(ssao->GetIntensity() == 1.0, "Intensity defaults to 1");
   Check(ssao->GetBlur(), "Blur defaults to on");
-  Check(ssao->GetOutputMode() == vtkSSAORenderPass::Composite, "OutputMode defaults to Composite");
-  Check(ssao->GetMethod() == vtkSSAORenderPass::Horizon, "Method defaults to Horizon");
+  Check(ssao->GetOutputMode() == vtkSSAOTestingRenderPass::Composite,
+    "OutputMode defaults to Composite");
+  Check(ssao->GetMethod() == vtkSSAOTestingRenderPass::Horizon, "Method defaults to Horizon");
   Check(ssao->GetHorizonSlices() == 2 && ssao->GetHorizonSteps() == 16,
     "HorizonSlices and HorizonSteps default to 2 and 16");
-  Check(ssao->GetDenoiser() == vtkSSAORenderPass::BilateralDenoiser,
+  Check(ssao->GetDenoiser() == vtkSSAOTestingRenderPass::BilateralDenoiser,
     "Denoiser defaults to BilateralDenoiser");
-  Check(ssao->GetCompositeMode() == vtkSSAORenderPass::MultiplyColor,
+  Check(ssao->GetCompositeMode() == vtkSSAOTestingRenderPass::MultiplyColor,
     "CompositeMode defaults to MultiplyColor");
   Check(ssao->GetThinOccluderCompensation() == 0.0, "ThinOccluderCompensation defaults to 0");
   Check(ssao->GetOccluderThickness() == 0.5, "OccluderThickness defaults to 0.5");
@@ -74,12 +76,44 @@ int TestSSAORenderPassParameters(int, char*[])
   Check(ssao->GetAOScale() == 1 && ssao->GetProjectedRadius() == 0.0,
     "no AO grid and no projected radius before a render");
   Check(!ssao->GetProgressiveRefinement() && ssao->GetRefinementFrames() == 256 &&
-      ssao->GetRefinementMethod() == vtkSSAORenderPass::RayTracedRefinement &&
+      ssao->GetRefinementMethod() == vtkSSAOTestingRenderPass::RayTracedRefinement &&
       ssao->GetRefinementRaysPerFrame() == 4,
     "ProgressiveRefinement defaults to off, RefinementFrames to 256, RefinementMethod to "
     "RayTracedRefinement, RefinementRaysPerFrame to 4");
   Check(vtkRenderStepsPass::SafeDownCast(ssao->GetDelegatePass()) != nullptr,
     "the default delegate is a vtkRenderStepsPass");
+
+  // Quality sets its row of SSAO_QUALITY_LEVELS; the default members are Medium's row
+  struct Level
+  {
+    int Quality, Slices, Steps, Kernel;
+    bool Half, Adaptive;
+  };
+  const Level levels[] = { { vtkSSAORenderPass::Low, 2, 8, 8, true, true },
+    { vtkSSAORenderPass::Medium, 2, 16, 16, true, true },
+    { vtkSSAORenderPass::High, 2, 32, 32, true, false },
+    { vtkSSAORenderPass::Ultra, 4, 32, 64, false, false } };
+  auto holds = [&](const Level& l)
+  {
+    return ssao->GetQuality() == l.Quality && ssao->GetHorizonSlices() == l.Slices &&
+      ssao->GetHorizonSteps() == l.Steps && ssao->GetKernelSize() == l.Kernel &&
+      ssao->GetHalfResolution() == l.Half && ssao->GetAdaptiveResolution() == l.Adaptive;
+  };
+  Check(holds(levels[1]), "the defaults are Quality Medium's row");
+  for (const Level& l : levels)
+  {
+    ssao->SetQuality(l.Quality);
+    Check(holds(l), "SetQuality sets its level's samples and grid");
+  }
+  Check(!observer->GetWarning(), "valid quality levels are taken silently");
+  ssao->SetQuality(-4);
+  Check(holds(levels[0]) && observer->GetWarning(), "Quality -4 -> Low, with a warning");
+  observer->Clear();
+  ssao->SetQuality(9);
+  Check(holds(levels[3]) && observer->GetWarning(), "Quality 9 -> Ultra, with a warning");
+  observer->Clear();
+  ssao->SetQualityToMedium();
+  Check(holds(levels[1]) && !observer->GetWarning(), "back to Medium, silently");
 
   // clamping and rejection, each with a warning
   const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -107,17 +141,18 @@ int TestSSAORenderPassParameters(int, char*[])
     { "RadiusFraction NaN unchanged", [&] { ssao->SetRadiusFraction(nan); },
       [&] { return ssao->GetRadiusFraction() == 1.0; } },
     { "OutputMode 7 -> AmbientOcclusion", [&] { ssao->SetOutputMode(7); },
-      [&] { return ssao->GetOutputMode() == vtkSSAORenderPass::AmbientOcclusion; } },
+      [&] { return ssao->GetOutputMode() == vtkSSAOTestingRenderPass::AmbientOcclusion; } },
     { "Radius NaN unchanged, stays automatic", [&] { ssao->SetRadius(nan); },
       [&] { return ssao->GetRadius() == 1.0 && ssao->GetAutomaticRadius(); } },
     { "Radius -2 -> 1e-30", [&] { ssao->SetRadius(-2); },
       [&] { return ssao->GetRadius() == 1e-30 && !ssao->GetAutomaticRadius(); } },
     { "Denoiser 5 -> Bilateral", [&] { ssao->SetDenoiser(5); },
-      [&] { return ssao->GetDenoiser() == vtkSSAORenderPass::BilateralDenoiser; } },
+      [&] { return ssao->GetDenoiser() == vtkSSAOTestingRenderPass::BilateralDenoiser; } },
     { "CompositeMode -1 -> MultiplyColor", [&] { ssao->SetCompositeMode(-1); },
-      [&] { return ssao->GetCompositeMode() == vtkSSAORenderPass::MultiplyColor; } },
+      [&] { return ssao->GetCompositeMode() == vtkSSAOTestingRenderPass::MultiplyColor; } },
     { "AOColor (2, 0.5, -1) -> (1, 0.5, 0)", [&] { ssao->SetAOColor(2, 0.5, -1); },
-      [&] {
+      [&]
+      {
         return ssao->GetAOColor()[0] == 1.0 && ssao->GetAOColor()[1] == 0.5 &&
           ssao->GetAOColor()[2] == 0.0;
       } },
@@ -140,7 +175,8 @@ int TestSSAORenderPassParameters(int, char*[])
     { "RefinementFrames 0 -> 1", [&] { ssao->SetRefinementFrames(0); },
       [&] { return ssao->GetRefinementFrames() == 1; } },
     { "RefinementMethod 7 -> RayTraced", [&] { ssao->SetRefinementMethod(7); },
-      [&] { return ssao->GetRefinementMethod() == vtkSSAORenderPass::RayTracedRefinement; } },
+      [&]
+      { return ssao->GetRefinementMethod() == vtkSSAOTestingRenderPass::RayTracedRefinement; } },
     { "RefinementRaysPerFrame 0 -> 1", [&] { ssao->SetRefinementRaysPerFrame(0); },
       [&] { return ssao->GetRefinementRaysPerFrame() == 1; } },
     { "RefinementRaysPerFrame 1e6 -> 64", [&] { ssao->SetRefinementRaysPerFrame(1000000); },
@@ -212,8 +248,7 @@ int TestSSAORenderPassParameters(int, char*[])
     // (the AO targets change size; occlusion and composite rebuild, the blur is off, and the
     // upsampling pass is built)
     { "half resolution", [&] { ssao->HalfResolutionOn(); }, 3 },
-    { "blur on at half resolution (denoiser's row and column passes)", [&] { ssao->BlurOn(); },
-      2 },
+    { "blur on at half resolution (denoiser's row and column passes)", [&] { ssao->BlurOn(); }, 2 },
   };
   for (const Change& change : changes)
   {

@@ -11,8 +11,8 @@
 // Error against the ray-traced ground truth is the accuracy benchmark's business
 // (docs/accuracy).
 #include "SSAOScenes.h"
-#include "vtkSSAORenderPass.h"
 #include "vtkSSAOTestUtilities.h"
+#include "vtkSSAOTestingRenderPass.h"
 
 #include "vtkActor.h"
 #include "vtkActorCollection.h"
@@ -79,8 +79,8 @@ bool Identical(const SSAOTest::FloatImage& a, const SSAOTest::FloatImage& b)
 }
 
 // Convergence of one configuration of the pass towards its own 128-frame limit.
-void CheckConvergence(vtkRenderWindow* window, vtkRenderer* renderer, vtkSSAORenderPass* ssao,
-  const char* name)
+void CheckConvergence(
+  vtkRenderWindow* window, vtkRenderer* renderer, vtkSSAOTestingRenderPass* ssao, const char* name)
 {
   ssao->ProgressiveRefinementOn();
   ssao->SetRefinementFrames(16);
@@ -134,7 +134,7 @@ int TestSSAORenderPassProgressive(int argc, char* argv[])
   vtkNew<vtkRenderer> renderer;
   renderer->SetBackground(1.0, 0.0, 1.0);
   SSAOScenes::AddGyroidScene(renderer);
-  vtkNew<vtkSSAORenderPass> ssao;
+  vtkNew<vtkSSAOTestingRenderPass> ssao;
   ssao->SetOutputModeToAmbientOcclusion();
   // the hemisphere kernel at full resolution first, the horizon method after it: the
   // accumulation's mechanics, with each estimator's own noise
@@ -146,7 +146,7 @@ int TestSSAORenderPassProgressive(int argc, char* argv[])
 
   // off by default: every frame is the first
   Check(!ssao->GetProgressiveRefinement() && ssao->GetRefinementFrames() == 256 &&
-      ssao->GetRefinementMethod() == vtkSSAORenderPass::RayTracedRefinement,
+      ssao->GetRefinementMethod() == vtkSSAOTestingRenderPass::RayTracedRefinement,
     "ProgressiveRefinement defaults to off, RefinementFrames to 256, RefinementMethod to "
     "RayTracedRefinement");
   // this test: the refinement by the estimator's rotations (TestSSAORenderPassConverge: the
@@ -173,7 +173,8 @@ int TestSSAORenderPassProgressive(int argc, char* argv[])
   // what restarts the accumulation, and what does not
   ssao->SetRefinementFrames(16);
   ssao->ResetRefinement();
-  auto stillFrames = [&](int n) {
+  auto stillFrames = [&](int n)
+  {
     for (int i = 0; i < n; ++i)
     {
       SSAOTest::RenderFloat(window, renderer, ssao);

@@ -18,10 +18,10 @@
 //   reference at 1920x1080 the default's RMSE changes far less, docs/findings.md, "Adaptive
 //   resolution").
 // Image test: the horizon method (the default) at quarter resolution, AO-only output.
-#include "vtkSSAORenderPass.h"
 #include "vtkSSAODenoiseFixtures.h"
 #include "vtkSSAOSharedConstants.h"
 #include "vtkSSAOTestUtilities.h"
+#include "vtkSSAOTestingRenderPass.h"
 
 #include "vtkCamera.h"
 #include "vtkNew.h"
@@ -43,12 +43,12 @@ constexpr int Height = 401;
 // Zooms the camera so that R projects to `pixels` (ProjectedRadius scales with the zoom) and
 // renders one frame; returns the AO grid's scale.
 int RenderAtProjectedRadius(
-  vtkRenderWindow* window, vtkRenderer* renderer, vtkSSAORenderPass* ssao, double pixels)
+  vtkRenderWindow* window, vtkRenderer* renderer, vtkSSAOTestingRenderPass* ssao, double pixels)
 {
   renderer->GetActiveCamera()->Zoom(pixels / ssao->GetProjectedRadius());
   SSAOTest::RenderFloat(window, renderer, ssao);
-  std::printf("  R projects to %.1f pixels: AO grid 1/%d\n", ssao->GetProjectedRadius(),
-    ssao->GetAOScale());
+  std::printf(
+    "  R projects to %.1f pixels: AO grid 1/%d\n", ssao->GetProjectedRadius(), ssao->GetAOScale());
   return ssao->GetAOScale();
 }
 
@@ -57,9 +57,10 @@ void CheckQuarterResolution(
 {
   window->SetSize(Width, Height);
   window->AddRenderer(renderer);
-  vtkNew<vtkSSAORenderPass> ssao;
+  vtkNew<vtkSSAOTestingRenderPass> ssao;
   ssao->SetOutputModeToAmbientOcclusion();
-  ssao->SetMethod(horizon ? vtkSSAORenderPass::Horizon : vtkSSAORenderPass::Hemisphere);
+  ssao->SetMethod(
+    horizon ? vtkSSAOTestingRenderPass::Horizon : vtkSSAOTestingRenderPass::Hemisphere);
   // 3 x 4 samples (of 16 for the hemisphere), as TestSSAORenderPassHalfResolution: rotation
   // noise that the denoisers must remove dominates the raw AO
   ssao->SetHorizonSlices(3);
@@ -115,8 +116,8 @@ void CheckQuarterResolution(
   const double between = 0.5 * (1.0 + SSAO_RESOLUTION_HYSTERESIS) * threshold;
   Check(RenderAtProjectedRadius(window, renderer, ssao, between) == 4,
     "zoomed out to just below the threshold: still a quarter grid");
-  Check(RenderAtProjectedRadius(window, renderer, ssao, 0.9 * SSAO_RESOLUTION_HYSTERESIS *
-          threshold) == 2,
+  Check(RenderAtProjectedRadius(
+          window, renderer, ssao, 0.9 * SSAO_RESOLUTION_HYSTERESIS * threshold) == 2,
     "below the hysteresis: half resolution");
   Check(RenderAtProjectedRadius(window, renderer, ssao, between) == 2,
     "zoomed in to just below the threshold: still half resolution");
@@ -142,11 +143,12 @@ int TestSSAORenderPassQuarterResolution(int argc, char* argv[])
   vtkRenderer* renderer = renderers[1];
   window->SetSize(Width, Height);
   window->AddRenderer(renderer);
-  vtkNew<vtkSSAORenderPass> ssao;
+  vtkNew<vtkSSAOTestingRenderPass> ssao;
   ssao->SetOutputModeToAmbientOcclusion();
   renderer->SetPass(ssao);
   window->Render();
-  renderer->GetActiveCamera()->Zoom(1.25 * 4.0 * SSAO_AO_PIXELS_PER_RADIUS / ssao->GetProjectedRadius());
+  renderer->GetActiveCamera()->Zoom(
+    1.25 * 4.0 * SSAO_AO_PIXELS_PER_RADIUS / ssao->GetProjectedRadius());
   window->Render();
   Check(ssao->GetAOScale() == 4, "the image's close-up is at quarter resolution");
   const int result = SSAOTest::CompareWithBaseline(argc, argv, window);

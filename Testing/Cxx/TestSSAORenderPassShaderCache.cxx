@@ -6,8 +6,8 @@
 // sweep stays within a bound stated below of what it was after the first variants. A switch
 // back to a recent setting builds nothing; ReleaseGraphicsResources gives every program back.
 #include "SSAOScenes.h"
-#include "vtkSSAORenderPass.h"
 #include "vtkSSAOTestUtilities.h"
+#include "vtkSSAOTestingRenderPass.h"
 
 #include "vtkNew.h"
 #include "vtkRenderWindow.h"
@@ -57,7 +57,7 @@ int TestSSAORenderPassShaderCache(int, char*[])
   window->SetSize(64, 48);
   window->SetMultiSamples(0);
   window->AddRenderer(renderer);
-  vtkNew<vtkSSAORenderPass> ssao;
+  vtkNew<vtkSSAOTestingRenderPass> ssao;
   renderer->SetPass(ssao);
 
   double afterFirst = 0.0;

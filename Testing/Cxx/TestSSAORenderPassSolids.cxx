@@ -8,7 +8,8 @@
 //    (I < I0 on >= 100 pixels, by up to >= 0.05) and never brighten (slabs only add occluders
 //    and the denoiser's weights do not depend on the AO); still frames classify nothing,
 //    modifying the sphere's source classifies it again, changing HorizonThickness does not;
-//  - open, hole, nonmanifold: a dome on the plane, a sphere with a hole at the bottom, a sphere with a fin
+//  - open, hole, nonmanifold: a dome on the plane, a sphere with a hole at the bottom, a sphere
+//  with a fin
 //    inside: shells, I == I0 exactly, while every-prop-solid would have darkened (the case
 //    is not shell-like by accident);
 //  - composite: the four in one vtkMultiBlockDataSet (vtkSSAOCompositeMapper): one
@@ -18,17 +19,18 @@
 //  - measured: the slabs of a closed sphere end at its hidden side, measured in the G-buffer's
 //    draw (BackFaceDepth, the default): the image differs from the assumed slabs' (BackFaceDepth
 //    off) on >= 100 pixels; the same sphere wound inward (its hidden side front-facing) gives
-//    the same image to within 2e-3 (rasterisation's rounding), and so does the sphere mirrored in its data and mirrored back by
-//    its actor's matrix (the winding seen on screen turned twice), to within 1e-4 (the
-//    matrices' rounding); the pass reads the winding, so a sign error in either rule shows.
+//    the same image to within 2e-3 (rasterisation's rounding), and so does the sphere mirrored in
+//    its data and mirrored back by its actor's matrix (the winding seen on screen turned twice), to
+//    within 1e-4 (the matrices' rounding); the pass reads the winding, so a sign error in either
+//    rule shows.
 //  - culled: the G-buffer draw culls a detected closed solid's hidden side where it can never
 //    show; the same sphere keyed SOLID() 1 (never culled) gives exactly the same composite
 //    and AO, seen from outside, with the property culling its front faces (its inside shown),
 //    from a camera inside it, and beside an image slice seen from behind (a draw without the
 //    pass's hooks, which must not inherit the culling).
-#include "vtkSSAORenderPass.h"
 #include "vtkSSAOSolidFixtures.h"
 #include "vtkSSAOTestUtilities.h"
+#include "vtkSSAOTestingRenderPass.h"
 
 #include "SSAOScenes.h"
 
@@ -87,7 +89,7 @@ vtkActor* AddMesh(vtkRenderer* ren, vtkDataObject* data, double dx, int solidKey
   if (solidKey >= 0)
   {
     vtkNew<vtkInformation> keys;
-    keys->Set(vtkSSAORenderPass::SOLID(), solidKey);
+    keys->Set(vtkSSAOTestingRenderPass::SOLID(), solidKey);
     actor->SetPropertyKeys(keys);
   }
   ren->AddActor(actor);
@@ -108,7 +110,7 @@ void SetView(vtkRenderer* ren)
 
 struct Difference
 {
-  long Darker = 0;     // pixels darker by more than a grey level
+  long Darker = 0; // pixels darker by more than a grey level
   float MaxDarker = 0.f;
   float MaxBrighter = 0.f;
 };
@@ -132,17 +134,17 @@ struct Renders
   SSAOTest::FloatImage Default, NoSlabs, AllSolid;
 };
 
-Renders RenderThree(vtkRenderWindow* window, vtkRenderer* ren, vtkSSAORenderPass* pass)
+Renders RenderThree(vtkRenderWindow* window, vtkRenderer* ren, vtkSSAOTestingRenderPass* pass)
 {
   Renders r;
   r.Default = SSAOTest::RenderFloat(window, ren, pass);
-  vtkNew<vtkSSAORenderPass> noSlabs;
+  vtkNew<vtkSSAOTestingRenderPass> noSlabs;
   noSlabs->SetOutputModeToAmbientOcclusion();
   noSlabs->SetMethodToHorizon();
   noSlabs->SetHorizonThickness(0.0);
   r.NoSlabs = SSAOTest::RenderFloat(window, ren, noSlabs);
   noSlabs->ReleaseGraphicsResources(window);
-  vtkNew<vtkSSAORenderPass> allSolid;
+  vtkNew<vtkSSAOTestingRenderPass> allSolid;
   allSolid->SetOutputModeToAmbientOcclusion();
   allSolid->SetMethodToHorizon();
   allSolid->SetSolidDetection(false);
@@ -159,7 +161,7 @@ float MaxDifference(const SSAOTest::FloatImage& a, const SSAOTest::FloatImage& b
 }
 
 // BackFaceDepth: the closed sphere on the plane, as it is, wound inward, and mirrored twice.
-void CheckMeasured(vtkRenderWindow* window, vtkRenderer* ren, vtkSSAORenderPass* pass)
+void CheckMeasured(vtkRenderWindow* window, vtkRenderer* ren, vtkSSAOTestingRenderPass* pass)
 {
   SSAOScenes::AddPlane(ren, 4.0);
   vtkActor* sphere = AddMesh(ren, Fix::ClosedSphere(), 0.0);
@@ -186,11 +188,13 @@ void CheckMeasured(vtkRenderWindow* window, vtkRenderer* ren, vtkSSAORenderPass*
     vtkPolyData::SafeDownCast(sphere->GetMapper()->GetInputDataObject(0, 0));
   vtkPolyDataMapper::SafeDownCast(sphere->GetMapper())->SetInputData(reverse->GetOutput());
   const SSAOTest::FloatImage inward = SSAOTest::RenderFloat(window, ren, pass);
-  std::printf("inward-wound against outward: max difference %.6f\n", MaxDifference(inward, measured));
+  std::printf(
+    "inward-wound against outward: max difference %.6f\n", MaxDifference(inward, measured));
   // (not bit for bit: the reversed triangles are interpolated from their vertices in another
   // order, which moves depth and normals by float rounding, 0.0005 here; a hidden side taken
   // for the visible one would measure no depth and differ as the assumed slabs do, by 0.4)
-  Check(MaxDifference(inward, measured) <= 2e-3f, "measured: an inward-wound solid, the same image");
+  Check(
+    MaxDifference(inward, measured) <= 2e-3f, "measured: an inward-wound solid, the same image");
 
   // mirrored in x by the data (wound inward as the classifier sees it) and back by the actor
   vtkNew<vtkTransform> mirror;
@@ -202,7 +206,8 @@ void CheckMeasured(vtkRenderWindow* window, vtkRenderer* ren, vtkSSAORenderPass*
   vtkPolyDataMapper::SafeDownCast(sphere->GetMapper())->SetInputData(mirrored->GetPolyDataOutput());
   sphere->SetScale(-1.0, 1.0, 1.0);
   const SSAOTest::FloatImage twice = SSAOTest::RenderFloat(window, ren, pass);
-  std::printf("mirrored twice against the original: max difference %.6f\n", MaxDifference(twice, measured));
+  std::printf(
+    "mirrored twice against the original: max difference %.6f\n", MaxDifference(twice, measured));
   Check(MaxDifference(twice, measured) <= 1e-4f,
     "measured: mirrored by the data and by the actor's matrix, the same image");
   sphere->SetScale(1.0, 1.0, 1.0);
@@ -227,16 +232,17 @@ float MaxChannelDifference(const SSAOTest::FloatImage& a, const SSAOTest::FloatI
 
 // The closed sphere on the plane, detected (its hidden side culled where it never shows) and
 // keyed SOLID() 1 (never culled), in four situations; the image must not change.
-void CheckCulled(vtkRenderWindow* window, vtkRenderer* ren, vtkSSAORenderPass* pass)
+void CheckCulled(vtkRenderWindow* window, vtkRenderer* ren, vtkSSAOTestingRenderPass* pass)
 {
   SSAOScenes::AddPlane(ren, 4.0);
   vtkActor* sphere = AddMesh(ren, Fix::ClosedSphere(), 0.0);
   SetView(ren);
-  vtkNew<vtkSSAORenderPass> composite; // the composite, colour included, as users get it
+  vtkNew<vtkSSAOTestingRenderPass> composite; // the composite, colour included, as users get it
   vtkNew<vtkInformation> solid;
-  solid->Set(vtkSSAORenderPass::SOLID(), 1);
-  auto same = [&](const std::string& what) {
-    for (vtkSSAORenderPass* p : { pass, composite.GetPointer() })
+  solid->Set(vtkSSAOTestingRenderPass::SOLID(), 1);
+  auto same = [&](const std::string& what)
+  {
+    for (vtkSSAOTestingRenderPass* p : { pass, composite.GetPointer() })
     {
       sphere->SetPropertyKeys(nullptr);
       const SSAOTest::FloatImage detected = SSAOTest::RenderFloat(window, ren, p);
@@ -282,9 +288,10 @@ void CheckCulled(vtkRenderWindow* window, vtkRenderer* ren, vtkSSAORenderPass* p
 void CheckShell(const Renders& r, const std::string& what)
 {
   const Difference d = Compare(r.Default, r.NoSlabs);
-  std::printf("%s against no slabs: %ld darker, max darker %.5f, max brighter %.5f\n",
-    what.c_str(), d.Darker, d.MaxDarker, d.MaxBrighter);
-  Check(d.MaxDarker == 0.f && d.MaxBrighter == 0.f, what + ": a shell, exactly the AO without slabs");
+  std::printf("%s against no slabs: %ld darker, max darker %.5f, max brighter %.5f\n", what.c_str(),
+    d.Darker, d.MaxDarker, d.MaxBrighter);
+  Check(
+    d.MaxDarker == 0.f && d.MaxBrighter == 0.f, what + ": a shell, exactly the AO without slabs");
   const Difference all = Compare(r.AllSolid, r.NoSlabs);
   std::printf("%s, every prop solid, against no slabs: %ld darker\n", what.c_str(), all.Darker);
   Check(all.Darker >= 100, what + ": as a solid it would have been darker (the case can tell)");
@@ -300,7 +307,7 @@ int TestSSAORenderPassSolids(int argc, char* argv[])
   window->SetMultiSamples(0);
   vtkNew<vtkRenderer> ren;
   window->AddRenderer(ren);
-  vtkNew<vtkSSAORenderPass> pass;
+  vtkNew<vtkSSAOTestingRenderPass> pass;
   pass->SetOutputModeToAmbientOcclusion();
   pass->SetMethodToHorizon();
 
@@ -326,7 +333,7 @@ int TestSSAORenderPassSolids(int argc, char* argv[])
     SetView(swapped);
     window->RemoveRenderer(ren);
     window->AddRenderer(swapped);
-    vtkNew<vtkSSAORenderPass> other;
+    vtkNew<vtkSSAOTestingRenderPass> other;
     other->SetOutputModeToAmbientOcclusion();
     other->SetMethodToHorizon();
     const SSAOTest::FloatImage plain = SSAOTest::RenderFloat(window, swapped, other);

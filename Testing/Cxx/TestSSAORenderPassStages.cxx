@@ -11,9 +11,9 @@
 //   thin-solid chains, are built, yet they cover no pixel: the image must be exactly the one
 //   the shells-only program gave (RGBA32F read-back). Back to the shells: nothing is built.
 #include "SSAOScenes.h"
-#include "vtkSSAORenderPass.h"
 #include "vtkSSAOSolidFixtures.h"
 #include "vtkSSAOTestUtilities.h"
+#include "vtkSSAOTestingRenderPass.h"
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
@@ -32,12 +32,12 @@
 namespace
 {
 using SSAOTest::Check;
-using Pass = vtkSSAORenderPass;
+using Pass = vtkSSAOTestingRenderPass;
 
 // Renders once with StageTiming on; checks that exactly the stages in `expected` ran and
 // that their wall times fit in the frame's.
-void CheckStages(vtkRenderWindow* window, Pass* ssao, const std::set<int>& expected,
-  const std::string& what)
+void CheckStages(
+  vtkRenderWindow* window, Pass* ssao, const std::set<int>& expected, const std::string& what)
 {
   const auto t0 = std::chrono::steady_clock::now();
   window->Render();
@@ -52,8 +52,8 @@ void CheckStages(vtkRenderWindow* window, Pass* ssao, const std::set<int>& expec
     const bool ran = expected.count(s) > 0;
     std::printf("  %s: %-20s wall %8.3f ms, queries %8.3f ms\n", what.c_str(),
       Pass::GetStageName(s), wall, gpu);
-    exact = exact && (ran ? wall >= 0.0 && (gpu >= 0.0 || gpu == -1.0)
-                          : wall == -1.0 && gpu == -1.0);
+    exact =
+      exact && (ran ? wall >= 0.0 && (gpu >= 0.0 || gpu == -1.0) : wall == -1.0 && gpu == -1.0);
     sum += ran ? wall : 0.0;
   }
   Check(exact, what + ": exactly the stages that ran have a time");
@@ -158,7 +158,8 @@ int TestSSAORenderPassStages(int, char*[])
   // --- the occlusion code follows the frame's solids
   const SSAOTest::FloatImage shells = SSAOTest::RenderFloat(window, renderer, ssao);
   // one hidden solid shown: one program built for it, and the shells' image exactly
-  auto withHidden = [&](vtkActor* hidden, const std::string& kind, const std::string& code) {
+  auto withHidden = [&](vtkActor* hidden, const std::string& kind, const std::string& code)
+  {
     hidden->VisibilityOn();
     const int before = ssao->GetShaderBuildCount();
     const SSAOTest::FloatImage image = SSAOTest::RenderFloat(window, renderer, ssao);

@@ -8,11 +8,12 @@
 // when they have to be: 14 objects after each release (with the hidden sides' view-z and
 // depth targets of BackFaceDepth and their framebuffer), 4 more whenever half resolution needs
 // its targets again (denoised and upsampled AO, their framebuffers), one occlusion and one
-// composite program per settings change, at most 5 programs per switch of the resolution. scripts/check-memory.sh runs this test (and the misuse test)
-// under AddressSanitizer / LeakSanitizer.
+// composite program per settings change, at most 5 programs per switch of the resolution.
+// scripts/check-memory.sh runs this test (and the misuse test) under AddressSanitizer /
+// LeakSanitizer.
 #include "SSAOScenes.h"
-#include "vtkSSAORenderPass.h"
 #include "vtkSSAOTestUtilities.h"
+#include "vtkSSAOTestingRenderPass.h"
 
 #include "vtkNew.h"
 #include "vtkOpenGLRenderWindow.h"
@@ -29,7 +30,7 @@ int TestSSAORenderPassStress(int, char*[])
   vtkNew<vtkRenderer> ren;
   ren->SetBackground(0.3, 0.35, 0.45);
   SSAOScenes::AddSpheresOnPlane(ren);
-  vtkNew<vtkSSAORenderPass> pass;
+  vtkNew<vtkSSAOTestingRenderPass> pass;
   ren->SetPass(pass);
   vtkNew<vtkRenderWindow> window;
   window->SetOffScreenRendering(1);
@@ -63,7 +64,7 @@ int TestSSAORenderPassStress(int, char*[])
     if (f > 0 && f % 50 == 0)
     {
       // a compile-time setting of the method in use (the sample counts)
-      if (pass->GetMethod() == vtkSSAORenderPass::Hemisphere)
+      if (pass->GetMethod() == vtkSSAOTestingRenderPass::Hemisphere)
       {
         pass->SetKernelSize(pass->GetKernelSize() == 16 ? 24 : 16);
       }
@@ -118,10 +119,9 @@ int TestSSAORenderPassStress(int, char*[])
   releases += contextReleases;
   // 3 programs at the start (occlusion, blur, composite), 5 at half resolution (with the
   // column and upsampling programs), as many again after each release; a settings change
-  // rebuilds the occlusion and composite programs; a switch of the resolution rebuilds occlusion, blur,
-  // composite and, when on, builds the column and upsampling programs
-  const int maxBuilds =
-    5 * (1 + releases) + 2 * settingsChanges + 5 * resolutionSwitches;
+  // rebuilds the occlusion and composite programs; a switch of the resolution rebuilds occlusion,
+  // blur, composite and, when on, builds the column and upsampling programs
+  const int maxBuilds = 5 * (1 + releases) + 2 * settingsChanges + 5 * resolutionSwitches;
   std::printf("%d frames: %d OpenGL errors, %d dark frames, %d GPU objects created (%d "
               "releases, %d of them by the window's new contexts), %d shader builds (at most "
               "%d)\n",

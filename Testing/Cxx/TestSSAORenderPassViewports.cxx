@@ -71,7 +71,8 @@ int TestSSAORenderPassViewports(int argc, char* argv[])
       }
     }
   }
-  std::printf("lower-left tile vs the same renderer alone: %ld differing channel values\n", differing);
+  std::printf(
+    "lower-left tile vs the same renderer alone: %ld differing channel values\n", differing);
   if (differing != 0)
   {
     return EXIT_FAILURE;

@@ -13,9 +13,8 @@
 // Each variant is rendered with the pass in the chain and with a plain vtkRenderStepsPass in
 // its place; asserted on read-back: the pass darkens the contact regions (at least 500 pixels
 // by 8 levels) and brightens nothing beyond what edge antialiasing may shift (FXAA and
-// multisampling: 0.5 % of the pixels by more than 2 levels, otherwise none), no OpenGL error. Then the window is compared
-// with the variant's baseline.
-// Numeric variants (no baseline):
+// multisampling: 0.5 % of the pixels by more than 2 levels, otherwise none), no OpenGL error. Then
+// the window is compared with the variant's baseline. Numeric variants (no baseline):
 //   selection     (also without argument) vtkHardwareSelector: the same props and cells
 //                 selected with and without the pass
 //   scaled        vtkWindowToImageFilter at twice the window size (tiled rendering): the
@@ -248,7 +247,8 @@ int TestSSAORenderPassWithPasses(int argc, char* argv[])
     }
     const double mean = 255.0 * sum / (0.75 * tiled.RGBA.size());
     std::printf("tiled 2x image against a 2x window: mean difference %.3f levels\n", mean);
-    return mean < 1.0 && SSAOTest::NoGLError(small, "after the tiled rendering") ? EXIT_SUCCESS : EXIT_FAILURE;
+    return mean < 1.0 && SSAOTest::NoGLError(small, "after the tiled rendering") ? EXIT_SUCCESS
+                                                                                 : EXIT_FAILURE;
   }
 
   vtkSmartPointer<vtkRenderWindow> without = Build(variant, false);
@@ -273,7 +273,8 @@ int TestSSAORenderPassWithPasses(int argc, char* argv[])
   const bool edges = variant.find("fxaa") == 0 || variant == "multisamples";
   const long allowed = edges ? Width * Height / 200 : 0;
   std::printf("darkened %ld pixels, brightened %ld (allowed %ld)\n", darkened, brightened, allowed);
-  const bool ok = darkened >= 500 && brightened <= allowed && SSAOTest::NoGLError(window, "after the frames");
+  const bool ok =
+    darkened >= 500 && brightened <= allowed && SSAOTest::NoGLError(window, "after the frames");
   const int image = SSAOTest::CompareWithBaseline(argc, argv, window);
   return ok ? image : EXIT_FAILURE;
 }

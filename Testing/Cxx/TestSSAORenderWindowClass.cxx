@@ -5,9 +5,9 @@
 // vtkOSOpenGLRenderWindow), otherwise what VTK selects: from VTK 9.4 on at run time
 // (VTK_DEFAULT_OPENGL_WINDOW, else vtkXOpenGLRenderWindow with a display, else
 // vtkEGLRenderWindow), before from its build configuration (vtkRenderingOpenGLConfigure.h):
-// vtkOSOpenGLRenderWindow for an OSMesa build, vtkXOpenGLRenderWindow for an X build. One frame with the pass then has to render: the
-// flat plane reads AO 1 (>= 0.99) and a box on it darkens the plane beside its foot, no pixel
-// is NaN, and no OpenGL error is left behind.
+// vtkOSOpenGLRenderWindow for an OSMesa build, vtkXOpenGLRenderWindow for an X build. One frame
+// with the pass then has to render: the flat plane reads AO 1 (>= 0.99) and a box on it darkens the
+// plane beside its foot, no pixel is NaN, and no OpenGL error is left behind.
 #include "vtkSSAOCompat.h" // for VTKSSAO_VTK_WINDOW_AT_RUN_TIME
 #include "vtkSSAORenderPass.h"
 #include "vtkSSAOTestUtilities.h"
@@ -124,8 +124,8 @@ int TestSSAORenderWindowClass(int, char*[])
   const float* cornerAO = image.At(static_cast<int>(corner[0]), static_cast<int>(corner[1]));
   const float* footAO = image.At(static_cast<int>(foot[0]), static_cast<int>(foot[1]));
   std::printf("AO on the open plane %.4f, at the box's foot %.4f\n", cornerAO[0], footAO[0]);
-  SSAOTest::Check(!SSAOTest::IsMagentaBackground(cornerAO) && cornerAO[0] >= 0.99f,
-    "the open plane reads AO 1");
+  SSAOTest::Check(
+    !SSAOTest::IsMagentaBackground(cornerAO) && cornerAO[0] >= 0.99f, "the open plane reads AO 1");
   SSAOTest::Check(!SSAOTest::IsMagentaBackground(footAO) && footAO[0] < 0.9f,
     "the plane at the box's foot is occluded");
   SSAOTest::Check(SSAOTest::NoGLError(window, "the frame"), "no OpenGL error left behind");

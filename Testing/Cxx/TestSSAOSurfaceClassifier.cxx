@@ -106,16 +106,15 @@ int TestSSAOSurfaceClassifier(int, char*[])
 
   // open: the dome's equator is a boundary of 32 edges
   Check(!Classify(Fix::OpenDome(), "open dome", c) && c->GetBoundaryEdges() == 32 &&
-      c->GetOrientation() == 0 &&
-      c->GetThickness() == 0.0,
+      c->GetOrientation() == 0 && c->GetThickness() == 0.0,
     "open mesh: shell, 32 boundary edges, thickness 0");
   // a hole: the south pole's fan of 32 triangles removed leaves a ring of 32 boundary edges
   Check(!Classify(Fix::SphereWithHole(), "sphere with a hole", c) && c->GetBoundaryEdges() == 32,
     "mesh with a hole: shell, 32 boundary edges");
   // non-manifold: a fin triangle on one edge: that edge has 3 polygons, the fin's other two
   // edges are boundary
-  Check(!Classify(Fix::NonManifoldSphere(), "sphere with a fin", c) && c->GetNonManifoldEdges() == 1 &&
-      c->GetBoundaryEdges() == 2,
+  Check(!Classify(Fix::NonManifoldSphere(), "sphere with a fin", c) &&
+      c->GetNonManifoldEdges() == 1 && c->GetBoundaryEdges() == 2,
     "non-manifold mesh: shell, 1 non-manifold and 2 boundary edges");
   // inconsistent orientation: the flipped triangle's 3 edges are traversed twice the same way
   Check(!Classify(Fix::FlippedTriangleSphere(), "sphere with a flipped triangle", c) &&
@@ -128,15 +127,16 @@ int TestSSAOSurfaceClassifier(int, char*[])
   vtkNew<vtkReverseSense> reverse;
   reverse->SetInputData(Fix::ClosedSphere());
   reverse->ReverseCellsOn();
-  Check(Classify(Output(reverse), "inward-wound sphere", c) && std::fabs(c->GetThickness() - 2.0) < 0.03,
+  Check(Classify(Output(reverse), "inward-wound sphere", c) &&
+      std::fabs(c->GetThickness() - 2.0) < 0.03,
     "inward winding: solid, thickness 2");
   Check(c->GetOrientation() == -1, "inward winding: orientation -1");
   vtkNew<vtkMultiBlockDataSet> bothWindings;
   bothWindings->SetNumberOfBlocks(2);
   bothWindings->SetBlock(0, Fix::ClosedSphere());
   bothWindings->SetBlock(1, Output(reverse));
-  Check(Classify(bothWindings, "composite: outward and inward sphere", c) &&
-      c->GetOrientation() == 0,
+  Check(
+    Classify(bothWindings, "composite: outward and inward sphere", c) && c->GetOrientation() == 0,
     "composite of an outward and an inward solid: solid, orientation 0 (they disagree)");
   vtkNew<vtkTriangleFilter> triangles;
   triangles->SetInputData(Fix::ClosedSphere());
@@ -167,8 +167,8 @@ int TestSSAOSurfaceClassifier(int, char*[])
       points->InsertNextPoint(q);
     }
     // two tetrahedra (0 1 2 3) and (0 1 4 5), outward wound, sharing the edge 0-1
-    const vtkIdType faces[8][3] = { { 0, 2, 1 }, { 0, 1, 3 }, { 0, 3, 2 }, { 1, 2, 3 },
-      { 0, 4, 1 }, { 0, 1, 5 }, { 0, 5, 4 }, { 1, 4, 5 } };
+    const vtkIdType faces[8][3] = { { 0, 2, 1 }, { 0, 1, 3 }, { 0, 3, 2 }, { 1, 2, 3 }, { 0, 4, 1 },
+      { 0, 1, 5 }, { 0, 5, 4 }, { 1, 4, 5 } };
     vtkNew<vtkCellArray> polys;
     for (const auto& f : faces)
     {
@@ -223,7 +223,8 @@ int TestSSAOSurfaceClassifier(int, char*[])
   {
     vtkSmartPointer<vtkPolyData> broken = Fix::ClosedSphere();
     broken->GetPoints()->SetPoint(5, bad, 0.0, 1.0);
-    Check(!Classify(broken, std::isnan(bad) ? "sphere with a NaN point" : "sphere with an infinite point", c) &&
+    Check(!Classify(broken,
+            std::isnan(bad) ? "sphere with a NaN point" : "sphere with an infinite point", c) &&
         c->GetThickness() == 0.0,
       "a closed mesh with a non-finite point: shell, thickness 0");
   }
@@ -233,7 +234,8 @@ int TestSSAOSurfaceClassifier(int, char*[])
     {
       collapsed->GetPoints()->SetPoint(i, 1.0, 2.0, 3.0);
     }
-    Check(!Classify(collapsed, "sphere collapsed to a point", c), "every point at one place: shell");
+    Check(
+      !Classify(collapsed, "sphere collapsed to a point", c), "every point at one place: shell");
     vtkNew<vtkPolyData> empty;
     Check(!Classify(empty, "empty polydata", c), "no points: shell");
     vtkNew<vtkPolyData> pointsOnly;

@@ -5,7 +5,7 @@
 #include "vtkSSAODenoiseFixtures.h"
 
 #include "SSAOScenes.h"
-#include "vtkSSAORenderPass.h"
+#include "vtkSSAOTestingRenderPass.h"
 
 #include "vtkCamera.h"
 #include "vtkFloatArray.h"
@@ -132,7 +132,7 @@ GyroidTiles MakeGyroidTiles()
 }
 
 void ShowTiles(vtkRenderWindow* window, const GyroidTiles& tiles,
-  const std::array<vtkSSAORenderPass*, 4>& passes)
+  const std::array<vtkSSAOTestingRenderPass*, 4>& passes)
 {
   window->SetSize(600, 400);
   for (int i = 0; i < 4; ++i)
@@ -149,7 +149,7 @@ void ShowTiles(vtkRenderWindow* window, const GyroidTiles& tiles,
 
 //------------------------------------------------------------------------------
 FloatImage RenderNoiseFreeAO(
-  vtkRenderWindow* window, vtkRenderer* renderer, vtkSSAORenderPass* ssao)
+  vtkRenderWindow* window, vtkRenderer* renderer, vtkSSAOTestingRenderPass* ssao)
 {
   const bool blur = ssao->GetBlur();
   const bool refinement = ssao->GetProgressiveRefinement();
@@ -174,7 +174,7 @@ FloatImage RenderNoiseFreeAO(
 
 //------------------------------------------------------------------------------
 DenoiserImages RenderDenoisers(
-  vtkRenderWindow* window, vtkRenderer* renderer, vtkSSAORenderPass* ssao)
+  vtkRenderWindow* window, vtkRenderer* renderer, vtkSSAOTestingRenderPass* ssao)
 {
   DenoiserImages images;
   ssao->BlurOff();

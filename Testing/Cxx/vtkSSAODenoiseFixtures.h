@@ -8,8 +8,8 @@
 
 #include "vtkSSAOTestUtilities.h"
 
-#include "vtkSmartPointer.h"
 #include "vtkSSAOCompat.h" // for VTK_ABI_NAMESPACE_BEGIN
+#include "vtkSmartPointer.h"
 
 #include <array>
 #include <vector>
@@ -18,7 +18,7 @@ VTK_ABI_NAMESPACE_BEGIN
 class vtkRenderWindow;
 class vtkRenderer;
 VTK_ABI_NAMESPACE_END
-class vtkSSAORenderPass;
+class vtkSSAOTestingRenderPass;
 
 namespace SSAOTest
 {
@@ -26,7 +26,7 @@ namespace SSAOTest
 /// progressive refinement without denoiser (each frame has new rotations), read back as floats.
 /// Restores the pass's Blur, ProgressiveRefinement and RefinementFrames.
 FloatImage RenderNoiseFreeAO(
-  vtkRenderWindow* window, vtkRenderer* renderer, vtkSSAORenderPass* ssao);
+  vtkRenderWindow* window, vtkRenderer* renderer, vtkSSAOTestingRenderPass* ssao);
 
 /// One frame each without denoiser, with the box filter and with the bilateral filter (read
 /// back as floats); leaves `ssao` with Blur on and the bilateral filter.
@@ -37,7 +37,7 @@ struct DenoiserImages
   FloatImage Bilateral;
 };
 DenoiserImages RenderDenoisers(
-  vtkRenderWindow* window, vtkRenderer* renderer, vtkSSAORenderPass* ssao);
+  vtkRenderWindow* window, vtkRenderer* renderer, vtkSSAOTestingRenderPass* ssao);
 
 /// Foreground pixels of the window's last frame within 3 pixels of a depth discontinuity (a
 /// 4-neighbour whose view depth differs by more than 5 %, or background), from its depth
@@ -62,7 +62,7 @@ GyroidTiles MakeGyroidTiles();
 /// Sets passes[i] (switched to AO-only output) on tiles[i], places the tiles in the quarters of
 /// `window`, resized to 600x400, and renders it.
 void ShowTiles(vtkRenderWindow* window, const GyroidTiles& tiles,
-  const std::array<vtkSSAORenderPass*, 4>& passes);
+  const std::array<vtkSSAOTestingRenderPass*, 4>& passes);
 }
 
 #endif

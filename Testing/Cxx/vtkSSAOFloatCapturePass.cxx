@@ -7,8 +7,8 @@
 #include "vtkOpenGLState.h"
 #include "vtkRenderState.h"
 #include "vtkRenderer.h"
-#include "vtkTextureObject.h"
 #include "vtkSSAOCompat.h" // for VTKSSAO_GL_HEADER
+#include "vtkTextureObject.h"
 #include VTKSSAO_GL_HEADER
 
 vtkStandardNewMacro(vtkSSAOFloatCapturePass);

@@ -5,8 +5,8 @@
 #define vtkSSAOFloatCapturePass_h
 
 #include "vtkRenderPass.h"
+#include "vtkSSAOCompat.h"   // for VTK_ABI_NAMESPACE_BEGIN
 #include "vtkSmartPointer.h" // for members
-#include "vtkSSAOCompat.h" // for VTK_ABI_NAMESPACE_BEGIN
 
 #include <vector> // for pixels
 

@@ -69,16 +69,18 @@ vtkSmartPointer<vtkPolyData> SphereWithHole(double radius, double z)
 {
   vtkSmartPointer<vtkPolyData> sphere = Sphere(radius, z);
   // the fan around the south pole: every triangle with a point below 0.95 R under the centre
-  return Without(sphere, [&](vtkPolyData* pd, vtkIdList* ids) {
-    for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+  return Without(sphere,
+    [&](vtkPolyData* pd, vtkIdList* ids)
     {
-      if (pd->GetPoint(ids->GetId(k))[2] < z - 0.95 * radius)
+      for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
       {
-        return true;
+        if (pd->GetPoint(ids->GetId(k))[2] < z - 0.95 * radius)
+        {
+          return true;
+        }
       }
-    }
-    return false;
-  });
+      return false;
+    });
 }
 
 vtkSmartPointer<vtkPolyData> NonManifoldSphere(double radius, double z)

@@ -4,8 +4,8 @@
 #ifndef vtkSSAOSolidFixtures_h
 #define vtkSSAOSolidFixtures_h
 
-#include "vtkSmartPointer.h"
 #include "vtkSSAOCompat.h" // for VTK_ABI_NAMESPACE_BEGIN
+#include "vtkSmartPointer.h"
 
 VTK_ABI_NAMESPACE_BEGIN
 class vtkMultiBlockDataSet;

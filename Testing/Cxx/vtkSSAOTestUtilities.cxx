@@ -12,10 +12,10 @@
 #include "vtkRegressionTestImage.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
+#include "vtkSSAOCompat.h" // for VTKSSAO_GL_HEADER
 #include "vtkSmartPointer.h"
 #include "vtkTesting.h"
 #include "vtkWindowToImageFilter.h"
-#include "vtkSSAOCompat.h" // for VTKSSAO_GL_HEADER
 #include VTKSSAO_GL_HEADER
 #include "vtksys/SystemTools.hxx"
 
@@ -268,8 +268,8 @@ bool AllFiniteInUnitRange(const FloatImage& image)
       {
         if (!std::isfinite(p[c]) || p[c] < 0.f || p[c] > 1.f)
         {
-          std::printf("pixel (%d, %d) channel %d is %g: not a finite value in [0, 1]\n", x, y,
-            c, static_cast<double>(p[c]));
+          std::printf("pixel (%d, %d) channel %d is %g: not a finite value in [0, 1]\n", x, y, c,
+            static_cast<double>(p[c]));
           return false;
         }
       }

@@ -54,7 +54,10 @@ struct FloatImage
   int Width = 0;
   int Height = 0;
   std::vector<float> RGBA;
-  const float* At(int x, int y) const { return &this->RGBA[4 * (static_cast<size_t>(y) * this->Width + x)]; }
+  const float* At(int x, int y) const
+  {
+    return &this->RGBA[4 * (static_cast<size_t>(y) * this->Width + x)];
+  }
 };
 
 /// Renders `window` once with `pass` on `renderer`, the pass's output going into an RGBA32F

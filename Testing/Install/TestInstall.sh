@@ -40,7 +40,7 @@ import ssao_testing
 sys.exit(0 if ssao_testing.matches_baseline('$baseline', ssao_testing.read_png('$work/consumer.png')) else 1)"
 
 PYTHONPATH="$prefix/$pydest${vtkpy:+:$vtkpy}" "$python" -c \
-  "import vtkssao, vtkssao.simple; p = vtkssao.vtkSSAORenderPass(); print('import vtkssao from', vtkssao.__file__, 'kernel', p.GetKernelSize())" \
+  "import vtkssao, vtkssao.simple; p = vtkssao.vtkSSAORenderPass(); print('import vtkssao from', vtkssao.__file__, 'quality', p.GetQuality())" \
   | tee "$work/python.log"
 grep -q "$prefix" "$work/python.log"
 

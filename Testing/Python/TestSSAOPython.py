@@ -3,8 +3,8 @@
 spheres-on-a-plane scene built with vtk's Python API and compare with the baseline strictly
 (at most 0.1 % of pixels may differ by more than 2 of 255 levels in any channel, as in the C++
 tests), then check numbers read back: the pass darkens the contact region under a sphere and
-leaves the background colour untouched. vtkssao.simple's names of the methods and denoisers
-cover the pass's ranges of them.
+leaves the background colour untouched. vtkssao.simple's names of the methods and quality
+levels cover the pass's ranges of them; the public class has at most 14 settings.
 
 usage: TestSSAOPython.py BASELINE.png OUTPUT_DIR
 """
@@ -71,107 +71,72 @@ def mean_level(image):
 
 
 def check_simple_refinement():
-    """vtkssao.simple: the denoiser and progressive refinement options; a capture renders
-    until the AO has converged; bad values are refused."""
+    """vtkssao.simple: the quality and progressive refinement options; a capture renders until
+    the AO has converged; the deprecated options warn and map onto quality (or change
+    nothing); bad values are refused."""
+    import warnings
     from vtkssao import scenes, simple
     failures = []
     surface, _ = scenes.gyroid(n=24)
     simple.show(surface)
-    ssao = simple.ambient_occlusion(denoiser="box", refine=8)
+    ssao = simple.ambient_occlusion(refine=8)
     simple.capture((120, 90))
     # (ray traced: the first render of the view, then 8 still frames of rays)
-    if not (ssao.GetConverged() and ssao.GetRayTracedFrames() == 8
-            and ssao.GetDenoiser() == vtkssao.vtkSSAORenderPass.BoxDenoiser):
+    if not (ssao.GetConverged() and ssao.GetRayTracedFrames() == 8):
         failures.append(f"simple: refine=8 gave {ssao.GetRayTracedFrames()} traced frames, "
-                        f"converged {ssao.GetConverged()}, denoiser {ssao.GetDenoiser()}")
-    simple.ambient_occlusion(refine=0, denoiser="bilateral")
-    simple.capture()
+                        f"converged {ssao.GetConverged()}")
+    simple.ambient_occlusion(refine=0)
+    medium = simple.capture((120, 90))
     if ssao.GetProgressiveRefinement() or ssao.GetRefinementFrame() != 1:
         failures.append("simple: refine=0 does not turn refinement off")
-    # half resolution is the default: off, then on again
-    simple.ambient_occlusion(half_resolution=False)
-    full = simple.capture((120, 90))
-    if ssao.GetHalfResolution():
-        failures.append("simple: half_resolution=False does not turn half resolution off")
-    simple.ambient_occlusion(half_resolution=True)
-    half = simple.capture((120, 90))
-    if not ssao.GetHalfResolution() or full is None or half is None:
-        failures.append("simple: half_resolution=True does not turn half resolution on")
+    if ssao.GetQuality() != vtkssao.vtkSSAORenderPass.Medium:
+        failures.append(f"simple: the default quality is {ssao.GetQuality()}, not Medium")
+    # ultra computes every pixel with more samples: the same AO up to detail and noise
+    simple.ambient_occlusion(quality="ultra")
+    ultra = simple.capture((120, 90))
+    if ssao.GetQuality() != vtkssao.vtkSSAORenderPass.Ultra or medium is None or ultra is None:
+        failures.append("simple: quality='ultra' not applied")
     else:
-        a = vtk_to_numpy(full.GetPointData().GetScalars()).astype(float)
-        b = vtk_to_numpy(half.GetPointData().GetScalars()).astype(float)
+        a = vtk_to_numpy(medium.GetPointData().GetScalars()).astype(float)
+        b = vtk_to_numpy(ultra.GetPointData().GetScalars()).astype(float)
         diff = abs(a - b).mean()
-        print(f"simple: mean difference full / half resolution {diff:.3f} levels")
-        # the same AO up to the resolution's detail: close, yet computed differently
+        print(f"simple: mean difference medium / ultra quality {diff:.3f} levels")
+        # close, yet computed differently
         if not 0.0 < diff < 8.0:
-            failures.append(f"simple: half resolution differs by {diff:.3f} levels on average")
-    # the visibility bitmask with a thin occluder thickness lets more light through than the
-    # horizon method on the same samples (never less: it hides a subset of the directions)
-    simple.ambient_occlusion(method="horizon")
-    horizon = simple.capture((120, 90))
-    simple.ambient_occlusion(method="bitmask", thickness=0.1)
-    bitmask = simple.capture((120, 90))
-    if (ssao.GetMethod() != vtkssao.vtkSSAORenderPass.VisibilityBitmask
-            or ssao.GetOccluderThickness() != 0.1 or horizon is None or bitmask is None):
-        failures.append("simple: method='bitmask', thickness=0.1 not applied")
-    else:
-        a = mean_level(horizon)
-        b = mean_level(bitmask)
-        print(f"simple: mean level horizon {a:.2f}, bitmask with thickness 0.1 {b:.2f}")
-        if not b > a:
-            failures.append(f"simple: the bitmask ({b:.2f}) is not brighter than horizon ({a:.2f})")
-    simple.ambient_occlusion(method="bitmask", thickness=0.5)
-    # the horizon method's solid slabs stand behind solid props only: the default scene's
-    # gyroid is open at its box and the ground is a plane, so thickness changes nothing
-    # there; with every prop taken as solid (SolidDetection off) the slabs only add occluders:
-    # darker
-    simple.ambient_occlusion(method="horizon", thickness=0.5)
-    slabs = simple.capture((120, 90))
-    ssao.SolidDetectionOff()
-    solid = simple.capture((120, 90))
-    if ssao.GetHorizonThickness() != 0.5 or ssao.GetOccluderThickness() != 0.5 or slabs is None:
-        failures.append("simple: method='horizon', thickness=0.5 not applied")
-    elif horizon is not None and solid is not None:
-        a = mean_level(horizon)
-        b = mean_level(slabs)
-        c = mean_level(solid)
-        print(f"simple: mean level horizon {a:.2f}, with solid slabs 0.5 {b:.2f}, every prop "
-              f"solid {c:.2f}")
-        if b != a:
-            failures.append(f"simple: slabs on shells changed the image ({b:.2f} against {a:.2f})")
-        if not c < a:
-            failures.append(f"simple: the slabs ({c:.2f}) are not darker than without ({a:.2f})")
-    # deep slabs fill the gyroid's channels behind its walls; ended at the next surface (the
-    # second depth layer) they only fill the walls: brighter (the constant slabs assumed, not
-    # measured from the back faces)
-    ssao.BackFaceDepthOff()
-    simple.ambient_occlusion(thickness=3.0)
-    deep = simple.capture((120, 90))
-    simple.ambient_occlusion(depth_peeled=True)
-    peeled = simple.capture((120, 90))
-    if not ssao.GetDepthPeeledThickness() or deep is None or peeled is None:
-        failures.append("simple: depth_peeled=True not applied")
-    else:
-        a = mean_level(deep)
-        b = mean_level(peeled)
-        print(f"simple: mean level slabs 3, constant {a:.2f}, depth-peeled {b:.2f}")
-        if not b > a:
-            failures.append(f"simple: depth-peeled slabs ({b:.2f}) are not brighter than "
-                            f"constant ones ({a:.2f})")
-    # without slabs the layer would not be read: depth_peeled turns them on, capped at 2
-    simple.ambient_occlusion(thickness=0.0, depth_peeled=False)
-    simple.ambient_occlusion(depth_peeled=True)
-    if not ssao.GetDepthPeeledThickness() or ssao.GetHorizonThickness() != 2.0:
-        failures.append(f"simple: depth_peeled=True without slabs left thickness "
-                        f"{ssao.GetHorizonThickness()}")
-    simple.ambient_occlusion(thickness=0.0, depth_peeled=False)
-    ssao.BackFaceDepthOn()
-    ssao.SolidDetectionOn()
+            failures.append(f"simple: ultra differs from medium by {diff:.3f} levels on average")
+    # the deprecated options: a DeprecationWarning each; kernel_size and half_resolution map
+    # onto quality, the others change nothing
+    for options, quality in (({"kernel_size": 32}, "high"), ({"kernel_size": 8}, "low"),
+                             ({"kernel_size": 200}, "ultra"),
+                             ({"half_resolution": False}, "ultra"),
+                             ({"denoiser": "box"}, "medium"), ({"thickness": 0.1}, "medium"),
+                             ({"depth_peeled": True}, "medium")):
+        simple.ambient_occlusion(quality="medium")
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always")
+            simple.ambient_occlusion(**options)
+        deprecated = [w for w in caught if issubclass(w.category, DeprecationWarning)]
+        got = simple.QUALITIES[ssao.GetQuality()]
+        if len(deprecated) != 1 or got != quality:
+            failures.append(f"simple: {options} gave {len(deprecated)} deprecation warnings "
+                            f"and quality {got}, not 1 and {quality}")
+    simple.ambient_occlusion(quality="medium")
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", DeprecationWarning)
+        simple.ambient_occlusion(thickness=0.1, depth_peeled=True, denoiser="box")
+    ignored = simple.capture((120, 90))
+    if ignored is None or medium is None or (
+            vtk_to_numpy(ignored.GetPointData().GetScalars()).astype(int)
+            != vtk_to_numpy(medium.GetPointData().GetScalars()).astype(int)).any():
+        failures.append("simple: the deprecated thickness, depth_peeled and denoiser changed "
+                        "the image")
     simple.ambient_occlusion(method="hemisphere")
-    for bad in ({"denoiser": "median"}, {"refine": -1}, {"refine": 2.5}, {"thickness": 0.5},
-                {"depth_peeled": True}):
+    for bad in ({"denoiser": "median"}, {"refine": -1}, {"refine": 2.5},
+                {"quality": "best"}, {"kernel_size": 0}, {"kernel_size": 2.5}):
         try:
-            simple.ambient_occlusion(**bad)
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore", DeprecationWarning)
+                simple.ambient_occlusion(**bad)
             failures.append(f"simple: {bad} was accepted")
         except ValueError as error:
             print(f"refused {bad}: {error}")
@@ -232,15 +197,32 @@ def check_converge():
 
 
 def check_names():
-    """simple.METHODS and DENOISERS name every value of the pass's Method and Denoiser."""
+    """simple.METHODS and QUALITIES name every value of the pass's Method and Quality; the
+    pass's public header has at most 14 settings (Set<Name> with a Get<Name>, beyond those of
+    vtkImageProcessingPass), and the internal ones are the testing pass's."""
     from vtkssao import simple
+    from vtkssao.vtkSSAOTesting import vtkSSAOTestingRenderPass
     ssao = vtkssao.vtkSSAORenderPass()
     failures = []
-    for names, name in ((simple.METHODS, "Method"), (simple.DENOISERS, "Denoiser")):
+    for names, name in ((simple.METHODS, "Method"), (simple.QUALITIES, "Quality")):
         lo, hi = getattr(ssao, f"Get{name}MinValue")(), getattr(ssao, f"Get{name}MaxValue")()
         if (lo, hi) != (0, len(names) - 1):
             failures.append(f"simple names {len(names)} values of {name}, the pass has "
                             f"[{lo}, {hi}]")
+
+    def settings(cls):
+        names = {m[3:] for m in dir(cls) if m.startswith("Set") and hasattr(cls, "Get" + m[3:])}
+        return names - {m[3:] for m in dir(vtk.vtkImageProcessingPass) if m.startswith("Set")}
+
+    public = settings(vtkssao.vtkSSAORenderPass)
+    print(f"vtkSSAORenderPass settings ({len(public)}): {', '.join(sorted(public))}")
+    if len(public) > 14:
+        failures.append(f"vtkSSAORenderPass has {len(public)} settings, more than 14")
+    internal = settings(vtkSSAOTestingRenderPass) - public
+    for name in ("HorizonSteps", "KernelSize", "HalfResolution", "SolidDetection",
+                 "BackFaceDepth", "DepthOnly", "StageTiming"):
+        if name not in internal:
+            failures.append(f"{name}: not an internal setting of vtkSSAOTestingRenderPass")
     return failures
 
 

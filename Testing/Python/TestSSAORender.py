@@ -41,12 +41,9 @@ def render(out_dir, name, *args):
 
 
 # the parameters of the pass the CLI has options for or touches, compared after a render
-PASS_PARAMETERS = ("Method", "Radius", "RadiusFraction", "AutomaticRadius", "KernelSize", "Bias",
-                   "Intensity", "Blur", "OutputMode", "Denoiser", "HorizonSlices",
-                   "HorizonSteps", "CompositeMode", "ThinOccluderCompensation",
-                   "HorizonThickness", "OccluderThickness", "ProgressiveRefinement",
-                   "RefinementFrames", "HalfResolution", "DepthPeeledThickness", "BackFaceDepth",
-                   "AOColor")
+PASS_PARAMETERS = ("Method", "Radius", "RadiusFraction", "AutomaticRadius", "Quality", "Bias",
+                   "Intensity", "Blur", "OutputMode", "CompositeMode", "ProgressiveRefinement",
+                   "RefinementFrames", "RefinementMethod", "AOColor")
 
 
 def option_help(help_text, option):
@@ -63,6 +60,7 @@ def check_help():
     ssao = vtkssao.vtkSSAORenderPass()
     failures = []
     expected = {"--method": f"({simple.METHODS[ssao.GetMethod()]})",
+                "--quality": f"({simple.QUALITIES[ssao.GetQuality()]})",
                 "--no-blur": f"(blur {'on' if ssao.GetBlur() else 'off'})"}
     for option, name, kind in ssao_testing.RANGED_OPTIONS:
         lo, hi = ssao_testing.pass_range(ssao, name, kind)
@@ -92,7 +90,8 @@ def check_options(out_dir):
                 failures.append(f"{option} {value!r} (an end of the pass's range) not taken")
     args = parser.parse_args(["-o", "x.png"])
     unset = {"method": args.method, "radius": args.radius,
-             "radius_fraction": args.radius_fraction, "kernel_size": args.kernel_size,
+             "radius_fraction": args.radius_fraction, "quality": args.quality,
+             "kernel_size": args.kernel_size,
              "bias": args.bias, "intensity": args.intensity}
     if any(v is not None for v in unset.values()):
         failures.append(f"options not given are not None: {unset}")
@@ -157,7 +156,7 @@ def main(samples, baselines, out_dir):
         "vtp-color-by": (os.path.join(samples, "torus.vtp"), "--color-by", "height",
                          "--colormap", "coolwarm", *view, "--parallel"),
         "ao-only": (os.path.join(samples, "torus.ply"), "--ao-only", *view,
-                    "--background", "1,0,1", "--kernel-size", "32", "--radius", "0.4"),
+                    "--background", "1,0,1", "--radius", "0.4"),
     }
     for name, args in checks.items():
         image = render(out_dir, name, *args)
@@ -166,6 +165,20 @@ def main(samples, baselines, out_dir):
         elif not ssao_testing.matches_baseline(
                 os.path.join(baselines, f"TestSSAORender-{name}.png"), image):
             failures.append(f"{name}: differs from its baseline")
+    # --quality changes the image; the deprecated --kernel-size N is the level with at least N
+    # hemisphere samples, with a warning
+    torus = os.path.join(samples, "torus.ply")
+    high = render(out_dir, "quality-high", torus, *view, "--quality", "high")
+    medium = render(out_dir, "quality-medium", torus, *view)
+    out = os.path.join(out_dir, "TestSSAORender-kernel-size.png")
+    status, _, stderr = ssao_testing.run_tool("vtkssao.render", torus, *view, "--kernel-size",
+                                              "32", "-o", out, "--size", SIZE)
+    if high is None or medium is None or status != 0:
+        failures.append(f"--quality high / --kernel-size 32: the renderer failed ({status})")
+    elif not (high != medium).any():
+        failures.append("--quality high renders the image of the default quality")
+    elif (ssao_testing.read_png(out) != high).any() or "deprecated" not in stderr:
+        failures.append(f"--kernel-size 32 is not --quality high with a warning: {stderr}")
     ao_only = ssao_testing.read_png(os.path.join(out_dir, "TestSSAORender-ao-only.png"))
     magenta = (ao_only == [255, 0, 255]).all(axis=2)
     gray = (ao_only[..., 0] == ao_only[..., 1]) & (ao_only[..., 1] == ao_only[..., 2])

@@ -174,8 +174,9 @@ def viewer_cases(c, radius):
                        ("+", f"radius {radius * 1.25:.3g} |"),
                        ("+ +", f"radius {radius * 1.25 ** 2:.3g} |"),
                        ("+ a -", f"radius {radius:.3g} |"),
-                       ("r k", "2x32 slices x steps |"),
-                       ("m m k", "kernel 32 |")):
+                       ("", "quality medium |"),
+                       ("r k", "quality high |"),
+                       ("m m k k k", "quality low |")):
         stdout = c.succeeds(f"viewer: --keys '{keys}' --screenshot",
                             [*VIEWER, "--keys", keys, "--screenshot", c.out])
         line = stdout.strip().splitlines()[-1] if stdout.strip() else ""

@@ -90,7 +90,6 @@ def run_tool(module, *args):
 RANGED_OPTIONS = (
     ("--radius", "Radius", float),
     ("--radius-fraction", "RadiusFraction", float),
-    ("--kernel-size", "KernelSize", int),
     ("--bias", "Bias", float),
     ("--intensity", "Intensity", float),
 )

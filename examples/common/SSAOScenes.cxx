@@ -2,27 +2,27 @@
 #include "SSAOScenes.h"
 
 #include "vtkActor.h"
+#include "vtkActorCollection.h"
+#include "vtkAppendPolyData.h"
+#include "vtkBox.h"
 #include "vtkCamera.h"
+#include "vtkCubeSource.h"
 #include "vtkElevationFilter.h"
-#include "vtkFlyingEdges3D.h"
 #include "vtkFloatArray.h"
+#include "vtkFlyingEdges3D.h"
 #include "vtkImageData.h"
+#include "vtkImplicitBoolean.h"
 #include "vtkLookupTable.h"
 #include "vtkNew.h"
 #include "vtkPlaneSource.h"
 #include "vtkPointData.h"
 #include "vtkPolyDataMapper.h"
+#include "vtkPolyDataNormals.h"
 #include "vtkProperty.h"
 #include "vtkRenderer.h"
-#include "vtkSphereSource.h"
-#include "vtkActorCollection.h"
-#include "vtkAppendPolyData.h"
-#include "vtkCubeSource.h"
-#include "vtkImplicitBoolean.h"
-#include "vtkBox.h"
-#include "vtkSphere.h"
 #include "vtkSampleFunction.h"
-#include "vtkPolyDataNormals.h"
+#include "vtkSphere.h"
+#include "vtkSphereSource.h"
 #include "vtkWarpScalar.h"
 
 #include <algorithm>
@@ -77,8 +77,8 @@ void AddGyroidScene(vtkRenderer* ren)
         const double y = k * (-extent + ky * spacing);
         const double z = k * (kz * spacing);
         values->SetValue(id++,
-          static_cast<float>(std::sin(x) * std::cos(y) + std::sin(y) * std::cos(z) +
-            std::sin(z) * std::cos(x)));
+          static_cast<float>(
+            std::sin(x) * std::cos(y) + std::sin(y) * std::cos(z) + std::sin(z) * std::cos(x)));
       }
     }
   }
@@ -126,9 +126,9 @@ void AddSpheresOnPlane(vtkRenderer* ren)
   static const double spheres[][4] = { { 0.0, 0.0, 1.0, 1.0 }, { 1.7, 0.3, 0.8, 0.8 },
     { -1.5, 0.9, 0.7, 0.7 }, { 0.4, -1.6, 0.75, 0.75 }, { 0.2, 0.4, 2.2, 0.6 },
     { -0.9, -1.1, 0.5, 0.5 }, { 2.6, -1.4, 0.55, 0.55 }, { -2.8, -0.6, 0.9, 0.9 } };
-  static const double colors[][3] = { { 0.9, 0.3, 0.25 }, { 0.95, 0.95, 0.95 },
-    { 0.3, 0.45, 0.9 }, { 0.95, 0.95, 0.95 }, { 0.9, 0.75, 0.2 }, { 0.3, 0.8, 0.4 },
-    { 0.95, 0.95, 0.95 }, { 0.3, 0.45, 0.9 } };
+  static const double colors[][3] = { { 0.9, 0.3, 0.25 }, { 0.95, 0.95, 0.95 }, { 0.3, 0.45, 0.9 },
+    { 0.95, 0.95, 0.95 }, { 0.9, 0.75, 0.2 }, { 0.3, 0.8, 0.4 }, { 0.95, 0.95, 0.95 },
+    { 0.3, 0.45, 0.9 } };
   int i = 0;
   for (const auto& s : spheres)
   {
@@ -225,7 +225,8 @@ void AddMolecule(vtkRenderer* ren)
     const double r = std::sqrt(1.0 - z * z);
     const double shell = 1.2 + 2.4 * Halton(i + 1, 2);
     vtkNew<vtkSphereSource> sphere;
-    sphere->SetCenter(shell * r * std::cos(golden * i), shell * r * std::sin(golden * i), shell * z);
+    sphere->SetCenter(
+      shell * r * std::cos(golden * i), shell * r * std::sin(golden * i), shell * z);
     sphere->SetRadius(radii[i % 3]);
     sphere->SetThetaResolution(24);
     sphere->SetPhiResolution(16);
@@ -282,8 +283,8 @@ void AddPorousSolid(vtkRenderer* ren)
   for (int i = 0; i < 40; ++i)
   {
     vtkNew<vtkSphere> hole;
-    hole->SetCenter(-3.2 + 6.4 * Halton(i + 1, 2), -3.2 + 6.4 * Halton(i + 1, 3),
-      -3.2 + 6.4 * Halton(i + 1, 5));
+    hole->SetCenter(
+      -3.2 + 6.4 * Halton(i + 1, 2), -3.2 + 6.4 * Halton(i + 1, 3), -3.2 + 6.4 * Halton(i + 1, 5));
     hole->SetRadius(0.5 + 0.6 * Halton(i + 1, 7));
     solid->AddFunction(hole);
   }
@@ -361,8 +362,9 @@ void AddLevelSet(vtkRenderer* ren, const std::function<double(double, double, do
     {
       for (int i = 0; i < dims[0]; ++i)
       {
-        values->SetValue(id++, static_cast<float>(field(bounds[0] + i * spacing,
-                                 bounds[2] + j * spacing, bounds[4] + k * spacing)));
+        values->SetValue(id++,
+          static_cast<float>(
+            field(bounds[0] + i * spacing, bounds[2] + j * spacing, bounds[4] + k * spacing)));
       }
     }
   }
@@ -387,7 +389,8 @@ void AddMachinedPart(vtkRenderer* ren)
   const double boss[6] = { -1.6, 1.6, -2, 2, 1, 2 };
   const double pocket[6] = { -1.2, -0.3, -1.6, -0.6, 1.6, 2.5 };
   const double slot[6] = { 2.0, 3.5, -0.4, 0.4, 0.5, 1.5 };
-  auto field = [&](double x, double y, double z) {
+  auto field = [&](double x, double y, double z)
+  {
     double d = std::min(BoxDistance(x, y, z, base), BoxDistance(x, y, z, boss));
     // four vertical through bores in the flange, one horizontal through the boss
     for (double sx : { -2.3, 2.3 })
@@ -442,12 +445,15 @@ void AddCavityBlock(vtkRenderer* ren)
     }
     cavities.push_back(c);
   }
-  auto field = [&](double x, double y, double z) {
+  auto field = [&](double x, double y, double z)
+  {
     double d = BoxDistance(x, y, z, block);
     for (const Cavity& c : cavities)
     {
-      d = std::max(d, c.Radius - std::sqrt((x - c.C[0]) * (x - c.C[0]) +
-                                   (y - c.C[1]) * (y - c.C[1]) + (z - c.C[2]) * (z - c.C[2])));
+      d = std::max(d,
+        c.Radius -
+          std::sqrt((x - c.C[0]) * (x - c.C[0]) + (y - c.C[1]) * (y - c.C[1]) +
+            (z - c.C[2]) * (z - c.C[2])));
     }
     return d;
   };
@@ -465,17 +471,17 @@ void AddCreature(vtkRenderer* ren)
     double R[3];
   };
   const std::vector<Part> parts = {
-    { { 1.9, 0.0, 0.95 }, { 0.6, 0.55, 0.55 } },    // head
-    { { 1.95, 0.42, 1.6 }, { 0.22, 0.07, 0.42 } },  // ears, thin
+    { { 1.9, 0.0, 0.95 }, { 0.6, 0.55, 0.55 } },   // head
+    { { 1.95, 0.42, 1.6 }, { 0.22, 0.07, 0.42 } }, // ears, thin
     { { 1.95, -0.42, 1.6 }, { 0.22, 0.07, 0.42 } },
-    { { 2.45, 0.0, 0.8 }, { 0.3, 0.25, 0.2 } },     // snout
-    { { 1.0, 0.55, -0.85 }, { 0.4, 0.28, 0.5 } },   // feet
-    { { 1.0, -0.55, -0.85 }, { 0.4, 0.28, 0.5 } },
-    { { -1.0, 0.55, -0.85 }, { 0.4, 0.28, 0.5 } },
+    { { 2.45, 0.0, 0.8 }, { 0.3, 0.25, 0.2 } },   // snout
+    { { 1.0, 0.55, -0.85 }, { 0.4, 0.28, 0.5 } }, // feet
+    { { 1.0, -0.55, -0.85 }, { 0.4, 0.28, 0.5 } }, { { -1.0, 0.55, -0.85 }, { 0.4, 0.28, 0.5 } },
     { { -1.0, -0.55, -0.85 }, { 0.4, 0.28, 0.5 } },
-    { { -2.0, 0.0, 0.55 }, { 0.6, 0.16, 0.16 } },   // tail
+    { { -2.0, 0.0, 0.55 }, { 0.6, 0.16, 0.16 } }, // tail
   };
-  auto field = [&](double x, double y, double z) {
+  auto field = [&](double x, double y, double z)
+  {
     // the body, folded: its radius ripples across x (skin folds)
     const double body[3] = { 0.0, 0.0, 0.2 };
     const double fold = 1.0 + 0.05 * std::sin(9.0 * x) * (1.0 - std::min(std::fabs(x) / 1.6, 1.0));

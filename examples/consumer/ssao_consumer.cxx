@@ -33,8 +33,8 @@ int main(int argc, char* argv[])
   plane->SetOrigin(-3, -3, 0.5);
   plane->SetPoint1(3, -3, 0.5);
   plane->SetPoint2(-3, 3, 0.5);
-  for (vtkPolyDataAlgorithm* source : { static_cast<vtkPolyDataAlgorithm*>(sphere),
-         static_cast<vtkPolyDataAlgorithm*>(plane) })
+  for (vtkPolyDataAlgorithm* source :
+    { static_cast<vtkPolyDataAlgorithm*>(sphere), static_cast<vtkPolyDataAlgorithm*>(plane) })
   {
     vtkNew<vtkPolyDataMapper> mapper;
     mapper->SetInputConnection(source->GetOutputPort());

@@ -19,59 +19,9 @@
 // Perspective and parallel projections: v is -p normalised or +z, and the slice directions
 // are screen directions in both.
 //
-// Thickness heuristic (paper, section 4.3, "thickness heuristic"): the depth buffer is a
-// height field, so a thin occluder seems to extend infinitely far behind itself. With
-// thinOccluderCompensation c > 0 a horizon relaxes towards each farther sample that lies
-// below it, h <- mix(h, s, c), instead of keeping its maximum: the occlusion of an object is
-// forgotten once the search has passed behind it. c = 0 is the plain maximum.
-//
-// Solid slabs (thickness T > 0): the opposite failure. A sample whose front is farther than R
-// from P (an object standing in front of P, seen in front of it) is dropped by the falloff,
-// yet the solid behind that front may come within R of P, as the hidden half of a sphere
-// resting on a floor does. Each sample is taken as the segment from its front q to q + T e
-// (e along the eye ray, away from the eye); where the front lies beyond R, the point at which
-// the segment enters the sphere of radius R about P stands for it, and counts fully: the rest
-// of the slab within R lies farther along the eye ray, lower as seen from P (unless the ray
-// passes over P). T = 0 turns the slabs off. Slabs stand only behind solid props: the
-// G-buffer's view-z target carries per pixel the depth of solid behind the prop's surface
-// (0 for a shell, whose slab would occlude the space behind it as if it were solid; the
-// estimated wall thickness for a closed solid): a solid whose walls are thinner than T has
-// no slabs either. With SSAO_BACK_LAYER
-// (DepthPeeledThickness) a solid's slab ends at the nearest surface behind its front, from a
-// second depth layer, so T only caps it: a solid's slab is its own depth, a wall's its
-// thickness.
-//
-// Measured slabs (SSAO_BACK_FACES): where a solid's hidden side was measured at the sample's
-// texel and lies within R of P along the eye ray, the solid ends there and the space behind
-// it is open: the slab hides only the directions of its chord, from its entry into the sphere
-// of radius R to its hidden side, not every direction below the entry (the creature's folds:
-// a leg in front of the body hides the leg, not the gap behind it). The chords of one side
-// are taken as one interval, from the highest entry to the lowest hidden side (a solid's
-// cross-section in the slice, seen from P, spans one interval), which goes into the side's
-// band once the search is done (ssaoMergeBand); a band that reaches the horizon raises it.
-// (Merging each chord into the band as it is found, and joining chords to the surface before
-// them, cost a quarter more occlusion time on llvmpipe, which runs every branch, and was
-// less accurate: docs/findings.md.) Where the solid leaves the sphere before
-// its hidden side, or its pieces may overlap (its hidden side may lie inside more of it: the
-// sign the hidden sides' target carries, vtkSSAORenderPass::FindOverlappingSolids), the slab
-// raises the horizon to its entry, as an assumed one does.
-//
-// What the frame's props hold decides what is compiled (vtkSSAORenderPass, as the G-buffer
-// draw finds it): SSAO_SOLIDS when any solid was drawn (the sub-pixel coverage weighting),
-// SSAO_SLABS when any solid has slabs (walls at least T thick, or any solid with
-// SSAO_BACK_LAYER), SSAO_THIN_SOLIDS when any solid's walls are thinner than T (without
-// SSAO_BACK_LAYER). Code that no pixel of the frame can take is left out: a scene of shells
-// pays for none of it.
-//
-// Visibility bitmask (SSAO_BITMASK, ssaoBitmaskSide): the same slices and samples, but each
-// sample hides only the directions it covers as a surface of finite thickness, recorded in 32
-// sectors per side of a slice instead of one horizon angle.
-//
-// Cost per step (horizon): one texel fetch, a division (carrying z to the sample) and an inverse
-// square root; the view position of a sample is affine in its distance along the slice for a
-// given z, so it is formed from per-slice constants; the bounds check is one comparison with
-// the distance at which the slice leaves the viewport. Per slice: two arc cosines (a
-// polynomial, |error| < 7e-5) and no other transcendental function.
+// docs/design.md ("The horizon method in detail") explains the rest: the thickness heuristic, the
+// solid slabs and their measured ends, the compile-time switches, the visibility bitmask
+// (SSAO_BITMASK, ssaoBitmaskSide) and the cost per step.
 //=========================================================================
 
 // Compile-time switches (slices and steps), substituted by vtkSSAORenderPass.
@@ -105,14 +55,13 @@ uniform sampler2D backZTex;
 uniform sampler2D backFacesTex;
 #endif
 
-const float ssaoPi = 3.14159265358979;
 
 // arccos(x) for x in [-1, 1]: Abramowitz and Stegun 4.4.45, |error| <= 6.7e-5 rad.
 float ssaoFastAcos(float x)
 {
   float a = min(abs(x), 1.0);
   float r = sqrt(1.0 - a) * (1.5707288 + a * (-0.2121144 + a * (0.0742610 - 0.0187293 * a)));
-  return x >= 0.0 ? r : ssaoPi - r;
+  return x >= 0.0 ? r : SSAO_PI - r;
 }
 
 // Distance along `dir` from `c` (pixel coordinates) at which the slice leaves the viewport
@@ -140,13 +89,9 @@ bool ssaoSliceSample(int step, vec2 c, vec2 dir, float exitDistance, vec2 alpha,
   out ivec2 texel, out float texelZ, out float solidDepth)
 {
   // distances from 1 pixel to R. The horizon search spaces them evenly: the reference counts
-  // an occluder anywhere within R, and a horizon peak between two samples is missed (its
-  // estimate is too bright by the samples' spacing; on the accuracy benchmark at 4 x 8 and
-  // half resolution, squared spacing, denser near P, gave RMSE 0.055 / 0.089 / 0.139 on the
-  // terrain / molecule / isosurface, even spacing 0.048 / 0.085 / 0.130). The bitmask keeps
-  // the squared spacing: its thin occluders are found near P, and with even spacing a fin as
-  // thin as the hard cases' reads too dark (bias -0.027 against -0.017 with squared spacing,
-  // TestSSAORenderPassHardCases).
+  // an occluder anywhere within R, and a horizon peak between two samples is missed (too
+  // bright by the samples' spacing). The bitmask keeps the squared spacing: its thin
+  // occluders are found near P (docs/findings.md measured both).
   float u = (float(step) + stepJitter) / float(SSAO_STEPS);
 #ifdef SSAO_BITMASK
   u *= u;
@@ -172,10 +117,13 @@ bool ssaoSliceSample(int step, vec2 c, vec2 dir, float exitDistance, vec2 alpha,
 // Consecutive samples belong to one surface when their depth difference is below the
 // thickness or below this many times their lateral distance (a surface seen up to 85 degrees
 // from face-on); the surface between them hides the directions between their fronts. Larger
-// depth steps are edges in front of farther surfaces, where only the thickness hides. (On the
-// hard cases' spheres and thin walls at 4 x 16, ray-traced RMSE: 6 gave 0.030 / 0.051, 12
-// gives 0.024 / 0.054, and a test on the depth difference alone 0.041 / 0.042.)
+// depth steps are edges in front of farther surfaces, where only the thickness hides (the
+// value is docs/findings.md's, measured on the hard cases).
 const float ssaoSurfaceSlope = 12.0;
+
+// "No previous sample" for the chains of consecutive samples: infinitely far along the eye ray,
+// so that no sample joins it.
+const vec3 ssaoNoSample = vec3(0.0, 0.0, 1e30);
 
 // The cosine-weighted measure of one side of a slice from v to the angle a = arccos(x):
 // A(a) = integral_0^a sin(t) cos(t - g) dt = (cos g + 2 a sin g - cos(2 a - g)) / 4 (eq. 10 of
@@ -221,13 +169,17 @@ vec2 ssaoMergeBand(vec2 band, vec2 chain, float low)
 vec3 ssaoHorizonSide(vec2 c, vec2 dir, float exitDistance, vec2 alpha, vec2 beta, vec2 dAlpha,
   vec2 dBeta, vec3 pb, vec3 v, vec2 gradient, float low, float screenRadius, float stepJitter)
 {
-  // binary visibility within R, softened between 0.975 R and 1.025 R (on the squared
-  // distance), so that on average it cuts at R; background is infinitely far
-  float hi = 1.050625 * radius * radius;
-  float invRange = 1.0 / (0.1 * radius * radius);
-  // solid slabs: the sphere where the falloff starts, (0.975 R)^2, and its inverse radius
-  float lo = 0.950625 * radius * radius;
-  float invLo = 1.0 / (0.975 * radius);
+  // binary visibility within R, softened between SSAO_FALLOFF_INNER R and
+  // SSAO_FALLOFF_OUTER R (on the squared distance), so that on average it cuts at R;
+  // background is infinitely far
+  const float outer2 = SSAO_FALLOFF_OUTER * SSAO_FALLOFF_OUTER;
+  const float inner2 = SSAO_FALLOFF_INNER * SSAO_FALLOFF_INNER;
+  float hi = outer2 * radius * radius;
+  float invRange = 1.0 / ((outer2 - inner2) * radius * radius);
+  // solid slabs: the sphere where the falloff starts, (SSAO_FALLOFF_INNER R)^2, and its
+  // inverse radius
+  float lo = inner2 * radius * radius;
+  float invLo = 1.0 / (SSAO_FALLOFF_INNER * radius);
   float horizon = low;
   // the thin solids' band, and the chain being followed: its top and bottom, and the
   // previous sample (P at first, on the tangent plane) with its cosine
@@ -265,7 +217,7 @@ vec3 ssaoHorizonSide(vec2 c, vec2 dir, float exitDistance, vec2 alpha, vec2 beta
 #ifdef SSAO_SLABS
     if (valid && weight < 1.0 && thickness > 0.0 && solidDepth > 0.0)
     {
-      // |delta + s e|^2 = (0.975 R)^2: s = -b -+ sqrt(b^2 - d2 + lo), b = delta . e; the first
+      // |delta + s e|^2 = (SSAO_FALLOFF_INNER R)^2: s = -b -+ sqrt(b^2 - d2 + lo), b = delta . e; the first
       // root, when it lies on the slab (0 <= s <= T), is its entry into the sphere
       vec3 e = ssaoParallel() ? vec3(0.0, 0.0, -1.0) : q * inversesqrt(dot(q, q));
       float b = dot(delta, e);
@@ -354,7 +306,7 @@ vec3 ssaoHorizonSide(vec2 c, vec2 dir, float exitDistance, vec2 alpha, vec2 beta
       }
       horizon = h >= horizon ? h : mix(horizon, h, valid ? thinOccluderCompensation : 0.0);
     }
-    previousQ = valid ? q : vec3(0.0, 0.0, 1e30);
+    previousQ = valid ? q : ssaoNoSample;
     previousCosine = h;
   }
   if (inChain)
@@ -407,14 +359,14 @@ float ssaoBitmaskSide(vec2 c, vec2 dir, float exitDistance, vec2 alpha, vec2 bet
   vec2 dBeta, vec3 pb, vec3 v, vec2 gradient, float g, float cosG, float sinG, float screenRadius,
   float stepJitter)
 {
-  float total = (2.0 * cosG + (ssaoPi + 2.0 * g) * sinG) / 4.0;
+  float total = (2.0 * cosG + (SSAO_PI + 2.0 * g) * sinG) / 4.0;
   float toSector = 32.0 / max(total, 1e-30);
   float r2 = radius * radius;
   uint hidden = 0u;
   // the previous sample's front sector and position, when within R (else one no sample can
   // connect to)
   float previousSector = 0.0;
-  vec3 previousQ = vec3(0.0, 0.0, 1e30);
+  vec3 previousQ = ssaoNoSample;
   for (int step = 0; step < SSAO_STEPS; ++step)
   {
     vec3 q;
@@ -454,7 +406,7 @@ float ssaoBitmaskSide(vec2 c, vec2 dir, float exitDistance, vec2 alpha, vec2 bet
     }
     else
     {
-      previousQ = vec3(0.0, 0.0, 1e30);
+      previousQ = ssaoNoSample;
     }
   }
   return total * float(32 - ssaoBitCount(hidden)) / 32.0;
@@ -515,14 +467,14 @@ void main()
   // per-pixel rotation of the slices and jitter of the steps, from the noise tile's angle,
   // shifted every frame by frameJitter (zero unless the view is still)
   vec2 rot = texelFetch(noiseTex, aoPix & (SSAO_NOISE_SIZE - 1), 0).rg;
-  float u = fract(atan(rot.y, rot.x) / (2.0 * ssaoPi) + 1.0);
+  float u = fract(atan(rot.y, rot.x) / (2.0 * SSAO_PI) + 1.0);
   float sliceJitter = fract(u + frameJitter.x);
   float stepJitter = fract(u * float(SSAO_NOISE_SIZE) + 0.5 + frameJitter.y);
 
   float visibility = 0.0;
   for (int slice = 0; slice < SSAO_SLICES; ++slice)
   {
-    float phi = (float(slice) + sliceJitter) * ssaoPi / float(SSAO_SLICES);
+    float phi = (float(slice) + sliceJitter) * SSAO_PI / float(SSAO_SLICES);
     vec2 dir = vec2(cos(phi), sin(phi)); // screen direction; view x and y point the same way
 
     // the slice plane holds v and the view direction of dir; n projected into it

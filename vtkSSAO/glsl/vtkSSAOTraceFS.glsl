@@ -32,7 +32,7 @@ uniform int raysPerFrame;
 uniform float radius;
 uniform float rayOffset;      // start of the rays off the surface, along the normal
 
-const vec2 ssaoR2 = vec2(0.7548776662466927, 0.5698402909980532);
+const vec2 ssaoR2 = vec2(SSAO_R2_A1, SSAO_R2_A2);
 
 // Wellons' "lowbias32" integer hash.
 uint ssaoHash(uint x)
@@ -78,7 +78,7 @@ void main()
   {
     vec2 u = fract(rotation + sequenceStart + ssaoR2 * float(i));
     float r = sqrt(u.x);
-    float phi = 6.283185307179586 * u.y;
+    float phi = 2.0 * SSAO_PI * u.y;
     vec3 d = r * cos(phi) * t + r * sin(phi) * b + sqrt(max(0.0, 1.0 - u.x)) * n;
     int hit;
     open += ssaoTrace(o, d, radius, false, hit) < 0.0 ? 1 : 0;

@@ -74,7 +74,7 @@ void ssaoChildAt(ivec2 pix, out ssaoChild c)
   c.n = c.hasNormal ? ssaoDecodeNormal(c.e) : ssaoViewDirection(c.p);
   c.acc = vec2(0.0);
   c.nearest = 1.0;
-  c.nearestDistance = 3.0e38;
+  c.nearestDistance = SSAO_HUGE;
 }
 
 // Adds lattice point l with bilinear weight `bilinear` (a point of weight 0 is left out, of

@@ -138,8 +138,12 @@ def make_parser():
                      default="default: automatic, see --radius-fraction", first=_positive)
     _add_pass_option(g, ssao, "--radius-fraction", "RadiusFraction",
                      "AO radius as a fraction of the scene's bounding diagonal")
-    _add_pass_option(p, ssao, "--kernel-size", "KernelSize",
-                     "hemisphere method: AO samples per pixel", int)
+    p.add_argument("--quality", choices=simple.QUALITIES,
+                   help="samples and resolution of the AO estimator "
+                   f"({simple.QUALITIES[ssao.GetQuality()]})")
+    p.add_argument("--kernel-size", type=_in_range(1, 256, int), metavar="N",
+                   help="deprecated, use --quality: the level with at least N hemisphere "
+                   "samples, 1..256")
     _add_pass_option(p, ssao, "--bias", "Bias", "depth bias as a fraction of the radius")
     _add_pass_option(p, ssao, "--intensity", "Intensity", "AO exponent")
     p.add_argument("--no-blur", action="store_true",
@@ -221,6 +225,9 @@ def main(argv=None):
     except (OSError, ValueError) as error:
         print(f"vtkssao-render: error: {error}", file=sys.stderr)
         return 2
+    if args.kernel_size is not None:
+        print("vtkssao-render: warning: --kernel-size is deprecated and will be removed in the "
+              "next release: use --quality", file=sys.stderr)
 
     simple.background(args.background)
     if args.input is None and args.azimuth == 0.0 and args.elevation == 0.0:
@@ -231,9 +238,11 @@ def main(argv=None):
     # None for what the user did not set: the pass keeps its own default
     ssao = simple.ambient_occlusion(
         enabled=not (args.no_ao or args.side_by_side), radius=args.radius,
-        radius_fraction=args.radius_fraction, kernel_size=args.kernel_size, bias=args.bias,
+        radius_fraction=args.radius_fraction, bias=args.bias,
         intensity=args.intensity, blur=False if args.no_blur else None,
-        ao_only=True if args.ao_only else None, method=args.method)
+        ao_only=True if args.ao_only else None, method=args.method,
+        quality=args.quality or (None if args.kernel_size is None
+                                 else simple._quality_for_kernel_size(args.kernel_size)))
     try:
         image = simple.capture(args.size, args.converge)
         if args.side_by_side:

@@ -10,7 +10,7 @@
 
 There is one active view (renderer, render window, vtkSSAORenderPass), made on first use;
 ``get_view()`` returns it for everything the functions do not cover, e.g.
-``get_view().ssao.SetKernelSize(32)``. ``reset_session()`` starts over.
+``get_view().ssao.SetAOColor(0.1, 0.1, 0.3)``. ``reset_session()`` starts over.
 """
 import ctypes
 import importlib
@@ -19,6 +19,7 @@ import os
 import re
 import stat
 import tempfile
+import warnings
 
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  (OpenGL factory overrides)
 import vtkmodules.vtkInteractionStyle  # noqa: F401
@@ -35,10 +36,13 @@ from . import meshcheck
 from . import vtkSSAO as vtkssao_module
 from .vtkSSAO import vtkSSAORenderPass
 
-# Names of the pass's ambient-occlusion estimators and denoisers, in the order of its enum
-# values (vtkSSAORenderPass.Hemisphere, .Horizon, .VisibilityBitmask; .BoxDenoiser,
-# .BilateralDenoiser): METHODS[ssao.GetMethod()] names the method in use.
+# Names of the pass's ambient-occlusion estimators and quality levels, in the order of its
+# enum values (vtkSSAORenderPass.Hemisphere, .Horizon, .VisibilityBitmask; .Low, .Medium,
+# .High, .Ultra): METHODS[ssao.GetMethod()] names the method in use.
 METHODS = ("hemisphere", "horizon", "bitmask")
+QUALITIES = ("low", "medium", "high", "ultra")
+# Deprecated (ambient_occlusion's denoiser argument, kept for one release): the pass always
+# uses the bilateral denoiser now.
 DENOISERS = ("box", "bilateral")
 
 # Control points (position in [0, 1], r, g, b) of the colour maps offered by name.
@@ -57,9 +61,6 @@ COLORMAPS = {
 BACKGROUND = (0.32, 0.34, 0.43)
 SURFACE_COLOR = (0.85, 0.85, 0.85)
 COLORMAP = "viridis"
-# The horizon method's slab thickness (fraction of the radius) that depth_peeled turns on where
-# no slabs are set: the accuracy benchmark's best cap.
-DEPTH_PEELED_THICKNESS = 2.0
 
 # The largest window side accepted before the OpenGL context is asked (X11 window coordinates
 # are 16-bit); the context's own limit, usually lower, is maximum_size(). vtkssao-render's
@@ -410,48 +411,72 @@ def show(data=None, color=SURFACE_COLOR, color_by=None, colormap=COLORMAP, opaci
     return actor
 
 
+def _quality_for_kernel_size(kernel_size):
+    """The quality level whose hemisphere kernel is the smallest at least kernel_size."""
+    for level, samples in enumerate((8, 16, 32)):
+        if kernel_size <= samples:
+            return QUALITIES[level]
+    return QUALITIES[-1]
+
+
+def _deprecated(argument, instead):
+    warnings.warn(f"ambient_occlusion({argument}=...) is deprecated and will be removed in the "
+                  f"next release: {instead}", DeprecationWarning, stacklevel=3)
+
+
 def ambient_occlusion(enabled=True, radius=None, radius_fraction=None, kernel_size=None,
                       bias=None, intensity=None, blur=None, ao_only=None, method=None,
                       denoiser=None, refine=None, half_resolution=None, thickness=None,
-                      depth_peeled=None):
+                      depth_peeled=None, quality=None):
     """Turns ambient occlusion on or off and sets its parameters (None: leave as is; until set,
     the pass's own defaults apply, see vtkSSAORenderPass). `radius` in world units turns the
     automatic radius off; `radius_fraction` (of the scene's bounding diagonal) turns it on;
     `method` is "hemisphere", "horizon" (GTAO) or "bitmask" (visibility bitmask,
-    thickness-limited occluders); `denoiser` is "bilateral" or "box"; `refine` = N > 0 turns
-    progressive refinement on with N frames (capture() and screenshot() then render until it
-    has converged), 0 turns it off; `half_resolution` (on by default) computes the AO for one
-    pixel in 2x2 and upsamples it, False for every pixel; `thickness`, a fraction of the
-    radius, is the occluder thickness of the method in use: the bitmask's or the horizon
-    method's solid slabs (0 is off; the default 0.25 stands behind the props detected as
-    closed solids only, see vtkSSAORenderPass.SetSolidDetection); it is refused for the
-    hemisphere method. `depth_peeled` (horizon method) ends every slab at the nearest surface behind the visible one, found by drawing the opaque
-    props a second time (about the cost of one more plain render); `thickness` then caps it,
-    and where no slabs are set it turns them on with a cap of DEPTH_PEELED_THICKNESS.
-    Returns the vtkSSAORenderPass."""
+    thickness-limited occluders); `quality` is "low", "medium" (the default), "high" or
+    "ultra" (samples and resolution of the estimator); `refine` = N > 0 turns progressive
+    refinement on with N frames (capture() and screenshot() then render until it has
+    converged), 0 turns it off. What lies behind the surfaces (solids, their slabs) the pass
+    decides from the data.
+
+    Deprecated, kept for one release with a DeprecationWarning: `kernel_size` (the quality
+    level with at least that many hemisphere samples), `half_resolution` (False: "ultra", the
+    level that computes every pixel), `denoiser` (always bilateral now), `thickness` and
+    `depth_peeled` (ignored: the slabs follow the data). Returns the vtkSSAORenderPass."""
     if method is not None and method not in METHODS:
         raise ValueError(f"unknown AO method '{method}': choose from " + ", ".join(METHODS))
+    if quality is not None and quality not in QUALITIES:
+        raise ValueError(f"unknown AO quality '{quality}': choose from " + ", ".join(QUALITIES))
     if denoiser is not None and denoiser not in DENOISERS:
         raise ValueError(f"unknown denoiser '{denoiser}': choose from " + ", ".join(DENOISERS))
     if refine is not None and (int(refine) != refine or refine < 0):
         raise ValueError(f"refine wants a number of frames >= 0, not {refine!r}")
+    if kernel_size is not None:
+        if int(kernel_size) != kernel_size or kernel_size < 1:
+            raise ValueError(f"kernel_size wants a number of samples >= 1, not {kernel_size!r}")
+        _deprecated("kernel_size", "use quality (low, medium, high, ultra: 8 to 64 samples)")
+        quality = quality or _quality_for_kernel_size(kernel_size)
+    if half_resolution is not None:
+        _deprecated("half_resolution", "use quality='ultra' for every pixel")
+        if not half_resolution:
+            quality = quality or "ultra"
+    if denoiser is not None:
+        _deprecated("denoiser", "the bilateral denoiser is always used")
+    if thickness is not None:
+        _deprecated("thickness", "the pass derives the occluders' thickness from the data")
+    if depth_peeled is not None:
+        _deprecated("depth_peeled", "the pass measures the solids' depth by itself")
     view = get_view()
     ssao = view.ssao
-    chosen = method or METHODS[ssao.GetMethod()]
-    if thickness is not None and chosen == "hemisphere":
-        raise ValueError("thickness applies to the 'horizon' and 'bitmask' methods")
-    if depth_peeled and chosen != "horizon":
-        raise ValueError("depth_peeled applies to the 'horizon' method")
     view.renderer.SetPass(ssao if enabled else None)
     if method is not None:
         ssao.SetMethod(METHODS.index(method))
+    if quality is not None:
+        ssao.SetQuality(QUALITIES.index(quality))
     if radius is not None:
         ssao.SetRadius(radius)
     if radius_fraction is not None:
         ssao.SetRadiusFraction(radius_fraction)
         ssao.AutomaticRadiusOn()
-    if kernel_size is not None:
-        ssao.SetKernelSize(kernel_size)
     if bias is not None:
         ssao.SetBias(bias)
     if intensity is not None:
@@ -461,20 +486,6 @@ def ambient_occlusion(enabled=True, radius=None, radius_fraction=None, kernel_si
     if ao_only is not None:
         ssao.SetOutputMode(vtkSSAORenderPass.AmbientOcclusion if ao_only
                            else vtkSSAORenderPass.Composite)
-    if denoiser is not None:
-        ssao.SetDenoiser(DENOISERS.index(denoiser))
-    if half_resolution is not None:
-        ssao.SetHalfResolution(bool(half_resolution))
-    if thickness is not None:
-        if ssao.GetMethod() == vtkSSAORenderPass.VisibilityBitmask:
-            ssao.SetOccluderThickness(thickness)
-        else:
-            ssao.SetHorizonThickness(thickness)
-    if depth_peeled is not None:
-        ssao.SetDepthPeeledThickness(bool(depth_peeled))
-        if depth_peeled and ssao.GetHorizonThickness() == 0.0:
-            # without slabs the layer would not be read
-            ssao.SetHorizonThickness(DEPTH_PEELED_THICKNESS)
     if refine is not None:
         ssao.SetProgressiveRefinement(refine > 0)
         if refine > 0:

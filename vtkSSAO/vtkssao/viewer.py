@@ -5,8 +5,8 @@ occlusion, for users with a display.
     python3 -m vtkssao.viewer [FILE]
 
 Keys (--help lists them with their steps): a AO on/off, m next AO method, o AO factor only /
-composite, + and - radius, b blur on/off, i and I intensity, k next sample count (the
-hemisphere's kernel size, the horizon methods' steps), r reset the camera, q quit (VTK's
+composite, + and - radius, b blur on/off, i and I intensity, k next quality level (low,
+medium, high, ultra, then low again), r reset the camera, q quit (VTK's
 default). A text line shows the settings of the frame on screen (the radius the pass used for
 it) and the time of the frame before it.
 
@@ -35,8 +35,6 @@ from .render import check_output
 from .scenes import DEFAULT_SCENE, DEFAULT_SCENE_ZOOM, show_default_scene
 from .vtkSSAO import vtkSSAORenderPass
 
-KERNEL_SIZES = (8, 16, 32, 64)  # what k steps through, hemisphere method
-HORIZON_STEPS = (4, 8, 16, 32)  # and horizon methods (steps on each side of a slice)
 RADIUS_STEP = 1.25  # the factor + and - scale the radius by
 INTENSITY_STEP = 0.25  # what i and I add and subtract
 # The keys press() handles, by the names --keys takes ("+" and "plus", "-" and "minus" are the
@@ -143,14 +141,9 @@ class Viewer:
             step = INTENSITY_STEP if key == "i" else -INTENSITY_STEP
             ssao.SetIntensity(_clamp(ssao.GetIntensity() + step, ssao.GetIntensityMinValue(),
                                      ssao.GetIntensityMaxValue()))
-        elif key == "k" and ssao.GetMethod() == vtkSSAORenderPass.Hemisphere:
-            i = KERNEL_SIZES.index(ssao.GetKernelSize()) if ssao.GetKernelSize() in KERNEL_SIZES \
-                else 0
-            ssao.SetKernelSize(KERNEL_SIZES[(i + 1) % len(KERNEL_SIZES)])
         elif key == "k":
-            steps = ssao.GetHorizonSteps()
-            i = HORIZON_STEPS.index(steps) if steps in HORIZON_STEPS else 0
-            ssao.SetHorizonSteps(HORIZON_STEPS[(i + 1) % len(HORIZON_STEPS)])
+            lo, hi = ssao.GetQualityMinValue(), ssao.GetQualityMaxValue()
+            ssao.SetQuality(lo + (ssao.GetQuality() - lo + 1) % (hi - lo + 1))
         elif key == "r":
             self.view.renderer.ResetCamera()  # as VTK's interactor style does on r
         else:
@@ -206,20 +199,16 @@ class Viewer:
 
 
 def _samples(ssao):
-    """The sample count of the method in use, as the settings line shows it."""
-    if ssao.GetMethod() == vtkSSAORenderPass.Hemisphere:
-        return f"kernel {ssao.GetKernelSize()}"
-    return f"{ssao.GetHorizonSlices()}x{ssao.GetHorizonSteps()} slices x steps"
+    """The quality level, as the settings line shows it."""
+    return f"quality {simple.QUALITIES[ssao.GetQuality()]}"
 
 
 def keys_help():
     """The keys and what they do, with this module's steps."""
-    sizes = ", ".join(str(k) for k in KERNEL_SIZES)
-    steps = ", ".join(str(k) for k in HORIZON_STEPS)
     return (f"keys: a AO on/off | m next AO method | o AO factor only / composite | "
             f"+ radius x {RADIUS_STEP:g} | - radius / {RADIUS_STEP:g} | b blur on/off | "
             f"i intensity + {INTENSITY_STEP:g} | I intensity - {INTENSITY_STEP:g} | "
-            f"k next sample count (kernel {sizes}; horizon steps {steps}) | r reset the camera | "
+            f"k next quality ({', '.join(simple.QUALITIES)}) | r reset the camera | "
             f"q quit")
 
 

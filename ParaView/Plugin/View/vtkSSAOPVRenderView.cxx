@@ -27,7 +27,7 @@ void vtkSSAOPVRenderView::PlacePass()
   if (this->AmbientOcclusion && this->AOPerRank)
   {
     // before compositing, on each rank's piece, with the mappers' normals
-    this->Pass->DepthOnlyOff();
+    this->Pass->SetDepthOnly(false);
     this->Pass->SetDelegatePass(this->PerRankSteps);
     sync->SetImageProcessingPass(nullptr);
     sync->SetUseDepthBuffer(false);
@@ -38,7 +38,7 @@ void vtkSSAOPVRenderView::PlacePass()
     // after compositing, on what IceT composited (or, on one rank, on what the renderer
     // drew): depth alone, the same way on any number of ranks; the synchronized renderers
     // give the pass its delegate
-    this->Pass->DepthOnlyOn();
+    this->Pass->SetDepthOnly(true);
     sync->SetRenderPass(nullptr);
     sync->SetImageProcessingPass(this->Pass);
     sync->SetUseDepthBuffer(true);
@@ -97,7 +97,7 @@ void vtkSSAOPVRenderView::SetAORadius(double radius)
 double* vtkSSAOPVRenderView::GetAOSettingsTable()
 {
   vtkNew<vtkSSAORenderPass> p;
-  const double table[36] = {
+  const double table[39] = {
     // clang-format off
     double(p->GetMethod()),           double(p->GetMethodMinValue()),        double(p->GetMethodMaxValue()),
     double(p->GetAutomaticRadius()),  0.0,                                   1.0,
@@ -105,15 +105,16 @@ double* vtkSSAOPVRenderView::GetAOSettingsTable()
     p->GetRadius(),                   p->GetRadiusMinValue(),                p->GetRadiusMaxValue(),
     p->GetIntensity(),                p->GetIntensityMinValue(),             p->GetIntensityMaxValue(),
     p->GetBias(),                     p->GetBiasMinValue(),                  p->GetBiasMaxValue(),
+    double(p->GetQuality()),          double(p->GetQualityMinValue()),       double(p->GetQualityMaxValue()),
+    double(p->GetBlur()),             0.0,                                   1.0,
+    double(p->GetOutputMode()),       double(p->GetOutputModeMinValue()),    double(p->GetOutputModeMaxValue()),
     double(p->GetHorizonSlices()),    double(p->GetHorizonSlicesMinValue()), double(p->GetHorizonSlicesMaxValue()),
     double(p->GetHorizonSteps()),     double(p->GetHorizonStepsMinValue()),  double(p->GetHorizonStepsMaxValue()),
     double(p->GetKernelSize()),       double(p->GetKernelSizeMinValue()),    double(p->GetKernelSizeMaxValue()),
-    double(p->GetBlur()),             0.0,                                   1.0,
-    double(p->GetHalfResolution()),   0.0,                                   1.0,
-    double(p->GetOutputMode()),       double(p->GetOutputModeMinValue()),    double(p->GetOutputModeMaxValue())
+    double(p->GetHalfResolution()),   0.0,                                   1.0
     // clang-format on
   };
-  std::copy(table, table + 36, this->AOSettingsTable);
+  std::copy(table, table + 39, this->AOSettingsTable);
   return this->AOSettingsTable;
 }
 

@@ -8,10 +8,11 @@
  * composited: with the data split over MPI ranks, IceT composites the ranks' colour and depth
  * first and the pass computes the AO of the composited depth, so that an occluder on one rank
  * darkens a surface on another and N ranks give the AO of one. The pass therefore builds its
- * G-buffer from depth alone (vtkSSAORenderPass::DepthOnly: normals and view z from depth,
+ * G-buffer from depth alone (the pass's DepthOnly, which it sets as a friend of the pass:
+ * normals and view z from depth,
  * every surface a shell), on one rank as on many, and takes its automatic radius from the
  * view's geometry bounds, which the view gathers over all ranks
- * (vtkSSAORenderPass::SetSceneBounds), not from the local piece. Only the ranks that show the
+ * (the pass's SceneBounds), not from the local piece. Only the ranks that show the
  * composited image run it (the root; every rank of a tile or CAVE display).
  *
  * The AO settings a user tunes are forwarded to the pass under names prefixed "AO" (the
@@ -24,12 +25,12 @@
 #ifndef vtkSSAOPVRenderView_h
 #define vtkSSAOPVRenderView_h
 
-#include "vtkNew.h"                  // for the pass
+#include "vtkNew.h" // for the pass
 #include "vtkPVRenderView.h"
-#include "vtkRenderStepsPass.h"       // for the per-rank delegate
+#include "vtkRenderStepsPass.h"        // for the per-rank delegate
 #include "vtkSSAOParaViewViewModule.h" // for export macro
-#include "vtkSSAORenderPass.h"       // for the forwarders
-#include "vtkWrappingHints.h"        // for VTK_SIZEHINT
+#include "vtkSSAORenderPass.h"         // for the forwarders
+#include "vtkWrappingHints.h"          // for VTK_SIZEHINT
 
 class VTKSSAOPARAVIEWVIEW_EXPORT vtkSSAOPVRenderView : public vtkPVRenderView
 {
@@ -81,28 +82,37 @@ public:
   double GetAOIntensity() { return this->Pass->GetIntensity(); }
   void SetAOBias(double bias) { this->Forward(&vtkSSAORenderPass::SetBias, bias); }
   double GetAOBias() { return this->Pass->GetBias(); }
+  void SetAOQuality(int quality) { this->Forward(&vtkSSAORenderPass::SetQuality, quality); }
+  int GetAOQuality() { return this->Pass->GetQuality(); }
+  void SetAOBlur(bool on) { this->Forward(&vtkSSAORenderPass::SetBlur, on); }
+  bool GetAOBlur() { return this->Pass->GetBlur(); }
+  void SetAOOutputMode(int mode) { this->Forward(&vtkSSAORenderPass::SetOutputMode, mode); }
+  int GetAOOutputMode() { return this->Pass->GetOutputMode(); }
+  ///@}
+
+  ///@{
+  /**
+   * Deprecated, kept for one release (AOQuality replaces them): the quality level's sample
+   * counts and the 2x2 AO grid, set directly. The next SetAOQuality sets them again.
+   */
   void SetAOHorizonSlices(int n) { this->Forward(&vtkSSAORenderPass::SetHorizonSlices, n); }
   int GetAOHorizonSlices() { return this->Pass->GetHorizonSlices(); }
   void SetAOHorizonSteps(int n) { this->Forward(&vtkSSAORenderPass::SetHorizonSteps, n); }
   int GetAOHorizonSteps() { return this->Pass->GetHorizonSteps(); }
   void SetAOKernelSize(int n) { this->Forward(&vtkSSAORenderPass::SetKernelSize, n); }
   int GetAOKernelSize() { return this->Pass->GetKernelSize(); }
-  void SetAOBlur(bool on) { this->Forward(&vtkSSAORenderPass::SetBlur, on); }
-  bool GetAOBlur() { return this->Pass->GetBlur(); }
   void SetAOHalfResolution(bool on) { this->Forward(&vtkSSAORenderPass::SetHalfResolution, on); }
   bool GetAOHalfResolution() { return this->Pass->GetHalfResolution(); }
-  void SetAOOutputMode(int mode) { this->Forward(&vtkSSAORenderPass::SetOutputMode, mode); }
-  int GetAOOutputMode() { return this->Pass->GetOutputMode(); }
   ///@}
 
   /**
    * The forwarded settings of a newly made vtkSSAORenderPass, three numbers each (default,
    * minimum, maximum), in the order above: method, automatic radius, radius fraction, radius,
-   * intensity, bias, slices, steps, kernel size, blur, half resolution, output mode (0 and 1
-   * bound the booleans). Read by an information-only property of the proxy, so that the
-   * plugin's tests hold the XML's defaults and domains to the pass's.
+   * intensity, bias, quality, blur, output mode, then the deprecated slices, steps, kernel
+   * size and half resolution (0 and 1 bound the booleans). Read by an information-only property of
+   * the proxy, so that the plugin's tests hold the XML's defaults and domains to the pass's.
    */
-  double* GetAOSettingsTable() VTK_SIZEHINT(36);
+  double* GetAOSettingsTable() VTK_SIZEHINT(39);
 
 protected:
   vtkSSAOPVRenderView();
@@ -127,7 +137,7 @@ protected:
   bool AOPerRank = false;
   vtkNew<vtkSSAORenderPass> Pass;
   vtkNew<vtkRenderStepsPass> PerRankSteps; // the pass's delegate with AOPerRank
-  double AOSettingsTable[36] = {};
+  double AOSettingsTable[39] = {};
 
 private:
   vtkSSAOPVRenderView(const vtkSSAOPVRenderView&) = delete;

@@ -21,6 +21,7 @@ from vtkmodules.vtkFiltersSources import vtkPlaneSource, vtkSphereSource
 from vtkmodules.vtkRenderingCore import vtkActor, vtkPolyDataMapper, vtkRenderWindow, vtkRenderer
 
 import vtkssao
+from vtkssao.vtkSSAOTesting import vtkSSAOTestingRenderPass
 
 
 def sphere():
@@ -50,7 +51,7 @@ def frames(mesh, detect, still, size):
     actor.SetMapper(mapper)
     renderer.AddActor(actor)
     renderer.ResetCamera()
-    ssao = vtkssao.vtkSSAORenderPass()
+    ssao = vtkSSAOTestingRenderPass()  # the pass, with SolidDetection settable
     ssao.SetMethodToHorizon()
     ssao.SetSolidDetection(detect)
     renderer.SetPass(ssao)
@@ -98,7 +99,7 @@ def main():
         with open(args.out, "w") as f:
             f.write("# Cost of the per-prop solid detection\n\n"
                     "Written by `scripts/run-solid-detection-cost.sh` "
-                    "(examples/Python/solid_detection_cost.py): horizon method, "
+                    "(benchmarks/solid_detection_cost.py): horizon method, "
                     f"{size[0]}x{size[1]}, Mesa llvmpipe (CPU); the classification alone is the "
                     "median of 3 calls of vtkSSAOSurfaceClassifier.Classify, still frames the "
                     f"median of {args.frames}. Detection on and off are measured in the same run. "

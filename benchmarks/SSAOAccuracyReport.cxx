@@ -16,8 +16,8 @@ namespace
 {
 // An AO image (errorMap: an |error| image, white >= 0.5) as gray levels, magenta where not
 // covered.
-vtkSmartPointer<vtkImageData> GrayImage(const std::vector<float>& values,
-  const std::vector<bool>& covered, int w, int h, bool errorMap)
+vtkSmartPointer<vtkImageData> GrayImage(
+  const std::vector<float>& values, const std::vector<bool>& covered, int w, int h, bool errorMap)
 {
   auto image = vtkSmartPointer<vtkImageData>::New();
   image->SetDimensions(w, h, 1);
@@ -33,8 +33,7 @@ vtkSmartPointer<vtkImageData> GrayImage(const std::vector<float>& values,
       continue;
     }
     const float v = errorMap ? std::min(1.f, 2.f * values[i]) : values[i];
-    const auto g =
-      static_cast<unsigned char>(std::lround(255.f * std::max(0.f, std::min(1.f, v))));
+    const auto g = static_cast<unsigned char>(std::lround(255.f * std::max(0.f, std::min(1.f, v))));
     p[3 * i] = p[3 * i + 1] = p[3 * i + 2] = g;
   }
   return image;
@@ -65,8 +64,8 @@ void WriteTable(const Scene& scene, double radius, const References& references,
   const std::vector<Config>& configs, const std::vector<Result>& results, std::ostream& md,
   std::ostream& csv)
 {
-  md << "\n## " << scene.Name << (scene.Parallel ? " (parallel projection)" : "")
-     << "\n\nRadius " << radius << "; reference " << references.Triangles << " triangles, "
+  md << "\n## " << scene.Name << (scene.Parallel ? " (parallel projection)" : "") << "\n\nRadius "
+     << radius << "; reference " << references.Triangles << " triangles, "
      << references.Reference.Rays << " rays.\n\n"
      << "| configuration | median ms/frame | RMSE | mean signed bias | P95 abs error | "
         "silhouette-band RMSE |\n"
@@ -80,16 +79,15 @@ void WriteTable(const Scene& scene, double radius, const References& references,
     md << row;
     csv << scene.Name << ",\"" << configs[c].Name << "\"," << configs[c].Family << ","
         << configs[c].Label() << "," << (configs[c].Blur ? 1 : 0) << "," << r.Median << ","
-        << r.RMSE << "," << r.Bias << "," << r.P95 << "," << r.Pixels << "," << r.BandRMSE
-        << "\n";
+        << r.RMSE << "," << r.Bias << "," << r.P95 << "," << r.Pixels << "," << r.BandRMSE << "\n";
     std::printf("  %-40s %8.2f ms  RMSE %.4f  bias %+.4f  P95 %.4f  band %.4f\n",
       configs[c].Name.c_str(), r.Median, r.RMSE, r.Bias, r.P95, r.BandRMSE);
   }
   std::fflush(stdout);
 }
 
-DefaultSummary WriteCriteria(const std::vector<Config>& configs,
-  const std::vector<Result>& results, const Errors& heightField, std::ostream& md)
+DefaultSummary WriteCriteria(const std::vector<Config>& configs, const std::vector<Result>& results,
+  const Errors& heightField, std::ostream& md)
 {
   // The speed-against-error criteria of this scene, from the table above: (1) a
   // configuration of ours more accurate than vtkSSAOPass's most accurate one, in no more
@@ -167,7 +165,8 @@ DefaultSummary WriteCriteria(const std::vector<Config>& configs,
       std::snprintf(line, sizeof(line),
         "The default (nothing set): RMSE %.4f in %.2f ms: %s vtkSSAOPass's lowest RMSE, %s its "
         "default time; %.2f of its default RMSE.\n",
-        summary.DefaultRMSE, summary.DefaultMs, summary.DefaultRMSE < bestVtk ? "below" : "NOT below",
+        summary.DefaultRMSE, summary.DefaultMs,
+        summary.DefaultRMSE < bestVtk ? "below" : "NOT below",
         summary.DefaultMs <= budget ? "within" : "NOT within",
         summary.DefaultRMSE / summary.VtkDefaultRMSE);
       md << "\n" << line;
@@ -253,8 +252,8 @@ bool WriteReadOutCheck(const std::vector<Run>& runs, const SSAOReference::Image&
   return true;
 }
 
-void WriteProgressive(const Scene& scene, const std::vector<ProgressiveRow>& rows,
-  std::ostream& md, std::ostream& csv)
+void WriteProgressive(
+  const Scene& scene, const std::vector<ProgressiveRow>& rows, std::ostream& md, std::ostream& csv)
 {
   // Progressive refinement: the same view rendered again and again, error after k frames.
   md << "\nProgressive refinement (still view, RMSE after k frames):\n\n"
@@ -280,8 +279,8 @@ void WriteProgressive(const Scene& scene, const std::vector<ProgressiveRow>& row
     char ratio[64];
     std::snprintf(ratio, sizeof(ratio), " | %.2f |\n", first > 0.0 ? at16 / first : 0.0);
     md << ratio;
-    std::printf("  progressive %-32s RMSE after 1 / 16 frames %.4f / %.4f\n", row.Name.c_str(),
-      first, at16);
+    std::printf(
+      "  progressive %-32s RMSE after 1 / 16 frames %.4f / %.4f\n", row.Name.c_str(), first, at16);
   }
 }
 

@@ -5,7 +5,7 @@
 #include "SSAOAccuracy.h"
 
 #include "SSAOScenes.h"
-#include "vtkSSAORenderPass.h"
+#include "vtkSSAOTestingRenderPass.h"
 
 #include "vtkCamera.h"
 #include "vtkImageData.h"
@@ -16,8 +16,8 @@
 
 #include <chrono>
 #include <cmath>
-#include <limits>
 #include <cstdio>
+#include <limits>
 
 namespace SSAOAccuracy
 {
@@ -66,15 +66,16 @@ double BenchmarkRadius(vtkRenderer* renderer)
 {
   double b[6];
   renderer->ComputeVisiblePropBounds(b);
-  return 0.1 * std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
-                   (b[5] - b[4]) * (b[5] - b[4]));
+  return 0.1 *
+    std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
+      (b[5] - b[4]) * (b[5] - b[4]));
 }
 }
 
 namespace SSAOAccuracy
 {
-std::vector<Run> TimeConfigurations(const Scene& scene, const std::vector<Config>& configs,
-  const Options& options, double& radius)
+std::vector<Run> TimeConfigurations(
+  const Scene& scene, const std::vector<Config>& configs, const Options& options, double& radius)
 {
   std::vector<Run> runs(configs.size());
   radius = 1.0;
@@ -97,7 +98,7 @@ std::vector<Run> TimeConfigurations(const Scene& scene, const std::vector<Config
     }
     else if (config.Family.rfind("vtkSSAORenderPass", 0) == 0)
     {
-      vtkNew<vtkSSAORenderPass> pass;
+      vtkNew<vtkSSAOTestingRenderPass> pass;
       pass->SetRadius(radius);
       if (config.Default || config.DefaultsBut)
       {
@@ -108,8 +109,8 @@ std::vector<Run> TimeConfigurations(const Scene& scene, const std::vector<Config
       }
       else if (config.Steps)
       {
-        pass->SetMethod(config.Bitmask ? vtkSSAORenderPass::VisibilityBitmask
-                                       : vtkSSAORenderPass::Horizon);
+        pass->SetMethod(config.Bitmask ? vtkSSAOTestingRenderPass::VisibilityBitmask
+                                       : vtkSSAOTestingRenderPass::Horizon);
         pass->SetHorizonSlices(config.Kernel);
         pass->SetHorizonSteps(config.Steps);
         pass->SetHorizonThickness(config.Slabs);
@@ -148,7 +149,7 @@ std::vector<Run> TimeConfigurations(const Scene& scene, const std::vector<Config
     }
     if (config.Default)
     {
-      auto* ours = static_cast<vtkSSAORenderPass*>(run.Pass.GetPointer());
+      auto* ours = static_cast<vtkSSAOTestingRenderPass*>(run.Pass.GetPointer());
       std::printf("  default: R projects to %.1f pixels, AO grid 1/%d\n",
         ours->GetProjectedRadius(), ours->GetAOScale());
     }
@@ -165,8 +166,7 @@ std::vector<Run> TimeConfigurations(const Scene& scene, const std::vector<Config
       run.Times.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
     }
   }
-  std::printf("  timed %d rounds of %zu configurations; tracing the reference\n",
-    options.Frames,
+  std::printf("  timed %d rounds of %zu configurations; tracing the reference\n", options.Frames,
     configs.size());
   std::fflush(stdout);
   return runs;
@@ -274,8 +274,7 @@ Result MeasureRun(const Run& run, bool plain, const SSAOReference::Image& ref, c
   }
   const double count = std::max<size_t>(1, errors.size());
   std::sort(errors.begin(), errors.end());
-  const double p95 =
-    errors.empty() ? 0.0 : errors[static_cast<size_t>(0.95 * (errors.size() - 1))];
+  const double p95 = errors.empty() ? 0.0 : errors[static_cast<size_t>(0.95 * (errors.size() - 1))];
   const double rmse = std::sqrt(sum2 / count);
   const double bias = sum / count;
   const double ms = Median(run.Times);
@@ -322,13 +321,13 @@ std::vector<ProgressiveRow> MeasureProgressive(const Scene& scene, double radius
     bool Blur;
   };
   std::vector<ProgressiveRow> rows;
-  for (const RefinedPreset& preset : { RefinedPreset{ 0, 16, true }, RefinedPreset{ 2, 3, true },
-         RefinedPreset{ 3, 4, true }, RefinedPreset{ 4, 8, true }, RefinedPreset{ 0, 16, false },
-         RefinedPreset{ 3, 4, false } })
+  for (const RefinedPreset& preset :
+    { RefinedPreset{ 0, 16, true }, RefinedPreset{ 2, 3, true }, RefinedPreset{ 3, 4, true },
+      RefinedPreset{ 4, 8, true }, RefinedPreset{ 0, 16, false }, RefinedPreset{ 3, 4, false } })
   {
     Run run;
     run.Renderer = MakeSceneRenderer(scene);
-    vtkNew<vtkSSAORenderPass> pass;
+    vtkNew<vtkSSAOTestingRenderPass> pass;
     pass->SetRadius(radius);
     pass->SetBlur(preset.Blur);
     pass->HalfResolutionOff();

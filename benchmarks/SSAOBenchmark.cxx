@@ -13,7 +13,7 @@
 // the passes below at 0.5 to 4 times the radius (the screen-space footprint of the samples grows
 // with it; the sample counts do not). Prints the tables and writes them as Markdown.
 #include "SSAOScenes.h"
-#include "vtkSSAORenderPass.h"
+#include "vtkSSAOTestingRenderPass.h"
 
 #include "vtkNew.h"
 #include "vtkRenderStepsPass.h"
@@ -83,15 +83,15 @@ int main(int argc, char* argv[])
     else
     {
       std::fprintf(stderr,
-        "usage: %s [--size WIDTHxHEIGHT] [--frames N] [--warmup N] [--report FILE.md]\n",
-        argv[0]);
+        "usage: %s [--size WIDTHxHEIGHT] [--frames N] [--warmup N] [--report FILE.md]\n", argv[0]);
       return EXIT_FAILURE;
     }
   }
 
   // The same world-space radius for both passes: ours derives it from the scene bounds
   // (10 % of the diagonal), VTK's is given that value (its default 0.5 is arbitrary here).
-  auto makeWindow = [&](vtkRenderPass* pass) {
+  auto makeWindow = [&](vtkRenderPass* pass)
+  {
     vtkNew<vtkRenderer> renderer;
     renderer->SetBackground(0.32, 0.34, 0.43);
     SSAOScenes::AddGyroidScene(renderer);
@@ -102,11 +102,12 @@ int main(int argc, char* argv[])
     window->AddRenderer(renderer);
     return window;
   };
-  vtkNew<vtkSSAORenderPass> probe;
+  vtkNew<vtkSSAOTestingRenderPass> probe;
   makeWindow(probe)->Render();
   const double radius = probe->GetEffectiveRadius();
 
-  auto vtkPass = [radius](int kernel, bool blur, double scale = 1.0) {
+  auto vtkPass = [radius](int kernel, bool blur, double scale = 1.0)
+  {
     auto pass = vtkSmartPointer<vtkSSAOPass>::New();
     vtkNew<vtkRenderStepsPass> steps;
     pass->SetDelegatePass(steps);
@@ -117,65 +118,74 @@ int main(int argc, char* argv[])
     return vtkSmartPointer<vtkRenderPass>(pass);
   };
   // the product: nothing set
-  auto defaultPass = []() {
-    return vtkSmartPointer<vtkRenderPass>(vtkSmartPointer<vtkSSAORenderPass>::New());
-  };
+  auto defaultPass = []()
+  { return vtkSmartPointer<vtkRenderPass>(vtkSmartPointer<vtkSSAOTestingRenderPass>::New()); };
   // the hemisphere kernel at full resolution
-  auto ourPass = [](int kernel, bool blur) {
-    auto pass = vtkSmartPointer<vtkSSAORenderPass>::New();
+  auto ourPass = [](int kernel, bool blur)
+  {
+    auto pass = vtkSmartPointer<vtkSSAOTestingRenderPass>::New();
     pass->SetMethodToHemisphere();
     pass->HalfResolutionOff();
     pass->SetKernelSize(kernel);
     pass->SetBlur(blur);
     return vtkSmartPointer<vtkRenderPass>(pass);
   };
-  auto boxPass = []() {
-    auto pass = vtkSmartPointer<vtkSSAORenderPass>::New();
+  auto boxPass = []()
+  {
+    auto pass = vtkSmartPointer<vtkSSAOTestingRenderPass>::New();
     pass->SetDenoiserToBox();
     return vtkSmartPointer<vtkRenderPass>(pass);
   };
-  auto noBlurPass = []() {
-    auto pass = vtkSmartPointer<vtkSSAORenderPass>::New();
+  auto noBlurPass = []()
+  {
+    auto pass = vtkSmartPointer<vtkSSAOTestingRenderPass>::New();
     pass->BlurOff();
     return vtkSmartPointer<vtkRenderPass>(pass);
   };
   // a still view: once refinement has converged the AO is reused and its passes skipped (16
   // still frames of rays here: the cost of a converged frame does not depend on how many)
-  auto convergedPass = []() {
-    auto pass = vtkSmartPointer<vtkSSAORenderPass>::New();
+  auto convergedPass = []()
+  {
+    auto pass = vtkSmartPointer<vtkSSAOTestingRenderPass>::New();
     pass->ProgressiveRefinementOn();
     pass->SetRefinementFrames(16);
     return vtkSmartPointer<vtkRenderPass>(pass);
   };
-  auto horizonPass = [](int slices, int steps, bool half = false, bool bitmask = false) {
-    auto pass = vtkSmartPointer<vtkSSAORenderPass>::New();
-    pass->SetMethod(bitmask ? vtkSSAORenderPass::VisibilityBitmask : vtkSSAORenderPass::Horizon);
+  auto horizonPass = [](int slices, int steps, bool half = false, bool bitmask = false)
+  {
+    auto pass = vtkSmartPointer<vtkSSAOTestingRenderPass>::New();
+    pass->SetMethod(
+      bitmask ? vtkSSAOTestingRenderPass::VisibilityBitmask : vtkSSAOTestingRenderPass::Horizon);
     pass->SetHorizonSlices(slices);
     pass->SetHorizonSteps(steps);
     pass->SetHalfResolution(half);
     return vtkSmartPointer<vtkRenderPass>(pass);
   };
-  auto slabPass = [&horizonPass](int slices, int steps, bool half) {
+  auto slabPass = [&horizonPass](int slices, int steps, bool half)
+  {
     auto pass = horizonPass(slices, steps, half);
-    vtkSSAORenderPass::SafeDownCast(pass)->SetHorizonThickness(0.5);
+    vtkSSAOTestingRenderPass::SafeDownCast(pass)->SetHorizonThickness(0.5);
     return pass;
   };
-  auto peeledPass = [&horizonPass](int slices, int steps) {
+  auto peeledPass = [&horizonPass](int slices, int steps)
+  {
     auto pass = horizonPass(slices, steps, true);
-    vtkSSAORenderPass::SafeDownCast(pass)->SetHorizonThickness(2.0);
-    vtkSSAORenderPass::SafeDownCast(pass)->DepthPeeledThicknessOn();
+    vtkSSAOTestingRenderPass::SafeDownCast(pass)->SetHorizonThickness(2.0);
+    vtkSSAOTestingRenderPass::SafeDownCast(pass)->DepthPeeledThicknessOn();
     return pass;
   };
-  auto halfPass = [](int kernel) {
-    auto pass = vtkSmartPointer<vtkSSAORenderPass>::New();
+  auto halfPass = [](int kernel)
+  {
+    auto pass = vtkSmartPointer<vtkSSAOTestingRenderPass>::New();
     pass->SetMethodToHemisphere();
     pass->SetKernelSize(kernel);
     pass->HalfResolutionOn();
     return vtkSmartPointer<vtkRenderPass>(pass);
   };
   // our passes at a multiple of the automatic radius
-  auto scaled = [radius](vtkSmartPointer<vtkRenderPass> pass, double scale) {
-    vtkSSAORenderPass::SafeDownCast(pass)->SetRadius(scale * radius);
+  auto scaled = [radius](vtkSmartPointer<vtkRenderPass> pass, double scale)
+  {
+    vtkSSAOTestingRenderPass::SafeDownCast(pass)->SetRadius(scale * radius);
     return pass;
   };
   std::vector<Config> configs = {
@@ -208,10 +218,10 @@ int main(int argc, char* argv[])
       nullptr, {} },
     { "vtkSSAORenderPass horizon 2x32, solid slabs 0.5, half resolution", slabPass(2, 32, true),
       nullptr, {} },
-    { "vtkSSAORenderPass horizon 2x16, depth-peeled slabs 2, half resolution",
-      peeledPass(2, 16), nullptr, {} },
-    { "vtkSSAORenderPass horizon 2x32, depth-peeled slabs 2, half resolution",
-      peeledPass(2, 32), nullptr, {} },
+    { "vtkSSAORenderPass horizon 2x16, depth-peeled slabs 2, half resolution", peeledPass(2, 16),
+      nullptr, {} },
+    { "vtkSSAORenderPass horizon 2x32, depth-peeled slabs 2, half resolution", peeledPass(2, 32),
+      nullptr, {} },
     { "vtkSSAORenderPass bitmask 4x8, half resolution", horizonPass(4, 8, true, true), nullptr,
       {} },
     { "vtkSSAORenderPass bitmask 4x16, half resolution", horizonPass(4, 16, true, true), nullptr,
@@ -242,9 +252,9 @@ int main(int argc, char* argv[])
   for (Config& config : configs)
   {
     config.Window = makeWindow(config.Pass);
-    auto* ours = vtkSSAORenderPass::SafeDownCast(config.Pass);
-    for (int f = 0; f < warmup || (ours && ours->GetProgressiveRefinement() &&
-                                    !ours->GetConverged() && f < 100);
+    auto* ours = vtkSSAOTestingRenderPass::SafeDownCast(config.Pass);
+    for (int f = 0; f < warmup ||
+         (ours && ours->GetProgressiveRefinement() && !ours->GetConverged() && f < 100);
          ++f)
     {
       config.Window->Render();
@@ -343,7 +353,8 @@ int main(int argc, char* argv[])
       << sweep
       << "\nG-buffer memory at this size: vtkSSAORenderPass by default (the horizon method at "
          "half resolution) 23 bytes/pixel ("
-      << 23.0 * width * height / 1048576.0 << " MiB; 30 bytes/pixel at full resolution, 26 with "
+      << 23.0 * width * height / 1048576.0
+      << " MiB; 30 bytes/pixel at full resolution, 26 with "
          "the hemisphere kernel, 19 with it at half resolution, "
       << 19.0 * width * height / 1048576.0
       << " MiB), vtkSSAOPass 33 bytes/pixel as allocated (colour RGBA32F, position and normal "

@@ -88,8 +88,7 @@ int main(int argc, char* argv[])
 
   for (const Scene& scene : scenes)
   {
-    if (!options.Scenes.empty() &&
-      options.Scenes.find("," + scene.Name + ",") == std::string::npos)
+    if (!options.Scenes.empty() && options.Scenes.find("," + scene.Name + ",") == std::string::npos)
     {
       continue;
     }

@@ -42,8 +42,8 @@ std::vector<Config> MakeConfigs(const std::string& only)
   }
   for (int k : { 8, 16, 32, 64 })
   {
-    configs.push_back({ "vtkSSAORenderPass kernel " + std::to_string(k) + ", blur",
-      "vtkSSAORenderPass", k, true });
+    configs.push_back(
+      { "vtkSSAORenderPass kernel " + std::to_string(k) + ", blur", "vtkSSAORenderPass", k, true });
   }
   configs.push_back({ "vtkSSAORenderPass kernel 16, no blur", "vtkSSAORenderPass", 16, false });
   {
@@ -57,10 +57,9 @@ std::vector<Config> MakeConfigs(const std::string& only)
   using Preset = std::pair<int, int>;
   for (bool half : { false, true })
   {
-    const std::vector<Preset> presets = half
-      ? std::vector<Preset>{ { 32, 0 }, { 3, 4 }, { 4, 8 }, { 4, 16 }, { 4, 32 }, { 2, 16 },
-          { 2, 32 }, { 2, 64 } }
-      : std::vector<Preset>{ { 2, 3 }, { 3, 4 }, { 4, 8 } };
+    const std::vector<Preset> presets = half ? std::vector<Preset>{ { 32, 0 }, { 3, 4 }, { 4, 8 },
+      { 4, 16 }, { 4, 32 }, { 2, 16 }, { 2, 32 }, { 2, 64 } }
+                                             : std::vector<Preset>{ { 2, 3 }, { 3, 4 }, { 4, 8 } };
     for (const Preset& preset : presets)
     {
       const bool horizon = preset.second > 0;
@@ -99,13 +98,13 @@ std::vector<Config> MakeConfigs(const std::string& only)
          { 3, 4, true, 0.5, false }, { 3, 4, true, 1.0, false }, { 2, 16, true, 0.5, false },
          { 2, 16, true, 0.25, false }, { 2, 16, true, 1.0, false }, { 2, 8, true, 0.5, false },
          { 4, 8, true, 0.5, false }, { 4, 8, true, 0.25, false }, { 3, 4, true, 0.25, false },
-         { 4, 4, true, 0.25, false }, { 3, 6, true, 0.25, false }, { 2, 32, true, 0.5, false }, { 3, 4, true, 1.0, true }, { 2, 16, true, 2.0, true },
-         { 2, 32, true, 2.0, true } })
+         { 4, 4, true, 0.25, false }, { 3, 6, true, 0.25, false }, { 2, 32, true, 0.5, false },
+         { 3, 4, true, 1.0, true }, { 2, 16, true, 2.0, true }, { 2, 32, true, 2.0, true } })
   {
     const bool half = preset.Half;
     char slabs[48];
-    std::snprintf(slabs, sizeof(slabs), ", slabs %g%s", preset.Thickness,
-      preset.Peeled ? " peeled" : "");
+    std::snprintf(
+      slabs, sizeof(slabs), ", slabs %g%s", preset.Thickness, preset.Peeled ? " peeled" : "");
     Config c{ "vtkSSAORenderPass horizon " + std::to_string(preset.Slices) + "x" +
         std::to_string(preset.Steps) + slabs + ", blur" + (half ? ", half resolution" : ""),
       std::string("vtkSSAORenderPass ") + (preset.Peeled ? "peeled" : "slabs") +

@@ -13,7 +13,7 @@
 // queries): the median per stage. The floor is timed in a window of its own at each size.
 // Writes DIR/profile.md and DIR/profile.csv; scripts/plot-profile.py draws DIR/scaling.png.
 #include "SSAOScenes.h"
-#include "vtkSSAORenderPass.h"
+#include "vtkSSAOTestingRenderPass.h"
 
 #include "vtkCamera.h"
 #include "vtkNew.h"
@@ -29,11 +29,11 @@
 #include "vtkRenderStepsPass.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
+#include "vtkSSAOCompat.h" // for VTKSSAO_GL_HEADER
 #include "vtkSSAOPass.h"
 #include "vtkShaderProgram.h"
 #include "vtkSmartPointer.h"
 #include "vtkTextureObject.h"
-#include "vtkSSAOCompat.h" // for VTKSSAO_GL_HEADER
 #include VTKSSAO_GL_HEADER
 
 #include <algorithm>
@@ -149,8 +149,8 @@ protected:
                              "  vec2 n = texelFetch(normalTex, p, 0).rg;\n"
                              "  gl_FragData[0] = vec4(d + n.x - n.y, 0.0, 0.0, 1.0);\n"
                              "}\n";
-      this->Quad.reset(new vtkOpenGLQuadHelper(renWin,
-        vtkOpenGLRenderUtilities::GetFullScreenQuadVertexShader().c_str(), fs.c_str(), ""));
+      this->Quad.reset(new vtkOpenGLQuadHelper(
+        renWin, vtkOpenGLRenderUtilities::GetFullScreenQuadVertexShader().c_str(), fs.c_str(), ""));
     }
     if (this->Width != w || this->Height != h)
     {
@@ -258,8 +258,8 @@ struct Row
   double Default = 0.0;
   double Floor = 0.0;
   double Profiled = 0.0; // frame time with StageTiming on (glFinish between stages)
-  double Wall[vtkSSAORenderPass::NumberOfStages] = {};
-  double GPU[vtkSSAORenderPass::NumberOfStages] = {};
+  double Wall[vtkSSAOTestingRenderPass::NumberOfStages] = {};
+  double GPU[vtkSSAOTestingRenderPass::NumberOfStages] = {};
 };
 
 Row Measure(const SceneSpec& scene, int w, int h, int frames, int warmup)
@@ -269,8 +269,8 @@ Row Measure(const SceneSpec& scene, int w, int h, int frames, int warmup)
   row.Width = w;
   row.Height = h;
 
-  vtkNew<vtkSSAORenderPass> ours;
-  vtkNew<vtkSSAORenderPass> profiled;
+  vtkNew<vtkSSAOTestingRenderPass> ours;
+  vtkNew<vtkSSAOTestingRenderPass> profiled;
   profiled->StageTimingOn();
   vtkNew<FloorPass> floor;
   vtkNew<vtkSSAOPass> vtkPass;
@@ -298,8 +298,8 @@ Row Measure(const SceneSpec& scene, int w, int h, int frames, int warmup)
     }
   }
   std::vector<double> plain, plainSingle, vtk, def, prof, flo;
-  std::vector<double> wall[vtkSSAORenderPass::NumberOfStages];
-  std::vector<double> gpu[vtkSSAORenderPass::NumberOfStages];
+  std::vector<double> wall[vtkSSAOTestingRenderPass::NumberOfStages];
+  std::vector<double> gpu[vtkSSAOTestingRenderPass::NumberOfStages];
   for (int f = 0; f < frames; ++f)
   {
     plain.push_back(TimeFrame(plainWindow));
@@ -307,7 +307,7 @@ Row Measure(const SceneSpec& scene, int w, int h, int frames, int warmup)
     vtk.push_back(TimeFrame(vtkWindow));
     def.push_back(TimeFrame(oursWindow));
     prof.push_back(TimeFrame(profiledWindow));
-    for (int s = 0; s < vtkSSAORenderPass::NumberOfStages; ++s)
+    for (int s = 0; s < vtkSSAOTestingRenderPass::NumberOfStages; ++s)
     {
       wall[s].push_back(profiled->GetStageTime(s));
       gpu[s].push_back(profiled->GetStageTime(s, true));
@@ -321,7 +321,7 @@ Row Measure(const SceneSpec& scene, int w, int h, int frames, int warmup)
   row.Default = Median(def);
   row.Profiled = Median(prof);
   row.Floor = Median(flo);
-  for (int s = 0; s < vtkSSAORenderPass::NumberOfStages; ++s)
+  for (int s = 0; s < vtkSSAOTestingRenderPass::NumberOfStages; ++s)
   {
     row.Wall[s] = Median(wall[s]);
     row.GPU[s] = Median(gpu[s]);
@@ -412,12 +412,11 @@ int main(int argc, char* argv[])
     int w = 0;
     int h = 0;
     char rest = '\0';
-    if (std::sscanf(item.c_str(), "%dx%d%c", &w, &h, &rest) != 2 || w < 1 || h < 1 ||
-      w > MaxSize || h > MaxSize)
+    if (std::sscanf(item.c_str(), "%dx%d%c", &w, &h, &rest) != 2 || w < 1 || h < 1 || w > MaxSize ||
+      h > MaxSize)
     {
-      std::fprintf(stderr,
-        "error: --sizes wants WIDTHxHEIGHT[,...], each side 1 to %d, got '%s'\n", MaxSize,
-        item.c_str());
+      std::fprintf(stderr, "error: --sizes wants WIDTHxHEIGHT[,...], each side 1 to %d, got '%s'\n",
+        MaxSize, item.c_str());
       return EXIT_FAILURE;
     }
     sizeList.emplace_back(w, h);
@@ -441,7 +440,7 @@ int main(int argc, char* argv[])
     }
   }
 
-  const int stages = vtkSSAORenderPass::NumberOfStages;
+  const int stages = vtkSSAOTestingRenderPass::NumberOfStages;
   std::ofstream csv(out + "/profile.csv");
   csv << "scene,width,height,megapixels,plain_ms,plain_single_sample_ms,vtkssaopass_ms,"
          "default_ms,floor_ms,profiled_ms";
@@ -452,9 +451,9 @@ int main(int argc, char* argv[])
   csv << "\n";
   for (const Row& r : rows)
   {
-    csv << r.Scene << "," << r.Width << "," << r.Height << "," << r.Width * r.Height / 1.0e6
-        << "," << r.Plain << "," << r.PlainSingle << "," << r.VTK << "," << r.Default << ","
-        << r.Floor << "," << r.Profiled;
+    csv << r.Scene << "," << r.Width << "," << r.Height << "," << r.Width * r.Height / 1.0e6 << ","
+        << r.Plain << "," << r.PlainSingle << "," << r.VTK << "," << r.Default << "," << r.Floor
+        << "," << r.Profiled;
     for (int s = 0; s < stages; ++s)
     {
       csv << "," << r.Wall[s] << "," << r.GPU[s];
@@ -495,8 +494,8 @@ int main(int argc, char* argv[])
     }
     std::snprintf(line, sizeof(line),
       "| %s | %dx%d | %.1f | %.1f | %.1f (%+.1f) | %.1f (%+.1f) | %s | %.2f | %+.1f |\n",
-      r.Scene.c_str(), r.Width, r.Height, r.Plain, r.PlainSingle, r.VTK, vo, r.Default, dov,
-      ratio, r.Floor, r.Floor > 0 ? dov / r.Floor : 0.0);
+      r.Scene.c_str(), r.Width, r.Height, r.Plain, r.PlainSingle, r.VTK, vo, r.Default, dov, ratio,
+      r.Floor, r.Floor > 0 ? dov / r.Floor : 0.0);
     md << line;
   }
   md << "\n## The default's stages\n\n"
@@ -509,7 +508,7 @@ int main(int argc, char* argv[])
      << "| scene | size |";
   for (int s = 0; s < stages; ++s)
   {
-    md << " " << vtkSSAORenderPass::GetStageName(s) << " |";
+    md << " " << vtkSSAOTestingRenderPass::GetStageName(s) << " |";
   }
   md << " G-buffer extra | profiled frame |\n|---|---|";
   for (int s = 0; s < stages + 2; ++s)
@@ -529,7 +528,7 @@ int main(int argc, char* argv[])
       }
       md << " |";
     }
-    md << " " << Difference(r.Wall[vtkSSAORenderPass::GBufferStage] - r.PlainSingle) << " | "
+    md << " " << Difference(r.Wall[vtkSSAOTestingRenderPass::GBufferStage] - r.PlainSingle) << " | "
        << Cell(r.Profiled) << " |\n";
   }
   md << "\n![ms per frame against megapixels](scaling.png)\n\n"
@@ -541,7 +540,7 @@ int main(int argc, char* argv[])
     std::fprintf(stderr, "error: could not write %s/profile.md or profile.csv\n", out.c_str());
     return EXIT_FAILURE;
   }
-  std::printf("\n%s\nwrote %s/profile.md and %s/profile.csv\n", md.str().c_str(), out.c_str(),
-    out.c_str());
+  std::printf(
+    "\n%s\nwrote %s/profile.md and %s/profile.csv\n", md.str().c_str(), out.c_str(), out.c_str());
   return EXIT_SUCCESS;
 }

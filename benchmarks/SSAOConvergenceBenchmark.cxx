@@ -17,7 +17,7 @@
 // curves.
 #include "SSAOAccuracy.h"
 
-#include "vtkSSAORenderPass.h"
+#include "vtkSSAOTestingRenderPass.h"
 
 #include "vtkCamera.h"
 #include "vtkNew.h"
@@ -39,13 +39,13 @@ namespace
 struct SceneResult
 {
   std::string Name;
-  std::vector<int> Frames;     // still frames n
+  std::vector<int> Frames;      // still frames n
   std::vector<Errors> Measured; // at each n
   std::vector<double> Estimate; // GetRefinementError at each n (-1: none)
   double PlainMs = 0.0;
   double DefaultMs = 0.0;
-  double MovingMs = 0.0; // refinement on, the camera moving
-  double StillMs = 0.0;  // one still refinement frame
+  double MovingMs = 0.0;       // refinement on, the camera moving
+  double StillMs = 0.0;        // one still refinement frame
   double ReferenceNoise = 0.0; // RMS standard error of the reference
   std::size_t Triangles = 0;
   double SceneMB = 0.0; // the triangles and their hierarchy on the GPU
@@ -56,7 +56,7 @@ double Ms(std::chrono::steady_clock::time_point t0)
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
-Run MakeRun(const Scene& scene, const Options& options, vtkSSAORenderPass* pass)
+Run MakeRun(const Scene& scene, const Options& options, vtkSSAOTestingRenderPass* pass)
 {
   Run run;
   run.Renderer = MakeSceneRenderer(scene);
@@ -82,8 +82,8 @@ SceneResult MeasureScene(const Scene& scene, const Options& options, int frames,
   result.Name = scene.Name;
 
   // the interactive frames, round robin: plain, the default, refinement on while moving
-  vtkNew<vtkSSAORenderPass> defaults;
-  vtkNew<vtkSSAORenderPass> moving;
+  vtkNew<vtkSSAOTestingRenderPass> defaults;
+  vtkNew<vtkSSAOTestingRenderPass> moving;
   moving->ProgressiveRefinementOn();
   moving->SetRefinementRaysPerFrame(rays);
   Run plain = MakeRun(scene, options, nullptr);
@@ -118,7 +118,7 @@ SceneResult MeasureScene(const Scene& scene, const Options& options, int frames,
   move = Run();
 
   // the still view: the reference, then the refinement's curve
-  vtkNew<vtkSSAORenderPass> pass;
+  vtkNew<vtkSSAOTestingRenderPass> pass;
   pass->ProgressiveRefinementOn();
   pass->SetRefinementFrames(frames);
   pass->SetRefinementRaysPerFrame(rays);
@@ -179,8 +179,8 @@ SceneResult MeasureScene(const Scene& scene, const Options& options, int frames,
     result.Frames.push_back(n);
     result.Measured.push_back(MeasureErrors(still.AO, still.Covered, ref.AO, masks.Interior));
     result.Estimate.push_back(pass->GetRefinementError());
-    std::printf("  %4d still frames: RMSE %.4f (estimate %.4f)\n", n,
-      result.Measured.back().RMSE, result.Estimate.back());
+    std::printf("  %4d still frames: RMSE %.4f (estimate %.4f)\n", n, result.Measured.back().RMSE,
+      result.Estimate.back());
     std::fflush(stdout);
   }
   result.StillMs = Median(stillMs);
@@ -231,8 +231,8 @@ void WriteReport(const std::vector<SceneResult>& results, const Options& options
       monotonic = monotonic && (k < 2 || r.Measured[k].RMSE <= r.Measured[k - 1].RMSE);
       bounds = bounds && !(r.Frames[k] == 64 && r.Measured[k].RMSE > 0.02) &&
         !(r.Frames[k] == 256 && r.Measured[k].RMSE > 0.01);
-      csv << r.Name << "," << r.Frames[k] << "," << r.Measured[k].RMSE << ","
-          << r.Measured[k].Bias << "," << r.Estimate[k] << "\n";
+      csv << r.Name << "," << r.Frames[k] << "," << r.Measured[k].RMSE << "," << r.Measured[k].Bias
+          << "," << r.Estimate[k] << "\n";
     }
     std::snprintf(buf, sizeof(buf), " %s | %s | %.4f |\n", monotonic ? "yes" : "no",
       bounds ? "yes" : "no", r.ReferenceNoise);
@@ -324,22 +324,20 @@ int main(int argc, char* argv[])
     else
     {
       std::fprintf(stderr,
-        "usage: %s [--size WxH] [--frames N] [--rays K] [--out DIR] [--scenes a,b,...]\n",
-        argv[0]);
+        "usage: %s [--size WxH] [--frames N] [--rays K] [--out DIR] [--scenes a,b,...]\n", argv[0]);
       return EXIT_FAILURE;
     }
   }
   if (rays == 0)
   {
-    vtkNew<vtkSSAORenderPass> pass;
+    vtkNew<vtkSSAOTestingRenderPass> pass;
     rays = pass->GetRefinementRaysPerFrame();
   }
   vtksys::SystemTools::MakeDirectory(options.Out);
   std::vector<SceneResult> results;
   for (const Scene& scene : MakeScenes())
   {
-    if (!options.Scenes.empty() &&
-      options.Scenes.find("," + scene.Name + ",") == std::string::npos)
+    if (!options.Scenes.empty() && options.Scenes.find("," + scene.Name + ",") == std::string::npos)
     {
       continue;
     }
@@ -357,7 +355,7 @@ int main(int argc, char* argv[])
   std::ostringstream md;
   WriteReport(results, options, rays, md, csv);
   std::ofstream(options.Out + "/convergence.md") << md.str();
-  std::printf("wrote %s/convergence.csv and %s/convergence.md\n", options.Out.c_str(),
-    options.Out.c_str());
+  std::printf(
+    "wrote %s/convergence.csv and %s/convergence.md\n", options.Out.c_str(), options.Out.c_str());
   return EXIT_SUCCESS;
 }

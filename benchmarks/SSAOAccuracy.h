@@ -49,16 +49,16 @@ struct Config
   std::string Family; // plain, vtkSSAOPass, vtkSSAORenderPass, vtkSSAORenderPass horizon
   int Kernel;         // kernel size; slices for the horizon method
   bool Blur;
-  int Steps = 0;      // horizon method: steps per side of a slice
-  bool Box = false;   // vtkSSAORenderPass: box filter instead of the bilateral denoiser
-  bool Half = false;  // vtkSSAORenderPass: HalfResolution
-  bool Bitmask = false; // horizon family: the VisibilityBitmask method
-  double Slabs = 0.0;   // horizon method: HorizonThickness (solid slabs), 0 = off
-  bool Peeled = false;  // horizon method: DepthPeeledThickness (slabs end at the layer behind)
+  int Steps = 0;         // horizon method: steps per side of a slice
+  bool Box = false;      // vtkSSAORenderPass: box filter instead of the bilateral denoiser
+  bool Half = false;     // vtkSSAORenderPass: HalfResolution
+  bool Bitmask = false;  // horizon family: the VisibilityBitmask method
+  double Slabs = 0.0;    // horizon method: HorizonThickness (solid slabs), 0 = off
+  bool Peeled = false;   // horizon method: DepthPeeledThickness (slabs end at the layer behind)
   bool AllSolid = false; // horizon method: SolidDetection off (every prop solid)
   bool Default = false;  // vtkSSAORenderPass with nothing set (only the radius and the AO output)
   bool DefaultsBut = false; // vtkSSAORenderPass with the defaults but for the settings below
-  bool Adaptive = true;  // vtkSSAORenderPass: AdaptiveResolution (false: half resolution stays half)
+  bool Adaptive = true; // vtkSSAORenderPass: AdaptiveResolution (false: half resolution stays half)
   bool BackFaces = true; // horizon method: BackFaceDepth (false: slabs of the assumed depth)
   std::string Label() const
   {
@@ -77,8 +77,8 @@ struct Run
   vtkSmartPointer<vtkRenderWindow> Window;
   vtkSmartPointer<vtkRenderPass> Pass;
   std::vector<double> Times;
-  std::vector<float> AO;      // gray level / 255 per pixel
-  std::vector<bool> Covered;  // not the magenta background
+  std::vector<float> AO;     // gray level / 255 per pixel
+  std::vector<bool> Covered; // not the magenta background
 };
 
 // ---- SSAOAccuracyPresets.cxx
@@ -151,8 +151,8 @@ Errors MeasureErrors(const std::vector<float>& ao, const Covered& covered,
 /// One run per configuration, each in its own window (warmed up, then grabbed), timed over
 /// options.Frames rounds, round-robin. `radius` receives the radius every pass uses (10 % of
 /// the scene's bounding diagonal).
-std::vector<Run> TimeConfigurations(const Scene& scene, const std::vector<Config>& configs,
-  const Options& options, double& radius);
+std::vector<Run> TimeConfigurations(
+  const Scene& scene, const std::vector<Config>& configs, const Options& options, double& radius);
 
 /// The ray-traced reference of a scene and its height-field AO.
 struct References
@@ -180,14 +180,13 @@ struct Result
   double Median = 0.0; ///< ms per frame
   double RMSE = 0.0;
   double Bias = 0.0;
-  double P95 = 0.0;    ///< 95th percentile of the absolute error
+  double P95 = 0.0; ///< 95th percentile of the absolute error
   std::size_t Pixels = 0;
   double BandRMSE = 0.0;
 };
 
 /// The results of `run` (plain: AO 1 wherever covered) against the reference.
-Result MeasureRun(
-  const Run& run, bool plain, const SSAOReference::Image& ref, const Masks& masks);
+Result MeasureRun(const Run& run, bool plain, const SSAOReference::Image& ref, const Masks& masks);
 
 /// The frame counts after which the progressive refinement's error is measured.
 constexpr int ProgressiveFrames[] = { 1, 2, 4, 8, 16, 32, 64 };
@@ -197,7 +196,7 @@ struct ProgressiveRow
 {
   std::string Name;
   std::vector<int> RefinementFrames; ///< the pass's RefinementFrame at each measurement
-  std::vector<Errors> Measured;     ///< at each measurement
+  std::vector<Errors> Measured;      ///< at each measurement
 };
 
 /// The progressive refinement presets on `scene`, each in a still view rendered again and
@@ -220,15 +219,15 @@ void WriteTable(const Scene& scene, double radius, const References& references,
 struct DefaultSummary
 {
   std::string Scene;
-  double DefaultRMSE = 0.0, DefaultMs = 0.0;      // vtkSSAORenderPass with nothing set
-  double VtkBestRMSE = 0.0;                       // vtkSSAOPass's most accurate configuration
+  double DefaultRMSE = 0.0, DefaultMs = 0.0;       // vtkSSAORenderPass with nothing set
+  double VtkBestRMSE = 0.0;                        // vtkSSAOPass's most accurate configuration
   double VtkDefaultRMSE = 0.0, VtkDefaultMs = 0.0; // vtkSSAOPass kernel 32
 };
 
 /// The speed-against-error criteria of the scene and the height-field AO beside our most
 /// accurate horizon setting; printed too. Returns the default's line of the summary.
-DefaultSummary WriteCriteria(const std::vector<Config>& configs,
-  const std::vector<Result>& results, const Errors& heightField, std::ostream& md);
+DefaultSummary WriteCriteria(const std::vector<Config>& configs, const std::vector<Result>& results,
+  const Errors& heightField, std::ostream& md);
 
 /// The table of the default against vtkSSAOPass over all scenes, and the criteria:
 /// below vtkSSAOPass's best RMSE in no more than its default time on every scene, and on
@@ -241,8 +240,8 @@ bool WriteReadOutCheck(const std::vector<Run>& runs, const SSAOReference::Image&
   const std::vector<bool>& interior, std::ostream& md);
 
 /// The progressive refinement table and its CSV rows; printed too.
-void WriteProgressive(const Scene& scene, const std::vector<ProgressiveRow>& rows,
-  std::ostream& md, std::ostream& csv);
+void WriteProgressive(
+  const Scene& scene, const std::vector<ProgressiveRow>& rows, std::ostream& md, std::ostream& csv);
 
 /// DIR/<scene>.png: ours (the default) | VTK's (kernel 32) | reference | height-field AO |
 /// |ours - reference|, and its place in the report.
