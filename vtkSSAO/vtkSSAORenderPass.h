@@ -16,12 +16,12 @@
  *   cosine-distributed Halton (2,3) directions and a slope-scaled depth bias.
  * - Horizon (default): ground-truth AO, J. Jimenez, X.-C. Wu, A. Pesce, A. Jarabo,
  *   "Practical Realtime Strategies for Accurate Indirect Occlusion", SIGGRAPH 2016 course
- *   (2 slices x 16 steps at half resolution by default): the cosine-weighted
+ *   (2 slices x 16 steps at half resolution at the default Quality): the cosine-weighted
  *   visibility within the radius integrated analytically over horizon slices, with solid
  *   slabs behind the surfaces of props that are closed solids (decided per prop from the
- *   data by vtkSSAOSurfaceClassifier, or set with the SOLID() key) and thin solids that hide
- *   only the directions their surface spans; optionally measured with one step of depth
- *   peeling.
+ *   data by vtkSSAOSurfaceClassifier, or set with the SOLID() key), each ending where the
+ *   solid's hidden side is measured, and thin solids that hide only the directions their
+ *   surface spans.
  * - VisibilityBitmask: O. Therrien, Y. Levesque, G. Gilet, "Screen Space Indirect Lighting
  *   with Visibility Bitmask", The Visual Computer 39 (2023): the horizon slices with
  *   occluders of a finite thickness.
