@@ -48,17 +48,13 @@ if (VTKSSAO_BUILD_EXAMPLES AND BUILD_TESTING)
 endif ()
 
 if (VTKSSAO_BUILD_EXAMPLES AND TARGET vtkSSAOReference)
-  # Speed against error, against the reference (SSAOAccuracyBenchmark.cxx; its parts:
-  # SSAOAccuracy.h).
-  set(_ssao_accuracy_dir "${CMAKE_CURRENT_SOURCE_DIR}")
-  add_executable(SSAOAccuracyBenchmark
-    "${_ssao_accuracy_dir}/SSAOAccuracy.h"
-    "${_ssao_accuracy_dir}/SSAOAccuracyBenchmark.cxx"
-    "${_ssao_accuracy_dir}/SSAOAccuracyMeasure.cxx"
-    "${_ssao_accuracy_dir}/SSAOAccuracyPresets.cxx"
-    "${_ssao_accuracy_dir}/SSAOAccuracyReport.cxx")
-  target_link_libraries(SSAOAccuracyBenchmark
-    PRIVATE
+  # Speed against error against the reference (SSAOAccuracyBenchmark), and the convergence of
+  # the ray-traced refinement to it on the same scenes (SSAOConvergenceBenchmark); the
+  # measurement and the configurations they share (SSAOAccuracy.h) are compiled once.
+  add_library(SSAOAccuracyCommon STATIC
+    SSAOAccuracy.h SSAOAccuracyMeasure.cxx SSAOAccuracyPresets.cxx)
+  target_link_libraries(SSAOAccuracyCommon
+    PUBLIC
       vtkSSAO::vtkSSAO
       vtkSSAO::vtkSSAOTesting
       vtkSSAOReference
@@ -67,27 +63,13 @@ if (VTKSSAO_BUILD_EXAMPLES AND TARGET vtkSSAOReference)
       VTK::IOImage
       VTK::InteractionStyle
       VTK::RenderingOpenGL2)
-  vtk_module_autoinit(TARGETS SSAOAccuracyBenchmark
-    MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
-  # Convergence of the ray-traced refinement to the reference, on the same scenes
-  # (SSAOConvergenceBenchmark.cxx).
-  add_executable(SSAOConvergenceBenchmark
-    "${_ssao_accuracy_dir}/SSAOAccuracy.h"
-    "${_ssao_accuracy_dir}/SSAOConvergenceBenchmark.cxx"
-    "${_ssao_accuracy_dir}/SSAOAccuracyMeasure.cxx"
-    "${_ssao_accuracy_dir}/SSAOAccuracyPresets.cxx")
-  target_link_libraries(SSAOConvergenceBenchmark
-    PRIVATE
-      vtkSSAO::vtkSSAO
-      vtkSSAO::vtkSSAOTesting
-      vtkSSAOReference
-      vtkSSAOScenes
-      VTK::FiltersCore
-      VTK::IOImage
-      VTK::InteractionStyle
-      VTK::RenderingOpenGL2)
-  vtk_module_autoinit(TARGETS SSAOConvergenceBenchmark
-    MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
+  add_executable(SSAOAccuracyBenchmark SSAOAccuracyBenchmark.cxx SSAOAccuracyReport.cxx)
+  add_executable(SSAOConvergenceBenchmark SSAOConvergenceBenchmark.cxx)
+  foreach (benchmark IN ITEMS SSAOAccuracyBenchmark SSAOConvergenceBenchmark)
+    target_link_libraries(${benchmark} PRIVATE SSAOAccuracyCommon)
+    vtk_module_autoinit(TARGETS ${benchmark}
+      MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
+  endforeach ()
   if (BUILD_TESTING)
     # smoke run on one small scene (no convergence is asserted here: the tests do that)
     add_test(NAME vtkSSAOBenchmark-SSAOConvergenceBenchmark
