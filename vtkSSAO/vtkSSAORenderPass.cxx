@@ -25,6 +25,7 @@
 #include "vtkSSAOCompat.h" // for VTKSSAO_GL_HEADER
 #include VTKSSAO_GL_HEADER
 
+#include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
 #include <algorithm>
@@ -72,6 +73,7 @@ glm::dmat4 ViewMatrix(vtkRenderer* ren)
 //------------------------------------------------------------------------------
 vtkSSAORenderPass::vtkSSAORenderPass()
   : Internals(new vtkInternals)
+  , Views(new vtkViews)
 {
   vtkNew<vtkRenderStepsPass> steps;
   this->SetDelegatePass(steps);
@@ -79,6 +81,102 @@ vtkSSAORenderPass::vtkSSAORenderPass()
 
 //------------------------------------------------------------------------------
 vtkSSAORenderPass::~vtkSSAORenderPass() = default;
+
+//------------------------------------------------------------------------------
+bool vtkSSAORenderPass::ViewConverged() const
+{
+  return this->ProgressiveRefinement &&
+    (this->TracedFrames > 0 ? this->TracedFrames >= this->RefinementFrames
+                            : this->RefinementFrame >= this->RefinementFrames);
+}
+
+//------------------------------------------------------------------------------
+bool vtkSSAORenderPass::GetConverged() const
+{
+  if (!this->ViewConverged())
+  {
+    return false;
+  }
+  // the other views of the renders since this view's previous one (all of a window's
+  // renderers, or of every window rendered in turn)
+  for (const auto& view : this->Views->Others)
+  {
+    if (view->Renderer && view->LastRender > this->Views->PreviousRender && !view->Converged)
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+// The state of ren's view becomes the pass's own (Internals and the per-view ivars); the
+// previous view's is set aside, and the states of renderers that no longer exist released.
+void vtkSSAORenderPass::SelectView(vtkRenderer* ren)
+{
+  vtkViews& views = *this->Views;
+  const unsigned long render = ++views.Renders;
+  if (views.Renderer != ren && views.LastRender != 0)
+  {
+    auto found = std::find_if(views.Others.begin(), views.Others.end(),
+      [ren](const std::unique_ptr<vtkViews::State>& view) { return view->Renderer == ren; });
+    std::unique_ptr<vtkViews::State> next;
+    if (found != views.Others.end())
+    {
+      next = std::move(*found);
+      views.Others.erase(found);
+    }
+    // the pass's own state as a view state, and back
+    auto swapState = [this, &views](vtkViews::State& state)
+    {
+      std::swap(state.Internals, this->Internals);
+      std::swap(state.EffectiveRadius, this->EffectiveRadius);
+      std::swap(state.ProjectedRadius, this->ProjectedRadius);
+      std::swap(state.RefinementFrame, this->RefinementFrame);
+      std::swap(state.TracedFrames, this->TracedFrames);
+      std::swap(state.LastRenderHadOcclusion, this->LastRenderHadOcclusion);
+      std::swap(state.LastRender, views.LastRender);
+    };
+    if (views.Renderer)
+    {
+      // set the last view aside, and take ren's (or a new one)
+      const bool converged = this->ViewConverged();
+      if (!next)
+      {
+        next.reset(new vtkViews::State);
+        next->Internals.reset(new vtkInternals);
+      }
+      swapState(*next); // ren's state in, the last view's into `next`
+      next->Renderer = views.Renderer;
+      next->Converged = converged;
+      views.Others.push_back(std::move(next));
+    }
+    else if (next)
+    {
+      // the last view's renderer is gone: its state goes, ren's comes in
+      swapState(*next);
+      next->Internals->Release(ren->GetRenderWindow());
+    }
+    // (else the state of the renderer that is gone serves ren)
+    // the views of renderers that no longer exist: their objects go, in their own contexts
+    // (ren's window current again after)
+    for (auto it = views.Others.begin(); it != views.Others.end();)
+    {
+      if (!(*it)->Renderer)
+      {
+        (*it)->Internals->Release(ren->GetRenderWindow());
+        it = views.Others.erase(it);
+      }
+      else
+      {
+        ++it;
+      }
+    }
+  }
+  views.Renderer = ren;
+  views.PreviousRender = views.LastRender;
+  views.LastRender = render;
+}
 
 //------------------------------------------------------------------------------
 // StageTiming: one stage of Render() bounded by glFinish, timed by the wall clock and by a
@@ -319,6 +417,8 @@ void vtkSSAORenderPass::Render(const vtkRenderState* s)
                      "draws nothing. Remove the pass from its delegate's passes.");
     return;
   }
+  // this renderer's view: its own targets and refinement (a pass shared by several)
+  this->SelectView(s->GetRenderer());
   struct RenderScope
   {
     explicit RenderScope(vtkSSAORenderPass* pass)
@@ -557,7 +657,15 @@ void vtkSSAORenderPass::ComputeFrame(const vtkRenderState* s)
   frame.Radius = this->EffectiveRadius; // (Render computed it)
   frame.ProjectionD = ProjectionMatrix(ren);
   frame.ViewD = ViewMatrix(ren);
-  frame.Projection = glm::mat4(frame.ProjectionD);
+  frame.Unit = vtkSSAOLengthUnit(frame.Radius);
+  {
+    // the projection of the scene scaled by 1 / Unit: P diag(Unit, Unit, Unit, 1), times the
+    // homogeneous factor that keeps VTK's normalisation (clip w = -z perspective, 1 parallel),
+    // so that no entry carries the scene's scale
+    const glm::dmat4 scaled =
+      frame.ProjectionD * glm::scale(glm::dmat4(1.0), glm::dvec3(frame.Unit));
+    frame.Projection = glm::mat4(scaled / (std::fabs(scaled[2][3]) + std::fabs(scaled[3][3])));
+  }
   // view z from window coordinates for unlit mappers (vtkSSAOMapperViewZ.glsl)
   const glm::dmat4& proj = frame.ProjectionD; // proj[column][row]
   const double p22 = proj[2][2];
@@ -615,4 +723,14 @@ void vtkSSAORenderPass::ReleaseGraphicsResources(vtkWindow* w)
   }
   this->Superclass::ReleaseGraphicsResources(w);
   this->Internals->Release(w);
+  // the other views (a pass shared by several renderers): those of w, and those whose window
+  // is gone; a view in another window keeps its objects and its refinement
+  for (const auto& view : this->Views->Others)
+  {
+    vtkInternals& other = *view->Internals;
+    if (!other.Context || other.Context.GetPointer() == w || other.Stale())
+    {
+      other.Release(w);
+    }
+  }
 }

@@ -230,12 +230,12 @@ public:
   ///@{
   /**
    * Sampling radius in world units, used when AutomaticRadius is off. Setting it turns
-   * AutomaticRadius off. Default 1, range [1e-30, 1e30]. A uniform.
+   * AutomaticRadius off. Default 1, range [1e-30, 1e35]. A uniform.
    */
   virtual void SetRadius(double radius);
   vtkGetMacro(Radius, double);
   virtual double GetRadiusMinValue() { return 1e-30; }
-  virtual double GetRadiusMaxValue() { return 1e30; }
+  virtual double GetRadiusMaxValue() { return 1e35; }
   ///@}
 
   /**
@@ -389,14 +389,14 @@ public:
   /**
    * True when progressive refinement is on and the last render's AO holds RefinementFrames
    * frames: rendering the same view again changes nothing. An application that wants a
-   * converged screenshot renders until this is true.
+   * converged screenshot renders until this is true. A pass shared by several renderers (in
+   * one window or several) refines each renderer's view on its own: then true when every
+   * view it rendered since the last render's previous one has converged, so that rendering
+   * the windows until this is true ends with all of them converged. (The other getters of
+   * the last render's state, as GetRefinementFrame and GetEffectiveRadius, are of the view
+   * rendered last.)
    */
-  bool GetConverged() const
-  {
-    return this->ProgressiveRefinement &&
-      (this->TracedFrames > 0 ? this->TracedFrames >= this->RefinementFrames
-                              : this->RefinementFrame >= this->RefinementFrames);
-  }
+  bool GetConverged() const;
 
   /**
    * Ray-traced refinement: an estimate of the remaining error of the last render's AO, the
@@ -593,7 +593,13 @@ private:
   friend class vtkSSAOPVRenderView; // DepthOnly and SceneBounds of a distributed render
 
   class vtkInternals;
-  std::unique_ptr<vtkInternals> Internals;
+  std::unique_ptr<vtkInternals> Internals; // the state of the view rendered last
+  // The other views this pass renders (renderers sharing it), each with its own state:
+  // targets, refinement and its progress (SelectView swaps them in).
+  struct vtkViews;
+  std::unique_ptr<vtkViews> Views;
+  void SelectView(vtkRenderer* ren);
+  bool ViewConverged() const; // the last view's refinement alone (GetConverged: all views')
 
   // vtkSSAORenderPass.cxx: the frame's constants and the refinement state
   double ComputeRadius(vtkRenderer* ren, double centre[3]);

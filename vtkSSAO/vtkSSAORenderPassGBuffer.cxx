@@ -31,6 +31,7 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstring>
@@ -382,9 +383,11 @@ void vtkSSAORenderPass::RenderViewZResolve(vtkOpenGLRenderWindow* renWin)
     const double r1 = invProjD[1][row];
     const double r2 = invProjD[2][row];
     const double r3 = invProjD[3][row];
-    return glm::vec4(static_cast<float>(2.0 * r0 / w), static_cast<float>(2.0 * r1 / h),
-      static_cast<float>(2.0 * r2), static_cast<float>(r3 - r0 - r1 - r2));
+    const double u = row == 3 ? 1.0 : 1.0 / frame.Unit;
+    return glm::vec4(static_cast<float>(2.0 * r0 / w * u), static_cast<float>(2.0 * r1 / h * u),
+      static_cast<float>(2.0 * r2 * u), static_cast<float>((r3 - r0 - r1 - r2) * u));
   };
+  // (view positions in the shaders' unit, vtkSSAOFrame::Unit: the numerators divided by it)
   const glm::vec4 viewZNumerator = depthCoefficients(2);
   const glm::vec4 viewZDenominator = depthCoefficients(3);
 
@@ -481,6 +484,12 @@ bool vtkSSAORenderPass::PostReplaceShaderValues(std::string&, std::string& geome
   }
   vtkShaderProgram::Substitute(
     fragmentShader, "//VTK::Output::Dec", "//VTK::Output::Dec\n" + gbuffer, false);
+  // VTK's fragment normal, robust at any scale of the scene (vtkSSAOMapperGBuffer.glsl): the
+  // G-buffer's normal and the colour's lighting both read it
+  vtkShaderProgram::Substitute(
+    fragmentShader, "normalize(normalVCVSOutput)", "ssaoRobustNormalize(normalVCVSOutput)", true);
+  vtkShaderProgram::Substitute(fragmentShader, "normalize(cross(fdx,fdy))",
+    "ssaoRobustNormalize(ssaoRobustCross(fdx, fdy))", true);
   // mappers without normals (e.g. unlit lines and points) get theirs from depth
   const bool hasNormal = fragmentShader.find("normalVCVSOutput") != std::string::npos;
   std::string write = "ssaoWriteGBuffer(";
@@ -549,6 +558,8 @@ bool vtkSSAORenderPass::SetShaderParameters(
     {
       program->SetUniform4f("ssaoProjectionZ", glm::value_ptr(in.Frame.ProjectionZ));
     }
+    // the G-buffer holds view z in the shaders' unit (vtkSSAOFrame::Unit)
+    program->SetUniformf("ssaoInverseUnit", static_cast<float>(1.0 / in.Frame.Unit));
   }
   if ((in.RenderingGBuffer || in.RenderingBackLayer || in.RenderingHiddenSides) && polyData &&
     program && program->IsUniformUsed("ssaoSolidDepth"))
@@ -558,18 +569,21 @@ bool vtkSSAORenderPass::SetShaderParameters(
     // draw of the prop: props with the same shader share its program)
     const bool slabs =
       (this->Method == Horizon && this->HorizonThickness > 0.0) || in.FrontFacesFirst;
-    const float depth = slabs ? in.SolidDepth(mapper, prop, this->SolidDetection, nullptr) : 0.f;
+    const double depth = slabs ? in.SolidDepth(mapper, prop, this->SolidDetection, nullptr) : 0.0;
     // in the hidden sides' draw, negative for a solid that may continue behind its nearest
     // hidden side (FindOverlappingSolids): the AO shader then takes no open space there
     const bool overlapping = in.RenderingHiddenSides && in.OverlappingSolids.count(prop) != 0;
-    program->SetUniformf("ssaoSolidDepth", overlapping ? -depth : depth);
+    // (in the shaders' unit, at most "unlimited")
+    const float unitDepth =
+      static_cast<float>(std::min<double>(depth / in.Frame.Unit, SSAO_UNLIMITED_SOLID_DEPTH));
+    program->SetUniformf("ssaoSolidDepth", overlapping ? -unitDepth : unitDepth);
     // (compared as the occlusion shader compares it with its uniform `thickness`)
-    const float thickness = static_cast<float>(this->HorizonThickness * in.Frame.Radius);
+    const double thickness = this->HorizonThickness * in.Frame.Radius;
     if (in.RenderingGBuffer)
     {
-      in.DrewSolid = in.DrewSolid || depth > 0.f;
-      in.DrewDeepSolid = in.DrewDeepSolid || (depth > 0.f && depth >= thickness);
-      in.DrewThinSolid = in.DrewThinSolid || (depth > 0.f && depth < thickness);
+      in.DrewSolid = in.DrewSolid || depth > 0.0;
+      in.DrewDeepSolid = in.DrewDeepSolid || (depth > 0.0 && depth >= thickness);
+      in.DrewThinSolid = in.DrewThinSolid || (depth > 0.0 && depth < thickness);
     }
   }
   if (in.RenderingGBuffer && in.GBufferFBO)

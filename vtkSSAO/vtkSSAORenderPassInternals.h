@@ -24,6 +24,7 @@
 #include "vtkOpenGLQuadHelper.h"
 #include "vtkOpenGLRenderTimer.h"
 #include "vtkRenderPass.h"
+#include "vtkRenderer.h"
 #include "vtkSSAOCompat.h" // for VTK_ABI_NAMESPACE_BEGIN
 #include "vtkSSAOTraceScene.h"
 #include "vtkSequencePass.h"
@@ -110,10 +111,17 @@ struct vtkSSAOFrame
   int AOScale = 1; // G-buffer pixels per AO pixel along each axis (2: HalfResolution)
   int AOWidth = 0; // the AO targets' size
   int AOHeight = 0;
-  double Radius = 1.0;                      // the effective radius, world units
+  double Radius = 1.0; // the effective radius, world units
+  // The shaders' unit of length: every view-space length they see (the G-buffer's view z,
+  // positions, the radius, bias, thicknesses) is in units of a power of two near R, so that
+  // no intermediate leaves float range, whatever the scene's size (squares of lengths of
+  // 1e19 overflow, of 1e-20 underflow); a power of two scales exactly.
+  double Unit = 1.0;
   glm::dmat4 ViewD = glm::dmat4(1.0);       // world -> view, double precision
   glm::dmat4 ProjectionD = glm::dmat4(1.0); // view -> clip, double precision
-  glm::mat4 Projection = glm::mat4(1.f);    // the same, for the shaders
+  // view (in Unit) -> clip, for the shaders: ProjectionD diag(Unit, Unit, Unit, 1) up to a
+  // homogeneous factor (ComputeFrame)
+  glm::mat4 Projection = glm::mat4(1.f);
   // coefficients of ssaoFragCoordToViewZ (vtkSSAOMapperViewZ.glsl)
   glm::vec4 FragCoordToViewZ = glm::vec4(0.f);
   // P22, P23, P32, P33 of the projection, for view z from the window depth alone
@@ -291,15 +299,16 @@ public:
   };
   std::unordered_map<const vtkDataObject*, SolidEntry> Solids;
   int SolidClassifications = 0; // how many datasets were classified (tests read the cache)
-  // The depth of solid behind `prop`'s surface in view units for the G-buffer: 0 for a
-  // shell, SSAO_UNLIMITED_SOLID_DEPTH for a solid without an estimated thickness.
+  // The depth of solid behind `prop`'s surface in view (= world) units: 0 for a shell,
+  // infinity for a solid without an estimated thickness (SSAO_UNLIMITED_SOLID_DEPTH in the
+  // G-buffer).
   // `hiddenFacing` (when not null) receives which side of the prop's polygons is hidden
   // behind its visible side: 1 the back-facing one, -1 the front-facing one (a solid wound
   // inward, or mirrored by the prop's matrix), 0 none known (a shell).
   // `overlapping` (when not null) receives whether more of the solid may lie behind its
   // nearest hidden side (vtkSSAOSurfaceClassifier::GetOverlapping(); false for a SOLID()
   // key, which declares one closed solid; true with SolidDetection off, and for a shell).
-  float SolidDepth(vtkAbstractMapper* mapper, vtkProp* prop, bool detect, int* hiddenFacing,
+  double SolidDepth(vtkAbstractMapper* mapper, vtkProp* prop, bool detect, int* hiddenFacing,
     bool* overlapping = nullptr);
   // BackFaceDepth: the props of this frame's hidden sides' draw whose solid may continue
   // behind its nearest hidden side: their own pieces overlap, or their bounds overlap those
@@ -340,6 +349,33 @@ void vtkSSAOSetBlending(int first, int last, bool enable);
 /// colour target to `nothing` (vtkSSAORenderPassGBuffer.cxx).
 void vtkSSAOBeginSecondDraw(
   vtkOpenGLState* ostate, vtkOpenGLFramebufferObject* fbo, int width, int height, float nothing);
+
+/**
+ * The views a pass shared by several renderers renders besides the last one (whose state is
+ * the pass's own: its Internals and per-view ivars). Render() swaps the renderer's state in
+ * (SelectView), so that each view keeps its targets and its refinement; states of renderers
+ * that no longer exist are released.
+ */
+struct vtkSSAORenderPass::vtkViews
+{
+  struct State
+  {
+    vtkWeakPointer<vtkRenderer> Renderer;
+    std::unique_ptr<vtkInternals> Internals;
+    double EffectiveRadius = 1.0;
+    double ProjectedRadius = 0.0;
+    int RefinementFrame = 0;
+    int TracedFrames = 0;
+    bool LastRenderHadOcclusion = false;
+    bool Converged = false;       // ViewConverged() when it was set aside
+    unsigned long LastRender = 0; // Renders when it was last rendered
+  };
+  vtkWeakPointer<vtkRenderer> Renderer; // the pass's own state's (null: none rendered yet)
+  unsigned long Renders = 0;            // renders of the pass
+  unsigned long LastRender = 0;         // of the pass's own state's view
+  unsigned long PreviousRender = 0;     // the one before (0: none)
+  std::vector<std::unique_ptr<State>> Others;
+};
 
 /// The mapper of `prop` when it is an actor whose draws all go through the pass's hooks (else
 /// null): a polydata mapper, or a composite one, which draws its blocks with polydata mappers

@@ -56,6 +56,8 @@ void vtkSSAORenderPass::PrintSelf(ostream& os, vtkIndent indent)
      << (this->RefinementMethod == RayTracedRefinement ? "RayTraced" : "Estimator") << "\n";
   os << indent << "RefinementRaysPerFrame: " << this->RefinementRaysPerFrame << "\n";
   os << indent << "TracedFrames: " << this->TracedFrames << "\n";
+  os << indent << "Views: " << 1 + this->Views->Others.size()
+     << " (renderers it renders, each refined on its own)\n";
   os << indent
      << "OutputMode: " << (this->OutputMode == AmbientOcclusion ? "AmbientOcclusion" : "Composite")
      << "\n";

@@ -28,6 +28,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 //------------------------------------------------------------------------------
@@ -138,10 +139,10 @@ int vtkSSAORenderPass::GetSolidClassificationCount() const
 }
 
 //------------------------------------------------------------------------------
-float vtkSSAORenderPass::vtkInternals::SolidDepth(
+double vtkSSAORenderPass::vtkInternals::SolidDepth(
   vtkAbstractMapper* mapper, vtkProp* prop, bool detect, int* hiddenFacing, bool* overlapping)
 {
-  const float unlimited = static_cast<float>(SSAO_UNLIMITED_SOLID_DEPTH);
+  const double unlimited = std::numeric_limits<double>::infinity();
   int facingDummy = 0;
   int& facing = hiddenFacing ? *hiddenFacing : facingDummy;
   facing = 0;
@@ -159,7 +160,7 @@ float vtkSSAORenderPass::vtkInternals::SolidDepth(
     const bool solid = keys->Get(vtkSSAORenderPass::SOLID()) != 0;
     facing = solid ? mirrored : 0;
     overlaps = false; // declared one closed solid: it ends at its nearest hidden side
-    return solid ? unlimited : 0.f;
+    return solid ? unlimited : 0.0;
   }
   if (!detect)
   {
@@ -170,7 +171,7 @@ float vtkSSAORenderPass::vtkInternals::SolidDepth(
   vtkActor* actor = vtkActor::SafeDownCast(prop);
   if (actor && actor->GetProperty()->GetRepresentation() != VTK_SURFACE)
   {
-    return 0.f;
+    return 0.0;
   }
   // the prop's own dataset: a composite mapper's whole input (its helpers, which draw the
   // blocks, have none), else what this polydata mapper draws
@@ -186,7 +187,7 @@ float vtkSSAORenderPass::vtkInternals::SolidDepth(
   }
   if (!data)
   {
-    return 0.f;
+    return 0.0;
   }
   SolidEntry& entry = this->Solids[data];
   if (entry.Data.GetPointer() != data || entry.MTime != data->GetMTime())
@@ -211,7 +212,7 @@ float vtkSSAORenderPass::vtkInternals::SolidDepth(
   }
   if (!entry.Solid)
   {
-    return 0.f;
+    return 0.0;
   }
   // data units to view (= world) units: the prop's matrix scales by the cube root of its
   // determinant on average
@@ -219,9 +220,7 @@ float vtkSSAORenderPass::vtkInternals::SolidDepth(
   facing = entry.Orientation * mirrored;
   overlaps = entry.Overlapping;
   const double depth = entry.Thickness * scale;
-  return std::isfinite(depth) && depth > 0.0
-    ? static_cast<float>(std::min<double>(depth, unlimited))
-    : 0.f;
+  return std::isfinite(depth) && depth > 0.0 ? depth : 0.0;
 }
 
 //------------------------------------------------------------------------------
@@ -237,9 +236,9 @@ int vtkSSAORenderPass::RecordedSide(vtkAbstractMapper* mapper, vtkProp* prop)
     return 0;
   }
   int facing = 0;
-  const float depth = in.SolidDepth(mapper, prop, this->SolidDetection, &facing);
-  const float thickness = static_cast<float>(this->HorizonThickness * in.Frame.Radius);
-  return depth > 0.f && depth >= thickness ? facing : 0;
+  const double depth = in.SolidDepth(mapper, prop, this->SolidDetection, &facing);
+  const double thickness = this->HorizonThickness * in.Frame.Radius;
+  return depth > 0.0 && depth >= thickness ? facing : 0;
 }
 
 //------------------------------------------------------------------------------
@@ -318,6 +317,6 @@ int vtkSSAORenderPass::CulledSide(vtkAbstractMapper* mapper, vtkProp* prop)
     return 0;
   }
   int facing = 0;
-  const float depth = this->Internals->SolidDepth(mapper, prop, true, &facing);
-  return depth > 0.f && facing != 0 && this->HiddenSideNeverShows(mapper, prop) ? facing : 0;
+  const double depth = this->Internals->SolidDepth(mapper, prop, true, &facing);
+  return depth > 0.0 && facing != 0 && this->HiddenSideNeverShows(mapper, prop) ? facing : 0;
 }

@@ -285,7 +285,9 @@ void vtkSSAORenderPass::RenderOcclusion(vtkOpenGLRenderWindow* renWin)
     "historyTex", accumulate ? in.AOHistory->GetTextureUnit() : in.Noise->GetTextureUnit());
   program->SetUniformf(
     "historyWeight", accumulate ? static_cast<float>(1.0 - 1.0 / this->RefinementFrame) : 0.f);
-  program->SetUniformf("bias", static_cast<float>(this->Bias * frame.Radius));
+  // (lengths in the shaders' unit, vtkSSAOFrame::Unit)
+  const double radius = frame.Radius / frame.Unit;
+  program->SetUniformf("bias", static_cast<float>(this->Bias * radius));
   if (!horizon)
   {
     program->SetUniform3fv("kernel", this->KernelSize, in.Kernel.data());
@@ -302,11 +304,11 @@ void vtkSSAORenderPass::RenderOcclusion(vtkOpenGLRenderWindow* renWin)
       "maxScreenRadius", static_cast<float>(std::max(frame.Width, frame.Height)));
     if (this->Method == VisibilityBitmask)
     {
-      program->SetUniformf("thickness", static_cast<float>(this->OccluderThickness * frame.Radius));
+      program->SetUniformf("thickness", static_cast<float>(this->OccluderThickness * radius));
     }
     else
     {
-      program->SetUniformf("thickness", static_cast<float>(this->HorizonThickness * frame.Radius));
+      program->SetUniformf("thickness", static_cast<float>(this->HorizonThickness * radius));
       program->SetUniformf(
         "thinOccluderCompensation", static_cast<float>(this->ThinOccluderCompensation));
     }
@@ -317,7 +319,7 @@ void vtkSSAORenderPass::RenderOcclusion(vtkOpenGLRenderWindow* renWin)
   program->SetUniformMatrix4x4("projMatrix", glm::value_ptr(in.Frame.Projection));
   const int size[2] = { frame.Width, frame.Height };
   program->SetUniform2i("size", size);
-  program->SetUniformf("radius", static_cast<float>(frame.Radius));
+  program->SetUniformf("radius", static_cast<float>(radius));
 
   in.Occlusion.Quad->Render();
 
@@ -461,8 +463,8 @@ void vtkSSAORenderPass::SetDenoiseUniforms(vtkShaderProgram* program)
   program->SetUniformMatrix4x4("projMatrix", glm::value_ptr(in.Frame.Projection));
   const int size[2] = { in.Frame.Width, in.Frame.Height };
   program->SetUniform2i("size", size);
-  program->SetUniformf(
-    "denoiseInvTolerance", static_cast<float>(1.0 / (SSAO_DENOISE_TOLERANCE * in.Frame.Radius)));
+  program->SetUniformf("denoiseInvTolerance",
+    static_cast<float>(in.Frame.Unit / (SSAO_DENOISE_TOLERANCE * in.Frame.Radius)));
 }
 
 //------------------------------------------------------------------------------

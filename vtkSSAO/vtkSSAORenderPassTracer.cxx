@@ -72,14 +72,20 @@ bool vtkSSAORenderPass::RenderTracePrimary(vtkOpenGLRenderWindow* renWin)
   program->SetUniformMatrix4x4("projMatrix", glm::value_ptr(projection));
   const int size[2] = { frame.Width, frame.Height };
   program->SetUniform2i("size", size);
-  const glm::dmat4 viewToScene =
-    glm::translate(glm::dmat4(1.0), -in.TraceScene.GetOrigin()) * glm::inverse(frame.ViewD);
+  // view positions in the shaders' unit -> the scene's coordinates (relative to its centre,
+  // in its unit): a uniform scale by viewToSceneScale after a rigid motion
+  const double sceneUnit = in.TraceScene.GetUnit();
+  const glm::dmat4 viewToScene = glm::scale(glm::dmat4(1.0), glm::dvec3(1.0 / sceneUnit)) *
+    glm::translate(glm::dmat4(1.0), -in.TraceScene.GetOrigin()) * glm::inverse(frame.ViewD) *
+    glm::scale(glm::dmat4(1.0), glm::dvec3(frame.Unit));
   glm::mat4 viewToSceneF(viewToScene);
   program->SetUniformMatrix4x4("viewToScene", glm::value_ptr(viewToSceneF));
+  program->SetUniformf("viewToSceneScale", static_cast<float>(frame.Unit / sceneUnit));
   // the rasterised point and the traced one lie on the same triangle at the same pixel
-  // centre: they differ by the rounding of view z and of the relative coordinates
-  program->SetUniformf(
-    "searchLength", static_cast<float>(2e-3 * frame.Radius + 1e-6 * in.TraceScene.GetDiagonal()));
+  // centre: they differ by the rounding of view z and of the relative coordinates (view
+  // units of the shaders)
+  program->SetUniformf("searchLength",
+    static_cast<float>((2e-3 * frame.Radius + 1e-6 * in.TraceScene.GetDiagonal()) / frame.Unit));
   in.TracePrimary.Quad->Render();
   in.TraceScene.GetTriangleTexels()->Deactivate();
   in.TraceScene.GetNodes()->Deactivate();
@@ -139,11 +145,13 @@ void vtkSSAORenderPass::RenderRayTrace(vtkOpenGLRenderWindow* renWin)
     static_cast<float>(j * SSAO_R2_A2 - std::floor(j * SSAO_R2_A2)) };
   program->SetUniform2f("sequenceStart", start);
   program->SetUniformi("raysPerFrame", this->RefinementRaysPerFrame);
-  program->SetUniformf("radius", static_cast<float>(frame.Radius));
+  // (lengths in the scene's unit)
+  const double sceneUnit = in.TraceScene.GetUnit();
+  program->SetUniformf("radius", static_cast<float>(frame.Radius / sceneUnit));
   // as the reference: float vertices relative to the centre carry errors of about 1e-7 of the
   // scene's size, and 1e-5 R is negligible against R
-  program->SetUniformf(
-    "rayOffset", static_cast<float>(1e-6 * in.TraceScene.GetDiagonal() + 1e-5 * frame.Radius));
+  program->SetUniformf("rayOffset",
+    static_cast<float>((1e-6 * in.TraceScene.GetDiagonal() + 1e-5 * frame.Radius) / sceneUnit));
   in.Trace.Quad->Render();
   in.TraceRays += this->RefinementRaysPerFrame;
   in.TraceScene.GetTriangleTexels()->Deactivate();

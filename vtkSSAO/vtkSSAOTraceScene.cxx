@@ -422,10 +422,12 @@ bool vtkSSAOTraceScene::Build(
     hi = glm::max(hi, v);
   }
   const glm::dvec3 origin = 0.5 * (lo + hi);
+  const double unit = vtkSSAOLengthUnit(glm::length(hi - lo));
   std::vector<float> triangles(3 * vertices.size());
   for (std::size_t i = 0; i < vertices.size(); ++i)
   {
-    const glm::dvec3 r = vertices[i] - origin; // relative: float keeps the precision
+    // relative, so that float keeps the precision; in units of about the scene's size
+    const glm::dvec3 r = (vertices[i] - origin) / unit;
     triangles[3 * i + 0] = static_cast<float>(r.x);
     triangles[3 * i + 1] = static_cast<float>(r.y);
     triangles[3 * i + 2] = static_cast<float>(r.z);
@@ -464,6 +466,7 @@ bool vtkSSAOTraceScene::Build(
   }
   this->Triangles = count;
   this->Origin = origin;
+  this->Unit = unit;
   this->Diagonal = glm::length(hi - lo);
   return true;
 }

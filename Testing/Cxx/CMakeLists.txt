@@ -54,6 +54,7 @@ vtk_add_test_cxx(vtkSSAOCxxTests tests
   TestSSAORenderPassCorner.cxx,NO_VALID
   TestSSAORenderPassFlatPlane.cxx,NO_VALID
   TestSSAORenderPassMisuse.cxx,NO_VALID
+  TestSSAORenderPassScale.cxx,NO_VALID
   TestSSAORenderPassShaderCache.cxx,NO_VALID
   TestSSAORenderPassStages.cxx,NO_VALID
   TestSSAORenderPassStress.cxx,NO_VALID

@@ -7,7 +7,8 @@
 // every frame, ReleaseGraphicsResources then rendering again (also from a mapper's observer
 // during the render), the pass inside its own delegate, moving the pass to another
 // renderer and window, destroying the window before the pass, resizing or destroying a window
-// while the pass's renderer is not in it. And resources: GPU objects are
+// while the pass's renderer is not in it, one pass shared by two renderers and by two windows
+// (each view refined on its own, GetConverged() when all are). And resources: GPU objects are
 // created once and reused (counted through GetGraphicsResourceCreationCount and
 // GetShaderBuildCount), never per frame or per resize.
 #include "SSAOScenes.h"
@@ -17,6 +18,7 @@
 #include "vtkActor.h"
 #include "vtkActorCollection.h"
 #include "vtkCallbackCommand.h"
+#include "vtkCamera.h"
 #include "vtkCommand.h"
 #include "vtkMapper.h"
 #include "vtkNew.h"
@@ -511,6 +513,100 @@ int TestSSAORenderPassMisuse(int, char*[])
       pass->GetShaderBuildCount() - builds);
     Check(pass->GetShaderBuildCount() - builds >= firstBuilds,
       "the window destroyed unseen: every program is built anew in the other");
+  }
+
+  {
+    // One pass shared by two renderers of a window (side by side) and by two windows: each
+    // view is refined on its own, so that rendering until GetConverged() ends, within
+    // RefinementFrames + 2 renders of each view, with the image two passes of their own give.
+    const int frames = 8;
+    auto refining = [frames](vtkSSAOTestingRenderPass* p)
+    {
+      p->ProgressiveRefinementOn();
+      p->SetRefinementFrames(frames);
+    };
+    auto converge = [](vtkSSAOTestingRenderPass* p, const std::function<void()>& render)
+    {
+      int renders = 0;
+      do
+      {
+        render();
+        ++renders;
+      } while (!p->GetConverged() && renders < 100);
+      return renders;
+    };
+    vtkSmartPointer<vtkRenderer> left = SceneRenderer();
+    vtkSmartPointer<vtkRenderer> right = SceneRenderer();
+    left->SetViewport(0.0, 0.0, 0.5, 1.0);
+    right->SetViewport(0.5, 0.0, 1.0, 1.0);
+    right->GetActiveCamera()->Azimuth(60.0);
+    vtkNew<vtkRenderWindow> window;
+    window->SetOffScreenRendering(1);
+    window->SetSize(240, 120);
+    window->AddRenderer(left);
+    window->AddRenderer(right);
+    vtkNew<vtkSSAOTestingRenderPass> own[2];
+    refining(own[0]);
+    refining(own[1]);
+    left->SetPass(own[0]);
+    right->SetPass(own[1]);
+    converge(own[1], [&]() { window->Render(); });
+    const bool ownConverged = own[0]->GetConverged() && own[1]->GetConverged();
+    const SSAOTest::FloatImage separate = SSAOTest::GrabWindow(window);
+
+    vtkNew<vtkSSAOTestingRenderPass> shared;
+    shared->AddObserver(vtkCommand::ErrorEvent, observer);
+    refining(shared);
+    left->SetPass(shared);
+    right->SetPass(shared);
+    observer->Clear();
+    const int renders = converge(shared, [&]() { window->Render(); });
+    const SSAOTest::FloatImage together = SSAOTest::GrabWindow(window);
+    window->Render();
+    const bool still = SSAOTest::GrabWindow(window).RGBA == together.RGBA;
+    std::printf("two renderers sharing a pass: converged after %d renders\n", renders);
+    Check(ownConverged && renders <= frames + 2 && shared->GetConverged() && still &&
+        together.RGBA == separate.RGBA && !observer->GetError() &&
+        NoGLError(window, "a pass shared by two renderers"),
+      "one pass shared by two renderers of a window: GetConverged() within RefinementFrames + "
+      "2 renders, then unchanged, the image of a pass for each");
+
+    // the same two views in two windows of their own, rendered in turn
+    window->RemoveRenderer(right);
+    left->SetViewport(0.0, 0.0, 1.0, 1.0);
+    right->SetViewport(0.0, 0.0, 1.0, 1.0);
+    vtkNew<vtkRenderWindow> window2;
+    window2->SetOffScreenRendering(1);
+    window2->SetSize(120, 120);
+    window->SetSize(120, 120);
+    window2->AddRenderer(right);
+    const int turns = converge(shared,
+      [&]()
+      {
+        window->Render();
+        window2->Render();
+      });
+    const SSAOTest::FloatImage first = SSAOTest::GrabWindow(window);
+    const SSAOTest::FloatImage second = SSAOTest::GrabWindow(window2);
+    window->Render();
+    window2->Render();
+    std::printf("two windows sharing a pass: converged after %d renders of each\n", turns);
+    Check(turns <= frames + 2 && shared->GetConverged() &&
+        SSAOTest::GrabWindow(window).RGBA == first.RGBA &&
+        SSAOTest::GrabWindow(window2).RGBA == second.RGBA && !observer->GetError() &&
+        NoGLError(window, "a pass shared by two windows") &&
+        NoGLError(window2, "a pass shared by two windows"),
+      "one pass shared by two windows: GetConverged() within RefinementFrames + 2 renders of "
+      "each, then unchanged");
+    // a renderer that goes: its view is dropped, the other still converges alone
+    window2->RemoveRenderer(right);
+    right = nullptr;
+    window->Render();
+    Check(shared->GetConverged() && NoGLError(window, "a sharing renderer deleted"),
+      "one of the sharing renderers deleted: the other's view stays converged");
+    left->SetPass(nullptr);
+    shared->ReleaseGraphicsResources(window);
+    Check(NoGLError(window, "released"), "the shared pass released: no GL error");
   }
 
   SharedWindow() = nullptr; // closed here, not during static destruction

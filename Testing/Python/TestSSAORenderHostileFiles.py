@@ -14,11 +14,11 @@ empty or garbage PLY, OBJ and VTK files (the message says what is wrong, not VTK
 "FORWARD_DIRECTION: 0" or "unknown error"), an output that cannot be written (the message names
 the user's path, not the temporary file).
 
-Coordinates of 1e38 or 1e-38 magnitudes are refused, saying that VTK does not render them (an
-image of nothing but the background, with or without AO, measured: see
-vtkssao.meshcheck.RENDER_DIAGONAL).
+Coordinates of 1e35 or 1e-38 magnitudes are refused, saying that VTK does not render them (an
+image of nothing but the background, or AO from view-space positions VTK no longer resolves,
+measured: see vtkssao.meshcheck.RENDER_DIAGONAL).
 
-What must render (exit 0, an image with a foreground): coordinates of 1e37 and 1e-19
+What must render (exit 0, an image with a foreground): coordinates of 1e32 and 1e-19
 magnitudes, a PLY point cloud (vertices only, shown as points), --color-by Normals (by
 magnitude) and --color-by a vector array whose magnitude varies (blue and red of coolwarm
 both present). A new PNG's mode follows the umask (0644 under 022, 0600 under 077); an existing
@@ -171,8 +171,8 @@ def broken_files():
          "no renderable area"),
         ("collinear triangles", "collinear.obj", hm.obj(flat, [(0, 1, 2), (1, 3, 5), (0, 2, 4)]),
          (), "no renderable area"),
-        ("coordinates of 1e38", "huge-coordinates.ply",
-         hm.ply([tuple(1e38 * x for x in p) for p in points], faces), (), "outside the 1e-20"),
+        ("coordinates of 1e35", "huge-coordinates.ply",
+         hm.ply([tuple(1e35 * x for x in p) for p in points], faces), (), "outside the 1e-20"),
         ("coordinates of 1e-38", "tiny-coordinates.ply",
          hm.ply([tuple(1e-38 * x for x in p) for p in points], faces), (), "outside the 1e-20"),
         ("--color-by a missing array on a molecule", "chain.pdb", pdb(), ("--color-by", "nope"),
@@ -299,7 +299,7 @@ def check_renders(out_dir):
     vtp = os.path.join(out_dir, "hostile-velocity.vtp")
     vector_mesh(vtp)
     cases = {
-        "coordinates of 1e37": (hm.ply([tuple(1e37 * x for x in p) for p in points], faces), ()),
+        "coordinates of 1e32": (hm.ply([tuple(1e32 * x for x in p) for p in points], faces), ()),
         "coordinates of 1e-19": (hm.ply([tuple(1e-19 * x for x in p) for p in points], faces),
                                  ()),
         "PLY point cloud": (hm.ply(points, None), ()),

@@ -39,7 +39,7 @@ uniform sampler2D noiseTex;
 // Kernel offsets k_i in tangent space, |k_i| <= 1, generated on the CPU.
 uniform vec3 kernel[SSAO_KERNEL_SIZE];
 
-uniform float radius;       // R, view (= world) units
+uniform float radius;       // R, view units (vtkSSAORenderPass's unit for the shaders)
 uniform float bias;         // view units
 uniform vec2 frameRotation; // (cos, sin) of this frame's extra rotation; (1, 0) unless refining
 

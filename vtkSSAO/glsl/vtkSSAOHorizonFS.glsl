@@ -38,7 +38,7 @@ in vec2 texCoord;
 //VTK::SSAO::Output
 
 uniform sampler2D noiseTex;
-uniform float radius;          // R, view (= world) units
+uniform float radius;          // R, view units (vtkSSAORenderPass's unit for the shaders)
 uniform float bias;            // view units: how far occluders must rise above the tangent plane
 uniform float maxScreenRadius; // cap of R's projection, pixels: cost bound for close-ups
 uniform float thinOccluderCompensation; // c of the thickness heuristic, [0, 1]

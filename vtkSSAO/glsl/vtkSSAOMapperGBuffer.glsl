@@ -19,6 +19,10 @@
 // the hidden sides' draw (BackFaceDepth) its sign tells whether the space behind the hidden
 // side is open (positive) or may hold more of the solid (negative), for the AO shader.
 uniform float ssaoSolidDepth;
+// 1 / vtkSSAORenderPass's unit of length for the shaders (a power of two near R): the G-buffer
+// holds view z in that unit, as ssaoSolidDepth is given, so that the AO shaders' products of
+// lengths stay in float range at any scale of the scene.
+uniform float ssaoInverseUnit;
 
 #ifdef SSAO_PEEL
 // DepthPeeledThickness: in the second depth layer's draw (ssaoPeel 1) only fragments behind
@@ -29,8 +33,31 @@ uniform int ssaoPeel;
 uniform sampler2D ssaoFrontViewZ;
 #endif
 
-void ssaoWriteGBuffer(vec3 normalVC, float viewZ)
+// normalize(v) where v's squared length would leave float range: VTK's normals of a scene of
+// about 1e19 or more, or 1e-19 or less, are scaled by the matrices' scale (or are products of
+// screen derivatives), their squares overflow or underflow and normalize returns NaN or 0
+// (vtkSSAORenderPass substitutes this for VTK's normalize of the fragment's normal, in the
+// G-buffer's draw). Elsewhere v itself, so that the result is normalize's, bit for bit.
+vec3 ssaoRobustNormalize(vec3 v)
 {
+  float m = max(max(abs(v.x), abs(v.y)), abs(v.z));
+  return normalize(m > 1e18 || (m < 1e-18 && m > 0.0) ? v / m : v);
+}
+
+// cross(a, b) of vectors whose product would leave float range (VTK's normal from the screen
+// derivatives of the position), each scaled as in ssaoRobustNormalize: the same direction.
+vec3 ssaoRobustCross(vec3 a, vec3 b)
+{
+  float ma = max(max(abs(a.x), abs(a.y)), abs(a.z));
+  float mb = max(max(abs(b.x), abs(b.y)), abs(b.z));
+  return ma > 1e18 || mb > 1e18 || (ma < 1e-18 && ma > 0.0) || (mb < 1e-18 && mb > 0.0)
+    ? cross(a / ma, b / mb)
+    : cross(a, b);
+}
+
+void ssaoWriteGBuffer(vec3 normalVC, float viewZVC)
+{
+  float viewZ = viewZVC * ssaoInverseUnit;
 #ifdef SSAO_PEEL
   if (ssaoPeel != 0)
   {

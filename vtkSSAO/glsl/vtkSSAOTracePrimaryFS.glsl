@@ -9,8 +9,8 @@
 // hit precise at any distance. A pixel whose segment meets no triangle shows something the
 // tracer does not hold (lines, points, a prop of another kind) and is marked invalid: the
 // composite keeps the estimator's AO there.
-// Writes the point (world coordinates relative to the scene's centre; w: 1 valid, 0 not) and
-// the normal (world).
+// Writes the point (the scene's coordinates: relative to its centre, in its unit; w: 1 valid,
+// 0 not) and the normal (world).
 //=========================================================================
 
 //VTK::Output::Dec
@@ -25,8 +25,9 @@ in vec2 texCoord;
 
 //VTK::SSAO::Trace
 
-uniform mat4 viewToScene;   // view -> world relative to the scene's centre
-uniform float searchLength; // half length of the segment around the G-buffer's point
+uniform mat4 viewToScene;      // view -> the scene's coordinates (vtkSSAOTraceScene)
+uniform float viewToSceneScale; // its scale: scene lengths per view length
+uniform float searchLength;    // half length of the segment around the G-buffer's point (view)
 
 void main()
 {
@@ -44,7 +45,7 @@ void main()
   vec3 o = (viewToScene * vec4(p - search * view, 1.0)).xyz;
   vec3 d = normalize(mat3(viewToScene) * view);
   int hit;
-  float t = ssaoTrace(o, d, 2.0 * search, true, hit);
+  float t = ssaoTrace(o, d, 2.0 * search * viewToSceneScale, true, hit);
   if (t < 0.0)
   {
     return;

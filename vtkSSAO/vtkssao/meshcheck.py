@@ -15,9 +15,9 @@ After reading (check_mesh): every cell's point ids must lie in [0, number of poi
 offsets be consistent and its size enough for its kind (3 points a polygon), every point must be finite (NaN or infinite coordinates are an error,
 not dropped), and a polygonal mesh with nothing but polygons must have a renderable area
 (a total area above AREA_FRACTION of its bounding diagonal squared: less would cover under a
-pixel of a 1000-pixel image). Extreme but finite sizes render from 1e-20 to 1e38 (bounding
-diagonal, RENDER_DIAGONAL); beyond, VTK's single-precision camera math shows nothing, so
-such a mesh is refused, saying so (coordinates of 1e38 or 1e-38 magnitudes). Each check raises ValueError("cannot read 'path': problem").
+pixel of a 1000-pixel image). Extreme but finite sizes render, with the same AO image,
+from 1e-20 to 1e33 (bounding diagonal, RENDER_DIAGONAL); beyond, VTK's single-precision
+camera math shows nothing or loses its positions, so such a mesh is refused, saying so. Each check raises ValueError("cannot read 'path': problem").
 """
 import math
 import os
@@ -37,11 +37,14 @@ PLY_TYPES = {"char": "i1", "int8": "i1", "uchar": "u1", "uint8": "u1", "short": 
              "int16": "i2", "ushort": "u2", "uint16": "u2", "int": "i4", "int32": "i4",
              "uint": "u4", "uint32": "u4", "float": "f4", "float32": "f4", "double": "f8",
              "float64": "f8"}
-# The bounding diagonals VTK's rendering shows: in VTK 9.1 a sphere of diagonal 3.5e-20 or
-# 3.5e37 renders, one of 3.5e-22 or 3.5e38 (coordinates of 1e-22, 1e38) gives an image of
-# nothing but the background, with or without AO (its camera and projection in single
-# precision). Meshes outside are refused, saying so.
-RENDER_DIAGONAL = (1e-20, 1e38)
+# The bounding diagonals VTK's rendering shows with AO as at any other size. Measured on VTK
+# 9.1 and 9.6 (llvmpipe) with a sphere, a box and a plane scaled by 10^k: below a diagonal of
+# about 3e-21 VTK draws nothing (its camera and projection in single precision); above about
+# 2e34 its view-space positions (and clip w) lose all precision although its lit colour still
+# shows, so that the AO, which reads them, breaks up; in between the pass computes in units of
+# its radius and the AO image is the same at every size (TestSSAORenderPassScale). Meshes
+# outside, with a margin, are refused, saying so.
+RENDER_DIAGONAL = (1e-20, 1e33)
 # The list properties holding vertex indices (of the faces), as VTK's reader names them.
 PLY_INDEX_LISTS = ("vertex_indices", "vertex_index")
 # A binary STL's facet record: normal, three vertices, attribute byte count.
@@ -412,7 +415,7 @@ def check_mesh(data, where):
         diagonal = float(np.linalg.norm(bounds[1::2] - bounds[::2]))
     if diagonal and not RENDER_DIAGONAL[0] <= diagonal <= RENDER_DIAGONAL[1]:
         _fail(where, f"its size (bounding diagonal {diagonal:.3g}) is outside the "
-                     f"{RENDER_DIAGONAL[0]:g} .. {RENDER_DIAGONAL[1]:g} VTK renders "
+                     f"{RENDER_DIAGONAL[0]:g} .. {RENDER_DIAGONAL[1]:g} that VTK renders "
                      "(single precision): scale the mesh")
     for kind, cells, fewest in _cell_arrays(data):
         offsets, ids = _connectivity(cells)

@@ -13,7 +13,7 @@ element counts, a binary STL's triangle count; an ASCII STL or an OBJ cut inside
 is an error, never rendered as the part that was read; so are cells referring to points that
 do not exist, NaN or infinite coordinates (an error, not dropped), a mesh with no renderable
 area (all triangles degenerate or collinear), and an image that shows nothing but the
-background. Extreme but finite coordinates (1e-38 .. 1e38) render. A PLY of vertices only is a
+background. Meshes of any size from 1e-20 to 1e33 (bounding diagonal) render the same AO image. A PLY of vertices only is a
 point cloud, rendered as points. --color-by colours an array of several components (e.g.
 Normals) by its magnitude; it is an error for a molecule (coloured by element), as for a
 mesh without the array. Also 2: no X display for an X11 build of VTK (checked before VTK
