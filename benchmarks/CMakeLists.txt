@@ -3,7 +3,8 @@
 # SSAOBenchmark (the default scene beside VTK's vtkSSAOPass) and SSAOProfile (time per stage)
 # need VTK only; SSAOAccuracyBenchmark and SSAOConvergenceBenchmark measure against the
 # ray-traced reference (Testing/Reference, with Embree). They use vtkSSAOTestingRenderPass to compare
-# the pass's internal settings. solid_detection_cost.py times the per-prop solid detection.
+# the pass's internal settings. solid_detection_cost.py times the per-prop solid detection,
+# load_cost.py what vtkssao.simple.load's checks and isolated read cost.
 # Each has a smoke test (it runs and writes its report; nothing about speed is asserted).
 if (VTKSSAO_BUILD_EXAMPLES)
   # Speed against VTK's own vtkSSAOPass, measured in one run.
@@ -45,6 +46,14 @@ if (VTKSSAO_BUILD_EXAMPLES AND BUILD_TESTING)
             "$<TARGET_FILE:SSAOProfile>" "${out}")
   set_tests_properties(vtkSSAOBenchmark-SSAOBenchmark vtkSSAOBenchmark-SSAOProfile
     PROPERTIES FAIL_REGULAR_EXPRESSION "ERR\\|;(\n|^)ERROR: ")
+  # load_cost.py on a 20k-triangle mesh, once each (no rendering)
+  add_test(NAME vtkSSAOBenchmark-LoadCost
+    COMMAND sh -c "rm -f \"$2\" && \"$0\" \"$1\" --triangles 20000 --repeats 1 --out \"$2\" && grep -q '| .vtk |' \"$2\""
+            "${VTKSSAO_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/load_cost.py"
+            "${out}/load-cost.md")
+  set_tests_properties(vtkSSAOBenchmark-LoadCost PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${VTKSSAO_PYTHON_DESTINATION}:${VTKSSAO_VTK_PYTHONPATH}"
+    FAIL_REGULAR_EXPRESSION "Traceback")
 endif ()
 
 if (VTKSSAO_BUILD_EXAMPLES AND TARGET vtkSSAOReference)

@@ -51,7 +51,7 @@ vtk_add_test_python(
   TestSSAORenderHostileFiles.py,NO_DATA,NO_VALID
   # one mesh at bounding diagonals of 1e-20 to 1e30 renders one image (the scale ladder)
   TestSSAORenderScale.py,NO_DATA,NO_VALID
-  # 500 mutated small PLY, STL and OBJ files: no crash, hang or blank success (about 1.5 min)
+  # 1000 mutated small files of every format: no crash, hang or blank success (about 1.7 min)
   TestSSAORenderFuzz.py,NO_DATA,NO_VALID
   # every relative link and anchor of the Markdown documents resolves (no rendering)
   TestSSAODocLinks.py,NO_DATA,NO_OUTPUT,NO_VALID

@@ -1,25 +1,31 @@
 # SPDX-License-Identifier: BSD-3-Clause
-"""Fuzz test of the readers behind the command-line renderer (issue 20): 500 mutated variants
-of a small valid mesh (hostile_meshes.sphere) as binary and ASCII PLY, binary and ASCII STL
-and OBJ, 100 of each: truncations, byte changes (anywhere, or in the data after a PLY header)
-and inflated counts (PLY element counts, the binary STL's triangle count, OBJ face indices,
-ASCII STL facets cut short), made by a seeded generator, so every run tests the same files.
+"""Fuzz test of the readers behind the command-line renderer (issues 20 and 38): 1000 mutated
+variants of small valid files, 100 of each: binary and ASCII PLY, binary and ASCII STL and OBJ
+of a small mesh (hostile_meshes.sphere), legacy VTK polydata and unstructured grid, XML
+unstructured grid (ASCII arrays) and polydata (appended raw points) and a PDB chain:
+truncations, byte changes (anywhere, or in the data after a header) and inflated counts (PLY
+element counts, the binary STL's triangle count, OBJ face indices, ASCII STL facets cut short,
+legacy POINTS/POLYGONS/CELLS/CELL_TYPES counts and sizes, XML Number* attributes, array values
+and the appended block's size, PDB serial numbers), made by a seeded generator, so every run
+tests the same files.
 
 None may crash, hang or end as success with a blank image:
 1. every variant is loaded and shown (simple.load, simple.show: the readers, the checks, the
-   surface and normals filters) in a worker process, a batch of variants each, with a time
-   limit per variant (a crash or a hang is blamed on the variant it happened in, and the rest
-   of the batch goes on in a new worker); each ends loaded or refused with ValueError/OSError
-   (any other exception is a failure);
-2. the full command-line renderer (python3 -m vtkssao.render, 96x72) runs once for each
-   distinct mesh that loaded (variants that load the same points and cells render the same),
-   with a time limit each: exit 0 with an image that has a foreground, or exit 2 with a message.
+   isolated read of simple.ISOLATED_FORMATS, the surface and normals filters) in a worker
+   process, a batch of variants each, with a time limit per variant (a crash or a hang is
+   blamed on the variant it happened in, and the rest of the batch goes on in a new worker);
+   each ends loaded or refused with ValueError/OSError (any other exception is a failure);
+2. the full command-line renderer (python3 -m vtkssao.render, 96x72) runs for up to RENDERS
+   distinct meshes that loaded (variants that load the same points and cells render the same),
+   taken in turn from each format, with a time limit each: exit 0 with an image that has a
+   foreground, or exit 2 with a message.
 
-Runtime, measured under ctest on 2 shared cores (Debian 12, Xvfb, llvmpipe): 64 s; phase 1
-(500 variants, most refused by the checks before VTK reads them) 1.5 s, phase 2 (60 distinct
-meshes) about 1 s a render. What it found: a binary PLY whose vertex count was raised by one
-read as faces of 0 points, on which vtkPolyDataNormals segfaulted; meshcheck.check_mesh now
-refuses polygons of fewer than 3 points.
+Runtime, measured under ctest on 2 shared cores (Debian 12, Xvfb, llvmpipe): 101 s; phase 1
+(1000 variants) 66 s, 40 s of it two XML variants whose read VTK does not end (stopped by
+the isolated read's time limit), phase 2 (60 renders) 35 s. What it found: a binary PLY whose
+vertex count was raised by one read as faces of 0 points, on which vtkPolyDataNormals
+segfaulted (meshcheck.check_mesh refuses polygons of fewer than 3 points); in the legacy and
+XML readers, 11 segfaults, 3 aborts and 2 reads that do not end, on which load() now says so.
 
 usage: TestSSAORenderFuzz.py OUTPUT_DIR
 """
@@ -38,7 +44,11 @@ import hostile_meshes as hm
 
 SEED = 20
 VARIANTS_PER_BASE = 100
-LOAD_LIMIT = 20.0  # seconds a variant may take to load and show
+# seconds a variant may take to load and show: more than simple's limit of an isolated read
+# of a small file (READ_TIME_LIMIT), which ends the reads VTK does not end
+LOAD_LIMIT = 40.0
+# the most distinct loaded meshes rendered by the CLI (phase 2), taken in turn from each format
+RENDERS = 60
 RENDER_LIMIT = 60.0  # seconds a render may take
 SIZE = "96x72"
 BACKGROUND = (0.32, 0.34, 0.43)
@@ -50,11 +60,34 @@ def bases():
     binary_ply = hm.ply(points, faces)
     ascii_ply = hm.ply(points, faces, binary=False)
     header = lambda data: data.index(b"end_header\n") + len(b"end_header\n")  # noqa: E731
+    legacy = hm.legacy_vtk(points, faces)
+    # a grid of tetrahedra and a hexahedron, for the unstructured-grid readers
+    cells = [(0, 1, 2, 3), (1, 2, 3, 4), (2, 3, 4, 5), (0, 1, 2, 3, 4, 5, 6, 7)]
+    types = [10, 10, 10, 12]
+    grid = hm.legacy_grid_cells(points, cells, types)
+    xml_grid = hm.vtu(points, cells, types)
+    xml_poly = hm.vtp(points, faces)
+    molecule = hm.pdb(atoms=12)
+    data = lambda text, tag: text.index(tag) + len(tag)  # noqa: E731
     return [("binary.ply", binary_ply, header(binary_ply)),
             ("ascii.ply", ascii_ply, header(ascii_ply)),
             ("binary.stl", hm.stl_binary(points, faces), 84),
             ("ascii.stl", hm.stl_ascii(points, faces), 0),
-            ("mesh.obj", hm.obj(points, faces), 0)]
+            ("mesh.obj", hm.obj(points, faces), 0),
+            ("polydata.vtk", legacy, data(legacy, b"float\n")),
+            ("grid.vtk", grid, data(grid, b"float\n")),
+            ("grid.vtu", xml_grid, data(xml_grid, b"<Points>")),
+            ("appended.vtp", xml_poly, data(xml_poly, RAW)),
+            ("chain.pdb", molecule, 0)]
+
+
+# Where an XML file's appended raw data start
+RAW = b'encoding="raw">\n_'
+# The numbers inflate() may change, by format: declared counts and sizes, and ids.
+COUNTS = {".vtk": rb"(?:POINTS|POLYGONS|CELLS|CELL_TYPES) (\d+)|(?:POLYGONS|CELLS) \d+ (\d+)",
+          ".vtu": rb'Number\w+="(\d+)"|format="ascii">(\d+)',
+          ".vtp": rb'Number\w+="(\d+)"|format="ascii">(\d+)',
+          ".pdb": rb"ATOM  ( *\d+)"}
 
 
 def inflate(rng, name, data):
@@ -65,6 +98,15 @@ def inflate(rng, name, data):
         found = rng.choice(counts)
         value = rng.choice((int(found.group(2)) + big, 0, big))
         return data[:found.start(2)] + str(value).encode() + data[found.end(2):]
+    ext = os.path.splitext(name)[1]
+    if ext == ".vtp" and rng.random() < 0.3:
+        at = data.index(RAW) + len(RAW)  # the appended block's declared size in bytes (UInt64)
+        return data[:at] + struct.pack("<Q", rng.choice((big, 2 ** 63, 0))) + data[at + 8:]
+    if ext in COUNTS:
+        found = rng.choice(list(re.finditer(COUNTS[ext], data)))
+        group = 1 if found.group(1) is not None else 2
+        value = rng.choice((int(found.group(group)) + big, 0, big))
+        return data[:found.start(group)] + str(value).encode() + data[found.end(group):]
     if name == "binary.stl":
         return data[:80] + struct.pack("<I", (len(data) - 84) // 50 + big & 0xFFFFFFFF) + data[84:]
     if name == "ascii.stl":
@@ -112,10 +154,31 @@ def variants(out_dir):
     return made
 
 
+def digest(data):
+    """A hash of what was loaded: points and cells (and cell types) of a mesh, atoms of a
+    molecule."""
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    from vtkmodules.vtkCommonDataModel import vtkMolecule, vtkPolyData
+    if isinstance(data, vtkMolecule):
+        parts = [vtk_to_numpy(data.GetAtomicPositionArray().GetData()),
+                 vtk_to_numpy(data.GetAtomicNumberArray())]
+    elif isinstance(data, vtkPolyData):
+        parts = [vtk_to_numpy(data.GetPoints().GetData())] + [
+            vtk_to_numpy(cells.GetConnectivityArray())
+            for cells in (data.GetVerts(), data.GetLines(), data.GetPolys(), data.GetStrips())]
+    else:
+        parts = [vtk_to_numpy(data.GetPoints().GetData()),
+                 vtk_to_numpy(data.GetCells().GetConnectivityArray()),
+                 vtk_to_numpy(data.GetCellTypesArray())]
+    h = hashlib.sha1()
+    for part in parts:
+        h.update(part.tobytes() + b"|")
+    return h.hexdigest()
+
+
 def worker(paths):
     """Loads and shows each file; prints "start PATH", then "ok PATH HASH" (a hash of the
     points and cells), "refused PATH message" or "bug PATH exception" for each."""
-    from vtkmodules.util.numpy_support import vtk_to_numpy
     from vtkssao import simple
     for path in paths:
         print("start", path, flush=True)
@@ -123,10 +186,7 @@ def worker(paths):
             simple.reset_session()
             data = simple.load(path)
             simple.show()
-            digest = hashlib.sha1(vtk_to_numpy(data.GetPoints().GetData()).tobytes())
-            for cells in (data.GetVerts(), data.GetLines(), data.GetPolys(), data.GetStrips()):
-                digest.update(vtk_to_numpy(cells.GetConnectivityArray()).tobytes() + b"|")
-            print("ok", path, digest.hexdigest(), flush=True)
+            print("ok", path, digest(data), flush=True)
         except (OSError, ValueError) as error:
             print("refused", path, str(error).replace("\n", " "), flush=True)
         except Exception:  # noqa: BLE001  (anything else is a bug of the checks)
@@ -159,7 +219,7 @@ def load_all(paths):
                 results[path] = (word, rest[0] if rest else "")
                 current = None
         status = proc.wait()
-        if current is not None:
+        if current is not None and current not in results:
             results[current] = ("crash", f"worker exit {status}")
         todo = [p for p in todo if p not in results]
     return results
@@ -219,8 +279,14 @@ def main(out_dir):
     print(f"phase 1: {len(made)} variants in {loaded - began:.1f} s: "
           + ", ".join(f"{n} {w}" for w, n in sorted(counts.items()))
           + f"; {len(distinct)} distinct meshes loaded")
-    failures += render_all(sorted(distinct.values()), out_dir)
-    print(f"phase 2: {len(distinct)} renders in {time.monotonic() - loaded:.1f} s; "
+    # (in turn from each format, in the variants' order: the same ones every run)
+    by_format = {}
+    for path in sorted(distinct.values()):
+        by_format.setdefault(os.path.basename(path).split("-", 1)[-1], []).append(path)
+    chosen = [paths[i] for i in range(max(map(len, by_format.values()), default=0))
+              for paths in by_format.values() if i < len(paths)][:RENDERS]
+    failures += render_all(chosen, out_dir)
+    print(f"phase 2: {len(chosen)} renders in {time.monotonic() - loaded:.1f} s; "
           f"total {time.monotonic() - began:.1f} s")
     return ssao_testing.report(failures)
 

@@ -26,6 +26,7 @@ output keeps its mode (0644, 0640).
 
 usage: TestSSAORenderHostileFiles.py OUTPUT_DIR
 """
+import math
 import os
 import random
 import re
@@ -50,22 +51,6 @@ def run(*args, umask=None):
                           capture_output=True, text=True, stdin=subprocess.DEVNULL, timeout=120,
                           preexec_fn=None if umask is None else (lambda: os.umask(umask)))
     return done.returncode, done.stdout, done.stderr
-
-
-def pdb(atoms=3):
-    """A small PDB file (bytes): a chain of carbon atoms 1.5 A apart."""
-    lines = [f"ATOM  {i + 1:5d} CA   ALA A{i + 1:4d}    {1.5 * i:8.3f}{0.0:8.3f}{0.0:8.3f}"
-             "  1.00  0.00           C" for i in range(atoms)]
-    return ("\n".join(lines + ["END"]) + "\n").encode()
-
-
-def legacy_vtk(points, faces):
-    """A legacy ASCII VTK polydata file (bytes)."""
-    lines = ["# vtk DataFile Version 3.0", "test mesh", "ASCII", "DATASET POLYDATA",
-             f"POINTS {len(points)} float"] + ["%r %r %r" % p for p in points]
-    lines += [f"POLYGONS {len(faces)} {4 * len(faces)}"]
-    lines += ["3 " + " ".join(map(str, f)) for f in faces]
-    return ("\n".join(lines) + "\n").encode()
 
 
 def legacy_grid(kind, nan=False):
@@ -142,8 +127,45 @@ def broken_files():
         ("PLY face of 2 vertices", "face-short.ply", hm.ply(points, faces + [(0, 1)]), (),
          "polygon 80 has 2 points, fewer than a polygon needs (3)"),
         # a reader that lets an index out of range through: checked after reading
-        ("legacy VTK polygon index 99", "index-big.vtk", legacy_vtk(points, [(0, 1, 99)]), (),
+        ("legacy VTK polygon index 99", "index-big.vtk", hm.legacy_vtk(points, [(0, 1, 99)]), (),
          "polygon 0 refers to point 99, but the mesh has 42 points"),
+        # VTK's readers or surface filter crash on these (issue 38): refused by the checks, or
+        # the crash isolated in a child process (simple.ISOLATED_FORMATS)
+        ("legacy VTK polygons whose cell-array size lies", "size-lies.vtk",
+         hm.legacy_vtk(points, faces[:1], size=12), (), "crashed on it (SIGSEGV)"),
+        ("legacy VTK declaring 3 polygons with 2 listed", "count-lies.vtk",
+         hm.legacy_vtk(points, faces[:2], polygons=3), (), "declares 3 POLYGONS but holds 2"),
+        ("legacy VTK hexahedron of 4 points", "short-hex.vtk",
+         hm.legacy_grid_cells(points, [(0, 1, 2, 3)], [12]), (),
+         "cell 0 (VTK cell type 12) has 4 points, its type has 8"),
+        ("legacy VTK quadratic tetra of 4 points", "short-quadratic.vtk",
+         hm.legacy_grid_cells(points, [(0, 1, 2, 3)], [24]), (),
+         "cell 0 (VTK cell type 24) has 4 points, its type has 10"),
+        # (polyhedra whose face lists run short: VTK's readers read on past them, into
+        # whatever memory holds, and crash, read for ever or read garbage, from run to run;
+        # what must hold is the refusal: exit 2, the file named, no crash)
+        ("legacy VTK polyhedron of 4 faces with 2 listed", "polyhedron.vtk",
+         hm.legacy_grid_cells(points, [(4, 3, 0, 1, 2, 3, 0, 1, 3)], [42]), (), "cannot read"),
+        ("legacy VTK cell type 200", "type-200.vtk",
+         hm.legacy_grid_cells(points, [(0, 1, 2)], [200]), (), "not a VTK cell type"),
+        ("XML hexahedron of 4 points", "short-hex.vtu", hm.vtu(points, [(0, 1, 2, 3)], [12]), (),
+         "cell 0 (VTK cell type 12) has 4 points, its type has 8"),
+        ("XML quadratic tetra of 4 points", "short-quadratic.vtu",
+         hm.vtu(points, [(0, 1, 2, 3)], [24]), (), "its type has 10"),
+        ("XML polyhedron whose face list is too short", "polyhedron.vtu",
+         hm.vtu(points, [(0, 1, 2, 3)], [42], faces=("100 3 0 1 2", "5")), (), "cannot read"),
+        ("XML appended points: 10^12 declared", "huge-points.vtp",
+         hm.vtp(points, faces, declared_points=10 ** 12), (), "crashed on it"),
+        ("XML appended points: 4e9 declared in a block of 48e9 bytes", "huge-block.vtp",
+         hm.vtp(points, faces, declared_points=4 * 10 ** 9, block=48 * 10 ** 9), (),
+         "crashed on it"),
+        # read as 0 or NaN by VTK's readers before (issue 38)
+        ("ASCII PLY coordinate 'abc'", "abc.ply",
+         ply_ascii(b"element vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+                   b"element face 1\nproperty list uchar int vertex_indices\n",
+                   b"abc 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"), (), "'abc' is not a number (x)"),
+        ("PDB atom at NaN", "nan.pdb", hm.pdb(coordinate="     nan"), (),
+         "1 of 3 atoms have NaN or infinite coordinates"),
         ("OBJ f 1 2 99999", "index-big.obj", text + b"f 1 2 99999\n", (),
          "index 99999 refers to no 'v'"),
         ("OBJ f 0 1 2", "index-zero.obj", text + b"f 0 1 2\n", (), "index 0 refers to no 'v'"),
@@ -175,7 +197,7 @@ def broken_files():
          hm.ply([tuple(1e35 * x for x in p) for p in points], faces), (), "outside the 1e-20"),
         ("coordinates of 1e-38", "tiny-coordinates.ply",
          hm.ply([tuple(1e-38 * x for x in p) for p in points], faces), (), "outside the 1e-20"),
-        ("--color-by a missing array on a molecule", "chain.pdb", pdb(), ("--color-by", "nope"),
+        ("--color-by a missing array on a molecule", "chain.pdb", hm.pdb(), ("--color-by", "nope"),
          "no point array 'nope'"),
         # messages
         ("empty PLY", "empty.ply", b"", (), "the file is empty"),
@@ -235,7 +257,9 @@ def check_failures(out_dir):
             kept = f.read() == KEPT
         problems = [what for what, bad in (
             (f"exit {status}, not 2", status != 2), ("a crash", status < 0),
-            (f"no '{words}'", words not in stderr), ("the file not named", path not in stderr),
+            (f"no '{words}'", not any(w in stderr for w in (
+                words if isinstance(words, tuple) else (words,)))),
+            ("the file not named", path not in stderr),
             ("VTK's pipeline text", "FORWARD_DIRECTION" in stderr or "unknown error" in stderr),
             ("the existing output changed", not kept)) if bad]
         last = stderr.strip().splitlines()[-1] if stderr.strip() else ""
@@ -315,6 +339,12 @@ def check_renders(out_dir):
         "OBJ relative indices": (b"".join(
             b"".join(b"v %r %r %r\n" % points[i] for i in face) + b"f -3 -2 -1\n"
             for face in faces), (), "obj"),
+        # a 250-gon overlapping itself, its two lobes wound opposite ways: no polygon normal,
+        # which VTK shades black (issue 38); shaded flat instead, so it must be lit
+        "self-overlapping 250-gon": (hm.ply(
+            [(math.sin(2 * math.pi * i / 250), math.sin(2 * math.pi * i / 250)
+              * math.cos(2 * math.pi * i / 250), 0.0) for i in range(250)],
+            [tuple(range(250))]), ()),
         "--color-by Normals": (hm.ply(points, faces), ("--color-by", "Normals")),
         "--color-by velocity (3 components)": (None, ("--color-by", "velocity", "--colormap",
                                                       "coolwarm", "--no-ao")),
@@ -336,6 +366,11 @@ def check_renders(out_dir):
         print(f"  foreground {100 * mask.mean():.1f} %")
         if not mask.any():
             failures.append(f"{case}: nothing but the background")
+        # lit: the default surface colour is a light grey, dark only where AO darkens it
+        lit = float(rgb[mask].mean()) if mask.any() else 0.0
+        print(f"  mean level of the foreground {lit:.0f}")
+        if lit < 60:
+            failures.append(f"{case}: a dark silhouette (mean level {lit:.0f})")
         if "velocity" in case:
             # coolwarm: low magnitudes blue, high red
             red = ((rgb[..., 0] > rgb[..., 2] + 40) & mask).sum()

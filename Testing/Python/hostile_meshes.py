@@ -1,7 +1,9 @@
 # SPDX-License-Identifier: BSD-3-Clause
 """Small meshes and their files, written byte by byte (no VTK writer), for the hostile-file and
 fuzz tests: a valid closed mesh (a low-resolution sphere) as binary and ASCII PLY, binary and
-ASCII STL and OBJ, with the knobs to break them (declared counts, raw indices, coordinates)."""
+ASCII STL, OBJ, legacy VTK polydata and unstructured grid, XML polydata (appended raw data)
+and unstructured grid, and a PDB chain, with the knobs to break them (declared counts and
+sizes, raw indices, cell types, coordinates)."""
 import math
 import struct
 
@@ -77,3 +79,90 @@ def obj(points, faces, base=1):
     lines = ["# test mesh"] + ["v %r %r %r" % p for p in points]
     lines += ["f " + " ".join(str(i + base) for i in f) for f in faces]
     return ("\n".join(lines) + "\n").encode()
+
+
+def pdb(atoms=3, coordinate=None):
+    """A small PDB file (bytes): a chain of carbon atoms 1.5 A apart; `coordinate` (a string
+    of 8 characters) replaces the first atom's x."""
+    lines = [f"ATOM  {i + 1:5d} CA   ALA A{i + 1:4d}    {1.5 * i:8.3f}{0.0:8.3f}{0.0:8.3f}"
+             "  1.00  0.00           C" for i in range(atoms)]
+    if coordinate is not None:
+        lines[0] = lines[0][:30] + f"{coordinate:>8}" + lines[0][38:]
+    return ("\n".join(lines + ["END"]) + "\n").encode()
+
+
+def legacy_vtk(points, faces, polygons=None, size=None):
+    """A legacy ASCII VTK polydata file (bytes); `polygons` and `size` replace the declared
+    number of polygons and the size of their cell array."""
+    lines = ["# vtk DataFile Version 3.0", "test mesh", "ASCII", "DATASET POLYDATA",
+             f"POINTS {len(points)} float"] + ["%r %r %r" % p for p in points]
+    declared = len(faces) if polygons is None else polygons
+    lines += [f"POLYGONS {declared} {sum(len(f) + 1 for f in faces) if size is None else size}"]
+    lines += [f"{len(f)} " + " ".join(map(str, f)) for f in faces]
+    return ("\n".join(lines) + "\n").encode()
+
+
+def legacy_grid_cells(points, cells, types):
+    """A legacy ASCII VTK unstructured grid (bytes): `cells` lists of point ids, `types` their
+    VTK cell types."""
+    lines = ["# vtk DataFile Version 3.0", "test grid", "ASCII", "DATASET UNSTRUCTURED_GRID",
+             f"POINTS {len(points)} float"] + ["%r %r %r" % p for p in points]
+    lines += [f"CELLS {len(cells)} {sum(len(c) + 1 for c in cells)}"]
+    lines += [f"{len(c)} " + " ".join(map(str, c)) for c in cells]
+    lines += [f"CELL_TYPES {len(types)}"] + [str(t) for t in types]
+    return ("\n".join(lines) + "\n").encode()
+
+
+def _xml_points(points):
+    return ('<Points><DataArray type="Float32" NumberOfComponents="3" format="ascii">'
+            + " ".join("%r %r %r" % p for p in points) + "</DataArray></Points>\n")
+
+
+def vtu(points, cells, types, faces=None):
+    """An XML unstructured grid, ASCII arrays (bytes); `faces` = (faces, faceoffsets) strings
+    of its polyhedra's face arrays."""
+    connectivity = " ".join(str(i) for c in cells for i in c)
+    offsets, total = [], 0
+    for c in cells:
+        total += len(c)
+        offsets.append(str(total))
+    x = ['<?xml version="1.0"?>\n<VTKFile type="UnstructuredGrid" version="0.1">\n'
+         f'<UnstructuredGrid>\n<Piece NumberOfPoints="{len(points)}" '
+         f'NumberOfCells="{len(cells)}">\n', _xml_points(points), "<Cells>\n",
+         f'<DataArray type="Int64" Name="connectivity" format="ascii">{connectivity}'
+         "</DataArray>\n",
+         f'<DataArray type="Int64" Name="offsets" format="ascii">{" ".join(offsets)}'
+         "</DataArray>\n",
+         f'<DataArray type="UInt8" Name="types" format="ascii">{" ".join(map(str, types))}'
+         "</DataArray>\n"]
+    if faces:
+        x.append(f'<DataArray type="Int64" Name="faces" format="ascii">{faces[0]}</DataArray>\n'
+                 f'<DataArray type="Int64" Name="faceoffsets" format="ascii">{faces[1]}'
+                 "</DataArray>\n")
+    x.append("</Cells>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n")
+    return "".join(x).encode()
+
+
+def vtp(points, faces, declared_points=None, block=None):
+    """An XML polydata file (bytes) whose points are appended raw data (a UInt64 block size
+    before them), its polygons ASCII arrays; `declared_points` replaces NumberOfPoints and
+    `block` the block's declared size in bytes."""
+    values = struct.pack(f"<{3 * len(points)}f", *(c for p in points for c in p))
+    payload = struct.pack("<Q", len(values) if block is None else block) + values
+    connectivity = " ".join(str(i) for f in faces for i in f)
+    offsets, total = [], 0
+    for f in faces:
+        total += len(f)
+        offsets.append(str(total))
+    n = len(points) if declared_points is None else declared_points
+    head = ('<?xml version="1.0"?>\n<VTKFile type="PolyData" version="1.0" '
+            'header_type="UInt64">\n<PolyData>\n'
+            f'<Piece NumberOfPoints="{n}" NumberOfPolys="{len(faces)}">\n'
+            '<Points><DataArray type="Float32" NumberOfComponents="3" format="appended" '
+            'offset="0"/></Points>\n<Polys>'
+            f'<DataArray type="Int64" Name="connectivity" format="ascii">{connectivity}'
+            "</DataArray>"
+            f'<DataArray type="Int64" Name="offsets" format="ascii">{" ".join(offsets)}'
+            "</DataArray></Polys>\n</Piece>\n</PolyData>\n"
+            '<AppendedData encoding="raw">\n_')
+    return head.encode() + payload + b"\n</AppendedData>\n</VTKFile>\n"

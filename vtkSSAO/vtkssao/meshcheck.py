@@ -45,6 +45,20 @@ PLY_TYPES = {"char": "i1", "int8": "i1", "uchar": "u1", "uint8": "u1", "short": 
 # its radius and the AO image is the same at every size (TestSSAORenderPassScale). Meshes
 # outside, with a margin, are refused, saying so.
 RENDER_DIAGONAL = (1e-20, 1e33)
+# VTK's cell types of a fixed number of points (vtkCellType.h): vertex, line, triangle, pixel,
+# quad, tetra, voxel, hexahedron, wedge, pyramid, pentagonal and hexagonal prism, and the
+# quadratic, biquadratic and triquadratic cells
+CELL_POINTS = {0: 0, 1: 1, 3: 2, 5: 3, 8: 4, 9: 4, 10: 4, 11: 8, 12: 8, 13: 6, 14: 5, 15: 10,
+               16: 12, 21: 3, 22: 6, 23: 8, 24: 10, 25: 20, 26: 15, 27: 13, 28: 9, 29: 27,
+               30: 6, 31: 12, 32: 18, 33: 24, 34: 7, 35: 4, 37: 19}
+# and of a variable number, with the fewest each needs: poly-vertex, poly-line, triangle
+# strip, polygon, convex point set, polyhedron, and the Lagrange and Bezier cells
+POLYHEDRON = 42
+CELL_FEWEST = {2: 1, 4: 2, 6: 3, 7: 3, 41: 1, POLYHEDRON: 4, 68: 2, 69: 3, 70: 4, 71: 4, 72: 6,
+               73: 8, 74: 2, 75: 3, 76: 4, 77: 4, 78: 6, 79: 8}
+# A number in an ASCII PLY's data (NaN and infinity are read as such: check_mesh refuses them
+# in the coordinates)
+PLY_NUMBER = re.compile(rb"[-+]?((\d+\.?\d*|\.\d+)([eE][-+]?\d+)?|nan|inf|infinity)", re.I)
 # The list properties holding vertex indices (of the faces), as VTK's reader names them.
 PLY_INDEX_LISTS = ("vertex_indices", "vertex_index")
 # A binary STL's facet record: normal, three vertices, attribute byte count.
@@ -257,6 +271,11 @@ def _check_ply_ascii(where, elements, body, vertices):
             at = 0
             for prop in props:
                 if len(prop) == 2:
+                    # a scalar: a number (VTK's reader reads any other word as 0)
+                    if at < len(words) and not PLY_NUMBER.fullmatch(words[at]):
+                        _fail(where, f"'{name}' element {index:,} (line {number:,} of the data): "
+                                     f"{words[at][:40].decode(errors='replace')!r} is not a "
+                                     f"number ({prop[0]})")
                     at += 1
                     continue
                 values = words[at + 1:at + 1 + int(words[at])] \
@@ -324,10 +343,59 @@ OBJ_ELEMENTS = {b"f": 3, b"l": 2, b"p": 1}  # fewest corners
 OBJ_ATTRIBUTES = {b"v": (3, 7), b"vn": (3, 3), b"vt": (1, 3)}  # numbers of values
 
 
+def _obj_valid(lines):
+    """The common OBJ quickly: True when every statement is 'v', 'vt' or 'vn' with as many
+    finite numbers as it takes, or an 'f', 'l' or 'p' of enough corners of plain positive
+    indices ('v', 'v/vt', 'v//vn', 'v/vt/vn'), all of existing vertices, texture coordinates
+    and normals; False when anything else is there (then _check_obj's full check decides and
+    says what is wrong)."""
+    counts = {b"v": 0, b"vt": 0, b"vn": 0}
+    highest = [0, 0, 0]  # of the v, vt and vn indices
+    isfinite = math.isfinite
+    for line in lines:
+        words = line.split()
+        if not words:
+            continue
+        key = words[0]
+        if key in counts:
+            lo, hi = OBJ_ATTRIBUTES[key]
+            if not lo <= len(words) - 1 <= hi:
+                return False
+            try:
+                if not all(isfinite(float(w)) for w in words[1:]):
+                    return False
+            except ValueError:
+                return False
+            counts[key] += 1
+        elif key in OBJ_ELEMENTS:
+            if len(words) <= OBJ_ELEMENTS[key]:
+                return False
+            for corner in words[1:]:
+                parts = corner.split(b"/")
+                if len(parts) > 3 or not parts[0].isdigit():
+                    return False
+                for k, part in enumerate(parts):
+                    if part:
+                        if not part.isdigit():
+                            return False
+                        i = int(part)
+                        if i < 1:
+                            return False
+                        if i > highest[k]:
+                            highest[k] = i
+                if not parts[-1]:  # 'v/', 'v/vt/', 'v//' (as OBJ_CORNER refuses them)
+                    return False
+    return counts[b"v"] > 0 and highest[0] <= counts[b"v"] and highest[1] <= counts[b"vt"] \
+        and highest[2] <= counts[b"vn"]
+
+
 def _check_obj(where, f, size):
+    lines = f.read().split(b"\n")
+    if _obj_valid(lines):
+        return
     counts = dict.fromkeys(OBJ_ATTRIBUTES, 0)
     used = []  # (line, kind, index)
-    for number, line in enumerate(f.read().split(b"\n"), 1):
+    for number, line in enumerate(lines, 1):
         words = line.split()
         if not words or words[0] not in OBJ_ATTRIBUTES and words[0] not in OBJ_ELEMENTS:
             continue
@@ -432,9 +500,129 @@ def check_mesh(data, where):
             cell = int(np.searchsorted(offsets, bad[0], side="right")) - 1
             _fail(where, f"{kind} {cell:,} refers to point {ids[bad[0]]}, but the mesh has "
                          f"{n:,} points (0..{n - 1})")
+    if isinstance(data, vtkUnstructuredGrid) and data.GetCells() is not None:
+        _check_cell_types(data, where)
     if isinstance(data, vtkPolyData) and data.GetNumberOfVerts() + data.GetNumberOfLines() == 0 \
             and data.GetNumberOfPolys() + data.GetNumberOfStrips() > 0:
         _check_area(data, where)
+
+
+# A legacy VTK file's declared counts of points and cells (its keyword lines)
+LEGACY_COUNTS = re.compile(
+    rb"(?m)^[ \t]*(POINTS|VERTICES|LINES|POLYGONS|TRIANGLE_STRIPS|CELLS|CELL_TYPES)[ \t]+(\d+)")
+
+
+def check_legacy_counts(path, data, where):
+    """An ASCII legacy VTK file's declared counts against what VTK's reader made of it: the
+    reader takes a cell array by its size, so a POLYGONS or CELLS count larger than the cells
+    listed reads without a warning (binary files are checked by their sizes: VTK warns of
+    short data, which load() refuses). Raises ValueError as `where`: problem."""
+    with open(path, "rb") as f:
+        head = f.read(1024).split(b"\n")
+        if len(head) < 4 or head[2].strip().upper() != b"ASCII":
+            return
+        f.seek(0)
+        text = f.read()
+    read = {b"POINTS": data.GetNumberOfPoints()}
+    if isinstance(data, vtkPolyData):
+        read.update({b"VERTICES": data.GetNumberOfVerts(), b"LINES": data.GetNumberOfLines(),
+                     b"POLYGONS": data.GetNumberOfPolys(),
+                     b"TRIANGLE_STRIPS": data.GetNumberOfStrips()})
+    elif isinstance(data, vtkUnstructuredGrid):
+        read.update({b"CELLS": data.GetNumberOfCells(), b"CELL_TYPES": data.GetNumberOfCells()})
+    # (from version 5 on, VTK 9's, a cell array is declared by its offsets, one more than its
+    # cells, then its connectivity)
+    version = re.search(rb"Version (\d+)", head[0])
+    offsets = 1 if version and int(version.group(1)) >= 5 else 0
+    seen = set()
+    for found in LEGACY_COUNTS.finditer(text):
+        keyword, declared = found.group(1), int(found.group(2))
+        if keyword in seen or keyword not in read:
+            continue
+        seen.add(keyword)
+        if offsets and keyword not in (b"POINTS", b"CELL_TYPES") and declared > 0:
+            declared -= offsets
+        if declared != read[keyword]:
+            _fail(where, f"it declares {declared:,} {keyword.decode()} but holds "
+                         f"{read[keyword]:,} (truncated or broken)")
+
+
+def check_molecule(molecule, where):
+    """A vtkMolecule's atoms: finite coordinates (VTK's PDB reader reads "nan" as NaN and
+    draws nothing for it), within RENDER_DIAGONAL; raises ValueError as `where`: problem."""
+    n = molecule.GetNumberOfAtoms()
+    positions = molecule.GetAtomicPositionArray()
+    if not n or positions is None:
+        return
+    coords = vtk_to_numpy(positions.GetData()).astype(np.float64)
+    bad = np.flatnonzero(~np.isfinite(coords).all(axis=1))
+    if bad.size:
+        _fail(where, f"{bad.size:,} of {n:,} atoms have NaN or infinite coordinates (the first "
+                     f"is atom {bad[0]})")
+    diagonal = float(np.linalg.norm(coords.max(axis=0) - coords.min(axis=0)))
+    if diagonal and not RENDER_DIAGONAL[0] <= diagonal <= RENDER_DIAGONAL[1]:
+        _fail(where, f"its size (bounding diagonal {diagonal:.3g}) is outside the "
+                     f"{RENDER_DIAGONAL[0]:g} .. {RENDER_DIAGONAL[1]:g} that VTK renders")
+
+
+def _check_cell_types(grid, where):
+    """An unstructured grid's cells: each of a type VTK knows, with the number of points that
+    type has (VTK's surface filter crashes on a hexahedron of 4 points), and its polyhedra's
+    faces referring to points that exist."""
+    types = vtk_to_numpy(grid.GetCellTypesArray()).astype(np.int64)
+    offsets, ids = _connectivity(grid.GetCells())
+    sizes = np.diff(offsets)
+    known = np.zeros(256, dtype=bool)
+    known[list(CELL_POINTS) + list(CELL_FEWEST)] = True
+    unknown = np.flatnonzero((types < 0) | (types > 255) | ~known[np.clip(types, 0, 255)])
+    if unknown.size:
+        _fail(where, f"cell {unknown[0]:,} is of type {types[unknown[0]]}, not a VTK cell type")
+    for kind, count in CELL_POINTS.items():
+        wrong = np.flatnonzero((types == kind) & (sizes != count))
+        if wrong.size:
+            _fail(where, f"cell {wrong[0]:,} (VTK cell type {kind}) has {sizes[wrong[0]]} points, "
+                         f"its type has {count}")
+    for kind, fewest in CELL_FEWEST.items():
+        wrong = np.flatnonzero((types == kind) & (sizes < fewest))
+        if wrong.size:
+            _fail(where, f"cell {wrong[0]:,} (VTK cell type {kind}) has {sizes[wrong[0]]} points, "
+                         f"fewer than its type needs ({fewest})")
+    if (types == POLYHEDRON).any():
+        _check_polyhedra(grid, types, where)
+
+
+def _check_polyhedra(grid, types, where):
+    """The face stream of each polyhedron: at least 4 faces of at least 3 points each, within
+    the stream, of points that exist (VTK 9.1 to 9.3: GetFaces, a stream per cell; later
+    versions: GetPolyhedronFaces, a cell array of faces)."""
+    n = grid.GetNumberOfPoints()
+    if hasattr(grid, "GetPolyhedronFaces"):
+        faces = grid.GetPolyhedronFaces()
+        if faces is None:
+            _fail(where, "its polyhedra have no faces")
+        face_offsets, face_ids = _connectivity(faces)
+        if (np.diff(face_offsets) < 3).any() or ((face_ids < 0) | (face_ids >= n)).any():
+            _fail(where, "a polyhedron face has fewer than 3 points or refers to a point that "
+                         "does not exist")
+        return
+    stream = grid.GetFaces()
+    locations = grid.GetFaceLocations()
+    if stream is None or locations is None:
+        _fail(where, "its polyhedra have no faces")
+    stream = vtk_to_numpy(stream).astype(np.int64)
+    locations = vtk_to_numpy(locations).astype(np.int64)
+    for cell in np.flatnonzero(types == POLYHEDRON):
+        at = int(locations[cell]) if cell < locations.size else -1
+        if not 0 <= at < stream.size or stream[at] < 4:
+            _fail(where, f"polyhedron {cell:,} has no valid face list")
+        at += 1
+        for _ in range(int(stream[at - 1])):
+            count = int(stream[at]) if at < stream.size else -1
+            face = stream[at + 1:at + 1 + count]
+            if count < 3 or at + 1 + count > stream.size or ((face < 0) | (face >= n)).any():
+                _fail(where, f"polyhedron {cell:,} has a face of fewer than 3 points, past the "
+                             "end of its face list, or of points that do not exist")
+            at += 1 + count
 
 
 def _triangles(offsets, ids, strips):

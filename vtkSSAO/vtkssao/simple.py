@@ -19,15 +19,20 @@ import math
 import numbers
 import os
 import re
+import select
+import signal
 import stat
 import sys
 import tempfile
+import time
 import warnings
+
+import numpy as np
 
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  (OpenGL factory overrides)
 import vtkmodules.vtkInteractionStyle  # noqa: F401
 import vtkmodules.vtkRenderingFreeType  # noqa: F401
-from vtkmodules.vtkCommonCore import (vtkLogger, vtkLookupTable, vtkOutputWindow,
+from vtkmodules.vtkCommonCore import (vtkLogger, vtkLookupTable, vtkOutputWindow, vtkSMPTools,
                                       vtkStringOutputWindow, vtkVersion)
 from vtkmodules.vtkCommonDataModel import vtkDataSet, vtkMolecule, vtkPolyData
 from vtkmodules.vtkFiltersCore import vtkPolyDataNormals
@@ -85,6 +90,21 @@ READERS = {
     # output 1 is the vtkMolecule
     ".pdb": ("vtkmodules.vtkIOChemistry", "vtkPDBReader", 1, "shown with vtkMoleculeMapper"),
 }
+# Formats whose VTK readers (or the surface filter after them) crash on some broken files
+# that meshcheck does not validate before the read: legacy cell arrays whose size lies,
+# unstructured cells with fewer points than their type needs, bad polyhedron faces, XML
+# appended data declaring huge counts (segfaults, aborts, bad_alloc). load() reads them once in
+# a child process first (_read_isolated), then again itself. PLY, STL and OBJ are validated
+# before VTK reads them (meshcheck.check_file); PDB records are fixed-width text.
+ISOLATED_FORMATS = (".vtk", ".vtu", ".vtp")
+# The isolated read's time limit: a + size / b seconds (b bytes a second: VTK reads these
+# formats at 30 MB/s or more here, docs/load-cost.md; some broken files make it read for
+# minutes)
+READ_TIME_LIMIT = (20.0, 1e7)
+# prctl's option: the signal a process gets when its parent dies (linux/prctl.h)
+PR_SET_PDEATHSIG = 1
+# what the isolated read's child reports once the file is read
+READ_DONE = b"read\n"
 # File endings read by load(), with the VTK reader used for each (in words).
 FORMATS = {ext: f"{name} ({module})" + (f", {note}" if note else "")
            for ext, (module, name, _, note) in READERS.items()}
@@ -324,6 +344,159 @@ def _as_points(data):
     return verts.GetOutput()
 
 
+def _read(path):
+    """load()'s read of an existing, readable file: VTK's reader, its errors, and the checks of
+    meshcheck before and after. Returns the data; ValueError when it is refused."""
+    reader, port = _reader_for(path)
+    # what VTK's readers do not check, before they read (some crash on a short file)
+    meshcheck.check_file(path)
+    reader.SetFileName(path)
+    catcher = _ErrorCatcher(reader)
+    catcher_exec = _ErrorCatcher(reader.GetExecutive())
+    with _OutputCatcher() as output:
+        reader.Update()
+    catcher.remove()
+    catcher_exec.remove()
+    data = reader.GetOutputDataObject(port)
+    catcher.messages += catcher_exec.messages + output.errors()
+    if catcher.messages:
+        raise ValueError(f"cannot read '{path}': {catcher.problem(reader)}")
+    if isinstance(data, vtkMolecule):
+        if data.GetNumberOfAtoms() == 0:
+            raise ValueError(f"'{path}' contains no atoms")
+        meshcheck.check_molecule(data, f"cannot read '{path}'")
+    else:
+        if isinstance(data, vtkPolyData) and path.lower().endswith(".ply") \
+                and data.GetNumberOfCells() == 0 and data.GetNumberOfPoints() > 0:
+            meshcheck.check_mesh(data, f"cannot read '{path}'")
+            data = _as_points(data)
+        if not isinstance(data, vtkDataSet) or data.GetNumberOfPoints() == 0 \
+                or data.GetNumberOfCells() == 0:
+            raise ValueError(f"'{path}' contains an empty mesh (no points or no cells)")
+        # and after: every cell's point ids, finite points, some area
+        meshcheck.check_mesh(data, f"cannot read '{path}'")
+        if path.lower().endswith(".vtk"):
+            meshcheck.check_legacy_counts(path, data, f"cannot read '{path}'")
+    return data
+
+
+def _surface(data):
+    """The polydata show() draws for a mesh: the surface of a dataset that is not polydata,
+    with point normals where it has polygons and none."""
+    if not isinstance(data, vtkPolyData):
+        surface = vtkDataSetSurfaceFilter()
+        surface.SetInputData(data)
+        surface.Update()
+        data = surface.GetOutput()
+    if data.GetPointData().GetNormals() is None and data.GetNumberOfPolys() > 0:
+        normals = vtkPolyDataNormals()
+        normals.SetInputData(data)
+        normals.SplittingOff()
+        normals.Update()
+        data = normals.GetOutput()
+    normals = data.GetPointData().GetNormals()
+    if normals is not None and data.GetNumberOfPolys() + data.GetNumberOfStrips() > 0:
+        # a normal of zero length (or not finite) where a polygon is drawn: a polygon that
+        # overlaps itself with parts wound opposite ways has none (its vector area is 0), and
+        # VTK shades it black; without point normals VTK shades every polygon flat, from its
+        # own plane
+        from vtkmodules.util.numpy_support import vtk_to_numpy
+        used = np.concatenate([vtk_to_numpy(cells.GetConnectivityArray())
+                               for cells in (data.GetPolys(), data.GetStrips())])
+        length = np.linalg.norm(vtk_to_numpy(normals)[used], axis=1)
+        if not (length > 1e-6).all():
+            flat = vtkPolyData()
+            flat.ShallowCopy(data)
+            flat.GetPointData().SetNormals(None)
+            data = flat
+    return data
+
+
+def _read_isolated(path):
+    """Reads `path` as load() does, and the surface show() makes of a dataset that is not
+    polydata, in a forked child process (ISOLATED_FORMATS): ValueError naming the file when
+    VTK's reader or filters crash there (a signal), run out of memory or take longer than
+    READ_TIME_LIMIT allows; the child's own ValueError (a refused file) as it is. Returns when
+    the file reads and shows."""
+    limit = READ_TIME_LIMIT[0] + os.path.getsize(path) / READ_TIME_LIMIT[1]
+    page = os.sysconf("SC_PAGE_SIZE")
+    memory = os.sysconf("SC_PHYS_PAGES") * page
+    sys.stdout.flush()
+    sys.stderr.flush()
+    read_end, write_end = os.pipe()
+    parent = os.getpid()
+    pid = os.fork()
+    if pid == 0:  # the child: nothing of it but its exit status and message reaches the user
+        status = 5
+        try:
+            # killed with its parent (a user's Ctrl-C during a read that does not end)
+            ctypes.CDLL(None, use_errno=True).prctl(PR_SET_PDEATHSIG, signal.SIGKILL)
+            if os.getppid() != parent:
+                os._exit(status)
+            os.close(read_end)
+            quiet = os.open(os.devnull, os.O_WRONLY)
+            os.dup2(quiet, 1)
+            os.dup2(quiet, 2)
+            # (the parent's thread pool is not in the child: VTK's filters run sequentially;
+            # an allocation beyond three quarters of the memory fails instead of swapping)
+            vtkSMPTools.SetBackend("Sequential")
+            import resource
+            with open("/proc/self/statm") as f:
+                used = int(f.read().split()[0]) * page
+            resource.setrlimit(resource.RLIMIT_AS, (used + memory * 3 // 4,) * 2)
+            message = b""
+            try:
+                data = _read(path)
+                os.write(write_end, READ_DONE)  # (a crash after this is the surface filter's)
+                if isinstance(data, vtkDataSet) and not isinstance(data, vtkPolyData):
+                    surface = vtkDataSetSurfaceFilter()
+                    surface.SetInputData(data)
+                    surface.Update()
+                status = 0
+            except ValueError as error:
+                message, status = str(error).encode(), 3
+            except MemoryError:
+                status = 4
+            os.write(write_end, message)
+        finally:
+            os._exit(status)
+    os.close(write_end)
+    chunks = []
+    deadline = time.monotonic() + limit
+    with os.fdopen(read_end, "rb") as pipe:
+        while True:
+            left = deadline - time.monotonic()
+            ready = select.select([pipe], [], [], max(left, 0.0))[0] if left > 0 else []
+            if not ready:
+                os.kill(pid, signal.SIGKILL)
+                os.waitpid(pid, 0)
+                raise ValueError(f"cannot read '{path}': VTK's reader did not finish within "
+                                 f"{limit:.0f} s (a broken file declaring more data than it "
+                                 "holds?)")
+            chunk = os.read(pipe.fileno(), 65536)
+            if not chunk:
+                break
+            chunks.append(chunk)
+    _, status = os.waitpid(pid, 0)
+    output = b"".join(chunks)
+    read = output.startswith(READ_DONE)
+    output = output[len(READ_DONE):] if read else output
+    what = "VTK's surface filter (vtkDataSetSurfaceFilter)" if read else \
+        f"VTK's {READERS[os.path.splitext(path)[1].lower()][1]}"
+    if os.WIFSIGNALED(status):
+        name = signal.Signals(os.WTERMSIG(status)).name
+        raise ValueError(f"cannot read '{path}': {what} crashed on it ({name}): a broken file "
+                         "(its counts, sizes or cells do not match what it holds)")
+    code = os.WEXITSTATUS(status)
+    if code == 3:
+        raise ValueError(output.decode(errors="replace"))
+    if code == 4:
+        raise ValueError(f"cannot read '{path}': {what} ran out of memory on it (a broken file "
+                         "declaring more data than it holds?)")
+    if code != 0:
+        raise ValueError(f"cannot read '{path}': reading it failed (exit {code})")
+
+
 def load(path):
     """Reads a mesh or molecule file of one of FORMATS and makes it the active data. Raises
     FileNotFoundError, ValueError (unknown format, unreadable, empty, or broken: declared
@@ -344,33 +517,9 @@ def load(path):
                          f"{getattr(error, 'strerror', None) or error}") from None
     if not os.path.isfile(path) or not os.access(path, os.R_OK):
         raise ValueError(f"cannot read '{path}': not a readable file")
-    reader, port = _reader_for(path)
-    # what VTK's readers do not check, before they read (some crash on a short file)
-    meshcheck.check_file(path)
-    reader.SetFileName(path)
-    catcher = _ErrorCatcher(reader)
-    catcher_exec = _ErrorCatcher(reader.GetExecutive())
-    with _OutputCatcher() as output:
-        reader.Update()
-    catcher.remove()
-    catcher_exec.remove()
-    data = reader.GetOutputDataObject(port)
-    catcher.messages += catcher_exec.messages + output.errors()
-    if catcher.messages:
-        raise ValueError(f"cannot read '{path}': {catcher.problem(reader)}")
-    if isinstance(data, vtkMolecule):
-        if data.GetNumberOfAtoms() == 0:
-            raise ValueError(f"'{path}' contains no atoms")
-    else:
-        if isinstance(data, vtkPolyData) and path.lower().endswith(".ply") \
-                and data.GetNumberOfCells() == 0 and data.GetNumberOfPoints() > 0:
-            meshcheck.check_mesh(data, f"cannot read '{path}'")
-            data = _as_points(data)
-        if not isinstance(data, vtkDataSet) or data.GetNumberOfPoints() == 0 \
-                or data.GetNumberOfCells() == 0:
-            raise ValueError(f"'{path}' contains an empty mesh (no points or no cells)")
-        # and after: every cell's point ids, finite points, some area
-        meshcheck.check_mesh(data, f"cannot read '{path}'")
+    if os.path.splitext(path)[1].lower() in ISOLATED_FORMATS:
+        _read_isolated(path)
+    data = _read(path)
     view = get_view()
     view.data = view.checked = data
     return data
@@ -422,17 +571,7 @@ def show(data=None, color=SURFACE_COLOR, color_by=None, colormap=COLORMAP, opaci
             # no filter gets a mesh with point ids out of range or non-finite points
             meshcheck.check_mesh(data, "cannot show the data")
             view.checked = data
-        if not isinstance(data, vtkPolyData):
-            surface = vtkDataSetSurfaceFilter()
-            surface.SetInputData(data)
-            surface.Update()
-            data = surface.GetOutput()
-        if data.GetPointData().GetNormals() is None and data.GetNumberOfPolys() > 0:
-            normals = vtkPolyDataNormals()
-            normals.SetInputData(data)
-            normals.SplittingOff()
-            normals.Update()
-            data = normals.GetOutput()
+        data = _surface(data)
         mapper = vtkPolyDataMapper()
         mapper.SetInputData(data)
         if color_by is not None:
