@@ -46,7 +46,7 @@
       <DoubleVectorProperty name="AORadius" label="AO Radius" command="SetAORadius"
                             number_of_elements="1" default_values="1"
                             panel_visibility="default">
-        <DoubleRangeDomain name="range" min="1e-30" max="1e+30" />
+        <DoubleRangeDomain name="range" min="1e-30" max="1e+35" />
         <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
           property="AOAutomaticRadius" value="0" /></Hints>
       </DoubleVectorProperty>

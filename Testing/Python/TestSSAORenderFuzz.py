@@ -1,7 +1,8 @@
 # SPDX-License-Identifier: BSD-3-Clause
-"""Fuzz test of the readers behind the command-line renderer (issues 20 and 38): 1000 mutated
+"""Fuzz test of the readers behind the command-line renderer (issues 20 and 38): 1100 mutated
 variants of small valid files, 100 of each: binary and ASCII PLY, binary and ASCII STL and OBJ
-of a small mesh (hostile_meshes.sphere), legacy VTK polydata and unstructured grid, XML
+of a small mesh (hostile_meshes.sphere), legacy VTK polydata (ASCII and binary) and
+unstructured grid, XML
 unstructured grid (ASCII arrays) and polydata (appended raw points) and a PDB chain:
 truncations, byte changes (anywhere, or in the data after a header) and inflated counts (PLY
 element counts, the binary STL's triangle count, OBJ face indices, ASCII STL facets cut short,
@@ -61,6 +62,7 @@ def bases():
     ascii_ply = hm.ply(points, faces, binary=False)
     header = lambda data: data.index(b"end_header\n") + len(b"end_header\n")  # noqa: E731
     legacy = hm.legacy_vtk(points, faces)
+    binary = hm.legacy_vtk_binary(points, faces)
     # a grid of tetrahedra and a hexahedron, for the unstructured-grid readers
     cells = [(0, 1, 2, 3), (1, 2, 3, 4), (2, 3, 4, 5), (0, 1, 2, 3, 4, 5, 6, 7)]
     types = [10, 10, 10, 12]
@@ -75,6 +77,7 @@ def bases():
             ("ascii.stl", hm.stl_ascii(points, faces), 0),
             ("mesh.obj", hm.obj(points, faces), 0),
             ("polydata.vtk", legacy, data(legacy, b"float\n")),
+            ("binary.vtk", binary, data(binary, b"float\n")),
             ("grid.vtk", grid, data(grid, b"float\n")),
             ("grid.vtu", xml_grid, data(xml_grid, b"<Points>")),
             ("appended.vtp", xml_poly, data(xml_poly, RAW)),

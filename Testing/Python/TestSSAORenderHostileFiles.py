@@ -131,10 +131,17 @@ def broken_files():
          "polygon 0 refers to point 99, but the mesh has 42 points"),
         # VTK's readers or surface filter crash on these (issue 38): refused by the checks, or
         # the crash isolated in a child process (simple.ISOLATED_FORMATS)
+        # (VTK 9.1's reader segfaults, VTK 9.3's says so)
         ("legacy VTK polygons whose cell-array size lies", "size-lies.vtk",
-         hm.legacy_vtk(points, faces[:1], size=12), (), "crashed on it (SIGSEGV)"),
+         hm.legacy_vtk(points, faces[:1], size=12), (),
+         ("crashed on it (SIGSEGV)", "Error reading ascii cell data")),
         ("legacy VTK declaring 3 polygons with 2 listed", "count-lies.vtk",
          hm.legacy_vtk(points, faces[:2], polygons=3), (), "declares 3 POLYGONS but holds 2"),
+        # VTK's message quotes the binary data it took for a keyword (not UTF-8: a
+        # TypeError in the output catcher before, exit 1; the message differs by VTK version)
+        ("binary legacy VTK declaring 10 of its 42 points", "points-less.vtk",
+         hm.legacy_vtk_binary(points, faces).replace(b"POINTS 42", b"POINTS 10"), (),
+         "cannot read"),
         ("legacy VTK hexahedron of 4 points", "short-hex.vtk",
          hm.legacy_grid_cells(points, [(0, 1, 2, 3)], [12]), (),
          "cell 0 (VTK cell type 12) has 4 points, its type has 8"),

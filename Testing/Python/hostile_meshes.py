@@ -166,3 +166,14 @@ def vtp(points, faces, declared_points=None, block=None):
             "</DataArray></Polys>\n</Piece>\n</PolyData>\n"
             '<AppendedData encoding="raw">\n_')
     return head.encode() + payload + b"\n</AppendedData>\n</VTKFile>\n"
+
+
+def legacy_vtk_binary(points, faces):
+    """A legacy binary VTK polydata file (bytes), version 4.2 layout: big-endian float points,
+    the polygons as big-endian int32 (count, ids...) records."""
+    head = (f"# vtk DataFile Version 4.2\ntest mesh\nBINARY\nDATASET POLYDATA\n"
+            f"POINTS {len(points)} float\n").encode()
+    body = struct.pack(f">{3 * len(points)}f", *(c for p in points for c in p))
+    cells = [v for f in faces for v in (len(f), *f)]
+    polys = f"\nPOLYGONS {len(faces)} {len(cells)}\n".encode()
+    return head + body + polys + struct.pack(f">{len(cells)}i", *cells) + b"\n"

@@ -92,11 +92,11 @@ READERS = {
 }
 # Formats whose VTK readers (or the surface filter after them) crash on some broken files
 # that meshcheck does not validate before the read: legacy cell arrays whose size lies,
-# unstructured cells with fewer points than their type needs, bad polyhedron faces, XML
-# appended data declaring huge counts (segfaults, aborts, bad_alloc). load() reads them once in
-# a child process first (_read_isolated), then again itself. PLY, STL and OBJ are validated
-# before VTK reads them (meshcheck.check_file); PDB records are fixed-width text.
-ISOLATED_FORMATS = (".vtk", ".vtu", ".vtp")
+# polyhedron face lists that run short, XML appended data declaring huge counts (segfaults,
+# aborts, bad_alloc), PDB fields that do not parse (VTK 9.6's reader asserts: an abort).
+# load() reads them once in a child process first (_read_isolated), then again itself. PLY,
+# STL and OBJ are validated before VTK reads them (meshcheck.check_file).
+ISOLATED_FORMATS = (".vtk", ".vtu", ".vtp", ".pdb")
 # The isolated read's time limit: a + size / b seconds (b bytes a second: VTK reads these
 # formats at 30 MB/s or more here, docs/load-cost.md; some broken files make it read for
 # minutes)
@@ -277,6 +277,8 @@ class _ErrorCatcher:
     CallDataType = "string0"  # VTK passes the error message as a string
 
     def __call__(self, caller, event, data=None):
+        if isinstance(data, bytes):  # (a message quoting a file's bytes that are not UTF-8)
+            data = data.decode("utf-8", errors="replace")
         self.messages.append(str(data) if data else "unknown error")
 
     def remove(self):
@@ -322,7 +324,10 @@ class _OutputCatcher:
                 print(block, file=sys.stderr)
 
     def _blocks(self):
-        return [b.strip() for b in self._window.GetOutput().split("\n\n") if b.strip()]
+        text = self._window.GetOutput()
+        if isinstance(text, bytes):  # (VTK's wrapping: text that is not UTF-8, a file's bytes)
+            text = text.decode("utf-8", errors="replace")
+        return [b.strip() for b in text.split("\n\n") if b.strip()]
 
     def errors(self):
         """The errors, and the warnings that say data could not be read (the legacy reader
@@ -360,7 +365,11 @@ def _read(path):
     data = reader.GetOutputDataObject(port)
     catcher.messages += catcher_exec.messages + output.errors()
     if catcher.messages:
-        raise ValueError(f"cannot read '{path}': {catcher.problem(reader)}")
+        # (a message may quote the file's bytes: made visible, and cut short)
+        problem = "".join(c if c.isprintable() and c != "\ufffd" else "?"
+                          for c in catcher.problem(reader))
+        problem = problem if len(problem) <= 100 else problem[:100] + "..."
+        raise ValueError(f"cannot read '{path}': {problem}")
     if isinstance(data, vtkMolecule):
         if data.GetNumberOfAtoms() == 0:
             raise ValueError(f"'{path}' contains no atoms")
@@ -493,8 +502,10 @@ def _read_isolated(path):
     if code == 4:
         raise ValueError(f"cannot read '{path}': {what} ran out of memory on it (a broken file "
                          "declaring more data than it holds?)")
-    if code != 0:
+    if code not in (0, 5):
         raise ValueError(f"cannot read '{path}': reading it failed (exit {code})")
+    # (5: another exception in the child, a bug of the checks: the parent's own read raises
+    # it again, where it can be seen)
 
 
 def load(path):
