@@ -97,8 +97,8 @@ READERS = {
 # load() reads them once in a child process first (_read_isolated), then again itself. PLY,
 # STL and OBJ are validated before VTK reads them (meshcheck.check_file).
 ISOLATED_FORMATS = (".vtk", ".vtu", ".vtp", ".pdb")
-# The isolated read's time limit: a + size / b seconds (b bytes a second: VTK reads these
-# formats at 30 MB/s or more here, docs/load-cost.md; some broken files make it read for
+# The isolated read's time limit: a + size / b seconds (b bytes a second, several times
+# slower than VTK reads these formats, docs/load-cost.md; some broken files make it read for
 # minutes)
 READ_TIME_LIMIT = (20.0, 1e7)
 # prctl's option: the signal a process gets when its parent dies (linux/prctl.h)
